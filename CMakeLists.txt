@@ -11,7 +11,7 @@ endif()
 
 option(FINEPACK_TESTS "Build the GoogleTest suite" ON)
 option(FINEPACK_BENCH "Build the benchmarks" OFF)
-option(FINEPACK_NATIVE "Tune for this machine's CPU (-march=native)" OFF)
+option(FINEPACK_NATIVE "Use this machine's vector units (-march=native); off for a portable binary" ON)
 option(FINEPACK_SANITIZE "Build everything with AddressSanitizer and UBSan" OFF)
 option(FINEPACK_FUZZ "Build the libFuzzer targets (clang)" OFF)
 
@@ -40,6 +40,11 @@ target_include_directories(finepack_core PUBLIC src)
 target_compile_options(finepack_core PUBLIC -Wall -Wextra -Wpedantic)
 # No -ffast-math: results must be reproducible and IEEE-exact across thread counts.
 target_compile_options(finepack_core PRIVATE $<$<CONFIG:Release>:-O3>)
+# sqrt without the errno branch and selects that may evaluate a division whose
+# result is discarded: the same IEEE results, and loops with sqrt and ?: vectorise.
+# No contraction into FMA: a vectorised loop and its scalar remainder then
+# round alike, and a build with or without -march=native gives the same numbers.
+target_compile_options(finepack_core PUBLIC -fno-math-errno -fno-trapping-math -ffp-contract=off)
 if(FINEPACK_NATIVE)
   target_compile_options(finepack_core PUBLIC -march=native)
 endif()

@@ -3,60 +3,14 @@
 #include <algorithm>
 #include <cmath>
 
+#include "engine/contact_terms.hpp"
 #include "laws/hamaker.hpp"
-#include "laws/hertz.hpp"
-#include "laws/mindlin.hpp"
 #include "laws/rolling.hpp"
 
 namespace finepack {
-namespace {
-
-struct ContactResult {
-  double fn = 0.0;  // |Fn|, N
-  Vec3 ft;          // tangential force on i, N
-  bool clamped = false;
-  bool sliding = false;
-};
-
-// Normal and tangential contact force on i for one touching pair; the floor
-// is the same call with an infinite partner (r_eff = R_i, no partner spin).
-// v_contact: velocity of i's contact point relative to j's; shear: history.
-inline ContactResult contact_force(const MaterialParams& m, const LawSwitches& laws, double modulus,
-                                   double overlap, double r_eff, const Vec3& n,
-                                   const Vec3& v_contact, Vec3& shear, double history_dt) {
-  ContactResult out;
-  if (laws.normal) {
-    const laws::NormalForce nf = laws::hertz_normal(modulus, r_eff, overlap, dot(v_contact, n),
-                                                    laws.damping ? m.damping : 0.0);
-    out.fn = nf.magnitude;
-    out.clamped = nf.clamped;
-  }
-  if (laws.tangential) {
-    const Vec3 v_t = v_contact - dot(v_contact, n) * n;
-    const double xi_max = m.slip_ratio() * overlap;
-    shear = laws::advance_displacement(shear, n, v_t, history_dt, xi_max);
-    out.ft = laws::mindlin_force(m.friction, out.fn, shear, xi_max);
-    out.sliding = norm2(shear) >= xi_max * xi_max * (1.0 - 1e-12);
-  }
-  return out;
-}
-
-// Relative-rolling option: torque on i from one contact, scaled so that the
-// pair's relative spin is not reversed within one step.
-inline void relative_rolling(const MaterialParams& m, double fn, double dt, const Vec3& w_rel,
-                             double ri, double ii, double rj, double ij, Vec3& on_i, Vec3& on_j) {
-  const double w = norm(w_rel);
-  if (w == 0.0 || fn <= 0.0) return;
-  const double ti = m.rolling_friction * ri * fn;
-  const double tj = m.rolling_friction * rj * fn;
-  const double spin_change = dt * (ti / ii + (ij > 0.0 ? tj / ij : 0.0));
-  const double scale = spin_change > w ? w / spin_change : 1.0;
-  const Vec3 u = w_rel / w;
-  on_i = u * (-ti * scale);
-  on_j = u * (tj * scale);
-}
-
-}  // namespace
+using contact::ContactResult;
+using contact::contact_force;
+using contact::relative_rolling;
 
 double ForceField::reach() const {
   return s_.laws.vdw ? s_.material.vdw_cutoff : 0.0;
@@ -88,6 +42,7 @@ ForceStats ForceField::compute_impl(Particles& p, const Domain& domain, VerletLi
   const double g = laws.gravity ? s_.gravity : 0.0;
   const double dt = s_.dt;
   const long long count = static_cast<long long>(n);
+  const contact::FloorInput floor_in{m, laws, modulus, reach, dt, history_dt, relative_roll};
 
   std::size_t contacts = 0, floor_contacts = 0, vdw_pairs = 0, clamped = 0, sliding = 0;
   double max_overlap_ratio = 0.0;  // a max is order-independent: deterministic
@@ -168,40 +123,22 @@ ForceStats ForceField::compute_impl(Particles& p, const Domain& domain, VerletLi
     }
 
     if (domain.floor) {
-      // The floor is a partner of infinite radius and mass at z = 0.
-      const double gap = xi.z - ri;
-      const Vec3 up{0.0, 0.0, 1.0};
-      Vec3 f_contact{}, f_vdw{};
-      ContactResult c;
-      if (gap < 0.0) {
-        const Vec3 v_contact = vi - ri * cross(wi, up);
-        c = contact_force(m, laws, modulus, -gap, ri, up, v_contact, list.floor_shear[i], history_dt);
-        list.floor_touching[i] = 1;
-        max_overlap_ratio = std::max(max_overlap_ratio, -gap / ri);
-        f_contact = c.fn * up + c.ft;
-        t_i += ri * cross(-up, c.ft);
-        fn_i += c.fn;
-        if (relative_roll) {  // the floor does not spin: w_rel = w_i
-          Vec3 on_i{}, unused{};
-          relative_rolling(m, c.fn, dt, wi, ri, p.inertia[i], 0.0, 0.0, on_i, unused);
-          t_i += on_i;
-        }
+      const contact::FloorTerms fl = contact::floor_interaction(
+          floor_in, xi, vi, wi, ri, p.inertia[i], list.floor_shear[i], list.floor_touching[i]);
+      f_i += fl.force;
+      t_i += fl.torque;
+      fn_i += fl.fn;
+      if (fl.touching) {
         ++floor_contacts;
-        clamped += c.clamped;
-        sliding += c.sliding;
-      } else {
-        list.floor_touching[i] = 0;
-        list.floor_shear[i] = Vec3{};
+        clamped += fl.clamped;
+        sliding += fl.sliding;
+        max_overlap_ratio = std::max(max_overlap_ratio, fl.overlap / ri);
       }
-      if (laws.vdw && laws.vdw_floor && gap < reach) {
-        f_vdw = up * -laws::hamaker_sphere_plane(m.hamaker, ri, std::max(gap, h_min));
-        ++vdw_pairs;
-      }
-      f_i += f_contact + f_vdw;
+      if (fl.in_vdw_range) ++vdw_pairs;
       if constexpr (kRecord) {
-        if (gap < 0.0 || norm2(f_vdw) > 0.0) {
-          records->push_back({static_cast<std::uint32_t>(i), PairRecord::kFloor, -gap, c.fn * up,
-                              c.ft, f_vdw});
+        if (fl.touching || norm2(fl.vdw_force) > 0.0) {
+          records->push_back({static_cast<std::uint32_t>(i), PairRecord::kFloor, fl.overlap,
+                              fl.normal_force, fl.tangential_force, fl.vdw_force});
         }
       }
     }

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "boundary/domain.hpp"
+#include "engine/contact_kernel.hpp"
 #include "laws/material.hpp"
 #include "neighbor/verlet_list.hpp"
 #include "state/pair_record.hpp"
@@ -40,6 +41,13 @@ class ForceField {
   ForceStats compute(Particles& particles, const Domain& domain, VerletList& list,
                      double history_dt, std::vector<PairRecord>* records = nullptr);
 
+  // The stepping path: the same forces as compute() with history advancing
+  // by settings().dt (equal to rounding; a test checks it), evaluated in
+  // fixed blocks of rows by a branch-free kernel over the pairs in range,
+  // followed by the closing half kick of velocity Verlet, fused into the
+  // gather so each particle's state is touched once (force_pipeline.cpp).
+  ForceStats compute_and_kick(Particles& particles, const Domain& domain, VerletList& list);
+
   [[nodiscard]] const ForceSettings& settings() const { return s_; }
   // The range beyond touching within which pairs interact (the vdW cut-off).
   [[nodiscard]] double reach() const;
@@ -49,7 +57,23 @@ class ForceField {
   ForceStats compute_impl(Particles& particles, const Domain& domain, VerletList& list,
                           double history_dt, std::vector<PairRecord>* records);
 
+  template <bool kVdw, bool kRelativeRoll>
+  ForceStats pipeline(Particles& particles, const Domain& domain, VerletList& list);
+  void size_pipeline(std::size_t particles, std::size_t pairs);
+
   ForceSettings s_;
+  // Scratch of the stepping path.
+  struct Pipeline {
+    std::vector<PackedPairs> packed;  // one per thread, one block at a time
+    struct Result {                   // per list entry
+      Vec3 force;  // N, on i (j gets minus this)
+      Vec3 arm;    // torque on i is R_i arm, on j R_j arm
+      double fn;   // |Fn|, N
+    };
+    std::vector<Result> result;                // per pair in range, then a zero
+    std::vector<std::uint32_t> slot_of_entry;  // list entry -> its result
+    std::vector<Vec3> roll_torque;  // relative rolling: on i -R_i q, on j +R_j q
+  } pipe_;
   // Per-entry contributions to the partner (j) side, gathered afterwards.
   std::vector<Vec3> partner_force_;
   std::vector<Vec3> partner_torque_arm_;  // torque on j is R_j times this

@@ -37,11 +37,12 @@ void Simulation::rebuild_neighbors() {
 
 void Simulation::step() {
   const double dt = field_.settings().dt;
-  half_kick(particles_, dt);
-  drift(particles_, domain_, dt);
-  if (list_.needs_rebuild(particles_, domain_)) rebuild_neighbors();
-  stats_ = field_.compute(particles_, domain_, list_, dt);
-  half_kick(particles_, dt);
+  // half kick + drift (+ the list's displacement check), forces, half kick:
+  // the same arithmetic as half_kick/drift/compute/half_kick, in two passes.
+  if (kick_drift(particles_, domain_, dt, list_.built_at(), list_.move_limit2())) {
+    rebuild_neighbors();
+  }
+  stats_ = field_.compute_and_kick(particles_, domain_, list_);
   time_ = static_cast<double>(++steps_) * dt;
 }
 

@@ -23,4 +23,26 @@ void drift(Particles& p, const Domain& domain, double dt) {
   }
 }
 
+bool kick_drift(Particles& p, const Domain& domain, double dt, const std::vector<Vec3>& reference,
+                double limit2) {
+  if (reference.size() != p.size()) {  // no build yet: rebuild regardless
+    half_kick(p, dt);
+    drift(p, domain, dt);
+    return true;
+  }
+  const long long n = static_cast<long long>(p.size());
+  const double h = 0.5 * dt;
+  bool moved = false;
+#pragma omp parallel for schedule(static) reduction(|| : moved)
+  for (long long ii = 0; ii < n; ++ii) {
+    const auto i = static_cast<std::size_t>(ii);
+    p.velocity[i] += p.force[i] * (h / p.mass[i]);
+    p.omega[i] += p.torque[i] * (h / p.inertia[i]);
+    p.position[i] += p.velocity[i] * dt;
+    domain.wrap(p.position[i]);
+    moved = moved || norm2(domain.minimum_image(p.position[i] - reference[i])) > limit2;
+  }
+  return moved;
+}
+
 }  // namespace finepack

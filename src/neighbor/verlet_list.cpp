@@ -26,7 +26,7 @@ std::int64_t VerletList::find(std::uint32_t i, std::uint32_t j) const {
 
 bool VerletList::needs_rebuild(const Particles& particles, const Domain& domain) const {
   if (built_at_.size() != particles.size()) return true;
-  const double limit2 = 0.25 * skin_ * skin_;
+  const double limit2 = move_limit2();
   const std::size_t n = particles.size();
   bool moved = false;
 #pragma omp parallel for reduction(|| : moved) schedule(static)

@@ -46,6 +46,11 @@ class VerletList {
   // True once some particle moved more than skin/2 since the last build.
   [[nodiscard]] bool needs_rebuild(const Particles& particles, const Domain& domain) const;
 
+  // Positions at the last build and the squared displacement that calls for
+  // a rebuild ((skin/2)^2): needs_rebuild() spelt out for fused loops.
+  [[nodiscard]] const std::vector<Vec3>& built_at() const { return built_at_; }
+  [[nodiscard]] double move_limit2() const { return 0.25 * skin_ * skin_; }
+
   [[nodiscard]] std::size_t pair_count() const { return partner_.size(); }
   [[nodiscard]] std::uint32_t row_begin(std::size_t i) const { return row_start_[i]; }
   [[nodiscard]] std::uint32_t row_end(std::size_t i) const { return row_start_[i + 1]; }

@@ -1,0 +1,203 @@
+// The branch-free sphere-sphere kernel of the stepping path: MODEL.md
+// sections 2-4 (Hertz with damping and the clamp, Mindlin-Deresiewicz with
+// the history rotated into the tangent plane, Hamaker) for a packed block of
+// pairs in range, one pair per SIMD lane.
+//
+// Everything a pair needs is copied first into contiguous arrays
+// (PackedPairs), so every load is unit-stride and the loop vectorises
+// without gathers; ifs are selects, and divisions are merged (one for 1/r
+// and 1/(R_i + R_j), one for 1/|xi| and 1/xi_max). The per-pair reference is
+// ForceField::compute; the two agree to rounding (tests/test_force_pipeline.cpp).
+#pragma once
+
+#include <cmath>
+#include <cstddef>
+#include <cstdint>
+#include <vector>
+
+namespace finepack {
+
+// Inputs and outputs of one block of pairs, structure of arrays.
+struct PackedPairs {
+  // In: separation x_i - x_j (minimum image), radii, v_i - v_j,
+  // R_i w_i + R_j w_j, and the stored tangential displacement.
+  std::vector<double> dx, dy, dz, ri, rj, dvx, dvy, dvz, cwx, cwy, cwz, sx, sy, sz;
+  // Out: force on i, torque arm (torque on i is R_i arm, on j R_j arm), |Fn|,
+  // new tangential displacement, touching flag.
+  std::vector<double> fx, fy, fz, ax, ay, az, fn, ex, ey, ez;
+  std::vector<std::uint8_t> touching;
+  // The list entry and the row (particle i) each packed pair came from.
+  std::vector<std::uint32_t> entry, owner;
+
+  void reserve_for(std::size_t pairs) {
+    if (dx.size() >= pairs) return;
+    for (auto* a : {&dx, &dy, &dz, &ri, &rj, &dvx, &dvy, &dvz, &cwx, &cwy, &cwz, &sx, &sy, &sz,
+                    &fx, &fy, &fz, &ax, &ay, &az, &fn, &ex, &ey, &ez}) {
+      a->resize(pairs);
+    }
+    touching.resize(pairs);
+    entry.resize(pairs);
+    owner.resize(pairs);
+  }
+};
+
+struct KernelConstants {
+  double modulus;      // E, or 0 with the normal law off
+  double gamma;        // damping time, or 0 with damping off
+  double slip;         // xi_max / xi_n
+  double mu;           // sliding friction, or 0 with the tangential law off
+  bool tangential;     // keep a tangential history
+  double dt;           // s
+  double reach;        // vdW cut-off beyond touching
+  double h_min;        // m
+  double hamaker_64_6; // 64 H / 6
+};
+
+struct KernelCounts {
+  std::size_t contacts = 0, vdw_pairs = 0, clamped = 0, sliding = 0;
+  double max_overlap_ratio = 0.0;
+};
+
+// Largest c (see the kernel) for which the rotation uses its series.
+inline constexpr double kTiltSeries = 1e-4;
+
+// Returns the number of pairs whose tilt exceeded kTiltSeries (always 0 with
+// kExactTilt); the caller then runs the block again with kExactTilt and only
+// that run's outputs and counts are kept.
+template <bool kVdw, bool kExactTilt>
+inline std::size_t contact_kernel(PackedPairs& b, std::size_t count, const KernelConstants& c,
+                                  KernelCounts& counts) {
+  const double* __restrict dx = b.dx.data();
+  const double* __restrict dy = b.dy.data();
+  const double* __restrict dz = b.dz.data();
+  const double* __restrict rad_i = b.ri.data();
+  const double* __restrict rad_j = b.rj.data();
+  const double* __restrict dvx = b.dvx.data();
+  const double* __restrict dvy = b.dvy.data();
+  const double* __restrict dvz = b.dvz.data();
+  const double* __restrict cwx = b.cwx.data();
+  const double* __restrict cwy = b.cwy.data();
+  const double* __restrict cwz = b.cwz.data();
+  const double* __restrict shx = b.sx.data();
+  const double* __restrict shy = b.sy.data();
+  const double* __restrict shz = b.sz.data();
+  double* __restrict fx = b.fx.data();
+  double* __restrict fy = b.fy.data();
+  double* __restrict fz = b.fz.data();
+  double* __restrict ax = b.ax.data();
+  double* __restrict ay = b.ay.data();
+  double* __restrict az = b.az.data();
+  double* __restrict fn_out = b.fn.data();
+  double* __restrict ex_out = b.ex.data();
+  double* __restrict ey_out = b.ey.data();
+  double* __restrict ez_out = b.ez.data();
+  std::uint8_t* __restrict touching_out = b.touching.data();
+
+  std::size_t contacts = 0, vdw_pairs = 0, clamped = 0, sliding = 0, steep = 0;
+  double max_ratio = 0.0;
+  const double modulus = c.modulus, gamma = c.gamma, slip = c.slip, mu = c.mu, dt = c.dt;
+  const bool tangential = c.tangential;
+
+#pragma omp simd reduction(+ : contacts, vdw_pairs, clamped, sliding, steep) \
+    reduction(max : max_ratio)
+  for (std::size_t q = 0; q < count; ++q) {
+    const double ri = rad_i[q], rj = rad_j[q];
+    const double touch = ri + rj;
+    const double r = std::sqrt(dx[q] * dx[q] + dy[q] * dy[q] + dz[q] * dz[q]);
+    const double sx = shx[q], sy = shy[q], sz = shz[q];
+    const double old2 = sx * sx + sy * sy + sz * sz;
+    const double old2_safe = old2 > 0.0 ? old2 : 1.0;
+    // One division for 1/r, 1/(R_i + R_j) and 1/|xi_old|^2.
+    const double inv_all = 1.0 / (r * touch * old2_safe);
+    const double inv_r_touch = old2_safe * inv_all;
+    const double inv_r = touch * inv_r_touch;
+    const double nx = dx[q] * inv_r, ny = dy[q] * inv_r, nz = dz[q] * inv_r;
+    const double overlap = touch - r;
+    const bool is_touching = overlap > 0.0;
+    const double ov = is_touching ? overlap : 0.0;
+    const double r_eff = ri * rj * r * inv_r_touch;  // R_i R_j / (R_i + R_j)
+
+    // Contact-point velocity of i relative to j: v_ij - (R_i w_i + R_j w_j) x n.
+    const double ux = dvx[q] - (cwy[q] * nz - cwz[q] * ny);
+    const double uy = dvy[q] - (cwz[q] * nx - cwx[q] * nz);
+    const double uz = dvz[q] - (cwx[q] * ny - cwy[q] * nx);
+    const double vn = ux * nx + uy * ny + uz * nz;
+
+    // Hertz with damping, clamped at zero (MODEL.md section 2).
+    const double sqrt_r_xi = std::sqrt(r_eff * ov);
+    const double fn_raw = modulus * sqrt_r_xi * ((2.0 / 3.0) * ov - gamma * vn);
+    const double fn = fn_raw > 0.0 ? fn_raw : 0.0;
+
+    // Mindlin-Deresiewicz (MODEL.md section 3): rotate the history into the
+    // tangent plane keeping its length, add v_t dt, cap at xi_max.
+    const double sn = sx * nx + sy * ny + sz * nz;
+    const double tx = sx - sn * nx, ty = sy - sn * ny, tz = sz - sn * nz;
+    // Length kept: |xi_old| / |t| = (1 - c)^(-1/2) with c = (xi_old . n)^2 / |xi_old|^2,
+    // the squared sine of the angle n turned through since the last step
+    // (c ~ 1e-11 in a packing, 1e-7 in a 0.1 m/s impact). Below kTiltSeries
+    // the series to c^3 is exact to rounding (error 35/128 c^4 < 3e-17); a
+    // block with a steeper tilt is run again with the exact form.
+    const double c_tilt = sn * sn * r * touch * inv_all;  // sn^2 / |xi_old|^2
+    double keep;
+    if constexpr (kExactTilt) {
+      keep = old2 > 0.0 && c_tilt < 1.0 ? 1.0 / std::sqrt(c_tilt < 1.0 ? 1.0 - c_tilt : 1.0) : 0.0;
+    } else {
+      keep = old2 > 0.0 ? 1.0 + c_tilt * (0.5 + c_tilt * (0.375 + c_tilt * 0.3125)) : 0.0;
+      steep += c_tilt >= kTiltSeries ? 1 : 0;
+    }
+    double ex = tx * keep + (ux - vn * nx) * dt;
+    double ey = ty * keep + (uy - vn * ny) * dt;
+    double ez = tz * keep + (uz - vn * nz) * dt;
+    const double xi_max = slip * ov;
+    const double len2 = ex * ex + ey * ey + ez * ez;
+    const double len = std::sqrt(len2);
+    // One division for 1/|xi| and 1/xi_max: inv = 1 / (|xi| xi_max).
+    const double len_xi_max = len * xi_max;
+    const double inv_div = 1.0 / (len_xi_max > 0.0 ? len_xi_max : 1.0);
+    const double inv = len_xi_max > 0.0 ? inv_div : 0.0;
+    const bool capped = len2 > xi_max * xi_max;
+    const double cap_scale = capped ? xi_max * xi_max * inv : 1.0;  // xi_max / |xi|
+    ex *= cap_scale;
+    ey *= cap_scale;
+    ez *= cap_scale;
+    const double s = capped ? 0.0 : 1.0 - len2 * inv;  // 1 - |xi| / xi_max
+    const double mobilised = 1.0 - s * std::sqrt(s);   // eq. 6 without pow
+    const double inv_len = capped ? len * inv : xi_max * inv;  // 1 / |xi| after the cap
+    const double ft_scale = -mu * fn * mobilised * inv_len;
+    const double ftx = ex * ft_scale, fty = ey * ft_scale, ftz = ez * ft_scale;
+    const bool keep_history = is_touching & tangential;
+    ex_out[q] = keep_history ? ex : 0.0;
+    ey_out[q] = keep_history ? ey : 0.0;
+    ez_out[q] = keep_history ? ez : 0.0;
+    touching_out[q] = is_touching ? 1 : 0;
+
+    double f_normal = fn;
+    if constexpr (kVdw) {  // Hamaker, eq. 10, attractive (MODEL.md section 4)
+      const bool in_vdw = overlap > -c.reach;
+      const double h = -overlap > c.h_min ? -overlap : c.h_min;
+      const double a = h * h + 2.0 * touch * h;
+      const double bb = a + 4.0 * ri * rj;
+      const double rr = ri * rj;
+      const double f_vdw = c.hamaker_64_6 * rr * rr * rr * (h + touch) / (a * a * bb * bb);
+      f_normal -= in_vdw ? f_vdw : 0.0;
+      vdw_pairs += in_vdw ? 1 : 0;
+    }
+    fx[q] = f_normal * nx + ftx;
+    fy[q] = f_normal * ny + fty;
+    fz[q] = f_normal * nz + ftz;
+    ax[q] = fty * nz - ftz * ny;  // ft x n = (-n) x ft, MODEL.md eq. 12
+    ay[q] = ftz * nx - ftx * nz;
+    az[q] = ftx * ny - fty * nx;
+    fn_out[q] = fn;
+
+    contacts += is_touching ? 1 : 0;
+    clamped += (is_touching & (fn_raw < 0.0)) ? 1 : 0;
+    sliding += (keep_history & (len2 >= xi_max * xi_max * (1.0 - 1e-12))) ? 1 : 0;
+    const double ratio = ov / (ri < rj ? ri : rj);  // std::min would take addresses
+    max_ratio = max_ratio > ratio ? max_ratio : ratio;
+  }
+  counts = {contacts, vdw_pairs, clamped, sliding, max_ratio};
+  return steep;
+}
+
+}  // namespace finepack

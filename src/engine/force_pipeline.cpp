@@ -1,0 +1,246 @@
+// The stepping force evaluation, ForceField::compute_and_kick: the physics of
+// the per-pair reference in force_field.cpp, arranged for speed.
+//
+//   1. Rows (particles) are cut into fixed blocks of kBlockRows. Blocks do not
+//      depend on the thread count, so every sum has one order and results are
+//      bit-identical for any number of threads.
+//   2. Per block, the inputs of the list entries whose pair is in range
+//      (touching or inside the vdW cut-off) are packed into contiguous arrays,
+//      and a branch-free kernel (contact_kernel.hpp) computes each pair's
+//      force, torque arm and new tangential history, vectorised. Results sit
+//      at the pair's packed position; entries out of range point at a zero.
+//   3. Per particle, a gather adds gravity and the floor, its own pairs, the
+//      pairs where it is the partner (through the list's transposed index)
+//      and rolling friction, then applies the closing half kick.
+#include <algorithm>
+#include <cmath>
+
+#include <omp.h>
+
+#include "engine/contact_kernel.hpp"
+#include "engine/contact_terms.hpp"
+#include "engine/force_field.hpp"
+#include "laws/rolling.hpp"
+
+namespace finepack {
+namespace {
+
+constexpr std::size_t kBlockRows = 128;
+
+std::size_t block_count(std::size_t n) { return (n + kBlockRows - 1) / kBlockRows; }
+
+// Minimum image for positions inside the box (|d| < L) with two selects:
+// equal, bit for bit, to Domain::minimum_image on such separations.
+inline double nearest_image_select(double d, double l) {
+  const double h = 0.5 * l;
+  d = d > h ? d - l : d;
+  d = d < -h ? d + l : d;
+  return d;
+}
+
+}  // namespace
+
+void ForceField::size_pipeline(std::size_t n, std::size_t pairs) {
+  // Same sizes as last step: resize() is a no-op, nothing is allocated.
+  pipe_.packed.resize(static_cast<std::size_t>(omp_get_max_threads()));
+  pipe_.result.resize(pairs + 1);  // the last one stays zero: entries out of range
+  pipe_.result[pairs] = {};
+  pipe_.slot_of_entry.resize(pairs);
+  normal_sum_.resize(n);
+  if (s_.laws.rolling && s_.laws.rolling_mode == RollingMode::kRelative) {
+    pipe_.roll_torque.resize(pairs + 1);
+    pipe_.roll_torque[pairs] = {};
+  }
+}
+
+ForceStats ForceField::compute_and_kick(Particles& particles, const Domain& domain,
+                                        VerletList& list) {
+  const bool relative = s_.laws.rolling && s_.laws.rolling_mode == RollingMode::kRelative;
+  if (s_.laws.vdw) {
+    return relative ? pipeline<true, true>(particles, domain, list)
+                    : pipeline<true, false>(particles, domain, list);
+  }
+  return relative ? pipeline<false, true>(particles, domain, list)
+                  : pipeline<false, false>(particles, domain, list);
+}
+
+template <bool kVdw, bool kRelativeRoll>
+ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& list) {
+  const std::size_t n = p.size();
+  size_pipeline(n, list.pair_count());
+  const std::size_t blocks = block_count(n);
+
+  const MaterialParams& m = s_.material;
+  const LawSwitches& laws = s_.laws;
+  const double dt = s_.dt;
+  const double reach = this->reach();
+  const double g = laws.gravity ? s_.gravity : 0.0;
+  // Switched-off laws become zero factors, so the kernel has no branches.
+  const KernelConstants kc_in{laws.normal ? m.contact_modulus() : 0.0,
+                              laws.damping ? m.damping : 0.0,
+                              m.slip_ratio(),
+                              laws.tangential ? m.friction : 0.0,
+                              laws.tangential,
+                              dt,
+                              reach,
+                              m.min_separation,
+                              m.hamaker / 6.0 * 64.0};
+  const double mu_r = m.rolling_friction;
+  const contact::FloorInput floor_in{m, laws, m.contact_modulus(), reach, dt, dt, kRelativeRoll};
+
+  Pipeline::Result* const result = pipe_.result.data();
+  std::uint32_t* const slot = pipe_.slot_of_entry.data();
+  const std::uint32_t zero_slot = static_cast<std::uint32_t>(list.pair_count());
+  const double lx = domain.lx, ly = domain.ly;
+  // Spheres lower than this interact with the floor.
+  const double floor_reach = laws.vdw && laws.vdw_floor ? reach : 0.0;
+  Vec3* const roll = kRelativeRoll ? pipe_.roll_torque.data() : nullptr;
+  const Vec3* const x = p.position.data();
+  const Vec3* const v = p.velocity.data();
+  const Vec3* const w = p.omega.data();
+  const double* const radius = p.radius.data();
+  const double* const inertia = p.inertia.data();
+  Vec3* const shear = list.shear.data();
+  std::uint8_t* const touching = list.touching.data();
+
+  std::size_t contacts = 0, floor_contacts = 0, vdw_pairs = 0, clamped = 0, sliding = 0;
+  double max_overlap_ratio = 0.0;  // a max is order-independent: deterministic
+  const long long block_total = static_cast<long long>(blocks);
+
+  // Static partition of the blocks, the same in both loops below, so each
+  // thread gathers the particles whose rows it evaluated (they stay in its cache).
+#pragma omp parallel
+  {
+#pragma omp for schedule(static) \
+    reduction(+ : contacts, floor_contacts, vdw_pairs, clamped, sliding) \
+    reduction(max : max_overlap_ratio)
+    for (long long b = 0; b < block_total; ++b) {
+      const std::size_t first = static_cast<std::size_t>(b) * kBlockRows;
+      const std::size_t last = std::min(n, first + kBlockRows);
+      // Pack the pairs in range into contiguous arrays. Every entry is
+      // written; the position advances only for pairs in range (no branch).
+      // Entries out of range point at the zero result.
+      const std::uint32_t base = list.row_begin(first);
+      PackedPairs& pk = pipe_.packed[static_cast<std::size_t>(omp_get_thread_num())];
+      pk.reserve_for(list.row_begin(last) - base + 1);
+      std::uint32_t pairs = 0;
+      for (std::size_t i = first; i < last; ++i) {
+        const Vec3 xi = x[i], vi = v[i], wi = w[i];
+        const double ri = radius[i];
+        for (std::uint32_t k = list.row_begin(i); k < list.row_end(i); ++k) {
+          const std::uint32_t j = list.partner(k);
+          const double dx = nearest_image_select(xi.x - x[j].x, lx);
+          const double dy = nearest_image_select(xi.y - x[j].y, ly);
+          const double dz = xi.z - x[j].z;
+          const double rj = radius[j];
+          const double cut = ri + rj + reach;
+          const bool in_range = dx * dx + dy * dy + dz * dz < cut * cut;
+          const Vec3 dv = vi - v[j];
+          const Vec3 cw = ri * wi + rj * w[j];
+          const std::uint32_t a = pairs;
+          pk.entry[a] = k;
+          pk.owner[a] = static_cast<std::uint32_t>(i);
+          pk.dx[a] = dx, pk.dy[a] = dy, pk.dz[a] = dz;
+          pk.ri[a] = ri, pk.rj[a] = rj;
+          pk.dvx[a] = dv.x, pk.dvy[a] = dv.y, pk.dvz[a] = dv.z;
+          pk.cwx[a] = cw.x, pk.cwy[a] = cw.y, pk.cwz[a] = cw.z;
+          pk.sx[a] = shear[k].x, pk.sy[a] = shear[k].y, pk.sz[a] = shear[k].z;
+          slot[k] = in_range ? base + a : zero_slot;
+          if (!in_range && touching[k]) {  // separated this step: forget the history
+            touching[k] = 0;
+            shear[k] = Vec3{};
+          }
+          pairs += in_range ? 1 : 0;
+        }
+      }
+      KernelCounts kc;
+      if (contact_kernel<kVdw, false>(pk, pairs, kc_in, kc) > 0) {
+        contact_kernel<kVdw, true>(pk, pairs, kc_in, kc);
+      }
+      contacts += kc.contacts;
+      vdw_pairs += kc.vdw_pairs;
+      clamped += kc.clamped;
+      sliding += kc.sliding;
+      max_overlap_ratio = std::max(max_overlap_ratio, kc.max_overlap_ratio);
+      for (std::uint32_t a = 0; a < pairs; ++a) {
+        const std::uint32_t k = pk.entry[a];
+        shear[k] = {pk.ex[a], pk.ey[a], pk.ez[a]};
+        touching[k] = pk.touching[a];
+        result[base + a] = {{pk.fx[a], pk.fy[a], pk.fz[a]}, {pk.ax[a], pk.ay[a], pk.az[a]}, pk.fn[a]};
+        if constexpr (kRelativeRoll) {
+          const std::uint32_t i = pk.owner[a], j = list.partner(k);
+          Vec3 on_i{}, on_j{};
+          contact::relative_rolling(m, pk.fn[a], dt, w[i] - w[j], radius[i], inertia[i],
+                                    radius[j], inertia[j], on_i, on_j);
+          // on_i = -R_i q and on_j = +R_j q for one vector q: store q.
+          roll[base + a] = on_j / radius[j];
+        }
+      }
+
+      // Gravity and the floor, one sphere at a time; the floor call only for
+      // spheres that touch it, touched it last step or are in its vdW range.
+      for (std::size_t i = first; i < last; ++i) {
+        Vec3 f{0.0, 0.0, -p.mass[i] * g};
+        Vec3 t{};
+        double fn = 0.0;
+        if (domain.floor && (x[i].z - radius[i] < floor_reach || list.floor_touching[i])) {
+          const contact::FloorTerms fl = contact::floor_interaction(
+              floor_in, x[i], v[i], w[i], radius[i], inertia[i], list.floor_shear[i],
+              list.floor_touching[i]);
+          f += fl.force;
+          t = fl.torque;
+          fn = fl.fn;
+          if (fl.touching) {
+            ++floor_contacts;
+            clamped += fl.clamped;
+            sliding += fl.sliding;
+            max_overlap_ratio = std::max(max_overlap_ratio, fl.overlap / radius[i]);
+          }
+          if (fl.in_vdw_range) ++vdw_pairs;
+        }
+        p.force[i] = f;
+        p.torque[i] = t;
+        normal_sum_[i] = fn;
+      }
+    }
+
+    // Gather, rolling friction (MODEL.md section 5) and the closing half kick.
+    const double half_dt = 0.5 * dt;
+#pragma omp for schedule(static)
+    for (long long b = 0; b < block_total; ++b) {
+      const std::size_t first = static_cast<std::size_t>(b) * kBlockRows;
+      const std::size_t last = std::min(n, first + kBlockRows);
+      for (std::size_t j = first; j < last; ++j) {
+        Vec3 f = p.force[j];
+        Vec3 t = p.torque[j];
+        double fn = normal_sum_[j];
+        const double r_own = radius[j];
+        for (std::uint32_t k = list.row_begin(j); k < list.row_end(j); ++k) {
+          const std::uint32_t q = slot[k];
+          f += result[q].force;
+          t += r_own * result[q].arm;
+          fn += result[q].fn;
+          if constexpr (kRelativeRoll) t -= r_own * roll[q];
+        }
+        for (std::uint32_t c = list.col_begin(j); c < list.col_end(j); ++c) {
+          const std::uint32_t q = slot[list.col_entry(c)];
+          f -= result[q].force;
+          t += r_own * result[q].arm;
+          fn += result[q].fn;
+          if constexpr (kRelativeRoll) t += r_own * roll[q];
+        }
+        if (laws.rolling && !kRelativeRoll) {
+          t += laws::rolling_torque(p.omega[j], mu_r * r_own * fn, p.inertia[j], dt);
+        }
+        p.force[j] = f;
+        p.torque[j] = t;
+        p.velocity[j] += f * (half_dt / p.mass[j]);
+        p.omega[j] += t * (half_dt / p.inertia[j]);
+      }
+    }
+  }
+
+  return {contacts, floor_contacts, vdw_pairs, clamped, sliding, max_overlap_ratio};
+}
+
+}  // namespace finepack
