@@ -90,6 +90,8 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
 
   Pipeline::Result* const result = pipe_.result.data();
   std::uint32_t* const slot = pipe_.slot_of_entry.data();
+  const std::uint32_t* const partner = list.partners();
+  const std::uint32_t* const row_of = list.rows();
   const std::uint32_t zero_slot = static_cast<std::uint32_t>(list.pair_count());
   const double lx = domain.lx, ly = domain.ly;
   // Spheres lower than this interact with the floor.
@@ -117,40 +119,67 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
     for (long long b = 0; b < block_total; ++b) {
       const std::size_t first = static_cast<std::size_t>(b) * kBlockRows;
       const std::size_t last = std::min(n, first + kBlockRows);
-      // Pack the pairs in range into contiguous arrays. Every entry is
-      // written; the position advances only for pairs in range (no branch).
-      // Entries out of range point at the zero result.
+      // Find the pairs in range: every entry is written, the position
+      // advances only for those in range (no branch); entries out of range
+      // point at the zero result. Then pack the pairs in range into
+      // contiguous arrays for the kernel.
       const std::uint32_t base = list.row_begin(first);
       PackedPairs& pk = pipe_.packed[static_cast<std::size_t>(omp_get_thread_num())];
       pk.reserve_for(list.row_begin(last) - base + 1);
       std::uint32_t pairs = 0;
-      for (std::size_t i = first; i < last; ++i) {
-        const Vec3 xi = x[i], vi = v[i], wi = w[i];
-        const double ri = radius[i];
-        for (std::uint32_t k = list.row_begin(i); k < list.row_end(i); ++k) {
-          const std::uint32_t j = list.partner(k);
-          const double dx = nearest_image_select(xi.x - x[j].x, lx);
-          const double dy = nearest_image_select(xi.y - x[j].y, ly);
-          const double dz = xi.z - x[j].z;
-          const double rj = radius[j];
-          const double cut = ri + rj + reach;
+      const std::uint32_t entries_end = list.row_begin(last);
+      {
+        // Raw pointers: the byte store to `touching` may alias anything, and
+        // would otherwise make the compiler reload every vector's data pointer.
+        std::uint32_t* const entry_out = pk.entry.data();
+        std::uint32_t* const owner_out = pk.owner.data();
+        double* const dx_out = pk.dx.data();
+        double* const dy_out = pk.dy.data();
+        double* const dz_out = pk.dz.data();
+        for (std::uint32_t k = base; k < entries_end; ++k) {  // one loop: no row ends to mispredict
+          const std::uint32_t i = row_of[k], j = partner[k];
+          const double dx = nearest_image_select(x[i].x - x[j].x, lx);
+          const double dy = nearest_image_select(x[i].y - x[j].y, ly);
+          const double dz = x[i].z - x[j].z;
+          const double cut = radius[i] + radius[j] + reach;
           const bool in_range = dx * dx + dy * dy + dz * dz < cut * cut;
-          const Vec3 dv = vi - v[j];
-          const Vec3 cw = ri * wi + rj * w[j];
-          const std::uint32_t a = pairs;
-          pk.entry[a] = k;
-          pk.owner[a] = static_cast<std::uint32_t>(i);
-          pk.dx[a] = dx, pk.dy[a] = dy, pk.dz[a] = dz;
-          pk.ri[a] = ri, pk.rj[a] = rj;
-          pk.dvx[a] = dv.x, pk.dvy[a] = dv.y, pk.dvz[a] = dv.z;
-          pk.cwx[a] = cw.x, pk.cwy[a] = cw.y, pk.cwz[a] = cw.z;
-          pk.sx[a] = shear[k].x, pk.sy[a] = shear[k].y, pk.sz[a] = shear[k].z;
-          slot[k] = in_range ? base + a : zero_slot;
-          if (!in_range && touching[k]) {  // separated this step: forget the history
+          entry_out[pairs] = k;
+          owner_out[pairs] = i;
+          dx_out[pairs] = dx, dy_out[pairs] = dy, dz_out[pairs] = dz;
+          // Arithmetic, not ?:, so the compiler cannot make it a branch
+          // (which mispredicts on the ~half of a bed's entries out of range).
+          const std::uint32_t in = static_cast<std::uint32_t>(in_range);
+          slot[k] = zero_slot - in * (zero_slot - (base + pairs));
+          if (touching[k] > in) {  // touched last step, out of range now: forget the history
             touching[k] = 0;
             shear[k] = Vec3{};
           }
-          pairs += in_range ? 1 : 0;
+          pairs += in;
+        }
+      }
+      {
+        const std::uint32_t* const entry_in = pk.entry.data();
+        const std::uint32_t* const owner_in = pk.owner.data();
+        double* const ri_out = pk.ri.data();
+        double* const rj_out = pk.rj.data();
+        double* const dvx = pk.dvx.data();
+        double* const dvy = pk.dvy.data();
+        double* const dvz = pk.dvz.data();
+        double* const cwx = pk.cwx.data();
+        double* const cwy = pk.cwy.data();
+        double* const cwz = pk.cwz.data();
+        double* const sx = pk.sx.data();
+        double* const sy = pk.sy.data();
+        double* const sz = pk.sz.data();
+        for (std::uint32_t a = 0; a < pairs; ++a) {
+          const std::uint32_t k = entry_in[a], i = owner_in[a], j = partner[k];
+          const double ri = radius[i], rj = radius[j];
+          ri_out[a] = ri, rj_out[a] = rj;
+          dvx[a] = v[i].x - v[j].x, dvy[a] = v[i].y - v[j].y, dvz[a] = v[i].z - v[j].z;
+          cwx[a] = ri * w[i].x + rj * w[j].x;
+          cwy[a] = ri * w[i].y + rj * w[j].y;
+          cwz[a] = ri * w[i].z + rj * w[j].z;
+          sx[a] = shear[k].x, sy[a] = shear[k].y, sz[a] = shear[k].z;
         }
       }
       KernelCounts kc;

@@ -13,8 +13,9 @@ namespace finepack::laws {
 // mu_r R sum|Fn| (already summed over the contacts that act on w), `cap` is
 // I |w| / dt, the torque that brings w to rest in one step.
 inline Vec3 rolling_torque(const Vec3& w, double magnitude, double inertia, double dt) {
+  if (magnitude <= 0.0) return Vec3{};  // first: most spheres of a dilute fall
   const double w_len = norm(w);
-  if (w_len == 0.0 || magnitude <= 0.0) return Vec3{};
+  if (w_len == 0.0) return Vec3{};
   const double cap = inertia * w_len / dt;
   return w * (-std::fmin(magnitude, cap) / w_len);
 }

@@ -103,6 +103,13 @@ void VerletList::build_columns(std::size_t n) {
   for (std::size_t k = 0; k < partner_.size(); ++k) col_entry_[fill[partner_[k]]++] = static_cast<std::uint32_t>(k);
 }
 
+void VerletList::index_rows() {
+  row_of_.resize(partner_.size());
+  for (std::size_t i = 0; i + 1 < row_start_.size(); ++i) {
+    for (std::uint32_t k = row_start_[i]; k < row_start_[i + 1]; ++k) row_of_[k] = static_cast<std::uint32_t>(i);
+  }
+}
+
 VerletListState VerletList::save() const {
   return {row_start_, partner_, col_start_, col_entry_, built_at_, shear, floor_shear,
           touching, floor_touching, builds_};
@@ -125,6 +132,7 @@ void VerletList::load(VerletListState st) {
   touching = std::move(st.touching);
   floor_touching = std::move(st.floor_touching);
   builds_ = st.builds;
+  index_rows();
 }
 
 RebuildStats VerletList::rebuild(Particles& particles, const Domain& domain, bool sort) {
@@ -159,6 +167,7 @@ RebuildStats VerletList::rebuild(Particles& particles, const Domain& domain, boo
 
   build_rows(particles, domain);
   build_columns(n);
+  index_rows();
   shear.assign(partner_.size(), Vec3{});
   touching.assign(partner_.size(), 0);
 

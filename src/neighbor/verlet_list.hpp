@@ -55,6 +55,11 @@ class VerletList {
   [[nodiscard]] std::uint32_t row_begin(std::size_t i) const { return row_start_[i]; }
   [[nodiscard]] std::uint32_t row_end(std::size_t i) const { return row_start_[i + 1]; }
   [[nodiscard]] std::uint32_t partner(std::size_t k) const { return partner_[k]; }
+  // The row (particle i) entry k belongs to: loops over entries need no row loop.
+  [[nodiscard]] std::uint32_t row_of(std::size_t k) const { return row_of_[k]; }
+  // The same as arrays, for hot loops (pointers held in registers).
+  [[nodiscard]] const std::uint32_t* partners() const { return partner_.data(); }
+  [[nodiscard]] const std::uint32_t* rows() const { return row_of_.data(); }
   [[nodiscard]] std::uint32_t col_begin(std::size_t j) const { return col_start_[j]; }
   [[nodiscard]] std::uint32_t col_end(std::size_t j) const { return col_start_[j + 1]; }
   [[nodiscard]] std::uint32_t col_entry(std::size_t m) const { return col_entry_[m]; }
@@ -78,6 +83,7 @@ class VerletList {
  private:
   void build_rows(const Particles& particles, const Domain& domain);
   void build_columns(std::size_t n);
+  void index_rows();
 
   double reach_;
   double skin_;
@@ -85,6 +91,7 @@ class VerletList {
   CellGrid grid_;
   std::vector<std::uint32_t> row_start_{0};
   std::vector<std::uint32_t> partner_;
+  std::vector<std::uint32_t> row_of_;
   std::vector<std::uint32_t> col_start_{0};
   std::vector<std::uint32_t> col_entry_;
   std::vector<Vec3> built_at_;
