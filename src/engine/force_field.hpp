@@ -73,6 +73,8 @@ class ForceField {
     std::vector<Result> result;                // per pair in range, then a zero
     std::vector<std::uint32_t> slot_of_entry;  // list entry -> its result
     std::vector<Vec3> roll_torque;  // relative rolling: on i -R_i q, on j +R_j q
+    std::vector<double> block_seconds;         // per block, last steps' time (smoothed)
+    std::vector<double> block_seconds_before;  // prefix sums, for the threads' shares
   } pipe_;
   // Per-entry contributions to the partner (j) side, gathered afterwards.
   std::vector<Vec3> partner_force_;

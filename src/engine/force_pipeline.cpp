@@ -105,19 +105,40 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
   Vec3* const shear = list.shear.data();
   std::uint8_t* const touching = list.touching.data();
 
-  std::size_t contacts = 0, floor_contacts = 0, vdw_pairs = 0, clamped = 0, sliding = 0;
-  double max_overlap_ratio = 0.0;  // a max is order-independent: deterministic
-  const long long block_total = static_cast<long long>(blocks);
+  ForceStats total;
 
-  // Static partition of the blocks, the same in both loops below, so each
-  // thread gathers the particles whose rows it evaluated (they stay in its cache).
+  // Each thread takes a run of blocks with an equal share of the time they
+  // took last step (measured: the bottom of a bed, with the floor and more
+  // contacts, costs more than its share of entries); in the gather, whose
+  // cost is even, an equal run. Runs keep each thread on mostly the same
+  // particles step after step: moving blocks between threads (dynamic
+  // scheduling) costs more in cache traffic than it saves. Which thread does
+  // a block changes no result.
+  std::vector<double>& cost = pipe_.block_seconds;
+  if (cost.size() != blocks) cost.assign(blocks, 1.0);
+  std::vector<double>& cost_before = pipe_.block_seconds_before;
+  cost_before.resize(blocks + 1);
+  cost_before[0] = 0.0;
+  for (std::size_t b = 0; b < blocks; ++b) cost_before[b + 1] = cost_before[b] + cost[b];
+  const auto share_start = [&](int t, int threads) {
+    const double target = cost_before[blocks] * t / threads;
+    return static_cast<std::size_t>(
+        std::lower_bound(cost_before.begin(), cost_before.end() - 1, target) - cost_before.begin());
+  };
+
 #pragma omp parallel
   {
-#pragma omp for schedule(static) \
-    reduction(+ : contacts, floor_contacts, vdw_pairs, clamped, sliding) \
-    reduction(max : max_overlap_ratio)
-    for (long long b = 0; b < block_total; ++b) {
-      const std::size_t first = static_cast<std::size_t>(b) * kBlockRows;
+    const int thread = omp_get_thread_num(), threads = omp_get_num_threads();
+    const std::size_t my_first = share_start(thread, threads);
+    const std::size_t my_last = share_start(thread + 1, threads);
+    // The gather costs the same per particle everywhere: equal runs of blocks.
+    const std::size_t gather_first = blocks * static_cast<std::size_t>(thread) / threads;
+    const std::size_t gather_last = blocks * static_cast<std::size_t>(thread + 1) / threads;
+    std::size_t contacts = 0, floor_contacts = 0, vdw_pairs = 0, clamped = 0, sliding = 0;
+    double max_overlap_ratio = 0.0;
+    for (std::size_t b = my_first; b < my_last; ++b) {
+      const double started = omp_get_wtime();
+      const std::size_t first = b * kBlockRows;
       const std::size_t last = std::min(n, first + kBlockRows);
       // Find the pairs in range: every entry is written, the position
       // advances only for those in range (no branch); entries out of range
@@ -231,13 +252,25 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
         p.torque[i] = t;
         normal_sum_[i] = fn;
       }
+      cost[b] = 0.5 * cost[b] + 0.5 * (omp_get_wtime() - started);  // smoothed
     }
+
+    // Integer sums and a max: the same whatever the order.
+#pragma omp critical(finepack_force_stats)
+    {
+      total.contacts += contacts;
+      total.floor_contacts += floor_contacts;
+      total.vdw_pairs += vdw_pairs;
+      total.clamped += clamped;
+      total.sliding += sliding;
+      total.max_overlap_ratio = std::max(total.max_overlap_ratio, max_overlap_ratio);
+    }
+#pragma omp barrier
 
     // Gather, rolling friction (MODEL.md section 5) and the closing half kick.
     const double half_dt = 0.5 * dt;
-#pragma omp for schedule(static)
-    for (long long b = 0; b < block_total; ++b) {
-      const std::size_t first = static_cast<std::size_t>(b) * kBlockRows;
+    for (std::size_t b = gather_first; b < gather_last; ++b) {
+      const std::size_t first = b * kBlockRows;
       const std::size_t last = std::min(n, first + kBlockRows);
       for (std::size_t j = first; j < last; ++j) {
         Vec3 f = p.force[j];
@@ -269,7 +302,7 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
     }
   }
 
-  return {contacts, floor_contacts, vdw_pairs, clamped, sliding, max_overlap_ratio};
+  return total;
 }
 
 }  // namespace finepack

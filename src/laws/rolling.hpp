@@ -17,7 +17,7 @@ inline Vec3 rolling_torque(const Vec3& w, double magnitude, double inertia, doub
   const double w_len = norm(w);
   if (w_len == 0.0) return Vec3{};
   const double cap = inertia * w_len / dt;
-  return w * (-std::fmin(magnitude, cap) / w_len);
+  return w * (-(magnitude < cap ? magnitude : cap) / w_len);  // not fmin: a libm call
 }
 
 }  // namespace finepack::laws
