@@ -1,6 +1,7 @@
-// Micro-benchmarks of the three parts of a step on a contact-rich bed: the
-// pair kernel (ForceField::compute), the neighbour build (VerletList::rebuild)
-// and the integrator (half kicks and drift).
+// Micro-benchmarks of the parts of a step on a contact-rich bed: the
+// stepping force path (ForceField::compute_and_kick) and, for comparison, the
+// per-pair reference (ForceField::compute); the packed contact kernel alone;
+// the neighbour build (VerletList::rebuild); the integrator passes.
 #include <benchmark/benchmark.h>
 
 #include "engine/force_field.hpp"
@@ -29,17 +30,49 @@ struct Bed {
   }
 };
 
-void BM_PairKernel(benchmark::State& state) {
+// The stepping path: every force, the gather and the closing half kick.
+void BM_ForcePipeline(benchmark::State& state) {
   Bed bed(static_cast<int>(state.range(0)), state.range(1) != 0);
   ForceField field(bed.f);
   VerletList list(field.reach(), 10e-6);
   list.rebuild(bed.p, bed.d, true);
-  for (auto _ : state) {
-    benchmark::DoNotOptimize(field.compute(bed.p, bed.d, list, 1e-7));
-  }
+  for (auto _ : state) benchmark::DoNotOptimize(field.compute_and_kick(bed.p, bed.d, list));
   state.SetItemsProcessed(state.iterations() * static_cast<long long>(bed.p.size()));
 }
-BENCHMARK(BM_PairKernel)->Args({16, 0})->Args({16, 1})->Args({32, 0})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ForcePipeline)->Args({16, 0})->Args({16, 1})->Args({32, 0})->Unit(benchmark::kMicrosecond);
+
+// The per-pair reference evaluation, which output and analysis use.
+void BM_ForceReference(benchmark::State& state) {
+  Bed bed(static_cast<int>(state.range(0)), state.range(1) != 0);
+  ForceField field(bed.f);
+  VerletList list(field.reach(), 10e-6);
+  list.rebuild(bed.p, bed.d, true);
+  for (auto _ : state) benchmark::DoNotOptimize(field.compute(bed.p, bed.d, list, 1e-7));
+  state.SetItemsProcessed(state.iterations() * static_cast<long long>(bed.p.size()));
+}
+BENCHMARK(BM_ForceReference)->Args({16, 0})->Args({16, 1})->Unit(benchmark::kMicrosecond);
+
+// The packed contact kernel alone, on 512 touching pairs (items: pairs).
+void BM_ContactKernel(benchmark::State& state) {
+  const std::size_t n = 512;
+  PackedPairs b;
+  b.reserve_for(n);
+  for (std::size_t q = 0; q < n; ++q) {
+    b.dx[q] = 49.9e-6, b.dy[q] = 1e-7 * (q % 7), b.dz[q] = 1e-7 * (q % 5);
+    b.ri[q] = b.rj[q] = 25e-6;
+    b.dvx[q] = -1e-3, b.dvy[q] = 1e-4 * (q % 3), b.dvz[q] = 0.0;
+    b.cwx[q] = 0.0, b.cwy[q] = 2.5e-6 * (q % 2), b.cwz[q] = 0.0;
+    b.sx[q] = 0.0, b.sy[q] = 1e-9 * (q % 4), b.sz[q] = 1e-9;
+  }
+  const KernelConstants c{1.1e7, 1e-6, 0.23, 0.3, true, 1e-7, 0.0, 2e-9, 0.0};
+  KernelCounts counts;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(contact_kernel<false, false>(b, n, c, counts));
+    benchmark::ClobberMemory();
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<long long>(n));
+}
+BENCHMARK(BM_ContactKernel);
 
 void BM_NeighbourBuild(benchmark::State& state) {
   Bed bed(static_cast<int>(state.range(0)), false);
@@ -60,6 +93,17 @@ void BM_Integrator(benchmark::State& state) {
   state.SetItemsProcessed(state.iterations() * static_cast<long long>(bed.p.size()));
 }
 BENCHMARK(BM_Integrator)->Arg(16)->Arg(32)->Unit(benchmark::kMicrosecond);
+
+// The fused opening half kick, drift and displacement check of a step.
+void BM_KickDrift(benchmark::State& state) {
+  Bed bed(static_cast<int>(state.range(0)), false);
+  const std::vector<Vec3> reference = bed.p.position;
+  for (auto _ : state) {
+    benchmark::DoNotOptimize(kick_drift(bed.p, bed.d, 1e-7, reference, 1.0));
+  }
+  state.SetItemsProcessed(state.iterations() * static_cast<long long>(bed.p.size()));
+}
+BENCHMARK(BM_KickDrift)->Arg(16)->Arg(32)->Unit(benchmark::kMicrosecond);
 
 }  // namespace
 }  // namespace finepack

@@ -27,9 +27,13 @@ ForceStats ForceField::compute_impl(Particles& p, const Domain& domain, VerletLi
                                     double history_dt, std::vector<PairRecord>* records) {
   const std::size_t n = p.size();
   const std::size_t pairs = list.pair_count();
-  partner_force_.resize(pairs);
-  partner_torque_arm_.resize(pairs);
-  partner_normal_.resize(pairs);
+  // Scratch local to the call (the stepping path has its own): the reference
+  // runs at output time and at the start, and its 56 bytes per list entry
+  // should not stay allocated through a run.
+  std::vector<Vec3> partner_force_(pairs);       // j's side of each entry
+  std::vector<Vec3> partner_torque_arm_(pairs);  // torque on j is R_j times this
+  std::vector<double> partner_normal_(pairs);    // |Fn| for j's rolling friction
+  std::vector<Vec3> partner_torque_;             // extra torque on j (relative rolling)
   normal_sum_.resize(n);
   const bool relative_roll = s_.laws.rolling && s_.laws.rolling_mode == RollingMode::kRelative;
   if (relative_roll) partner_torque_.resize(pairs);

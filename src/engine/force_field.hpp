@@ -76,12 +76,7 @@ class ForceField {
     std::vector<double> block_seconds;         // per block, last steps' time (smoothed)
     std::vector<double> block_seconds_before;  // prefix sums, for the threads' shares
   } pipe_;
-  // Per-entry contributions to the partner (j) side, gathered afterwards.
-  std::vector<Vec3> partner_force_;
-  std::vector<Vec3> partner_torque_arm_;  // torque on j is R_j times this
-  std::vector<Vec3> partner_torque_;      // extra torque on j (relative rolling)
-  std::vector<double> partner_normal_;    // |Fn| for j's rolling friction
-  std::vector<double> normal_sum_;        // per particle, sum of |Fn|
+  std::vector<double> normal_sum_;  // per particle, sum of |Fn|
 };
 
 }  // namespace finepack

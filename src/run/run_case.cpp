@@ -1,6 +1,7 @@
 #include "run/run_case.hpp"
 
 #include <omp.h>
+#include <sys/resource.h>
 
 #include <algorithm>
 #include <chrono>
@@ -48,6 +49,13 @@ void prepare_out_dir(const fs::path& dir, bool overwrite) {
   fs::create_directories(dir, ec);
   if (ec) throw ConfigError(fmt::format("cannot create output folder '{}': {}", dir.string(), ec.message()));
   fs::remove(dir / "summary.json");  // a stale summary must not describe this run
+}
+
+// The process's peak resident memory so far (getrusage reports KiB on Linux).
+std::size_t peak_resident_bytes() {
+  rusage usage{};
+  getrusage(RUSAGE_SELF, &usage);
+  return static_cast<std::size_t>(usage.ru_maxrss) * 1024;
 }
 
 // Steps between two events of period `interval` (s), at least 1.
@@ -322,6 +330,7 @@ RunResult run_impl(const CaseConfig& config, const RunOptions& options, const Ch
     }
   }
   const double wall = wall_before + wall_elapsed();
+  const std::size_t memory_stepping = peak_resident_bytes();  // before the outputs add theirs
   progress.finish();
 
   e = sim.energy();
@@ -354,10 +363,12 @@ RunResult run_impl(const CaseConfig& config, const RunOptions& options, const Ch
   s["vdw_cutoff_m"] = sim.force_settings().material.vdw_cutoff;
   s["size_distribution"] = prep.size_description;
   s["threads"] = omp_get_max_threads();
+  s["peak_memory_stepping_bytes"] = memory_stepping;
   s["vtu_snapshots"] = vtu.count();
   s["config"] = config_to_json(config);
   s["units"] = {{"box_lengths", "m"}, {"dt", "s"}, {"simulated_time", "s"}, {"wall_time_s", "s"},
                 {"kinetic_energy", "J"}, {"particle_steps_per_s", "1/s"}, {"porosity", "-"},
+                {"peak_memory_stepping_bytes", "B"},
                 {"coordination_number", "-"}, {"vdw_cutoff_m", "m"}};
   write_file_atomically(dir / "summary.json", s.dump(2) + "\n");
   if (talk) {

@@ -1,0 +1,36 @@
+#!/usr/bin/env python3
+"""Plot bench/scaling.csv: throughput and bytes per particle against N."""
+import csv
+import sys
+
+import matplotlib
+
+matplotlib.use("Agg")
+import matplotlib.pyplot as plt  # noqa: E402
+
+rows = list(csv.DictReader(open(sys.argv[1])))
+fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(10, 4))
+for threads in sorted({r["threads"] for r in rows}):
+    sel = [r for r in rows if r["threads"] == threads]
+    n = [int(r["particles"]) for r in sel]
+    ax1.plot(n, [float(r["particle_steps_per_s"]) for r in sel], "o-", label=f"{threads} thread(s)")
+    if threads == "1":
+        ax2.plot(n, [float(r["bytes_per_particle"]) for r in sel], "o-", label="whole run, outputs included")
+        if "stepping_bytes_per_particle" in sel[0]:
+            ax2.plot(n, [float(r["stepping_bytes_per_particle"]) for r in sel], "s-",
+                     label="end of the stepping loop")
+for ax in (ax1, ax2):
+    ax.set_xscale("log")
+    ax.set_xlabel("particles")
+    ax.grid(True, which="both", alpha=0.3)
+    ax.legend()
+ax1.set_ylabel("particle-steps per second")
+ax1.set_ylim(bottom=0)
+ax1.set_title("Settled 50 um bed, peers' physics")
+ax2.axhline(400, color="k", ls="--", lw=0.8, label="issue 6 target")
+ax2.set_ylabel("peak resident memory per particle (B)")
+ax2.set_ylim(bottom=0)
+ax2.set_title("Peak resident memory, 1 thread")
+fig.tight_layout()
+fig.savefig(sys.argv[2], dpi=120)
+print("wrote", sys.argv[2])
