@@ -4,7 +4,7 @@
 # spheres) tiled T x T in x and y (T = 1 2 4 8 15: 4500 to 1,012,500 spheres,
 # the same bed, wider), the peers' physics (bench/peer_physics.toml), 1 and 2
 # threads. Writes bench/scaling.csv and, with Debian's python3-matplotlib,
-# docs/performance_scaling.png.
+# docs/performance/scaling.png.
 #
 # Usage: bench/scaling.sh [TILES...]        (default: 1 2 4 8 15)
 #   PEERS_DIR  the peers' folder (default: ../shared/peers beside the repo)
@@ -40,4 +40,4 @@ for t in "${tiles[@]}"; do
     echo "$line" | tee -a "$out"
   done
 done
-$py "$here/bench/plot_scaling.py" "$out" "$here/docs/performance_scaling.png" || echo "(no plot: needs python3-matplotlib)"
+$py "$here/bench/plot_scaling.py" "$out" "$here/docs/performance/scaling.png" || echo "(no plot: needs python3-matplotlib)"
