@@ -136,25 +136,31 @@ TEST(EngineInvariants, DampingAndFrictionOnlyRemoveEnergy) {
 }
 
 TEST(EngineInvariants, BitIdenticalForOneAndTwoThreads) {
+  // 1, 2 and 3 threads (3 on two cores: an uneven split of the 6 blocks of
+  // 128 rows of a 10 x 10 x 7 gas) must give the same bits.
   ForceSettings f = paper_forces(5e-8);
   f.laws.gravity = false;
   const int saved = omp_get_max_threads();
-  std::vector<Vec3> x1, x2, w1, w2;
-  for (int threads : {1, 2}) {
+  std::vector<std::vector<Vec3>> xs, ws;
+  for (int threads : {1, 2, 3}) {
     omp_set_num_threads(threads);
-    Simulation sim = dense_gas(f);
+    const double spacing = 52e-6;
+    Simulation sim(random_gas(10, 10, 7, spacing, 24e-6, 25.9e-6, 0.3, 7),
+                   periodic_box(10 * spacing, 10 * spacing, false), f, {});
     for (int s = 0; s < 2000; ++s) sim.step();
     std::vector<Vec3> x(sim.particles().size()), w(sim.particles().size());
     for (std::size_t k = 0; k < x.size(); ++k) {
       x[sim.particles().tag[k]] = sim.particles().position[k];
       w[sim.particles().tag[k]] = sim.particles().omega[k];
     }
-    (threads == 1 ? x1 : x2) = x;
-    (threads == 1 ? w1 : w2) = w;
+    xs.push_back(x);
+    ws.push_back(w);
   }
   omp_set_num_threads(saved);
-  EXPECT_TRUE(x1 == x2);
-  EXPECT_TRUE(w1 == w2);
+  for (std::size_t t = 1; t < xs.size(); ++t) {
+    EXPECT_TRUE(xs[0] == xs[t]) << t + 1 << " threads";
+    EXPECT_TRUE(ws[0] == ws[t]) << t + 1 << " threads";
+  }
 }
 
 TEST(EngineInvariants, WritingOutputDoesNotChangeTheTrajectory) {
