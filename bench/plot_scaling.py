@@ -19,6 +19,7 @@ for threads in sorted({r["threads"] for r in rows}):
         if "stepping_bytes_per_particle" in sel[0]:
             ax2.plot(n, [float(r["stepping_bytes_per_particle"]) for r in sel], "s-",
                      label="end of the stepping loop")
+ax2.axhline(400, color="k", ls="--", lw=0.8, label="issue 6 target")
 for ax in (ax1, ax2):
     ax.set_xscale("log")
     ax.set_xlabel("particles")
@@ -27,7 +28,6 @@ for ax in (ax1, ax2):
 ax1.set_ylabel("particle-steps per second")
 ax1.set_ylim(bottom=0)
 ax1.set_title("Settled 50 um bed, peers' physics")
-ax2.axhline(400, color="k", ls="--", lw=0.8, label="issue 6 target")
 ax2.set_ylabel("peak resident memory per particle (B)")
 ax2.set_ylim(bottom=0)
 ax2.set_title("Peak resident memory, 1 thread")
