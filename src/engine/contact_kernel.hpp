@@ -134,9 +134,10 @@ inline std::size_t contact_kernel(PackedPairs& b, std::size_t count, const Kerne
     const double tx = sx - sn * nx, ty = sy - sn * ny, tz = sz - sn * nz;
     // Length kept: |xi_old| / |t| = (1 - c)^(-1/2) with c = (xi_old . n)^2 / |xi_old|^2,
     // the squared sine of the angle n turned through since the last step
-    // (c ~ 1e-11 in a packing, 1e-7 in a 0.1 m/s impact). Below kTiltSeries
-    // the series to c^3 is exact to rounding (error 35/128 c^4 < 3e-17); a
-    // block with a steeper tilt is run again with the exact form.
+    // (c ~ (v_t dt / R)^2: about 1e-11 in a packing, 1e-7 in a 0.1 m/s
+    // impact). Below kTiltSeries the series to c^3 is exact to rounding
+    // (error 35/128 c^4 < 3e-17); a block with a steeper tilt is run again
+    // with the exact form.
     const double c_tilt = sn * sn * r * touch * inv_all;  // sn^2 / |xi_old|^2
     double keep;
     if constexpr (kExactTilt) {
