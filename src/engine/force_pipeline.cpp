@@ -120,7 +120,8 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
   cost_before.resize(blocks + 1);
   cost_before[0] = 0.0;
   for (std::size_t b = 0; b < blocks; ++b) cost_before[b + 1] = cost_before[b] + cost[b];
-  const auto share_start = [&](int t, int threads) {
+  const auto share_start = [&](int t, int threads) -> std::size_t {
+    if (t >= threads) return blocks;  // the last run ends at the end, whatever the timings
     const double target = cost_before[blocks] * t / threads;
     return static_cast<std::size_t>(
         std::lower_bound(cost_before.begin(), cost_before.end() - 1, target) - cost_before.begin());
