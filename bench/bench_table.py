@@ -17,11 +17,12 @@ cols = [("dilute", 1), ("dilute", 2), ("dense", 1), ("dense", 2)]
 for c in codes:
     print("| " + c + " | " + " | ".join(
         f"{rows[(c, p, n)]:.3g}" if (c, p, n) in rows else "-" for p, n in cols) + " |")
-for peer in ("liggghts", "lammps"):
-    if any((peer, p, n) in rows for p, n in cols):
-        print(f"| finepack / {peer} | " + " | ".join(
-            f"{rows[('finepack', p, n)] / rows[(peer, p, n)]:.2f}x"
-            if ("finepack", p, n) in rows and (peer, p, n) in rows else "-" for p, n in cols) + " |")
+for ours in ("finepack", "finepack-skin0.05"):
+    for peer in ("liggghts", "lammps"):
+        if any((peer, p, n) in rows for p, n in cols) and any((ours, p, n) in rows for p, n in cols):
+            print(f"| {ours} / {peer} | " + " | ".join(
+                f"{rows[(ours, p, n)] / rows[(peer, p, n)]:.2f}x"
+                if (ours, p, n) in rows and (peer, p, n) in rows else "-" for p, n in cols) + " |")
 if all(("finepack-vdw", p, n) in rows for p, n in cols):
     print("| vdW cost (finepack / finepack-vdw) | " + " | ".join(
         f"{rows[('finepack', p, n)] / rows[('finepack-vdw', p, n)]:.2f}" for p, n in cols) + " |")

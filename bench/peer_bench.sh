@@ -7,7 +7,8 @@
 #
 # Usage: bench/peer_bench.sh [REPEATS] [--no-peers]
 #   PEERS_DIR  the peers' folder (default: ../shared/peers beside the repo)
-# Also runs finepack's full model (vdW on) on both states for target 3.
+# Also runs finepack's full model (vdW on) on both states for target 3, and
+# finepack with a thinner skin (a numerical setting, not physics).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 repeats=${1:-3}
@@ -47,6 +48,9 @@ for phase in dilute dense; do
   for t in 1 2; do
     finepack_case finepack "$phase" "$t"
     finepack_case finepack-vdw "$phase" "$t" --set forces.vdw=true
+    # The same physics with a thinner Verlet skin (0.05 d instead of the
+    # peers' 0.2 d): fewer list entries, more frequent rebuilds.
+    finepack_case finepack-skin0.05 "$phase" "$t" --set neighbor.skin=0.05
   done
 done
 
