@@ -24,19 +24,6 @@ std::int64_t VerletList::find(std::uint32_t i, std::uint32_t j) const {
   return it - partner_.begin();
 }
 
-bool VerletList::needs_rebuild(const Particles& particles, const Domain& domain) const {
-  if (built_at_.size() != particles.size()) return true;
-  const double limit2 = move_limit2();
-  const std::size_t n = particles.size();
-  bool moved = false;
-#pragma omp parallel for reduction(|| : moved) schedule(static)
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec3 d = domain.minimum_image(particles.position[i] - built_at_[i]);
-    moved = moved || norm2(d) > limit2;
-  }
-  return moved;
-}
-
 void VerletList::build_rows(const Particles& particles, const Domain& domain) {
   const std::size_t n = particles.size();
   const double r_max = max_radius(particles);

@@ -43,11 +43,10 @@ class VerletList {
   // rebuilds the list and carries every contact's history over by tag.
   RebuildStats rebuild(Particles& particles, const Domain& domain, bool sort);
 
-  // True once some particle moved more than skin/2 since the last build.
-  [[nodiscard]] bool needs_rebuild(const Particles& particles, const Domain& domain) const;
 
   // Positions at the last build and the squared displacement that calls for
-  // a rebuild ((skin/2)^2): needs_rebuild() spelt out for fused loops.
+  // a rebuild, (skin/2)^2: the stepping loop checks it in its drift pass
+  // (kick_drift in src/integrate).
   [[nodiscard]] const std::vector<Vec3>& built_at() const { return built_at_; }
   [[nodiscard]] double move_limit2() const { return 0.25 * skin_ * skin_; }
 
@@ -55,9 +54,8 @@ class VerletList {
   [[nodiscard]] std::uint32_t row_begin(std::size_t i) const { return row_start_[i]; }
   [[nodiscard]] std::uint32_t row_end(std::size_t i) const { return row_start_[i + 1]; }
   [[nodiscard]] std::uint32_t partner(std::size_t k) const { return partner_[k]; }
-  // The row (particle i) entry k belongs to: loops over entries need no row loop.
-  [[nodiscard]] std::uint32_t row_of(std::size_t k) const { return row_of_[k]; }
-  // The same as arrays, for hot loops (pointers held in registers).
+  // Partners and, per entry, the row (particle i) it belongs to, as arrays
+  // for hot loops over entries (no row loop, pointers held in registers).
   [[nodiscard]] const std::uint32_t* partners() const { return partner_.data(); }
   [[nodiscard]] const std::uint32_t* rows() const { return row_of_.data(); }
   [[nodiscard]] std::uint32_t col_begin(std::size_t j) const { return col_start_[j]; }
