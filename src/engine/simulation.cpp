@@ -37,8 +37,9 @@ void Simulation::rebuild_neighbors() {
 
 void Simulation::step() {
   const double dt = field_.settings().dt;
-  // half kick + drift (+ the list's displacement check), forces, half kick:
-  // the same arithmetic as half_kick/drift/compute/half_kick, in two passes.
+  // half kick + drift (+ the list's displacement check), forces, half kick,
+  // in two passes: kick_drift does what half_kick and drift do, bit for bit;
+  // compute_and_kick gives compute's forces to rounding, then the half kick.
   if (kick_drift(particles_, domain_, dt, list_.built_at(), list_.move_limit2())) {
     rebuild_neighbors();
   }

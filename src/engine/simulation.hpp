@@ -1,7 +1,7 @@
 // One simulation: the particle state, its box, the neighbour list with the
 // contact history, and the force field, advanced by velocity Verlet.
 //
-//   step():  half kick -> drift -> (rebuild list if needed) -> forces -> half kick
+//   step():  half kick + drift -> (rebuild list if needed) -> forces + half kick
 #pragma once
 
 #include <cstdint>
