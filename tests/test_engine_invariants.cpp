@@ -163,6 +163,42 @@ TEST(EngineInvariants, BitIdenticalForOneAndTwoThreads) {
   }
 }
 
+TEST(EngineInvariants, FusedStepsAreBitIdenticalWithSingleSteps) {
+  // advance(n) fuses each closing half kick with the next opening kick and
+  // drift; it must give the bits of n calls of step(). With gravity and the
+  // floor, which the fused gather also evaluates, and list rebuilds inside
+  // the stretches.
+  ForceSettings f = paper_forces(5e-8);
+  const double spacing = 52e-6;
+  auto make = [&] {
+    Particles p = random_gas(6, 6, 6, spacing, 24e-6, 25.9e-6, 0.3, 11);
+    return Simulation(std::move(p), periodic_box(6 * spacing, 6 * spacing, true), f, {});
+  };
+  Simulation single = make(), fused = make();
+  for (int s = 0; s < 3000; ++s) single.step();
+  for (std::uint64_t stretch : {1, 2, 997, 2000}) EXPECT_EQ(fused.advance(stretch), stretch);
+  ASSERT_GT(single.last_stats().floor_contacts, 0u) << "the test needs the floor";
+  ASSERT_GT(single.rebuilds(), 2u) << "the test needs rebuilds inside the stretches";
+  EXPECT_EQ(fused.steps(), single.steps());
+  EXPECT_TRUE(fused.particles().position == single.particles().position);
+  EXPECT_TRUE(fused.particles().velocity == single.particles().velocity);
+  EXPECT_TRUE(fused.particles().omega == single.particles().omega);
+  EXPECT_TRUE(fused.neighbors().shear == single.neighbors().shear);
+}
+
+TEST(EngineInvariants, FusedStepsStopAtAnOverlapAboveTheLimit) {
+  // A stretch ends at the first step whose overlap exceeds the limit, with
+  // the state at that full step, so the health check reports that step.
+  ForceSettings f = paper_forces(5e-8);
+  Simulation a = dense_gas(f), b = dense_gas(f);
+  const std::uint64_t done = a.advance(3000, 1e-4);
+  ASSERT_LT(done, 3000u) << "the test needs an overlap above the limit";
+  EXPECT_GT(a.last_stats().max_overlap_ratio, 1e-4);
+  for (std::uint64_t s = 0; s < done; ++s) b.step();
+  EXPECT_TRUE(a.particles().position == b.particles().position);
+  EXPECT_TRUE(a.particles().velocity == b.particles().velocity);
+}
+
 TEST(EngineInvariants, WritingOutputDoesNotChangeTheTrajectory) {
   ForceSettings f = paper_forces(5e-8);
   f.laws.gravity = false;

@@ -4,9 +4,11 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <vector>
 
 #include "boundary/domain.hpp"
+#include "engine/block_shares.hpp"
 #include "engine/contact_kernel.hpp"
 #include "laws/material.hpp"
 #include "neighbor/verlet_list.hpp"
@@ -31,6 +33,16 @@ struct ForceStats {
   double max_overlap_ratio = 0.0;  // largest overlap over the smaller radius
 };
 
+// How compute_and_kick ends a step (see there).
+struct NextStep {
+  bool begin = false;
+  double overlap_limit = 0.0;
+};
+struct StepEnd {
+  bool began_next = false;
+  bool moved = false;  // some particle moved beyond half the skin: rebuild the list
+};
+
 class ForceField {
  public:
   explicit ForceField(ForceSettings settings) : s_(std::move(settings)) {}
@@ -46,7 +58,15 @@ class ForceField {
   // fixed blocks of rows by a branch-free kernel over the pairs in range,
   // followed by the closing half kick of velocity Verlet, fused into the
   // gather so each particle's state is touched once (force_pipeline.cpp).
-  ForceStats compute_and_kick(Particles& particles, const Domain& domain, VerletList& list);
+  //
+  // With next.begin the closing pass also begins the next step: its opening
+  // half kick, drift and the list's displacement check (kick_drift_one, the
+  // arithmetic of kick_drift), unless this step's largest overlap ratio is
+  // above next.overlap_limit (a failing run stops at the step that failed).
+  // The state is then half a step ahead of the forces and must not be read;
+  // Simulation::advance is the only caller that asks for it.
+  ForceStats compute_and_kick(Particles& particles, const Domain& domain, VerletList& list,
+                              NextStep next = {}, StepEnd* end = nullptr);
 
   [[nodiscard]] const ForceSettings& settings() const { return s_; }
   // The range beyond touching within which pairs interact (the vdW cut-off).
@@ -58,8 +78,9 @@ class ForceField {
                           double history_dt, std::vector<PairRecord>* records);
 
   template <bool kVdw, bool kRelativeRoll>
-  ForceStats pipeline(Particles& particles, const Domain& domain, VerletList& list);
-  void size_pipeline(std::size_t particles, std::size_t pairs);
+  ForceStats pipeline(Particles& particles, const Domain& domain, VerletList& list, NextStep next,
+                      StepEnd* end);
+  void size_pipeline(std::size_t pairs);
 
   ForceSettings s_;
   // Scratch of the stepping path.
@@ -73,8 +94,12 @@ class ForceField {
     std::vector<Result> result;                // per pair in range, then a zero
     std::vector<std::uint32_t> slot_of_entry;  // list entry -> its result
     std::vector<Vec3> roll_torque;  // relative rolling: on i -R_i q, on j +R_j q
-    std::vector<double> block_seconds;         // per block, last steps' time (smoothed)
-    std::vector<double> block_seconds_before;  // prefix sums, for the threads' shares
+    BlockShares pair_shares, gather_shares;  // the threads' runs of blocks
+    // Per particle, dt/2 over mass and over moment of inertia, for the
+    // kicks: computed when the list is rebuilt (particles re-order only
+    // then) instead of two divisions per kick. Same values, same results.
+    std::vector<double> kick_v, kick_w;
+    std::size_t kick_for_build = SIZE_MAX;
   } pipe_;
   std::vector<double> normal_sum_;  // per particle, sum of |Fn|
 };

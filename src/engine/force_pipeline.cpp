@@ -20,6 +20,7 @@
 #include "engine/contact_kernel.hpp"
 #include "engine/contact_terms.hpp"
 #include "engine/force_field.hpp"
+#include "integrate/velocity_verlet.hpp"
 #include "laws/rolling.hpp"
 
 namespace finepack {
@@ -40,13 +41,12 @@ inline double nearest_image_select(double d, double l) {
 
 }  // namespace
 
-void ForceField::size_pipeline(std::size_t n, std::size_t pairs) {
+void ForceField::size_pipeline(std::size_t pairs) {
   // Same sizes as last step: resize() is a no-op, nothing is allocated.
   pipe_.packed.resize(static_cast<std::size_t>(omp_get_max_threads()));
   pipe_.result.resize(pairs + 1);  // the last one stays zero: entries out of range
   pipe_.result[pairs] = {};
   pipe_.slot_of_entry.resize(pairs);
-  normal_sum_.resize(n);
   if (s_.laws.rolling && s_.laws.rolling_mode == RollingMode::kRelative) {
     pipe_.roll_torque.resize(pairs + 1);
     pipe_.roll_torque[pairs] = {};
@@ -54,20 +54,21 @@ void ForceField::size_pipeline(std::size_t n, std::size_t pairs) {
 }
 
 ForceStats ForceField::compute_and_kick(Particles& particles, const Domain& domain,
-                                        VerletList& list) {
+                                        VerletList& list, NextStep next, StepEnd* end) {
   const bool relative = s_.laws.rolling && s_.laws.rolling_mode == RollingMode::kRelative;
   if (s_.laws.vdw) {
-    return relative ? pipeline<true, true>(particles, domain, list)
-                    : pipeline<true, false>(particles, domain, list);
+    return relative ? pipeline<true, true>(particles, domain, list, next, end)
+                    : pipeline<true, false>(particles, domain, list, next, end);
   }
-  return relative ? pipeline<false, true>(particles, domain, list)
-                  : pipeline<false, false>(particles, domain, list);
+  return relative ? pipeline<false, true>(particles, domain, list, next, end)
+                  : pipeline<false, false>(particles, domain, list, next, end);
 }
 
 template <bool kVdw, bool kRelativeRoll>
-ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& list) {
+ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& list, NextStep next,
+                                StepEnd* end) {
   const std::size_t n = p.size();
-  size_pipeline(n, list.pair_count());
+  size_pipeline(list.pair_count());
   const std::size_t blocks = block_count(n);
 
   const MaterialParams& m = s_.material;
@@ -106,38 +107,31 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
   std::uint8_t* const touching = list.touching.data();
 
   ForceStats total;
+  bool moved = false;
+  const Vec3* const built_at = list.built_at().data();
+  const double move_limit2 = list.move_limit2();
+  if (pipe_.kick_for_build != list.builds() || pipe_.kick_v.size() != n) {
+    pipe_.kick_v.resize(n);
+    pipe_.kick_w.resize(n);
+    for (std::size_t i = 0; i < n; ++i) {
+      pipe_.kick_v[i] = 0.5 * dt / p.mass[i];
+      pipe_.kick_w[i] = 0.5 * dt / p.inertia[i];
+    }
+    pipe_.kick_for_build = list.builds();
+  }
+  const double* const kick_v = pipe_.kick_v.data();
+  const double* const kick_w = pipe_.kick_w.data();
+  BlockShares& pair_shares = pipe_.pair_shares;
+  BlockShares& gather_shares = pipe_.gather_shares;
+  pair_shares.prepare(blocks);
+  gather_shares.prepare(blocks);
 
-  // Each thread takes a run of blocks with an equal share of the time they
-  // took last step (measured: the bottom of a bed, with the floor and more
-  // contacts, costs more than its share of entries); in the gather, whose
-  // cost is even, an equal run. Runs keep each thread on mostly the same
-  // particles step after step: moving blocks between threads (dynamic
-  // scheduling) costs more in cache traffic than it saves. Which thread does
-  // a block changes no result.
-  std::vector<double>& cost = pipe_.block_seconds;
-  if (cost.size() != blocks) cost.assign(blocks, 1.0);
-  std::vector<double>& cost_before = pipe_.block_seconds_before;
-  cost_before.resize(blocks + 1);
-  cost_before[0] = 0.0;
-  for (std::size_t b = 0; b < blocks; ++b) cost_before[b + 1] = cost_before[b] + cost[b];
-  const auto share_start = [&](int t, int threads) -> std::size_t {
-    if (t >= threads) return blocks;  // the last run ends at the end, whatever the timings
-    const double target = cost_before[blocks] * t / threads;
-    return static_cast<std::size_t>(
-        std::lower_bound(cost_before.begin(), cost_before.end() - 1, target) - cost_before.begin());
-  };
-
-#pragma omp parallel
+#pragma omp parallel reduction(|| : moved)
   {
     const int thread = omp_get_thread_num(), threads = omp_get_num_threads();
-    const std::size_t my_first = share_start(thread, threads);
-    const std::size_t my_last = share_start(thread + 1, threads);
-    // The gather costs the same per particle everywhere: equal runs of blocks.
-    const std::size_t gather_first = blocks * static_cast<std::size_t>(thread) / threads;
-    const std::size_t gather_last = blocks * static_cast<std::size_t>(thread + 1) / threads;
     std::size_t contacts = 0, floor_contacts = 0, vdw_pairs = 0, clamped = 0, sliding = 0;
     double max_overlap_ratio = 0.0;
-    for (std::size_t b = my_first; b < my_last; ++b) {
+    for (std::size_t b = pair_shares.start(thread, threads); b < pair_shares.start(thread + 1, threads); ++b) {
       const double started = omp_get_wtime();
       const std::size_t first = b * kBlockRows;
       const std::size_t last = std::min(n, first + kBlockRows);
@@ -228,16 +222,57 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
         }
       }
 
-      // Gravity and the floor, one sphere at a time; the floor call only for
-      // spheres that touch it, touched it last step or are in its vdW range.
-      for (std::size_t i = first; i < last; ++i) {
-        Vec3 f{0.0, 0.0, -p.mass[i] * g};
+      // The floor's overlaps, for the health check that decides below
+      // whether this step may begin the next (its forces come in the gather).
+      if (domain.floor) {
+        for (std::size_t i = first; i < last; ++i) {
+          const double gap = x[i].z - radius[i];
+          if (gap < 0.0) max_overlap_ratio = std::max(max_overlap_ratio, -gap / radius[i]);
+        }
+      }
+      pair_shares.record(b, omp_get_wtime() - started);
+    }
+
+#pragma omp critical(finepack_force_stats)
+    total.max_overlap_ratio = std::max(total.max_overlap_ratio, max_overlap_ratio);
+#pragma omp barrier
+    const bool begin_next = next.begin && total.max_overlap_ratio <= next.overlap_limit;
+    // Raw pointers and local copies: the byte stores to floor_touching may
+    // alias anything, and would otherwise make the compiler reload every
+    // vector's data pointer and every setting after each of them.
+    const double* const mass = p.mass.data();
+    Vec3* const force_out = p.force.data();
+    Vec3* const torque_out = p.torque.data();
+    Vec3* const velocity_out = p.velocity.data();
+    Vec3* const omega_out = p.omega.data();
+    Vec3* const position_out = p.position.data();
+    const std::uint32_t* const row_start = list.row_starts();
+    const std::uint32_t* const col_start = list.col_starts();
+    const std::uint32_t* const col_entry = list.col_entries();
+    std::uint8_t* const floor_touching = list.floor_touching.data();
+    Vec3* const floor_shear = list.floor_shear.data();
+    const bool floor_on = domain.floor;
+    const bool rolling_abs = laws.rolling && !kRelativeRoll;
+    const Domain domain_copy = domain;
+
+    // Gravity, the floor (only for spheres that touch it, touched it last
+    // step or are in its vdW range), the sphere's own pairs, the pairs where
+    // it is the partner, rolling friction (MODEL.md section 5), the closing
+    // half kick; then, if asked, the next step's opening half kick and
+    // drift, while the particle is at hand: one sweep over the particles.
+    for (std::size_t b = gather_shares.start(thread, threads); b < gather_shares.start(thread + 1, threads);
+         ++b) {
+      const double started = omp_get_wtime();
+      const std::size_t first = b * kBlockRows;
+      const std::size_t last = std::min(n, first + kBlockRows);
+      for (std::size_t j = first; j < last; ++j) {
+        Vec3 f{0.0, 0.0, -mass[j] * g};
         Vec3 t{};
         double fn = 0.0;
-        if (domain.floor && (x[i].z - radius[i] < floor_reach || list.floor_touching[i])) {
+        const double r_own = radius[j];
+        if (floor_on && (x[j].z - r_own < floor_reach || floor_touching[j])) {
           const contact::FloorTerms fl = contact::floor_interaction(
-              floor_in, x[i], v[i], w[i], radius[i], inertia[i], list.floor_shear[i],
-              list.floor_touching[i]);
+              floor_in, x[j], v[j], w[j], r_own, inertia[j], floor_shear[j], floor_touching[j]);
           f += fl.force;
           t = fl.torque;
           fn = fl.fn;
@@ -245,15 +280,40 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
             ++floor_contacts;
             clamped += fl.clamped;
             sliding += fl.sliding;
-            max_overlap_ratio = std::max(max_overlap_ratio, fl.overlap / radius[i]);
           }
           if (fl.in_vdw_range) ++vdw_pairs;
         }
-        p.force[i] = f;
-        p.torque[i] = t;
-        normal_sum_[i] = fn;
+        for (std::uint32_t k = row_start[j]; k < row_start[j + 1]; ++k) {
+          const std::uint32_t q = slot[k];
+          f += result[q].force;
+          t += r_own * result[q].arm;
+          fn += result[q].fn;
+          if constexpr (kRelativeRoll) t -= r_own * roll[q];
+        }
+        for (std::uint32_t c = col_start[j]; c < col_start[j + 1]; ++c) {
+          const std::uint32_t q = slot[col_entry[c]];
+          f -= result[q].force;
+          t += r_own * result[q].arm;
+          fn += result[q].fn;
+          if constexpr (kRelativeRoll) t += r_own * roll[q];
+        }
+        Vec3 vj = v[j], wj = w[j];
+        if (rolling_abs) t += laws::rolling_torque(wj, mu_r * r_own * fn, inertia[j], dt);
+        force_out[j] = f;
+        torque_out[j] = t;
+        vj += f * kick_v[j];
+        wj += t * kick_w[j];
+        if (begin_next) {
+          Vec3 xj = x[j];
+          moved = kick_drift_one(xj, vj, wj, f, t, kick_v[j], kick_w[j], dt, domain_copy, built_at[j],
+                                 move_limit2) ||
+                  moved;
+          position_out[j] = xj;
+        }
+        velocity_out[j] = vj;
+        omega_out[j] = wj;
       }
-      cost[b] = 0.5 * cost[b] + 0.5 * (omp_get_wtime() - started);  // smoothed
+      gather_shares.record(b, omp_get_wtime() - started);
     }
 
     // Integer sums and a max: the same whatever the order.
@@ -264,45 +324,10 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
       total.vdw_pairs += vdw_pairs;
       total.clamped += clamped;
       total.sliding += sliding;
-      total.max_overlap_ratio = std::max(total.max_overlap_ratio, max_overlap_ratio);
-    }
-#pragma omp barrier
-
-    // Gather, rolling friction (MODEL.md section 5) and the closing half kick.
-    const double half_dt = 0.5 * dt;
-    for (std::size_t b = gather_first; b < gather_last; ++b) {
-      const std::size_t first = b * kBlockRows;
-      const std::size_t last = std::min(n, first + kBlockRows);
-      for (std::size_t j = first; j < last; ++j) {
-        Vec3 f = p.force[j];
-        Vec3 t = p.torque[j];
-        double fn = normal_sum_[j];
-        const double r_own = radius[j];
-        for (std::uint32_t k = list.row_begin(j); k < list.row_end(j); ++k) {
-          const std::uint32_t q = slot[k];
-          f += result[q].force;
-          t += r_own * result[q].arm;
-          fn += result[q].fn;
-          if constexpr (kRelativeRoll) t -= r_own * roll[q];
-        }
-        for (std::uint32_t c = list.col_begin(j); c < list.col_end(j); ++c) {
-          const std::uint32_t q = slot[list.col_entry(c)];
-          f -= result[q].force;
-          t += r_own * result[q].arm;
-          fn += result[q].fn;
-          if constexpr (kRelativeRoll) t += r_own * roll[q];
-        }
-        if (laws.rolling && !kRelativeRoll) {
-          t += laws::rolling_torque(p.omega[j], mu_r * r_own * fn, p.inertia[j], dt);
-        }
-        p.force[j] = f;
-        p.torque[j] = t;
-        p.velocity[j] += f * (half_dt / p.mass[j]);
-        p.omega[j] += t * (half_dt / p.inertia[j]);
-      }
     }
   }
 
+  if (end) *end = {next.begin && total.max_overlap_ratio <= next.overlap_limit, moved};
   return total;
 }
 

@@ -35,16 +35,22 @@ void Simulation::rebuild_neighbors() {
   history_lost_ += r.history_lost;
 }
 
-void Simulation::step() {
+std::uint64_t Simulation::advance(std::uint64_t steps, double overlap_limit) {
+  if (steps == 0) return 0;
   const double dt = field_.settings().dt;
-  // half kick + drift (+ the list's displacement check), forces, half kick,
-  // in two passes: kick_drift does what half_kick and drift do, bit for bit;
-  // compute_and_kick gives compute's forces to rounding, then the half kick.
-  if (kick_drift(particles_, domain_, dt, list_.built_at(), list_.move_limit2())) {
-    rebuild_neighbors();
+  // half kick + drift (+ the list's displacement check), forces, half kick:
+  // kick_drift does what half_kick and drift do, bit for bit; compute_and_kick
+  // gives compute's forces to rounding, then the half kick and, while steps
+  // remain, the next step's kick_drift.
+  bool rebuild = kick_drift(particles_, domain_, dt, list_.built_at(), list_.move_limit2());
+  for (std::uint64_t done = 1;; ++done) {
+    if (rebuild) rebuild_neighbors();
+    StepEnd end;
+    stats_ = field_.compute_and_kick(particles_, domain_, list_, {done < steps, overlap_limit}, &end);
+    time_ = static_cast<double>(++steps_) * dt;
+    if (!end.began_next) return done;
+    rebuild = end.moved;
   }
-  stats_ = field_.compute_and_kick(particles_, domain_, list_);
-  time_ = static_cast<double>(++steps_) * dt;
 }
 
 std::vector<PairRecord> Simulation::pair_records() {

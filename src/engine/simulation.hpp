@@ -2,9 +2,12 @@
 // contact history, and the force field, advanced by velocity Verlet.
 //
 //   step():  half kick + drift -> (rebuild list if needed) -> forces + half kick
+//   advance(n): n steps, each closing half kick fused with the next opening
+//               half kick and drift
 #pragma once
 
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "boundary/domain.hpp"
@@ -44,7 +47,17 @@ class Simulation {
   [[nodiscard]] Saved save() const { return {particles_, list_.save(), steps_, history_lost_}; }
 
   // Advances one time step.
-  void step();
+  void step() { advance(1); }
+
+  // Advances `steps` steps, or fewer when a step ends with an overlap ratio
+  // above `overlap_limit` (the run's health check then sees the failing
+  // step). Returns the steps done. Nothing reads the state between these
+  // steps, so each step's closing pass also begins the next one: one sweep
+  // over the particles per step instead of two, with the same arithmetic
+  // in the same order, so the result is bit-identical with step() called
+  // `steps` times (a test checks it).
+  std::uint64_t advance(std::uint64_t steps,
+                        double overlap_limit = std::numeric_limits<double>::infinity());
 
   // The interacting pairs of the current state, evaluated without advancing
   // the contact history and leaving the trajectory untouched.

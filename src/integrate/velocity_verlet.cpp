@@ -31,16 +31,17 @@ bool kick_drift(Particles& p, const Domain& domain, double dt, const std::vector
     return true;
   }
   const long long n = static_cast<long long>(p.size());
-  const double h = 0.5 * dt;
   bool moved = false;
 #pragma omp parallel for schedule(static) reduction(|| : moved)
   for (long long ii = 0; ii < n; ++ii) {
     const auto i = static_cast<std::size_t>(ii);
-    p.velocity[i] += p.force[i] * (h / p.mass[i]);
-    p.omega[i] += p.torque[i] * (h / p.inertia[i]);
-    p.position[i] += p.velocity[i] * dt;
-    domain.wrap(p.position[i]);
-    moved = moved || norm2(domain.minimum_image(p.position[i] - reference[i])) > limit2;
+    Vec3 x = p.position[i], v = p.velocity[i], w = p.omega[i];
+    moved = kick_drift_one(x, v, w, p.force[i], p.torque[i], 0.5 * dt / p.mass[i], 0.5 * dt / p.inertia[i], dt,
+                           domain, reference[i], limit2) ||
+            moved;
+    p.position[i] = x;
+    p.velocity[i] = v;
+    p.omega[i] = w;
   }
   return moved;
 }

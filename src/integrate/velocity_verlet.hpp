@@ -22,4 +22,21 @@ void drift(Particles& p, const Domain& domain, double dt);
 bool kick_drift(Particles& p, const Domain& domain, double dt, const std::vector<Vec3>& reference,
                 double limit2);
 
+// kick_drift for one particle, on its state held in locals (x, v, w) with
+// force f and torque t: the one arithmetic both the separate pass and the
+// force gather's fused form (ForceField::compute_and_kick beginning the next
+// step) use, so the two give the same bits. kick_v and kick_w are dt/2 over
+// the mass and over the moment of inertia. Returns "moved". Locals, not the
+// arrays: writing a position one component at a time (the wrap) and reading
+// it back whole stalls the store forwarding.
+inline bool kick_drift_one(Vec3& x, Vec3& v, Vec3& w, const Vec3& f, const Vec3& t, double kick_v,
+                           double kick_w, double dt, const Domain& domain, const Vec3& reference,
+                           double limit2) {
+  v += f * kick_v;
+  w += t * kick_w;
+  x += v * dt;
+  domain.wrap(x);
+  return norm2(domain.minimum_image(x - reference)) > limit2;
+}
+
 }  // namespace finepack

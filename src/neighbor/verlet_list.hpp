@@ -58,6 +58,10 @@ class VerletList {
   // for hot loops over entries (no row loop, pointers held in registers).
   [[nodiscard]] const std::uint32_t* partners() const { return partner_.data(); }
   [[nodiscard]] const std::uint32_t* rows() const { return row_of_.data(); }
+  // Row starts (n + 1), column starts (n + 1) and column entries, as arrays.
+  [[nodiscard]] const std::uint32_t* row_starts() const { return row_start_.data(); }
+  [[nodiscard]] const std::uint32_t* col_starts() const { return col_start_.data(); }
+  [[nodiscard]] const std::uint32_t* col_entries() const { return col_entry_.data(); }
   [[nodiscard]] std::uint32_t col_begin(std::size_t j) const { return col_start_[j]; }
   [[nodiscard]] std::uint32_t col_end(std::size_t j) const { return col_start_[j + 1]; }
   [[nodiscard]] std::uint32_t col_entry(std::size_t m) const { return col_entry_[m]; }

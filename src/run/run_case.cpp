@@ -297,8 +297,22 @@ RunResult run_impl(const CaseConfig& config, const RunOptions& options, const Ch
 
   SignalGuard signals;
   bool settled = false;
+  // Steps run in stretches that end where anything reads the state (an
+  // output, a check, a checkpoint, a look at the signals): inside a stretch
+  // the steps are fused (Simulation::advance), with the same results.
+  // Stretches stay short enough (about kStretchParticleSteps of work) for a
+  // signal or the wall-clock checkpoint to be seen within a second or so.
+  constexpr std::uint64_t kStretchParticleSteps = 10'000'000;
+  const std::uint64_t stretch_cap = std::max<std::uint64_t>(1, kStretchParticleSteps / std::max<std::size_t>(n, 1));
+  auto next_multiple = [](std::uint64_t s, std::uint64_t every) { return (s / every + 1) * every; };
   while (sim.steps() < total_steps) {
-    sim.step();
+    const std::uint64_t from = sim.steps();
+    std::uint64_t until = std::min({total_steps, from + stretch_cap, next_multiple(from, 1000)});
+    for (const std::uint64_t every : {energy_every, settle_every, vtu_every, checkpoint_every, trace_every}) {
+      if (every > 0) until = std::min(until, next_multiple(from, every));
+    }
+    if (options.stop_after_steps > from) until = std::min<std::uint64_t>(until, options.stop_after_steps);
+    sim.advance(until - from, config.run.max_overlap_fraction);
     const std::uint64_t s = sim.steps();
     const bool energy_due = s % energy_every == 0;
     const bool settle_due = s % settle_every == 0;
