@@ -63,6 +63,8 @@ if(FINEPACK_TESTS)
   add_executable(finepack_tests ${FINEPACK_TEST_SOURCES})
   target_link_libraries(finepack_tests PRIVATE finepack_core GTest::gtest_main)
   include(GoogleTest)
+  # Tests run on one OpenMP thread unless they ask for more (see
+  # tests/test_threads_default.cpp).
   gtest_discover_tests(finepack_tests DISCOVERY_TIMEOUT 60
                        PROPERTIES ENVIRONMENT "FINEPACK_BIN=$<TARGET_FILE:finepack>")
   add_dependencies(finepack_tests finepack)

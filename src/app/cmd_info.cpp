@@ -52,7 +52,7 @@ int command_info(const InfoArgs& args) {
   print_sizes(prep, c);
   if (c.laws.vdw) {
     fmt::print("vdW cut-off: {:.4g} m ({}); neighbour skin {:.4g} m\n", prep.forces.material.vdw_cutoff,
-               c.vdw_cutoff ? "set" : "auto: force below 1e-3 of the smallest weight", prep.neighbor.skin);
+               c.vdw_cutoff ? "set" : "auto: force below 1e-3 of the smallest weight", prep.neighbor.skin.max_skin);
   }
   fmt::print("time step:\n{}\n", prep.time_step.explanation);
   const double dt = prep.forces.dt;

@@ -59,7 +59,9 @@ struct RunConfig {
 };
 
 struct NeighborConfig {
-  double skin = 0.2;  // fraction of the smallest diameter
+  double skin = 0.2;       // fraction of the smallest diameter; with auto_skin, the largest
+  bool auto_skin = true;   // choose the skin at each rebuild from the fastest particle
+  double min_skin = 0.005; // fraction of the smallest diameter, with auto_skin
   bool sort = true;
 };
 

@@ -64,6 +64,9 @@ void insert_override(toml::table& root, const Override& o) {
 
 void check_consistency(const CaseConfig& c, const std::string& origin) {
   auto fail = [&](const std::string& msg) { throw ConfigError(fmt::format("{}: {}", origin, msg)); };
+  if (c.neighbor.auto_skin && c.neighbor.min_skin > c.neighbor.skin)
+    fail(fmt::format("'neighbor.min_skin' ({}) must not exceed 'neighbor.skin' ({}), the largest automatic skin",
+                     c.neighbor.min_skin, c.neighbor.skin));
   if (c.insertion.method == "lattice" && c.insertion.cell_factor <= 1.0)
     fail(fmt::format("'insertion.cell_factor' must be > 1 so that lattice neighbours do not overlap, got {}",
                      c.insertion.cell_factor));

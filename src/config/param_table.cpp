@@ -238,7 +238,9 @@ std::vector<ParamSpec> make_table() {
   t.push_back(number("run.max_overlap_fraction", "-", "stop as a numerical failure when an overlap exceeds this fraction of the smaller radius", [](C& c) -> double& { return c.run.max_overlap_fraction; }, Bound::kPositive));
   t.push_back(number("run.checkpoint_interval", "s", "write a checkpoint every this much simulated time (0: off; SIGINT/SIGTERM always write one)", [](C& c) -> double& { return c.run.checkpoint_interval; }, Bound::kNonNegative));
   t.push_back(number("run.checkpoint_wall_interval", "s", "also write one after this much wall time (0: off)", [](C& c) -> double& { return c.run.checkpoint_wall_interval; }, Bound::kNonNegative));
-  t.push_back(number("neighbor.skin", "-", "Verlet skin as a fraction of the smallest diameter", [](C& c) -> double& { return c.neighbor.skin; }, Bound::kPositive));
+  t.push_back(number("neighbor.skin", "-", "Verlet skin as a fraction of the smallest diameter (with auto_skin: the largest)", [](C& c) -> double& { return c.neighbor.skin; }, Bound::kPositive));
+  t.push_back(boolean("neighbor.auto_skin", "choose the skin at each rebuild from the fastest particle's displacement per step (same forces, fewer list entries; docs/PERFORMANCE.md)", [](C& c) -> bool& { return c.neighbor.auto_skin; }));
+  t.push_back(number("neighbor.min_skin", "-", "smallest automatic skin, as a fraction of the smallest diameter", [](C& c) -> double& { return c.neighbor.min_skin; }, Bound::kPositive));
   t.push_back(boolean("neighbor.sort", "re-order particles by cell at each rebuild (locality)", [](C& c) -> bool& { return c.neighbor.sort; }));
 
   t.push_back(text("output.dir", "output folder (--out overrides)", [](C& c) -> std::string& { return c.output.dir; }));

@@ -146,11 +146,14 @@ PreparedCase prepare_case(const CaseConfig& c) {
     f.dt = out.time_step.safe_dt;
   }
 
-  out.neighbor.skin = c.neighbor.skin * 2.0 * out.r_min;
+  out.neighbor.skin.automatic = c.neighbor.auto_skin;
+  out.neighbor.skin.max_skin = c.neighbor.skin * 2.0 * out.r_min;
+  out.neighbor.skin.min_skin = c.neighbor.min_skin * 2.0 * out.r_min;
+  out.neighbor.skin.diameter = 2.0 * out.r_min;
   out.neighbor.sort_particles = c.neighbor.sort;
 
   // The minimum image must be the only image within the interaction range.
-  const double range = 2.0 * out.r_max + f.material.vdw_cutoff + out.neighbor.skin;
+  const double range = 2.0 * out.r_max + f.material.vdw_cutoff + out.neighbor.skin.max_skin;
   if (out.domain.lx < 2.0 * range || out.domain.ly < 2.0 * range) {
     throw ConfigError(fmt::format(
         "{}: the periodic box {:.4g} x {:.4g} m is too small for spheres of {:.4g} m: it must be at least "

@@ -1,6 +1,7 @@
 #include "engine/simulation.hpp"
 
 #include <algorithm>
+#include <cmath>
 
 #include "integrate/velocity_verlet.hpp"
 
@@ -12,7 +13,7 @@ Simulation::Simulation(Particles particles, Domain domain, ForceSettings forces,
       domain_(domain),
       field_(std::move(forces)),
       neighbor_(neighbor),
-      list_(field_.reach(), neighbor.skin) {
+      list_(field_.reach(), neighbor.skin.max_skin) {
   for (Vec3& x : particles_.position) domain_.wrap(x);
   rebuild_neighbors();
   stats_ = field_.compute(particles_, domain_, list_, 0.0);
@@ -23,7 +24,7 @@ Simulation::Simulation(Saved saved, Domain domain, ForceSettings forces, Neighbo
       domain_(domain),
       field_(std::move(forces)),
       neighbor_(neighbor),
-      list_(field_.reach(), neighbor.skin),
+      list_(field_.reach(), neighbor.skin.max_skin),
       time_(static_cast<double>(saved.steps) * field_.settings().dt),
       steps_(saved.steps),
       history_lost_(saved.history_lost) {
@@ -31,6 +32,11 @@ Simulation::Simulation(Saved saved, Domain domain, ForceSettings forces, Neighbo
 }
 
 void Simulation::rebuild_neighbors() {
+  if (neighbor_.skin.automatic) {
+    double v2_max = 0.0;
+    for (const Vec3& v : particles_.velocity) v2_max = std::max(v2_max, norm2(v));
+    list_.set_skin(neighbor_.skin.choose(std::sqrt(v2_max), field_.settings().dt));
+  }
   const RebuildStats r = list_.rebuild(particles_, domain_, neighbor_.sort_particles);
   history_lost_ += r.history_lost;
 }

@@ -12,6 +12,7 @@
 
 #include "boundary/domain.hpp"
 #include "engine/force_field.hpp"
+#include "neighbor/skin_policy.hpp"
 #include "neighbor/verlet_list.hpp"
 #include "state/pair_record.hpp"
 #include "state/particles.hpp"
@@ -19,7 +20,7 @@
 namespace finepack {
 
 struct NeighborSettings {
-  double skin = 5e-6;        // m, Verlet list margin
+  SkinPolicy skin;             // the Verlet list margin, fixed or chosen at each rebuild
   bool sort_particles = true;  // re-order by cell at each rebuild, for locality
 };
 

@@ -13,7 +13,7 @@ namespace finepack {
 namespace {
 
 constexpr char kMagic[8] = {'F', 'P', 'C', 'K', 'P', 'T', '\r', '\n'};
-constexpr std::uint32_t kVersion = 1;
+constexpr std::uint32_t kVersion = 2;  // 2: the list's skin
 
 // FNV-1a, 64 bit: detects truncation and bit flips (not an adversary).
 std::uint64_t checksum(std::string_view bytes) {
@@ -111,6 +111,7 @@ std::string encode(const Checkpoint& c) {
   w.vec(l.touching);
   w.vec(l.floor_touching);
   w.pod(l.builds);
+  w.pod(l.skin);
   w.pod<std::uint64_t>(c.state.steps);
   w.pod<std::uint64_t>(c.state.history_lost);
   w.pod(c.run.pe_initial);
@@ -151,6 +152,7 @@ Checkpoint decode(std::string_view payload) {
   l.touching = r.vec<std::uint8_t>();
   l.floor_touching = r.vec<std::uint8_t>();
   l.builds = r.pod<std::uint64_t>();
+  l.skin = r.pod<double>();
   c.state.steps = r.pod<std::uint64_t>();
   c.state.history_lost = r.pod<std::uint64_t>();
   c.run.pe_initial = r.pod<double>();

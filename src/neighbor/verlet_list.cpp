@@ -99,14 +99,14 @@ void VerletList::index_rows() {
 
 VerletListState VerletList::save() const {
   return {row_start_, partner_, col_start_, col_entry_, built_at_, shear, floor_shear,
-          touching, floor_touching, builds_};
+          touching, floor_touching, builds_, skin_};
 }
 
 void VerletList::load(VerletListState st) {
   if (st.row_start.empty() || st.partner.size() != st.row_start.back() ||
       st.col_entry.size() != st.partner.size() || st.shear.size() != st.partner.size() ||
       st.touching.size() != st.partner.size() || st.floor_shear.size() != st.floor_touching.size() ||
-      st.col_start.size() != st.row_start.size()) {
+      st.col_start.size() != st.row_start.size() || !(st.skin > 0.0)) {
     throw std::invalid_argument("inconsistent neighbour list in checkpoint");
   }
   row_start_ = std::move(st.row_start);
@@ -119,6 +119,7 @@ void VerletList::load(VerletListState st) {
   touching = std::move(st.touching);
   floor_touching = std::move(st.floor_touching);
   builds_ = st.builds;
+  skin_ = st.skin;
   index_rows();
 }
 

@@ -25,6 +25,7 @@ struct VerletListState {
   std::vector<Vec3> built_at, shear, floor_shear;
   std::vector<std::uint8_t> touching, floor_touching;
   std::uint64_t builds = 0;
+  double skin = 0.0;  // m, the skin of this list (it may change at each rebuild)
 };
 
 struct RebuildStats {
@@ -79,6 +80,8 @@ class VerletList {
   void load(VerletListState state);
 
   [[nodiscard]] double skin() const { return skin_; }
+  // The skin of the next rebuild (and of the list from then on).
+  void set_skin(double skin) { skin_ = skin; }
   [[nodiscard]] double reach() const { return reach_; }
   [[nodiscard]] std::size_t builds() const { return builds_; }
 
