@@ -17,7 +17,7 @@ cols = [("dilute", 1), ("dilute", 2), ("dense", 1), ("dense", 2)]
 for c in codes:
     print("| " + c + " | " + " | ".join(
         f"{rows[(c, p, n)]:.3g}" if (c, p, n) in rows else "-" for p, n in cols) + " |")
-for ours in ("finepack", "finepack-skin0.05"):
+for ours in ("finepack", "finepack-skin0.2"):
     for peer in ("liggghts", "lammps"):
         if any((peer, p, n) in rows for p, n in cols) and any((ours, p, n) in rows for p, n in cols):
             print(f"| {ours} / {peer} | " + " | ".join(
@@ -26,4 +26,9 @@ for ours in ("finepack", "finepack-skin0.05"):
 if all(("finepack-vdw", p, n) in rows for p, n in cols):
     print("| vdW cost (finepack / finepack-vdw) | " + " | ".join(
         f"{rows[('finepack', p, n)] / rows[('finepack-vdw', p, n)]:.2f}" for p, n in cols) + " |")
-print("\nparticle-steps per second (median of the repeats); columns: phase, threads or MPI ranks")
+if all((c, p, n) in rows for c in ("finepack", "finepack-vdw") for p, n in cols):
+    print("\n4. two threads / one thread (settled bed): "
+          f"finepack {rows[('finepack', 'dense', 2)] / rows[('finepack', 'dense', 1)]:.2f}x, "
+          f"vdW on {rows[('finepack-vdw', 'dense', 2)] / rows[('finepack-vdw', 'dense', 1)]:.2f}x")
+print("\nparticle-steps per second (median of the repeats); columns: phase, threads or MPI ranks;")
+print("finepack: its default automatic skin (at most the peers' 0.2 d); finepack-skin0.2: the peers' fixed skin")

@@ -8,7 +8,7 @@
 # Usage: bench/peer_bench.sh [REPEATS] [--no-peers]
 #   PEERS_DIR  the peers' folder (default: ../shared/peers beside the repo)
 # Also runs finepack's full model (vdW on) on both states for target 3, and
-# finepack with a thinner skin (a numerical setting, not physics).
+# finepack with the peers' fixed skin (a numerical setting, not physics).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 repeats=${1:-3}
@@ -48,9 +48,9 @@ for phase in dilute dense; do
   for t in 1 2; do
     finepack_case finepack "$phase" "$t"
     finepack_case finepack-vdw "$phase" "$t" --set forces.vdw=true
-    # The same physics with a thinner Verlet skin (0.05 d instead of the
-    # peers' 0.2 d): fewer list entries, more frequent rebuilds.
-    finepack_case finepack-skin0.05 "$phase" "$t" --set neighbor.skin=0.05
+    # The peers' own numerical setting: a fixed skin of 0.2 d (finepack's
+    # default chooses its skin at each rebuild, at most 0.2 d; same forces).
+    finepack_case finepack-skin0.2 "$phase" "$t" --set neighbor.auto_skin=false
   done
 done
 

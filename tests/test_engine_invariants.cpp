@@ -136,8 +136,8 @@ TEST(EngineInvariants, DampingAndFrictionOnlyRemoveEnergy) {
 }
 
 TEST(EngineInvariants, BitIdenticalForOneAndTwoThreads) {
-  // 1, 2 and 3 threads (3 on two cores: an uneven split of the 6 blocks of
-  // 128 rows of a 10 x 10 x 7 gas) must give the same bits.
+  // 1, 2 and 3 threads (3 on two cores: an uneven split of the 4 blocks of
+  // 256 rows of a 10 x 10 x 9 gas) must give the same bits.
   ForceSettings f = paper_forces(5e-8);
   f.laws.gravity = false;
   const int saved = omp_get_max_threads();
@@ -145,7 +145,7 @@ TEST(EngineInvariants, BitIdenticalForOneAndTwoThreads) {
   for (int threads : {1, 2, 3}) {
     omp_set_num_threads(threads);
     const double spacing = 52e-6;
-    Simulation sim(random_gas(10, 10, 7, spacing, 24e-6, 25.9e-6, 0.3, 7),
+    Simulation sim(random_gas(10, 10, 9, spacing, 24e-6, 25.9e-6, 0.3, 7),
                    periodic_box(10 * spacing, 10 * spacing, false), f, {});
     for (int s = 0; s < 2000; ++s) sim.step();
     std::vector<Vec3> x(sim.particles().size()), w(sim.particles().size());

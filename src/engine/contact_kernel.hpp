@@ -18,6 +18,10 @@
 namespace finepack {
 
 // Inputs and outputs of one block of pairs, structure of arrays.
+// Pairs are padded to a multiple of this (a whole number of SIMD vectors,
+// up to 8 doubles).
+inline constexpr std::size_t kKernelPad = 8;
+
 struct PackedPairs {
   // In: separation x_i - x_j (minimum image), radii, v_i - v_j,
   // R_i w_i + R_j w_j, and the stored tangential displacement.
@@ -38,6 +42,20 @@ struct PackedPairs {
     touching.resize(pairs);
     entry.resize(pairs);
     owner.resize(pairs);
+  }
+
+  // Fills the slots from `pairs` up to the next multiple of kKernelPad with
+  // unit spheres 10 m apart: finite through the kernel, not touching, not in
+  // any vdW range, so they add nothing to the counts. Returns the padded
+  // count; the caller reads back only the first `pairs` results.
+  std::size_t pad(std::size_t pairs) {
+    const std::size_t padded = (pairs + kKernelPad - 1) / kKernelPad * kKernelPad;
+    for (std::size_t a = pairs; a < padded; ++a) {
+      dx[a] = 10.0, dy[a] = 0.0, dz[a] = 0.0;
+      ri[a] = rj[a] = 1.0;
+      dvx[a] = dvy[a] = dvz[a] = cwx[a] = cwy[a] = cwz[a] = sx[a] = sy[a] = sz[a] = 0.0;
+    }
+    return padded;
   }
 };
 

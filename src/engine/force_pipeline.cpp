@@ -26,7 +26,9 @@
 namespace finepack {
 namespace {
 
-constexpr std::size_t kBlockRows = 128;
+// Measured on the peers' settled bed (1 thread): 64 rows -7%, 128 -3.5%,
+// 512 +1% against 256; on 2 threads 512 loses 8% (coarser shares).
+constexpr std::size_t kBlockRows = 256;
 
 std::size_t block_count(std::size_t n) { return (n + kBlockRows - 1) / kBlockRows; }
 
@@ -141,7 +143,7 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
       // contiguous arrays for the kernel.
       const std::uint32_t base = list.row_begin(first);
       PackedPairs& pk = pipe_.packed[static_cast<std::size_t>(omp_get_thread_num())];
-      pk.reserve_for(list.row_begin(last) - base + 1);
+      pk.reserve_for(list.row_begin(last) - base + kKernelPad);
       std::uint32_t pairs = 0;
       const std::uint32_t entries_end = list.row_begin(last);
       {
@@ -198,9 +200,12 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
           sx[a] = shear[k].x, sy[a] = shear[k].y, sz[a] = shear[k].z;
         }
       }
+      // Pad to whole vectors with pairs far apart, so the kernel never runs
+      // its scalar remainder (several times the cost per pair).
+      const std::size_t padded = pk.pad(pairs);
       KernelCounts kc;
-      if (contact_kernel<kVdw, false>(pk, pairs, kc_in, kc) > 0) {
-        contact_kernel<kVdw, true>(pk, pairs, kc_in, kc);
+      if (contact_kernel<kVdw, false>(pk, padded, kc_in, kc) > 0) {
+        contact_kernel<kVdw, true>(pk, padded, kc_in, kc);
       }
       contacts += kc.contacts;
       vdw_pairs += kc.vdw_pairs;
