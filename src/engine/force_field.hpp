@@ -95,6 +95,7 @@ class ForceField {
     std::vector<std::uint32_t> slot_of_entry;  // list entry -> its result
     std::vector<Vec3> roll_torque;  // relative rolling: on i -R_i q, on j +R_j q
     BlockShares pair_shares, gather_shares;  // the threads' runs of blocks
+    std::vector<std::uint8_t> mostly_in_range;  // per block, last step: pack in one pass
     // Per particle, dt/2 over mass and over moment of inertia, for the
     // kicks: computed when the list is rebuilt (particles re-order only
     // then) instead of two divisions per kick. Same values, same results.

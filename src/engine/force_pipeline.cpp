@@ -41,6 +41,86 @@ inline double nearest_image_select(double d, double l) {
   return d;
 }
 
+// What find_and_pack reads and writes besides the packed arrays.
+struct EntryArrays {
+  const std::uint32_t* row_of;   // per entry, its row i
+  const std::uint32_t* partner;  // per entry, its partner j
+  const Vec3 *x, *v, *w;
+  const double* radius;
+  double lx, ly, reach;
+  Vec3* shear;            // per entry: forgotten when a pair leaves range
+  std::uint8_t* touching;
+  std::uint32_t* slot;    // per entry: its result, or zero_slot
+  std::uint32_t zero_slot;
+};
+
+// The pairs in range among entries [base, end) into `pk`, in entry order;
+// returns their number. Every entry is written at the next position, which
+// advances only for those in range (no branch), so one out of range is
+// overwritten by the next. kPackAll also packs each entry's motion and
+// history in that pass (one pass; worth it when most are in range);
+// otherwise a second pass packs them for the pairs found.
+template <bool kPackAll>
+std::uint32_t find_and_pack(const EntryArrays& e, std::uint32_t base, std::uint32_t end, PackedPairs& pk) {
+  // Raw pointers: the byte store to `touching` may alias anything, and
+  // would otherwise make the compiler reload every vector's data pointer.
+  std::uint32_t* const entry_out = pk.entry.data();
+  std::uint32_t* const owner_out = pk.owner.data();
+  double* const dx_out = pk.dx.data();
+  double* const dy_out = pk.dy.data();
+  double* const dz_out = pk.dz.data();
+  double* const ri_out = pk.ri.data();
+  double* const rj_out = pk.rj.data();
+  double* const dvx = pk.dvx.data();
+  double* const dvy = pk.dvy.data();
+  double* const dvz = pk.dvz.data();
+  double* const cwx = pk.cwx.data();
+  double* const cwy = pk.cwy.data();
+  double* const cwz = pk.cwz.data();
+  double* const sx = pk.sx.data();
+  double* const sy = pk.sy.data();
+  double* const sz = pk.sz.data();
+  const Vec3* const x = e.x;
+  const Vec3* const v = e.v;
+  const Vec3* const w = e.w;
+  const double* const radius = e.radius;
+  auto pack_motion = [&](std::uint32_t a, std::uint32_t k, std::uint32_t i, std::uint32_t j) {
+    const double ri = radius[i], rj = radius[j];
+    ri_out[a] = ri, rj_out[a] = rj;
+    dvx[a] = v[i].x - v[j].x, dvy[a] = v[i].y - v[j].y, dvz[a] = v[i].z - v[j].z;
+    cwx[a] = ri * w[i].x + rj * w[j].x;
+    cwy[a] = ri * w[i].y + rj * w[j].y;
+    cwz[a] = ri * w[i].z + rj * w[j].z;
+    sx[a] = e.shear[k].x, sy[a] = e.shear[k].y, sz[a] = e.shear[k].z;
+  };
+  std::uint32_t pairs = 0;
+  for (std::uint32_t k = base; k < end; ++k) {  // one loop: no row ends to mispredict
+    const std::uint32_t i = e.row_of[k], j = e.partner[k];
+    const double dx = nearest_image_select(x[i].x - x[j].x, e.lx);
+    const double dy = nearest_image_select(x[i].y - x[j].y, e.ly);
+    const double dz = x[i].z - x[j].z;
+    const double cut = radius[i] + radius[j] + e.reach;
+    const bool in_range = dx * dx + dy * dy + dz * dz < cut * cut;
+    entry_out[pairs] = k;
+    owner_out[pairs] = i;
+    dx_out[pairs] = dx, dy_out[pairs] = dy, dz_out[pairs] = dz;
+    if constexpr (kPackAll) pack_motion(pairs, k, i, j);
+    // Arithmetic, not ?:, so the compiler cannot make it a branch (which
+    // mispredicts when many entries are out of range).
+    const std::uint32_t in = static_cast<std::uint32_t>(in_range);
+    e.slot[k] = e.zero_slot - in * (e.zero_slot - (base + pairs));
+    if (e.touching[k] > in) {  // touched last step, out of range now: forget the history
+      e.touching[k] = 0;
+      e.shear[k] = Vec3{};
+    }
+    pairs += in;
+  }
+  if constexpr (!kPackAll) {
+    for (std::uint32_t a = 0; a < pairs; ++a) pack_motion(a, entry_out[a], owner_out[a], e.partner[entry_out[a]]);
+  }
+  return pairs;
+}
+
 }  // namespace
 
 void ForceField::size_pipeline(std::size_t pairs) {
@@ -108,6 +188,8 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
   Vec3* const shear = list.shear.data();
   std::uint8_t* const touching = list.touching.data();
 
+  const EntryArrays entries{row_of, partner, x, v, w, radius, lx, ly, reach, shear, touching, slot, zero_slot};
+  pipe_.mostly_in_range.resize(blocks, 1);
   ForceStats total;
   bool moved = false;
   const Vec3* const built_at = list.built_at().data();
@@ -137,69 +219,18 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
       const double started = omp_get_wtime();
       const std::size_t first = b * kBlockRows;
       const std::size_t last = std::min(n, first + kBlockRows);
-      // Find the pairs in range: every entry is written, the position
-      // advances only for those in range (no branch); entries out of range
-      // point at the zero result. Then pack the pairs in range into
-      // contiguous arrays for the kernel.
+      // Find the pairs in range and pack them for the kernel. Where most
+      // entries were in range last step (a bed at a thin skin), in one pass
+      // that packs every entry; otherwise (a dilute fall) a second pass
+      // packs only the pairs found. Both give the same packed arrays.
       const std::uint32_t base = list.row_begin(first);
-      PackedPairs& pk = pipe_.packed[static_cast<std::size_t>(omp_get_thread_num())];
-      pk.reserve_for(list.row_begin(last) - base + kKernelPad);
-      std::uint32_t pairs = 0;
       const std::uint32_t entries_end = list.row_begin(last);
-      {
-        // Raw pointers: the byte store to `touching` may alias anything, and
-        // would otherwise make the compiler reload every vector's data pointer.
-        std::uint32_t* const entry_out = pk.entry.data();
-        std::uint32_t* const owner_out = pk.owner.data();
-        double* const dx_out = pk.dx.data();
-        double* const dy_out = pk.dy.data();
-        double* const dz_out = pk.dz.data();
-        for (std::uint32_t k = base; k < entries_end; ++k) {  // one loop: no row ends to mispredict
-          const std::uint32_t i = row_of[k], j = partner[k];
-          const double dx = nearest_image_select(x[i].x - x[j].x, lx);
-          const double dy = nearest_image_select(x[i].y - x[j].y, ly);
-          const double dz = x[i].z - x[j].z;
-          const double cut = radius[i] + radius[j] + reach;
-          const bool in_range = dx * dx + dy * dy + dz * dz < cut * cut;
-          entry_out[pairs] = k;
-          owner_out[pairs] = i;
-          dx_out[pairs] = dx, dy_out[pairs] = dy, dz_out[pairs] = dz;
-          // Arithmetic, not ?:, so the compiler cannot make it a branch
-          // (which mispredicts on the ~half of a bed's entries out of range).
-          const std::uint32_t in = static_cast<std::uint32_t>(in_range);
-          slot[k] = zero_slot - in * (zero_slot - (base + pairs));
-          if (touching[k] > in) {  // touched last step, out of range now: forget the history
-            touching[k] = 0;
-            shear[k] = Vec3{};
-          }
-          pairs += in;
-        }
-      }
-      {
-        const std::uint32_t* const entry_in = pk.entry.data();
-        const std::uint32_t* const owner_in = pk.owner.data();
-        double* const ri_out = pk.ri.data();
-        double* const rj_out = pk.rj.data();
-        double* const dvx = pk.dvx.data();
-        double* const dvy = pk.dvy.data();
-        double* const dvz = pk.dvz.data();
-        double* const cwx = pk.cwx.data();
-        double* const cwy = pk.cwy.data();
-        double* const cwz = pk.cwz.data();
-        double* const sx = pk.sx.data();
-        double* const sy = pk.sy.data();
-        double* const sz = pk.sz.data();
-        for (std::uint32_t a = 0; a < pairs; ++a) {
-          const std::uint32_t k = entry_in[a], i = owner_in[a], j = partner[k];
-          const double ri = radius[i], rj = radius[j];
-          ri_out[a] = ri, rj_out[a] = rj;
-          dvx[a] = v[i].x - v[j].x, dvy[a] = v[i].y - v[j].y, dvz[a] = v[i].z - v[j].z;
-          cwx[a] = ri * w[i].x + rj * w[j].x;
-          cwy[a] = ri * w[i].y + rj * w[j].y;
-          cwz[a] = ri * w[i].z + rj * w[j].z;
-          sx[a] = shear[k].x, sy[a] = shear[k].y, sz[a] = shear[k].z;
-        }
-      }
+      PackedPairs& pk = pipe_.packed[static_cast<std::size_t>(omp_get_thread_num())];
+      pk.reserve_for(entries_end - base + kKernelPad);
+      const std::uint32_t pairs = pipe_.mostly_in_range[b]
+                                      ? find_and_pack<true>(entries, base, entries_end, pk)
+                                      : find_and_pack<false>(entries, base, entries_end, pk);
+      pipe_.mostly_in_range[b] = pairs > 0.7 * (entries_end - base);
       // Pad to whole vectors with pairs far apart, so the kernel never runs
       // its scalar remainder (several times the cost per pair).
       const std::size_t padded = pk.pad(pairs);
