@@ -13,10 +13,15 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 repeats=${1:-3}
 peers=${PEERS_DIR:-"$here/../shared/peers"}
-bin="$here/build/finepack"
-[ -x "$bin" ] || "$here/scripts/setup.sh" "$here/build"
+built="$here/build/finepack"
+[ -x "$built" ] || "$here/scripts/setup.sh" "$here/build"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+# Run a fresh copy: on this VM a binary just written by the linker has run,
+# reproducibly, 17% slower than a byte-identical copy of itself
+# (docs/PERFORMANCE.md); a copy written with cp has always run at full speed.
+bin="$work/finepack"
+cp "$built" "$bin"
 box=$(/usr/bin/python3 "$here/bench/lammps_data_to_csv.py" "$peers/mono50_settled.data" "$work/settled.csv")
 read -r lx ly <<<"$box"
 results="$here/bench/results.txt"

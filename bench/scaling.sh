@@ -15,12 +15,14 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 peers=${PEERS_DIR:-"$here/../shared/peers"}
-bin="$here/build/finepack"
-[ -x "$bin" ] || "$here/scripts/setup.sh" "$here/build"
+built="$here/build/finepack"
+[ -x "$built" ] || "$here/scripts/setup.sh" "$here/build"
 tiles=("$@")
 [ ${#tiles[@]} -gt 0 ] || tiles=(1 2 4 8 15)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
+bin="$work/finepack"  # a fresh copy, as in peer_bench.sh (docs/PERFORMANCE.md)
+cp "$built" "$bin"
 py=/usr/bin/python3
 read -r lx ly <<<"$($py "$here/bench/lammps_data_to_csv.py" "$peers/mono50_settled.data" "$work/bed1.csv")"
 out="$here/bench/scaling.csv"
