@@ -335,8 +335,13 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
         }
         Vec3 vj = v[j], wj = w[j];
         if (rolling_abs) t += laws::rolling_torque(wj, mu_r * r_own * fn, inertia[j], dt);
-        force_out[j] = f;
-        torque_out[j] = t;
+        // Inside a stretch nothing reads the stored force and torque (the
+        // fused kick below takes them from here): store them only where the
+        // stretch ends, for the next stretch's opening kick and the outputs.
+        if (!begin_next) {
+          force_out[j] = f;
+          torque_out[j] = t;
+        }
         vj += f * kick_v[j];
         wj += t * kick_w[j];
         if (begin_next) {
