@@ -17,11 +17,11 @@ built="$here/build/finepack"
 [ -x "$built" ] || "$here/scripts/setup.sh" "$here/build"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-# Run a fresh copy: on this VM a binary just written by the linker has run,
-# reproducibly, 17% slower than a byte-identical copy of itself
-# (docs/PERFORMANCE.md); a copy written with cp has always run at full speed.
+# Each timing runs its own fresh copy of the binary: on this VM one file of
+# the binary can run, reproducibly, 17% slower than a byte-identical copy of
+# itself (docs/PERFORMANCE.md), so the median of the repeats is taken over
+# several copies.
 bin="$work/finepack"
-cp "$built" "$bin"
 box=$(/usr/bin/python3 "$here/bench/lammps_data_to_csv.py" "$peers/mono50_settled.data" "$work/settled.csv")
 read -r lx ly <<<"$box"
 results="$here/bench/results.txt"
@@ -40,6 +40,7 @@ finepack_case() {
   fi
   local rates=()
   for _ in $(seq "$repeats"); do
+    rm -f "$bin" && cp "$built" "$bin"
     "$bin" run "$here/bench/peer_physics.toml" --quiet --overwrite --out "$work/run" --threads "$threads" \
       "${extra[@]}" "$@"
     rates+=("$(/usr/bin/python3 -c "import json;print(json.load(open('$work/run/summary.json'))['particle_steps_per_s'])")")

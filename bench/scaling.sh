@@ -21,8 +21,7 @@ tiles=("$@")
 [ ${#tiles[@]} -gt 0 ] || tiles=(1 2 4 8 15)
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
-bin="$work/finepack"  # a fresh copy, as in peer_bench.sh (docs/PERFORMANCE.md)
-cp "$built" "$bin"
+bin="$work/finepack"  # a fresh copy for each run, as in peer_bench.sh (docs/PERFORMANCE.md)
 py=/usr/bin/python3
 read -r lx ly <<<"$($py "$here/bench/lammps_data_to_csv.py" "$peers/mono50_settled.data" "$work/bed1.csv")"
 out="$here/bench/scaling.csv"
@@ -32,6 +31,7 @@ for t in "${tiles[@]}"; do
   n=$(( $(wc -l < "$work/bed.csv") - 1 ))
   steps=$(( 40000000 / n )); [ "$steps" -ge 100 ] || steps=100
   for threads in 1 2; do
+    rm -f "$bin" && cp "$built" "$bin"
     /usr/bin/time -f "%M" -o "$work/rss" "$bin" run "$here/bench/peer_physics.toml" --quiet --overwrite \
       --out "$work/run" --threads "$threads" --set insertion.method='"list"' \
       --set insertion.file="\"$work/bed.csv\"" --set "domain.box=[$bx,$by]" \

@@ -51,8 +51,15 @@ int command_info(const InfoArgs& args) {
              prep.domain.floor ? "at z = 0" : "off");
   print_sizes(prep, c);
   if (c.laws.vdw) {
-    fmt::print("vdW cut-off: {:.4g} m ({}); neighbour skin {:.4g} m\n", prep.forces.material.vdw_cutoff,
-               c.vdw_cutoff ? "set" : "auto: force below 1e-3 of the smallest weight", prep.neighbor.skin.max_skin);
+    fmt::print("vdW cut-off: {:.4g} m ({})\n", prep.forces.material.vdw_cutoff,
+               c.vdw_cutoff ? "set" : "auto: force below 1e-3 of the smallest weight");
+  }
+  const SkinPolicy& skin = prep.neighbor.skin;
+  if (skin.automatic) {
+    fmt::print("neighbour skin: automatic, {:.4g} to {:.4g} m, chosen at each rebuild from the fastest particle\n",
+               skin.min_skin, skin.max_skin);
+  } else {
+    fmt::print("neighbour skin: {:.4g} m\n", skin.max_skin);
   }
   fmt::print("time step:\n{}\n", prep.time_step.explanation);
   const double dt = prep.forces.dt;
