@@ -11,7 +11,9 @@
 //      at the pair's packed position; entries out of range point at a zero.
 //   3. Per particle, a gather adds gravity and the floor, its own pairs, the
 //      pairs where it is the partner (through the list's transposed index)
-//      and rolling friction, then applies the closing half kick.
+//      and rolling friction, then applies the closing half kick and, inside
+//      a stretch of fused steps (Simulation::advance), the next step's
+//      opening half kick and drift.
 #include <algorithm>
 #include <cmath>
 
@@ -26,8 +28,10 @@
 namespace finepack {
 namespace {
 
-// Measured on the peers' settled bed (1 thread): 64 rows -7%, 128 -3.5%,
-// 512 +1% against 256; on 2 threads 512 loses 8% (coarser shares).
+// Measured on the peers' settled bed against 256 rows: 128 rows -3% on 1
+// thread, the same on 2; 512 rows +1% on 1 thread, -8% on 2 (coarser
+// shares). Fewer rows cost more per row (6.7e6 and 7.4e6 particle-steps/s
+// at 32 and 64 rows against 8.0e6 at 128, before the kernel padding).
 constexpr std::size_t kBlockRows = 256;
 
 std::size_t block_count(std::size_t n) { return (n + kBlockRows - 1) / kBlockRows; }
