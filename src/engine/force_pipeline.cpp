@@ -196,6 +196,8 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
   pipe_.mostly_in_range.resize(blocks, 1);
   ForceStats total;
   bool moved = false;
+  // Read once the pair phase has its largest overlap (after the barrier).
+  const auto may_begin_next = [&] { return next.begin && total.max_overlap_ratio <= next.overlap_limit; };
   const Vec3* const built_at = list.built_at().data();
   const double move_limit2 = list.move_limit2();
   if (pipe_.kick_for_build != list.builds() || pipe_.kick_v.size() != n) {
@@ -276,7 +278,7 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
 #pragma omp critical(finepack_force_stats)
     total.max_overlap_ratio = std::max(total.max_overlap_ratio, max_overlap_ratio);
 #pragma omp barrier
-    const bool begin_next = next.begin && total.max_overlap_ratio <= next.overlap_limit;
+    const bool begin_next = may_begin_next();
     // Raw pointers and local copies: the byte stores to floor_touching may
     // alias anything, and would otherwise make the compiler reload every
     // vector's data pointer and every setting after each of them.
@@ -372,7 +374,7 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
     }
   }
 
-  if (end) *end = {next.begin && total.max_overlap_ratio <= next.overlap_limit, moved};
+  if (end) *end = {may_begin_next(), moved};
   return total;
 }
 
