@@ -6,8 +6,11 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <random>
 #include <string>
 
+#include "engine/contact_kernel.hpp"
 #include "engine_fixtures.hpp"
 #include "integrate/velocity_verlet.hpp"
 
@@ -113,6 +116,68 @@ INSTANTIATE_TEST_SUITE_P(
                       Variant{"no_tangential", true, RollingMode::kAbsolute, false, true},
                       Variant{"no_damping", false, RollingMode::kAbsolute, true, false}),
     [](const ::testing::TestParamInfo<Variant>& info) { return info.param.name; });
+
+// The kernel as the pipeline calls it on one block: the series pass, then
+// the exact pass if any pair's tilt reached kTiltSeries.
+void run_block(PackedPairs& pk, std::size_t pairs, const KernelConstants& c) {
+  const std::size_t padded = pk.pad(pairs);
+  KernelCounts counts;
+  if (contact_kernel<true, false>(pk, padded, c, counts) > 0) contact_kernel<true, true>(pk, padded, c, counts);
+}
+
+// A touching pair of 25 um spheres with history of tilt c (the squared
+// sine of the angle between the history and the tangent plane).
+void put_pair(PackedPairs& pk, std::size_t a, double c, std::mt19937_64& rng) {
+  std::uniform_real_distribution<double> u(-1.0, 1.0);
+  Vec3 n{u(rng), u(rng), u(rng)};
+  n = n / norm(n);
+  Vec3 t = cross(n, Vec3{u(rng), u(rng), u(rng)});
+  t = t / norm(t);
+  const double r = 50e-6 * (1.0 - 1e-4 * (1.5 + u(rng)));
+  pk.dx[a] = r * n.x, pk.dy[a] = r * n.y, pk.dz[a] = r * n.z;
+  pk.ri[a] = pk.rj[a] = 25e-6;
+  pk.dvx[a] = 1e-3 * u(rng), pk.dvy[a] = 1e-3 * u(rng), pk.dvz[a] = 1e-3 * u(rng);
+  pk.cwx[a] = 1e-3 * u(rng), pk.cwy[a] = 1e-3 * u(rng), pk.cwz[a] = 1e-3 * u(rng);
+  const double len = 1e-9;
+  const Vec3 s = len * (std::sqrt(1.0 - c) * t + std::sqrt(c) * n);
+  pk.sx[a] = s.x, pk.sy[a] = s.y, pk.sz[a] = s.z;
+}
+
+TEST(ContactKernel, APairsResultDoesNotDependOnTheOtherPairsOfItsBlock) {
+  // Threads' runs of rows are cut wherever the timings say, so a pair must
+  // get the same bits whether or not a steeply tilted pair shares its block
+  // (which makes the kernel run its exact pass).
+  ForceSettings f = testing::paper_forces(5e-8);
+  const MaterialParams& m = f.material;
+  const KernelConstants c{m.contact_modulus(), m.damping, m.slip_ratio(), m.friction, true, f.dt,
+                          4e-7, m.min_separation, m.hamaker / 6.0 * 64.0};
+  constexpr std::size_t kGentle = 15;
+  std::mt19937_64 rng(5);
+  PackedPairs alone, beside_steep;
+  alone.reserve_for(kGentle + kKernelPad);
+  beside_steep.reserve_for(kGentle + 1 + kKernelPad);
+  put_pair(beside_steep, 0, 0.3, rng);  // steep: the exact pass runs
+  std::uniform_real_distribution<double> tilt(0.2 * kTiltSeries, 0.95 * kTiltSeries);
+  for (std::size_t a = 0; a < kGentle; ++a) {
+    std::mt19937_64 pair_rng(100 + a);
+    const double c_gentle = tilt(rng);
+    put_pair(alone, a, c_gentle, pair_rng);
+    pair_rng.seed(100 + a);
+    put_pair(beside_steep, a + 1, c_gentle, pair_rng);
+  }
+  run_block(alone, kGentle, c);
+  run_block(beside_steep, kGentle + 1, c);
+  for (std::size_t a = 0; a < kGentle; ++a) {
+    const std::size_t b = a + 1;
+    EXPECT_EQ(alone.fx[a], beside_steep.fx[b]) << "pair " << a;
+    EXPECT_EQ(alone.fy[a], beside_steep.fy[b]) << "pair " << a;
+    EXPECT_EQ(alone.fz[a], beside_steep.fz[b]) << "pair " << a;
+    EXPECT_EQ(alone.ax[a], beside_steep.ax[b]) << "pair " << a;
+    EXPECT_EQ(alone.ex[a], beside_steep.ex[b]) << "pair " << a;
+    EXPECT_EQ(alone.ey[a], beside_steep.ey[b]) << "pair " << a;
+    EXPECT_EQ(alone.ez[a], beside_steep.ez[b]) << "pair " << a;
+  }
+}
 
 }  // namespace
 }  // namespace finepack

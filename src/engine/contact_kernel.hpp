@@ -79,9 +79,10 @@ struct KernelCounts {
 // Largest c (see the kernel) for which the rotation uses its series.
 inline constexpr double kTiltSeries = 1e-4;
 
-// Returns the number of pairs whose tilt exceeded kTiltSeries (always 0 with
-// kExactTilt); the caller then runs the block again with kExactTilt and only
-// that run's outputs and counts are kept.
+// Returns the number of pairs whose tilt reached kTiltSeries (always 0 with
+// kExactTilt); the caller then runs the block again with kExactTilt, which
+// gives those pairs the exact form and the others the same series, and keeps
+// only that run's outputs and counts.
 template <bool kVdw, bool kExactTilt>
 inline std::size_t contact_kernel(PackedPairs& b, std::size_t count, const KernelConstants& c,
                                   KernelCounts& counts) {
@@ -155,13 +156,17 @@ inline std::size_t contact_kernel(PackedPairs& b, std::size_t count, const Kerne
     // (c ~ (v_t dt / R)^2: about 1e-11 in a packing, 1e-7 in a 0.1 m/s
     // impact). Below kTiltSeries the series to c^3 is exact to rounding
     // (error 35/128 c^4 < 3e-17); a block with a steeper tilt is run again
-    // with the exact form.
+    // with the exact form for those pairs. Which form a pair gets depends on
+    // its own c only, never on the other pairs of its block, so results do
+    // not depend on how rows are cut into blocks or between threads.
     const double c_tilt = sn * sn * r * touch * inv_all;  // sn^2 / |xi_old|^2
+    const double series = 1.0 + c_tilt * (0.5 + c_tilt * (0.375 + c_tilt * 0.3125));
     double keep;
     if constexpr (kExactTilt) {
-      keep = old2 > 0.0 && c_tilt < 1.0 ? 1.0 / std::sqrt(c_tilt < 1.0 ? 1.0 - c_tilt : 1.0) : 0.0;
+      const double exact = c_tilt < 1.0 ? 1.0 / std::sqrt(c_tilt < 1.0 ? 1.0 - c_tilt : 1.0) : 0.0;
+      keep = old2 > 0.0 ? (c_tilt < kTiltSeries ? series : exact) : 0.0;
     } else {
-      keep = old2 > 0.0 ? 1.0 + c_tilt * (0.5 + c_tilt * (0.375 + c_tilt * 0.3125)) : 0.0;
+      keep = old2 > 0.0 ? series : 0.0;
       steep += c_tilt >= kTiltSeries ? 1 : 0;
     }
     double ex = tx * keep + (ux - vn * nx) * dt;

@@ -8,7 +8,7 @@
 #include <vector>
 
 #include "boundary/domain.hpp"
-#include "engine/block_shares.hpp"
+#include "engine/row_shares.hpp"
 #include "engine/contact_kernel.hpp"
 #include "laws/material.hpp"
 #include "neighbor/verlet_list.hpp"
@@ -94,8 +94,9 @@ class ForceField {
     std::vector<Result> result;                // per pair in range, then a zero
     std::vector<std::uint32_t> slot_of_entry;  // list entry -> its result
     std::vector<Vec3> roll_torque;  // relative rolling: on i -R_i q, on j +R_j q
-    BlockShares pair_shares, gather_shares;  // the threads' runs of blocks
-    std::vector<std::uint8_t> mostly_in_range;  // per block, last step: pack in one pass
+    RowShares pair_shares, gather_shares;  // the threads' runs of rows
+    // Per thread, per block of its run, last step: pack in one pass.
+    std::vector<std::vector<std::uint8_t>> mostly_in_range;
     // Per particle, dt/2 over mass and over moment of inertia, for the
     // kicks: computed when the list is rebuilt (particles re-order only
     // then) instead of two divisions per kick. Same values, same results.

@@ -1,9 +1,10 @@
 // The stepping force evaluation, ForceField::compute_and_kick: the physics of
 // the per-pair reference in force_field.cpp, arranged for speed.
 //
-//   1. Rows (particles) are cut into fixed blocks of kBlockRows. Blocks do not
-//      depend on the thread count, so every sum has one order and results are
-//      bit-identical for any number of threads.
+//   1. Each thread takes a run of rows (particles), cut into blocks of at most
+//      kBlockRows. No result depends on where runs or blocks are cut (every
+//      sum has one order, each pair's arithmetic is its own), so results are
+//      bit-identical for any number of threads and the runs follow timings.
 //   2. Per block, the inputs of the list entries whose pair is in range
 //      (touching or inside the vdW cut-off) are packed into contiguous arrays,
 //      and a branch-free kernel (contact_kernel.hpp) computes each pair's
@@ -33,8 +34,6 @@ namespace {
 // shares). Fewer rows cost more per row (6.7e6 and 7.4e6 particle-steps/s
 // at 32 and 64 rows against 8.0e6 at 128, before the kernel padding).
 constexpr std::size_t kBlockRows = 256;
-
-std::size_t block_count(std::size_t n) { return (n + kBlockRows - 1) / kBlockRows; }
 
 // Minimum image for positions inside the box (|d| < L) with two selects:
 // equal, bit for bit, to Domain::minimum_image on such separations.
@@ -155,7 +154,6 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
                                 StepEnd* end) {
   const std::size_t n = p.size();
   size_pipeline(list.pair_count());
-  const std::size_t blocks = block_count(n);
 
   const MaterialParams& m = s_.material;
   const LawSwitches& laws = s_.laws;
@@ -193,7 +191,8 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
   std::uint8_t* const touching = list.touching.data();
 
   const EntryArrays entries{row_of, partner, x, v, w, radius, lx, ly, reach, shear, touching, slot, zero_slot};
-  pipe_.mostly_in_range.resize(blocks, 1);
+  const int planned_threads = omp_get_max_threads();
+  pipe_.mostly_in_range.resize(static_cast<std::size_t>(planned_threads));
   ForceStats total;
   bool moved = false;
   // Read once the pair phase has its largest overlap (after the barrier).
@@ -211,32 +210,37 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
   }
   const double* const kick_v = pipe_.kick_v.data();
   const double* const kick_w = pipe_.kick_w.data();
-  BlockShares& pair_shares = pipe_.pair_shares;
-  BlockShares& gather_shares = pipe_.gather_shares;
-  pair_shares.prepare(blocks);
-  gather_shares.prepare(blocks);
+  RowShares& pair_shares = pipe_.pair_shares;
+  RowShares& gather_shares = pipe_.gather_shares;
+  pair_shares.prepare(n, planned_threads);
+  gather_shares.prepare(n, planned_threads);
 
 #pragma omp parallel reduction(|| : moved)
   {
     const int thread = omp_get_thread_num(), threads = omp_get_num_threads();
     std::size_t contacts = 0, floor_contacts = 0, vdw_pairs = 0, clamped = 0, sliding = 0;
     double max_overlap_ratio = 0.0;
-    for (std::size_t b = pair_shares.start(thread, threads); b < pair_shares.start(thread + 1, threads); ++b) {
-      const double started = omp_get_wtime();
-      const std::size_t first = b * kBlockRows;
-      const std::size_t last = std::min(n, first + kBlockRows);
+    const double pairs_started = omp_get_wtime();
+    const std::size_t pair_rows_end = pair_shares.begin(thread + 1, threads);
+    std::vector<std::uint8_t> no_memo;  // a thread beyond those planned (never in practice)
+    std::vector<std::uint8_t>& mostly_in_range =
+        thread < planned_threads ? pipe_.mostly_in_range[static_cast<std::size_t>(thread)] : no_memo;
+    std::size_t b = 0;  // block of this thread's run
+    for (std::size_t first = pair_shares.begin(thread, threads); first < pair_rows_end;
+         first += kBlockRows, ++b) {
+      const std::size_t last = std::min(pair_rows_end, first + kBlockRows);
+      if (mostly_in_range.size() <= b) mostly_in_range.resize(b + 1, 1);
       // Find the pairs in range and pack them for the kernel. Where most
       // entries were in range last step (a bed at a thin skin), in one pass
       // that packs every entry; otherwise (a dilute fall) a second pass
       // packs only the pairs found. Both give the same packed arrays.
       const std::uint32_t base = list.row_begin(first);
       const std::uint32_t entries_end = list.row_begin(last);
-      PackedPairs& pk = pipe_.packed[static_cast<std::size_t>(omp_get_thread_num())];
+      PackedPairs& pk = pipe_.packed[static_cast<std::size_t>(thread)];
       pk.reserve_for(entries_end - base + kKernelPad);
-      const std::uint32_t pairs = pipe_.mostly_in_range[b]
-                                      ? find_and_pack<true>(entries, base, entries_end, pk)
-                                      : find_and_pack<false>(entries, base, entries_end, pk);
-      pipe_.mostly_in_range[b] = pairs > 0.7 * (entries_end - base);
+      const std::uint32_t pairs = mostly_in_range[b] ? find_and_pack<true>(entries, base, entries_end, pk)
+                                                     : find_and_pack<false>(entries, base, entries_end, pk);
+      mostly_in_range[b] = pairs > 0.7 * (entries_end - base);
       // Pad to whole vectors with pairs far apart, so the kernel never runs
       // its scalar remainder (several times the cost per pair).
       const std::size_t padded = pk.pad(pairs);
@@ -272,8 +276,8 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
           if (gap < 0.0) max_overlap_ratio = std::max(max_overlap_ratio, -gap / radius[i]);
         }
       }
-      pair_shares.record(b, omp_get_wtime() - started);
     }
+    pair_shares.record(thread, omp_get_wtime() - pairs_started);
 
 #pragma omp critical(finepack_force_stats)
     total.max_overlap_ratio = std::max(total.max_overlap_ratio, max_overlap_ratio);
@@ -302,11 +306,10 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
     // it is the partner, rolling friction (MODEL.md section 5), the closing
     // half kick; then, if asked, the next step's opening half kick and
     // drift, while the particle is at hand: one sweep over the particles.
-    for (std::size_t b = gather_shares.start(thread, threads); b < gather_shares.start(thread + 1, threads);
-         ++b) {
-      const double started = omp_get_wtime();
-      const std::size_t first = b * kBlockRows;
-      const std::size_t last = std::min(n, first + kBlockRows);
+    const double gather_started = omp_get_wtime();
+    {
+      const std::size_t first = gather_shares.begin(thread, threads);
+      const std::size_t last = gather_shares.begin(thread + 1, threads);
       for (std::size_t j = first; j < last; ++j) {
         Vec3 f{0.0, 0.0, -mass[j] * g};
         Vec3 t{};
@@ -360,8 +363,8 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
         velocity_out[j] = vj;
         omega_out[j] = wj;
       }
-      gather_shares.record(b, omp_get_wtime() - started);
     }
+    gather_shares.record(thread, omp_get_wtime() - gather_started);
 
     // Integer sums and a max: the same whatever the order.
 #pragma omp critical(finepack_force_stats)
