@@ -7,11 +7,11 @@
 #include <cmath>
 #include <fstream>
 #include <iterator>
-#include <sstream>
 #include <unordered_map>
 #include <vector>
 
 #include "insertion/overlap_check.hpp"
+#include "io/atomic_file.hpp"
 
 namespace finepack {
 namespace {
@@ -102,22 +102,21 @@ class Parser {
   std::string source_;
 };
 
-void check_overlaps(const Parser& parser, const Particles& p, const std::vector<Row>& rows,
+// line[i]: the file line particle i came from.
+void check_overlaps(const Parser& parser, const Particles& p, const std::vector<std::size_t>& line,
                     const ParticleCsvOptions& options) {
   const Domain& domain = *options.overlap_domain;
   const double tol = options.overlap_tolerance;
   if (const auto i = find_floor_penetration(p.position, p.radius, domain, tol)) {
-    parser.fail(rows[*i].line,
+    parser.fail(line[*i],
                 fmt::format("particle {} reaches below the floor at z = 0 (z = {} m, radius {} m)",
-                            rows[*i].id, p.position[*i].z, p.radius[*i]));
+                            p.user_id[*i], p.position[*i].z, p.radius[*i]));
   }
   if (const auto pair = find_overlap(p.position, p.radius, domain, tol)) {
-    const Row& a = rows[pair->i];
-    const Row& b = rows[pair->j];
-    parser.fail(b.line,
+    parser.fail(line[pair->j],
                 fmt::format("particle {} overlaps particle {} (line {}) by {} m, {:.3g}% of "
                             "the sum of their radii",
-                            b.id, a.id, a.line, pair->overlap,
+                            p.user_id[pair->j], p.user_id[pair->i], line[pair->i], pair->overlap,
                             100.0 * pair->overlap / (p.radius[pair->i] + p.radius[pair->j])));
   }
 }
@@ -143,7 +142,10 @@ Particles parse_particle_csv(std::string_view text, double density,
         "particle list: overlap_tolerance must lie in [0, 1) (got {})", options.overlap_tolerance));
   }
   const Parser parser(source);
-  std::vector<Row> rows;
+  // Straight into the particles (no table of rows beside them: a list of a
+  // million spheres is read with the text and the particles in memory).
+  Particles p;
+  std::vector<std::size_t> line_of;  // per particle, its line in the file
   std::unordered_map<std::int64_t, std::size_t> line_of_id;
   bool have_header = false;
   std::size_t number = 0;
@@ -165,29 +167,35 @@ Particles parse_particle_csv(std::string_view text, double density,
     if (!inserted) {
       parser.fail(number, fmt::format("id {} was already used on line {}", r.id, it->second));
     }
-    rows.push_back(r);
-  }
-  if (!have_header) parser.fail(0, fmt::format("no header line '{}' found", kParticleCsvHeader));
-
-  Particles p;
-  for (const Row& r : rows) {
     const auto& v = r.value;
     p.add(v[0], density, {v[1], v[2], v[3]}, {v[4], v[5], v[6]}, {v[7], v[8], v[9]}, r.id);
+    line_of.push_back(number);
   }
-  if (options.overlap_domain) check_overlaps(parser, p, rows, options);
+  if (!have_header) parser.fail(0, fmt::format("no header line '{}' found", kParticleCsvHeader));
+  if (options.overlap_domain) check_overlaps(parser, p, line_of, options);
   return p;
 }
 
 Particles read_particle_csv(const std::filesystem::path& file, double density,
                             const ParticleCsvOptions& options) {
-  std::ifstream in(file, std::ios::binary);
+  std::ifstream in(file, std::ios::binary | std::ios::ate);
   if (!in) throw ParticleCsvError(file.string(), 0, "cannot open the particle list for reading");
-  std::ostringstream text;
-  text << in.rdbuf();
-  return parse_particle_csv(text.str(), density, options, file.string());
+  // One copy of the text, read at its size (a string stream would hold two).
+  std::string text(static_cast<std::size_t>(in.tellg()), '\0');
+  in.seekg(0);
+  if (!in.read(text.data(), static_cast<std::streamsize>(text.size()))) {
+    throw ParticleCsvError(file.string(), 0, "cannot read the particle list");
+  }
+  return parse_particle_csv(text, density, options, file.string());
 }
 
-std::string format_particle_csv(const Particles& p) {
+namespace {
+
+// Emits the CSV (header, then one row per particle in tag order) in pieces
+// of about kPiece bytes, so a writer can stream it.
+template <class Sink>
+void write_particle_rows(const Particles& p, Sink&& sink) {
+  constexpr std::size_t kPiece = 1 << 16;
   const std::size_t n = p.size();
   std::vector<std::size_t> slot_of_tag(n, n);
   for (std::size_t i = 0; i < n; ++i) {
@@ -198,8 +206,9 @@ std::string format_particle_csv(const Particles& p) {
   }
   // No comment line: the header comes first so that spreadsheets, pandas and
   // numpy's genfromtxt(names=True) read the columns (units: docs/OUTPUTS.md).
-  std::string out(kParticleCsvHeader);
-  out += '\n';
+  fmt::memory_buffer out;
+  out.append(kParticleCsvHeader);
+  out.push_back('\n');
   auto it = std::back_inserter(out);
   for (const std::size_t i : slot_of_tag) {
     const Vec3& x = p.position[i];
@@ -208,17 +217,26 @@ std::string format_particle_csv(const Particles& p) {
     // "{}" is fmt's shortest round-trip representation of a double.
     fmt::format_to(it, "{},{},{},{},{},{},{},{},{},{},{}\n", p.user_id[i], p.radius[i], x.x, x.y,
                    x.z, v.x, v.y, v.z, w.x, w.y, w.z);
+    if (out.size() >= kPiece) {
+      sink(std::string_view(out.data(), out.size()));
+      out.clear();
+    }
   }
-  return out;
+  sink(std::string_view(out.data(), out.size()));
+}
+
+}  // namespace
+
+std::string format_particle_csv(const Particles& p) {
+  std::string text;
+  write_particle_rows(p, [&](std::string_view piece) { text += piece; });
+  return text;
 }
 
 void write_particle_csv(const std::filesystem::path& file, const Particles& p) {
-  const std::string text = format_particle_csv(p);
-  std::ofstream out(file, std::ios::binary | std::ios::trunc);
-  out << text;
-  out.flush();
-  if (!out)
-    throw std::runtime_error(fmt::format("{}: cannot write the particle list", file.string()));
+  AtomicFileWriter out(file);
+  write_particle_rows(p, [&](std::string_view piece) { out.write(piece); });
+  out.commit();
 }
 
 }  // namespace finepack

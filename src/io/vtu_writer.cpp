@@ -17,22 +17,22 @@ std::vector<std::size_t> tag_order(const Particles& p) {
   return slot;
 }
 
-void vector_array(std::string& out, const char* name, const std::vector<Vec3>& v,
+void vector_array(AtomicFileWriter& out, const char* name, const std::vector<Vec3>& v,
                   const std::vector<std::size_t>& order) {
-  out += fmt::format("        <DataArray type=\"Float64\" Name=\"{}\" NumberOfComponents=\"3\" format=\"ascii\">\n", name);
-  for (std::size_t s : order) out += fmt::format("{} {} {}\n", v[s].x, v[s].y, v[s].z);
-  out += "        </DataArray>\n";
+  out.print("        <DataArray type=\"Float64\" Name=\"{}\" NumberOfComponents=\"3\" format=\"ascii\">\n", name);
+  for (std::size_t s : order) out.print("{} {} {}\n", v[s].x, v[s].y, v[s].z);
+  out.write("        </DataArray>\n");
 }
 
 template <class T>
-void scalar_array(std::string& out, const char* type, const char* name, const std::vector<T>& v,
+void scalar_array(AtomicFileWriter& out, const char* type, const char* name, const std::vector<T>& v,
                   const std::vector<std::size_t>& order, double scale = 1.0) {
-  out += fmt::format("        <DataArray type=\"{}\" Name=\"{}\" format=\"ascii\">\n", type, name);
+  out.print("        <DataArray type=\"{}\" Name=\"{}\" format=\"ascii\">\n", type, name);
   for (std::size_t s : order) {
-    if constexpr (std::is_floating_point_v<T>) out += fmt::format("{}\n", v[s] * scale);
-    else out += fmt::format("{}\n", v[s]);
+    if constexpr (std::is_floating_point_v<T>) out.print("{}\n", v[s] * scale);
+    else out.print("{}\n", v[s]);
   }
-  out += "        </DataArray>\n";
+  out.write("        </DataArray>\n");
 }
 
 }  // namespace
@@ -41,30 +41,30 @@ void write_vtu(const std::filesystem::path& file, const Particles& p,
                const std::vector<int>& coordination) {
   const std::vector<std::size_t> order = tag_order(p);
   const std::size_t n = p.size();
-  std::string out;
-  out.reserve(n * 200);
-  out += "<?xml version=\"1.0\"?>\n"
-         "<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-         "  <UnstructuredGrid>\n";
-  out += fmt::format("    <Piece NumberOfPoints=\"{}\" NumberOfCells=\"{}\">\n", n, n);
-  out += "      <PointData Scalars=\"radius\" Vectors=\"velocity\">\n";
+  // Streamed to the file: at a million spheres the text is about 200 MB.
+  AtomicFileWriter out(file);
+  out.write("<?xml version=\"1.0\"?>\n"
+            "<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+            "  <UnstructuredGrid>\n");
+  out.print("    <Piece NumberOfPoints=\"{}\" NumberOfCells=\"{}\">\n", n, n);
+  out.write("      <PointData Scalars=\"radius\" Vectors=\"velocity\">\n");
   scalar_array(out, "Float64", "radius", p.radius, order);
   scalar_array(out, "Float64", "diameter", p.radius, order, 2.0);
   vector_array(out, "velocity", p.velocity, order);
   vector_array(out, "omega", p.omega, order);
   if (coordination.size() == n) scalar_array(out, "Int32", "coordination", coordination, order);
   scalar_array(out, "Int64", "id", p.user_id, order);
-  out += "      </PointData>\n      <Points>\n";
+  out.write("      </PointData>\n      <Points>\n");
   vector_array(out, "position", p.position, order);
-  out += "      </Points>\n      <Cells>\n"
-         "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n";
-  for (std::size_t k = 0; k < n; ++k) out += fmt::format("{}\n", k);
-  out += "        </DataArray>\n        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n";
-  for (std::size_t k = 0; k < n; ++k) out += fmt::format("{}\n", k + 1);
-  out += "        </DataArray>\n        <DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n";
-  for (std::size_t k = 0; k < n; ++k) out += "1\n";  // VTK_VERTEX
-  out += "        </DataArray>\n      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n";
-  write_file_atomically(file, out);
+  out.write("      </Points>\n      <Cells>\n"
+            "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n");
+  for (std::size_t k = 0; k < n; ++k) out.print("{}\n", k);
+  out.write("        </DataArray>\n        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n");
+  for (std::size_t k = 0; k < n; ++k) out.print("{}\n", k + 1);
+  out.write("        </DataArray>\n        <DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n");
+  for (std::size_t k = 0; k < n; ++k) out.write("1\n");  // VTK_VERTEX
+  out.write("        </DataArray>\n      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n");
+  out.commit();
 }
 
 std::vector<double> PvdSeries::times() const {
