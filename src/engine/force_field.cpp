@@ -30,13 +30,31 @@ ForceStats ForceField::compute_impl(Particles& p, const Domain& domain, VerletLi
   // Scratch local to the call (the stepping path has its own): the reference
   // runs at output time and at the start, and its 56 bytes per list entry
   // should not stay allocated through a run.
-  std::vector<Vec3> partner_force_(pairs);       // j's side of each entry
-  std::vector<Vec3> partner_torque_arm_(pairs);  // torque on j is R_j times this
-  std::vector<double> partner_normal_(pairs);    // |Fn| for j's rolling friction
+  // Recording needs none of it: it changes no state (see the header).
+  const std::size_t sides = kRecord ? 0 : pairs;
+  std::vector<Vec3> partner_force_(sides);       // j's side of each entry
+  std::vector<Vec3> partner_torque_arm_(sides);  // torque on j is R_j times this
+  std::vector<double> partner_normal_(sides);    // |Fn| for j's rolling friction
   std::vector<Vec3> partner_torque_;             // extra torque on j (relative rolling)
-  normal_sum_.resize(n);
+  if constexpr (!kRecord) normal_sum_.resize(n);
+  if constexpr (kRecord) {
+    // Room for every record at once (growing by doubling would hold up to
+    // 1.5 times the final size at its peak): the entries in range and the
+    // spheres near the floor, counted first.
+    const double reach_out = reach();
+    std::size_t at_most = 0;
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::uint32_t k = list.row_begin(i); k < list.row_end(i); ++k) {
+        const std::uint32_t j = list.partner(k);
+        const double reach_ij = p.radius[i] + p.radius[j] + reach_out;
+        at_most += norm2(domain.minimum_image(p.position[i] - p.position[j])) < reach_ij * reach_ij;
+      }
+      at_most += domain.floor && p.position[i].z - p.radius[i] < reach_out;
+    }
+    records->reserve(records->size() + at_most);
+  }
   const bool relative_roll = s_.laws.rolling && s_.laws.rolling_mode == RollingMode::kRelative;
-  if (relative_roll) partner_torque_.resize(pairs);
+  if (relative_roll) partner_torque_.resize(sides);
 
   const MaterialParams& m = s_.material;
   const LawSwitches& laws = s_.laws;
@@ -72,13 +90,17 @@ ForceStats ForceField::compute_impl(Particles& p, const Domain& domain, VerletLi
       const Vec3 d = domain.minimum_image(xi - p.position[j]);
       const double r2 = norm2(d);
       const double reach_ij = touch + reach;
-      partner_force_[k] = Vec3{};
-      partner_torque_arm_[k] = Vec3{};
-      partner_normal_[k] = 0.0;
-      if (relative_roll) partner_torque_[k] = Vec3{};
+      if constexpr (!kRecord) {
+        partner_force_[k] = Vec3{};
+        partner_torque_arm_[k] = Vec3{};
+        partner_normal_[k] = 0.0;
+        if (relative_roll) partner_torque_[k] = Vec3{};
+      }
       if (r2 >= reach_ij * reach_ij) {
-        list.touching[k] = 0;
-        list.shear[k] = Vec3{};
+        if constexpr (!kRecord) {
+          list.touching[k] = 0;
+          list.shear[k] = Vec3{};
+        }
         continue;
       }
       const double r = std::sqrt(r2);
@@ -90,9 +112,12 @@ ForceStats ForceField::compute_impl(Particles& p, const Domain& domain, VerletLi
         const Vec3 wj = p.omega[j];
         // v_ij + w_i x (-R_i n) - w_j x (R_j n), MODEL.md section 3.
         const Vec3 v_contact = vi - p.velocity[j] - ri * cross(wi, nrm) - rj * cross(wj, nrm);
-        c = contact_force(m, laws, modulus, overlap, ri * rj / touch, nrm, v_contact, list.shear[k],
-                          history_dt);
-        list.touching[k] = 1;
+        Vec3 history = list.shear[k];
+        c = contact_force(m, laws, modulus, overlap, ri * rj / touch, nrm, v_contact, history, history_dt);
+        if constexpr (!kRecord) {
+          list.shear[k] = history;
+          list.touching[k] = 1;
+        }
         max_overlap_ratio = std::max(max_overlap_ratio, overlap / std::min(ri, rj));
         f_contact = c.fn * nrm + c.ft;
         arm = cross(-nrm, c.ft);  // torque on i is R_i arm, on j R_j arm (eq. 12)
@@ -103,9 +128,9 @@ ForceStats ForceField::compute_impl(Particles& p, const Domain& domain, VerletLi
           Vec3 on_i{}, on_j{};
           relative_rolling(m, c.fn, dt, wi - wj, ri, p.inertia[i], rj, p.inertia[j], on_i, on_j);
           t_i += on_i;
-          partner_torque_[k] = on_j;
+          if constexpr (!kRecord) partner_torque_[k] = on_j;
         }
-      } else {
+      } else if constexpr (!kRecord) {
         list.touching[k] = 0;
         list.shear[k] = Vec3{};
       }
@@ -118,17 +143,24 @@ ForceStats ForceField::compute_impl(Particles& p, const Domain& domain, VerletLi
       f_i += f;
       t_i += ri * arm;
       fn_i += c.fn;
-      partner_force_[k] = f;
-      partner_torque_arm_[k] = arm;
-      partner_normal_[k] = c.fn;
       if constexpr (kRecord) {
         records->push_back({static_cast<std::uint32_t>(i), j, overlap, c.fn * nrm, c.ft, f_vdw});
+      } else {
+        partner_force_[k] = f;
+        partner_torque_arm_[k] = arm;
+        partner_normal_[k] = c.fn;
       }
     }
 
     if (domain.floor) {
-      const contact::FloorTerms fl = contact::floor_interaction(
-          floor_in, xi, vi, wi, ri, p.inertia[i], list.floor_shear[i], list.floor_touching[i]);
+      Vec3 floor_history = list.floor_shear[i];
+      std::uint8_t floor_touching = list.floor_touching[i];
+      const contact::FloorTerms fl = contact::floor_interaction(floor_in, xi, vi, wi, ri, p.inertia[i],
+                                                                floor_history, floor_touching);
+      if constexpr (!kRecord) {
+        list.floor_shear[i] = floor_history;
+        list.floor_touching[i] = floor_touching;
+      }
       f_i += fl.force;
       t_i += fl.torque;
       fn_i += fl.fn;
@@ -146,10 +178,13 @@ ForceStats ForceField::compute_impl(Particles& p, const Domain& domain, VerletLi
         }
       }
     }
-    p.force[i] = f_i;
-    p.torque[i] = t_i;
-    normal_sum_[i] = fn_i;
+    if constexpr (!kRecord) {
+      p.force[i] = f_i;
+      p.torque[i] = t_i;
+      normal_sum_[i] = fn_i;
+    }
   }
+  if constexpr (kRecord) return {contacts, floor_contacts, vdw_pairs, clamped, sliding, max_overlap_ratio};
 
   // Pass 2: each particle gathers its partner-side terms in entry order, then
   // rolling friction acts on the total (MODEL.md section 5).

@@ -49,7 +49,9 @@ class ForceField {
 
   // Overwrites particles.force and .torque. `history_dt` is the time over
   // which contact history advances (the step; 0 evaluates without advancing).
-  // When `records` is given, every interacting pair is appended to it.
+  // When `records` is given, every interacting pair is appended to it and
+  // nothing else changes: forces, torques and histories stay as they were
+  // (the outputs' evaluation, Simulation::pair_records).
   ForceStats compute(Particles& particles, const Domain& domain, VerletList& list,
                      double history_dt, std::vector<PairRecord>* records = nullptr);
 
@@ -67,6 +69,11 @@ class ForceField {
   // Simulation::advance is the only caller that asks for it.
   ForceStats compute_and_kick(Particles& particles, const Domain& domain, VerletList& list,
                               NextStep next = {}, StepEnd* end = nullptr);
+
+  // Gives back the stepping path's per-entry scratch (about 150 B per
+  // sphere), for the outputs' own evaluation to use the memory instead; the
+  // next step allocates it again. Changes no result.
+  void release_stepping_scratch();
 
   [[nodiscard]] const ForceSettings& settings() const { return s_; }
   // The range beyond touching within which pairs interact (the vdW cut-off).

@@ -138,6 +138,13 @@ void ForceField::size_pipeline(std::size_t pairs) {
   }
 }
 
+void ForceField::release_stepping_scratch() {
+  std::vector<Pipeline::Result>().swap(pipe_.result);
+  std::vector<std::uint32_t>().swap(pipe_.slot_of_entry);
+  std::vector<Vec3>().swap(pipe_.roll_torque);
+  std::vector<PackedPairs>().swap(pipe_.packed);
+}
+
 ForceStats ForceField::compute_and_kick(Particles& particles, const Domain& domain,
                                         VerletList& list, NextStep next, StepEnd* end) {
   const bool relative = s_.laws.rolling && s_.laws.rolling_mode == RollingMode::kRelative;

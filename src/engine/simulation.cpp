@@ -60,21 +60,11 @@ std::uint64_t Simulation::advance(std::uint64_t steps, double overlap_limit) {
 }
 
 std::vector<PairRecord> Simulation::pair_records() {
-  // The evaluation writes forces and history: work on copies, restore after.
-  const std::vector<Vec3> force = particles_.force;
-  const std::vector<Vec3> torque = particles_.torque;
-  const std::vector<Vec3> shear = list_.shear;
-  const std::vector<std::uint8_t> touching = list_.touching;
-  const std::vector<Vec3> floor_shear = list_.floor_shear;
-  const std::vector<std::uint8_t> floor_touching = list_.floor_touching;
+  // The stepping scratch is not needed until the next step: its memory goes
+  // to the records (the run's peak at a million spheres).
+  field_.release_stepping_scratch();
   std::vector<PairRecord> records;
-  field_.compute(particles_, domain_, list_, 0.0, &records);
-  particles_.force = force;
-  particles_.torque = torque;
-  list_.shear = shear;
-  list_.touching = touching;
-  list_.floor_shear = floor_shear;
-  list_.floor_touching = floor_touching;
+  field_.compute(particles_, domain_, list_, 0.0, &records);  // changes no state
   return records;
 }
 

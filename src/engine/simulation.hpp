@@ -45,7 +45,14 @@ class Simulation {
     std::size_t history_lost = 0;
   };
   Simulation(Saved saved, Domain domain, ForceSettings forces, NeighborSettings neighbor);
-  [[nodiscard]] Saved save() const { return {particles_, list_.save(), steps_, history_lost_}; }
+  // The same, by reference to this simulation's state (for checkpoints).
+  struct SavedView {
+    const Particles& particles;
+    VerletListView list;
+    std::uint64_t steps;
+    std::size_t history_lost;
+  };
+  [[nodiscard]] SavedView saved_view() const { return {particles_, list_.view(), steps_, history_lost_}; }
 
   // Advances one time step.
   void step() { advance(1); }

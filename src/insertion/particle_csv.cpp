@@ -5,13 +5,13 @@
 #include <array>
 #include <charconv>
 #include <cmath>
-#include <fstream>
 #include <iterator>
 #include <unordered_map>
 #include <vector>
 
 #include "insertion/overlap_check.hpp"
 #include "io/atomic_file.hpp"
+#include "io/whole_file.hpp"
 
 namespace finepack {
 namespace {
@@ -178,13 +178,9 @@ Particles parse_particle_csv(std::string_view text, double density,
 
 Particles read_particle_csv(const std::filesystem::path& file, double density,
                             const ParticleCsvOptions& options) {
-  std::ifstream in(file, std::ios::binary | std::ios::ate);
-  if (!in) throw ParticleCsvError(file.string(), 0, "cannot open the particle list for reading");
-  // One copy of the text, read at its size (a string stream would hold two).
-  std::string text(static_cast<std::size_t>(in.tellg()), '\0');
-  in.seekg(0);
-  if (!in.read(text.data(), static_cast<std::streamsize>(text.size()))) {
-    throw ParticleCsvError(file.string(), 0, "cannot read the particle list");
+  std::string text;
+  if (!read_whole_file(file, text)) {
+    throw ParticleCsvError(file.string(), 0, "cannot open the particle list for reading");
   }
   return parse_particle_csv(text, density, options, file.string());
 }

@@ -61,6 +61,19 @@ void AtomicFileWriter::flush() {
   buffer_.clear();
 }
 
+void AtomicFileWriter::overwrite_at(std::uint64_t offset, std::string_view bytes) {
+  flush();
+  std::size_t done = 0;
+  while (done < bytes.size()) {
+    const ssize_t w = ::pwrite(fd_, bytes.data() + done, bytes.size() - done, static_cast<off_t>(offset + done));
+    if (w < 0) {
+      if (errno == EINTR) continue;
+      fail("write");
+    }
+    done += static_cast<std::size_t>(w);
+  }
+}
+
 void AtomicFileWriter::commit() {
   flush();
   if (::fsync(fd_) != 0) fail("flush");

@@ -4,6 +4,7 @@
 // or a VTU of a million spheres) is never held in memory whole.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
 #include <iterator>
 #include <string_view>
@@ -29,6 +30,9 @@ class AtomicFileWriter {
     fmt::format_to(std::back_inserter(buffer_), format, std::forward<Args>(args)...);
     if (buffer_.size() >= kFlushBytes) flush();
   }
+  // Replaces bytes already written at `offset` (a header whose sizes and
+  // checksum are known only at the end).
+  void overwrite_at(std::uint64_t offset, std::string_view bytes);
   // Writes what is buffered, syncs it to disk and renames it onto the
   // target. Throws std::runtime_error naming the file (disk full...).
   void commit();

@@ -1,13 +1,12 @@
 #include "io/checkpoint.hpp"
 
 #include <cstring>
-#include <fstream>
-#include <sstream>
 #include <type_traits>
 
 #include <fmt/format.h>
 
 #include "io/atomic_file.hpp"
+#include "io/whole_file.hpp"
 
 namespace finepack {
 namespace {
@@ -16,8 +15,8 @@ constexpr char kMagic[8] = {'F', 'P', 'C', 'K', 'P', 'T', '\r', '\n'};
 constexpr std::uint32_t kVersion = 2;  // 2: the list's skin
 
 // FNV-1a, 64 bit: detects truncation and bit flips (not an adversary).
-std::uint64_t checksum(std::string_view bytes) {
-  std::uint64_t h = 1469598103934665603ull;
+constexpr std::uint64_t kChecksumStart = 1469598103934665603ull;
+std::uint64_t checksum(std::string_view bytes, std::uint64_t h = kChecksumStart) {
   for (unsigned char c : bytes) {
     h ^= c;
     h *= 1099511628211ull;
@@ -25,26 +24,37 @@ std::uint64_t checksum(std::string_view bytes) {
   return h;
 }
 
+// Streams the payload to the file, keeping its size and checksum.
 class Writer {
  public:
+  explicit Writer(AtomicFileWriter& out) : out_(out) {}
   template <class T>
   void pod(const T& v) {
     static_assert(std::is_trivially_copyable_v<T>);
-    out_.append(reinterpret_cast<const char*>(&v), sizeof(T));
+    bytes(&v, sizeof(T));
   }
   template <class T>
   void vec(const std::vector<T>& v) {
     pod<std::uint64_t>(v.size());
-    out_.append(reinterpret_cast<const char*>(v.data()), v.size() * sizeof(T));
+    bytes(v.data(), v.size() * sizeof(T));
   }
   void str(const std::string& s) {
     pod<std::uint64_t>(s.size());
-    out_.append(s);
+    bytes(s.data(), s.size());
   }
-  std::string& bytes() { return out_; }
+  [[nodiscard]] std::uint64_t size() const { return size_; }
+  [[nodiscard]] std::uint64_t sum() const { return sum_; }
 
  private:
-  std::string out_;
+  void bytes(const void* data, std::size_t n) {
+    const std::string_view piece(static_cast<const char*>(data), n);
+    sum_ = checksum(piece, sum_);
+    size_ += n;
+    out_.write(piece);
+  }
+  AtomicFileWriter& out_;
+  std::uint64_t size_ = 0;
+  std::uint64_t sum_ = kChecksumStart;
 };
 
 class Reader {
@@ -83,8 +93,7 @@ class Reader {
   std::size_t pos_ = 0;
 };
 
-std::string encode(const Checkpoint& c) {
-  Writer w;
+void encode(const CheckpointView& c, Writer& w) {
   w.str(c.config_json);
   w.pod(c.domain.lx);
   w.pod(c.domain.ly);
@@ -100,7 +109,7 @@ std::string encode(const Checkpoint& c) {
   w.vec(p.omega);
   w.vec(p.force);
   w.vec(p.torque);
-  const VerletListState& l = c.state.list;
+  const VerletListView& l = c.state.list;
   w.vec(l.row_start);
   w.vec(l.partner);
   w.vec(l.col_start);
@@ -120,7 +129,6 @@ std::string encode(const Checkpoint& c) {
   w.vec(c.run.vtu_times);
   w.pod<std::uint64_t>(c.run.vtu_files.size());
   for (const std::string& f : c.run.vtu_files) w.str(f);
-  return std::move(w.bytes());
 }
 
 Checkpoint decode(std::string_view payload) {
@@ -172,27 +180,30 @@ Checkpoint decode(std::string_view payload) {
 
 }  // namespace
 
-void write_checkpoint(const std::filesystem::path& dir, const Checkpoint& c) {
-  const std::string payload = encode(c);
-  std::string file(kMagic, sizeof(kMagic));
-  const std::uint32_t version = kVersion;
-  const std::uint64_t size = payload.size(), sum = checksum(payload);
-  file.append(reinterpret_cast<const char*>(&version), sizeof version);
-  file.append(reinterpret_cast<const char*>(&size), sizeof size);
-  file.append(reinterpret_cast<const char*>(&sum), sizeof sum);
-  file += payload;
+void write_checkpoint(const std::filesystem::path& dir, const CheckpointView& c) {
   const auto current = dir / kCheckpointFile;
   std::error_code ec;
   if (std::filesystem::exists(current)) std::filesystem::rename(current, dir / kPreviousCheckpointFile, ec);
-  write_file_atomically(current, file);
+  // Streamed from the live state: a checkpoint of a million spheres is
+  // about 300 MB, which is not copied. The header's size and checksum are
+  // filled in once the payload is written.
+  AtomicFileWriter out(current);
+  out.write(std::string_view(kMagic, sizeof(kMagic)));
+  const std::uint32_t version = kVersion;
+  out.write(std::string_view(reinterpret_cast<const char*>(&version), sizeof version));
+  const std::uint64_t size_and_sum_unknown[2] = {0, 0};
+  out.write(std::string_view(reinterpret_cast<const char*>(size_and_sum_unknown), sizeof size_and_sum_unknown));
+  Writer w(out);
+  encode(c, w);
+  const std::uint64_t size_and_sum[2] = {w.size(), w.sum()};
+  out.overwrite_at(sizeof(kMagic) + sizeof version,
+                   std::string_view(reinterpret_cast<const char*>(size_and_sum), sizeof size_and_sum));
+  out.commit();
 }
 
 Checkpoint read_checkpoint_file(const std::filesystem::path& file) {
-  std::ifstream in(file, std::ios::binary);
-  if (!in) throw CheckpointError(fmt::format("{}: cannot open", file.string()));
-  std::stringstream buf;
-  buf << in.rdbuf();
-  const std::string bytes = buf.str();
+  std::string bytes;
+  if (!read_whole_file(file, bytes)) throw CheckpointError(fmt::format("{}: cannot open", file.string()));
   constexpr std::size_t header = sizeof(kMagic) + 4 + 8 + 8;
   try {
     if (bytes.size() < header) throw CheckpointError("truncated header");

@@ -37,11 +37,19 @@ struct Checkpoint {
   RunBookkeeping run;
 };
 
+// What write_checkpoint writes, by reference: nothing of the state is copied.
+struct CheckpointView {
+  const std::string& config_json;
+  const Domain& domain;
+  Simulation::SavedView state;
+  const RunBookkeeping& run;
+};
+
 inline constexpr const char* kCheckpointFile = "checkpoint.bin";
 inline constexpr const char* kPreviousCheckpointFile = "checkpoint.prev.bin";
 
 // Writes dir/checkpoint.bin atomically, moving the old one to .prev first.
-void write_checkpoint(const std::filesystem::path& dir, const Checkpoint& c);
+void write_checkpoint(const std::filesystem::path& dir, const CheckpointView& c);
 
 // Reads and verifies one file; throws CheckpointError (truncated, bad magic,
 // unknown version, checksum mismatch).

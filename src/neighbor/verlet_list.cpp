@@ -97,11 +97,6 @@ void VerletList::index_rows() {
   }
 }
 
-VerletListState VerletList::save() const {
-  return {row_start_, partner_, col_start_, col_entry_, built_at_, shear, floor_shear,
-          touching, floor_touching, builds_, skin_};
-}
-
 void VerletList::load(VerletListState st) {
   if (st.row_start.empty() || st.partner.size() != st.row_start.back() ||
       st.col_entry.size() != st.partner.size() || st.shear.size() != st.partner.size() ||

@@ -28,6 +28,16 @@ struct VerletListState {
   double skin = 0.0;  // m, the skin of this list (it may change at each rebuild)
 };
 
+// The same, by reference to a live list, for writing a checkpoint without
+// copying it.
+struct VerletListView {
+  const std::vector<std::uint32_t>&row_start, &partner, &col_start, &col_entry;
+  const std::vector<Vec3>&built_at, &shear, &floor_shear;
+  const std::vector<std::uint8_t>&touching, &floor_touching;
+  std::uint64_t builds;
+  double skin;
+};
+
 struct RebuildStats {
   std::size_t pairs = 0;
   std::size_t history_kept = 0;  // contacts carried over
@@ -76,7 +86,10 @@ class VerletList {
   std::vector<Vec3> floor_shear;
   std::vector<std::uint8_t> floor_touching;
 
-  [[nodiscard]] VerletListState save() const;
+  [[nodiscard]] VerletListView view() const {
+    return {row_start_, partner_, col_start_, col_entry_, built_at_, shear,
+            floor_shear, touching,  floor_touching, builds_,  skin_};
+  }
   void load(VerletListState state);
 
   [[nodiscard]] double skin() const { return skin_; }

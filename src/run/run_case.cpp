@@ -279,9 +279,9 @@ RunResult run_impl(const CaseConfig& config, const RunOptions& options, const Ch
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
   };
   auto save = [&] {
-    Checkpoint c{config_to_json(config).dump(), sim.domain(), sim.save(),
-                 {pe_initial, rest.hits(), wall_before + wall_elapsed(), vtu.times(), vtu.files()}};
-    write_checkpoint(dir, c);
+    const std::string config_json = config_to_json(config).dump();
+    const RunBookkeeping run{pe_initial, rest.hits(), wall_before + wall_elapsed(), vtu.times(), vtu.files()};
+    write_checkpoint(dir, {config_json, sim.domain(), sim.saved_view(), run});
   };
   double last_wall_checkpoint = 0.0;
   // On a numerical failure: keep the last state for inspection, say why,
