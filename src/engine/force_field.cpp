@@ -29,14 +29,14 @@ ForceStats ForceField::compute_impl(Particles& p, const Domain& domain, VerletLi
   const std::size_t pairs = list.pair_count();
   // Scratch local to the call (the stepping path has its own): the reference
   // runs at output time and at the start, and its 56 bytes per list entry
-  // should not stay allocated through a run.
-  // Recording needs none of it: it changes no state (see the header).
+  // should not stay allocated through a run. Recording needs none of it: it
+  // changes no state (see the header).
   const std::size_t sides = kRecord ? 0 : pairs;
-  std::vector<Vec3> partner_force_(sides);       // j's side of each entry
-  std::vector<Vec3> partner_torque_arm_(sides);  // torque on j is R_j times this
-  std::vector<double> partner_normal_(sides);    // |Fn| for j's rolling friction
-  std::vector<Vec3> partner_torque_;             // extra torque on j (relative rolling)
-  if constexpr (!kRecord) normal_sum_.resize(n);
+  std::vector<Vec3> partner_force(sides);       // j's side of each entry
+  std::vector<Vec3> partner_torque_arm(sides);  // torque on j is R_j times this
+  std::vector<double> partner_normal(sides);    // |Fn| for j's rolling friction
+  std::vector<Vec3> partner_torque;             // extra torque on j (relative rolling)
+  std::vector<double> normal_sum(kRecord ? 0 : n);  // per particle, its own side's sum of |Fn|
   if constexpr (kRecord) {
     // Room for every record at once (growing by doubling would hold up to
     // 1.5 times the final size at its peak): the entries in range and the
@@ -54,7 +54,7 @@ ForceStats ForceField::compute_impl(Particles& p, const Domain& domain, VerletLi
     records->reserve(records->size() + at_most);
   }
   const bool relative_roll = s_.laws.rolling && s_.laws.rolling_mode == RollingMode::kRelative;
-  if (relative_roll) partner_torque_.resize(sides);
+  if (relative_roll) partner_torque.resize(sides);
 
   const MaterialParams& m = s_.material;
   const LawSwitches& laws = s_.laws;
@@ -91,10 +91,10 @@ ForceStats ForceField::compute_impl(Particles& p, const Domain& domain, VerletLi
       const double r2 = norm2(d);
       const double reach_ij = touch + reach;
       if constexpr (!kRecord) {
-        partner_force_[k] = Vec3{};
-        partner_torque_arm_[k] = Vec3{};
-        partner_normal_[k] = 0.0;
-        if (relative_roll) partner_torque_[k] = Vec3{};
+        partner_force[k] = Vec3{};
+        partner_torque_arm[k] = Vec3{};
+        partner_normal[k] = 0.0;
+        if (relative_roll) partner_torque[k] = Vec3{};
       }
       if (r2 >= reach_ij * reach_ij) {
         if constexpr (!kRecord) {
@@ -128,7 +128,7 @@ ForceStats ForceField::compute_impl(Particles& p, const Domain& domain, VerletLi
           Vec3 on_i{}, on_j{};
           relative_rolling(m, c.fn, dt, wi - wj, ri, p.inertia[i], rj, p.inertia[j], on_i, on_j);
           t_i += on_i;
-          if constexpr (!kRecord) partner_torque_[k] = on_j;
+          if constexpr (!kRecord) partner_torque[k] = on_j;
         }
       } else if constexpr (!kRecord) {
         list.touching[k] = 0;
@@ -146,9 +146,9 @@ ForceStats ForceField::compute_impl(Particles& p, const Domain& domain, VerletLi
       if constexpr (kRecord) {
         records->push_back({static_cast<std::uint32_t>(i), j, overlap, c.fn * nrm, c.ft, f_vdw});
       } else {
-        partner_force_[k] = f;
-        partner_torque_arm_[k] = arm;
-        partner_normal_[k] = c.fn;
+        partner_force[k] = f;
+        partner_torque_arm[k] = arm;
+        partner_normal[k] = c.fn;
       }
     }
 
@@ -181,7 +181,7 @@ ForceStats ForceField::compute_impl(Particles& p, const Domain& domain, VerletLi
     if constexpr (!kRecord) {
       p.force[i] = f_i;
       p.torque[i] = t_i;
-      normal_sum_[i] = fn_i;
+      normal_sum[i] = fn_i;
     }
   }
   if constexpr (kRecord) return {contacts, floor_contacts, vdw_pairs, clamped, sliding, max_overlap_ratio};
@@ -193,14 +193,14 @@ ForceStats ForceField::compute_impl(Particles& p, const Domain& domain, VerletLi
     const auto j = static_cast<std::size_t>(jj);
     Vec3 f = p.force[j];
     Vec3 t = p.torque[j];
-    double fn = normal_sum_[j];
+    double fn = normal_sum[j];
     const double rj = p.radius[j];
     for (std::uint32_t c = list.col_begin(j); c < list.col_end(j); ++c) {
       const std::uint32_t k = list.col_entry(c);
-      f -= partner_force_[k];
-      t += rj * partner_torque_arm_[k];
-      fn += partner_normal_[k];
-      if (relative_roll) t += partner_torque_[k];
+      f -= partner_force[k];
+      t += rj * partner_torque_arm[k];
+      fn += partner_normal[k];
+      if (relative_roll) t += partner_torque[k];
     }
     if (laws.rolling && !relative_roll) {
       t += laws::rolling_torque(p.omega[j], m.rolling_friction * rj * fn, p.inertia[j], dt);

@@ -110,7 +110,6 @@ class ForceField {
     std::vector<double> kick_v, kick_w;
     std::size_t kick_for_build = SIZE_MAX;
   } pipe_;
-  std::vector<double> normal_sum_;  // per particle, sum of |Fn|
 };
 
 }  // namespace finepack
