@@ -1,11 +1,7 @@
 // A tiny two-case study for the study tests: 36 spheres, 1 ms simulated.
 #pragma once
 
-#include <filesystem>
-#include <fstream>
-#include <sstream>
-#include <string>
-
+#include "file_fixtures.hpp"
 #include "study/study_file.hpp"
 
 namespace finepack::testing {
@@ -27,21 +23,6 @@ particles.ratio = [5, 5]
 run.dt = "auto"
 )",
                          "tiny.toml", "");
-}
-
-// A fresh, empty folder under the system's temporary directory.
-inline std::filesystem::path fresh_dir(const std::string& name) {
-  const std::filesystem::path d =
-      std::filesystem::temp_directory_path() / ("finepack_test_study_" + name);
-  std::filesystem::remove_all(d);
-  return d;
-}
-
-inline std::string slurp(const std::filesystem::path& file) {
-  std::ifstream in(file);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
 }
 
 }  // namespace finepack::testing

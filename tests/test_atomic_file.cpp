@@ -10,6 +10,7 @@
 #include <stdexcept>
 #include <string>
 
+#include "file_fixtures.hpp"
 #include "io/atomic_file.hpp"
 
 namespace finepack {
@@ -17,16 +18,10 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& f) {
-  std::ifstream in(f, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::slurp;
 
 fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("finepack_atomic_" + name);
-  fs::remove_all(d);
+  const fs::path d = testing::fresh_dir("atomic_" + name);
   fs::create_directories(d);
   return d;
 }

@@ -10,6 +10,7 @@
 #include <sstream>
 
 #include "config/load_case.hpp"
+#include "file_fixtures.hpp"
 #include "io/checkpoint.hpp"
 #include "run/run_case.hpp"
 
@@ -18,18 +19,9 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string slurp(const fs::path& f) {
-  std::ifstream in(f, std::ios::binary);
-  std::stringstream s;
-  s << in.rdbuf();
-  return s.str();
-}
+using testing::slurp;
 
-fs::path fresh(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("finepack_ckpt_" + name);
-  fs::remove_all(d);
-  return d;
-}
+fs::path fresh(const std::string& name) { return testing::fresh_dir("ckpt_" + name); }
 
 CaseConfig small_case() {
   // 75 spheres, 3 ms: they fall, touch the floor and each other.
