@@ -57,7 +57,7 @@ class ForceField {
 
   // The stepping path: the same forces as compute() with history advancing
   // by settings().dt (equal to rounding; a test checks it), evaluated in
-  // fixed blocks of rows by a branch-free kernel over the pairs in range,
+  // blocks of rows by a branch-free kernel over the pairs in range,
   // followed by the closing half kick of velocity Verlet, fused into the
   // gather so each particle's state is touched once (force_pipeline.cpp).
   //

@@ -29,9 +29,9 @@
 namespace finepack {
 namespace {
 
-// Measured on the peers' settled bed against 256 rows: 128 rows -3% on 1
-// thread, the same on 2; 512 rows +1% on 1 thread, -8% on 2 (coarser
-// shares). Fewer rows cost more per row (6.7e6 and 7.4e6 particle-steps/s
+// Measured on the peers' settled bed against 256 rows, when threads still
+// took whole blocks: 128 rows -3% on 1 thread, the same on 2; 512 rows +1%
+// on 1 thread, -8% on 2 (coarser shares). Fewer rows cost more per row (6.7e6 and 7.4e6 particle-steps/s
 // at 32 and 64 rows against 8.0e6 at 128, before the kernel padding).
 constexpr std::size_t kBlockRows = 256;
 
@@ -229,9 +229,8 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
     double max_overlap_ratio = 0.0;
     const double pairs_started = omp_get_wtime();
     const std::size_t pair_rows_end = pair_shares.begin(thread + 1, threads);
-    std::vector<std::uint8_t> no_memo;  // a thread beyond those planned (never in practice)
-    std::vector<std::uint8_t>& mostly_in_range =
-        thread < planned_threads ? pipe_.mostly_in_range[static_cast<std::size_t>(thread)] : no_memo;
+    // Per thread, as the packed arrays: a region has at most omp_get_max_threads().
+    std::vector<std::uint8_t>& mostly_in_range = pipe_.mostly_in_range[static_cast<std::size_t>(thread)];
     std::size_t b = 0;  // block of this thread's run
     for (std::size_t first = pair_shares.begin(thread, threads); first < pair_rows_end;
          first += kBlockRows, ++b) {
