@@ -12,7 +12,8 @@ namespace finepack::testing {
 // A path for a fresh folder (removed if it exists; not created), named after
 // the test so tests running side by side do not meet.
 inline std::filesystem::path fresh_dir(const std::string& name) {
-  const std::filesystem::path d = std::filesystem::temp_directory_path() / ("finepack_test_" + name);
+  const std::filesystem::path d =
+      std::filesystem::temp_directory_path() / ("finepack_test_" + name);
   std::filesystem::remove_all(d);
   return d;
 }

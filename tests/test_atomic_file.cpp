@@ -33,7 +33,8 @@ TEST(AtomicFileWriter, StreamsPiecesLargerAndSmallerThanItsBufferInOrder) {
     AtomicFileWriter out(file);
     for (int k = 0; k < 200000; ++k) {  // about 2.5 MB: the buffer is flushed many times
       out.print("{},{}\n", k, 0.5 * k);
-      expected += std::to_string(k) + "," + (k % 2 ? std::to_string(k / 2) + ".5" : std::to_string(k / 2)) + "\n";
+      expected += std::to_string(k) + "," +
+                  (k % 2 ? std::to_string(k / 2) + ".5" : std::to_string(k / 2)) + "\n";
     }
     const std::string big(3 << 20, 'x');  // written past the buffer
     out.write(big);

@@ -55,7 +55,8 @@ TEST(RowShares, EndsMoveToEqualTimes) {
     const double fair = cost(0, rows, dear_until) / threads;
     for (int t = 0; t < threads; ++t) {
       // Off by at most one grain of the dearest rows.
-      EXPECT_NEAR(cost(e[t], e[t + 1], dear_until), fair, 3.0 * RowShares::kGrain) << threads << " threads, run " << t;
+      EXPECT_NEAR(cost(e[t], e[t + 1], dear_until), fair, 3.0 * RowShares::kGrain)
+          << threads << " threads, run " << t;
     }
     // The dear rows give thread 0 fewer rows than an even split.
     EXPECT_LT(e[1], rows / threads);

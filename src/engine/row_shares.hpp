@@ -43,7 +43,8 @@ class RowShares {
     // Cumulative cost is piecewise linear over the current runs; put the
     // new ends at equal fractions of it.
     double total = 0.0;
-    for (std::size_t t = 0; t < t_count; ++t) total += cost_per_row_[t] * static_cast<double>(end_[t + 1] - end_[t]);
+    for (std::size_t t = 0; t < t_count; ++t)
+      total += cost_per_row_[t] * static_cast<double>(end_[t + 1] - end_[t]);
     std::vector<std::size_t>& next = scratch_;
     next.assign(t_count + 1, 0);
     next[t_count] = rows_;
@@ -52,7 +53,8 @@ class RowShares {
     for (std::size_t t = 1; t < t_count; ++t) {
       const double target = total * static_cast<double>(t) / static_cast<double>(t_count);
       while (run + 1 < t_count &&
-             before + cost_per_row_[run] * static_cast<double>(end_[run + 1] - end_[run]) < target) {
+             before + cost_per_row_[run] * static_cast<double>(end_[run + 1] - end_[run]) <
+                 target) {
         before += cost_per_row_[run] * static_cast<double>(end_[run + 1] - end_[run]);
         ++run;
       }
@@ -77,7 +79,8 @@ class RowShares {
     const std::size_t rows = end_[tt + 1] - end_[tt];
     if (rows == 0) return;  // nothing measured: keep the last estimate
     const double measured = seconds / static_cast<double>(rows);
-    cost_per_row_[tt] = cost_per_row_[tt] > 0.0 ? 0.5 * cost_per_row_[tt] + 0.5 * measured : measured;
+    cost_per_row_[tt] =
+        cost_per_row_[tt] > 0.0 ? 0.5 * cost_per_row_[tt] + 0.5 * measured : measured;
   }
 
  private:
@@ -92,8 +95,8 @@ class RowShares {
   }
 
   std::size_t rows_ = 0;
-  std::vector<std::size_t> end_;        // per thread, its first row; then rows_
-  std::vector<double> cost_per_row_;    // per thread, s per row (smoothed); 0: none yet
+  std::vector<std::size_t> end_;      // per thread, its first row; then rows_
+  std::vector<double> cost_per_row_;  // per thread, s per row (smoothed); 0: none yet
   std::vector<std::size_t> scratch_;
 };
 

@@ -4,13 +4,13 @@
 // or a VTU of a million spheres) is never held in memory whole.
 #pragma once
 
+#include <fmt/format.h>
+
 #include <cstdint>
 #include <filesystem>
 #include <iterator>
 #include <string_view>
 #include <utility>
-
-#include <fmt/format.h>
 
 namespace finepack {
 

@@ -31,9 +31,15 @@ struct VerletListState {
 // The same, by reference to a live list, for writing a checkpoint without
 // copying it.
 struct VerletListView {
-  const std::vector<std::uint32_t>&row_start, &partner, &col_start, &col_entry;
-  const std::vector<Vec3>&built_at, &shear, &floor_shear;
-  const std::vector<std::uint8_t>&touching, &floor_touching;
+  const std::vector<std::uint32_t>& row_start;
+  const std::vector<std::uint32_t>& partner;
+  const std::vector<std::uint32_t>& col_start;
+  const std::vector<std::uint32_t>& col_entry;
+  const std::vector<Vec3>& built_at;
+  const std::vector<Vec3>& shear;
+  const std::vector<Vec3>& floor_shear;
+  const std::vector<std::uint8_t>& touching;
+  const std::vector<std::uint8_t>& floor_touching;
   std::uint64_t builds;
   double skin;
 };
@@ -87,8 +93,8 @@ class VerletList {
   std::vector<std::uint8_t> floor_touching;
 
   [[nodiscard]] VerletListView view() const {
-    return {row_start_, partner_, col_start_, col_entry_, built_at_, shear,
-            floor_shear, touching,  floor_touching, builds_,  skin_};
+    return {row_start_, partner_, col_start_, col_entry_, built_at_, shear, floor_shear,
+            touching, floor_touching, builds_, skin_};
   }
   void load(VerletListState state);
 
