@@ -1,7 +1,5 @@
 #include "config/load_case.hpp"
 
-#include <fstream>
-#include <sstream>
 
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
@@ -9,6 +7,7 @@
 
 #include "config/config_error.hpp"
 #include "config/param_table.hpp"
+#include "io/whole_file.hpp"
 
 namespace finepack {
 namespace {
@@ -123,11 +122,9 @@ CaseConfig config_from_json(const std::string& json_text, const std::string& ori
 
 CaseConfig load_case(const std::string& path, const std::vector<Override>& overrides) {
   if (path.empty()) return finish(toml::table{}, "<default case>", overrides);
-  std::ifstream in(path);
-  if (!in) throw ConfigError(fmt::format("{}: cannot open the case file", path));
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return load_case_text(buffer.str(), path, overrides);
+  std::string text;
+  if (!read_whole_file(path, text)) throw ConfigError(fmt::format("{}: cannot open the case file", path));
+  return load_case_text(text, path, overrides);
 }
 
 }  // namespace finepack

@@ -34,10 +34,10 @@ void AtomicFileWriter::fail(const char* what) {
   throw std::runtime_error("cannot " + std::string(what) + " " + file_.string() + ": " + reason);
 }
 
-void AtomicFileWriter::write_all(const char* data, std::size_t size) {
+void AtomicFileWriter::write_at(std::uint64_t offset, const char* data, std::size_t size) {
   std::size_t done = 0;
   while (done < size) {
-    const ssize_t w = ::write(fd_, data + done, size - done);
+    const ssize_t w = ::pwrite(fd_, data + done, size - done, static_cast<off_t>(offset + done));
     if (w < 0) {
       if (errno == EINTR) continue;
       fail("write");
@@ -53,45 +53,28 @@ void AtomicFileWriter::write(std::string_view text) {
     return;
   }
   flush();  // a large piece goes straight to the file, not through a copy
-  write_all(text.data(), text.size());
+  write_at(end_, text.data(), text.size());
+  end_ += text.size();
 }
 
 void AtomicFileWriter::flush() {
-  write_all(buffer_.data(), buffer_.size());
+  write_at(end_, buffer_.data(), buffer_.size());
+  end_ += buffer_.size();
   buffer_.clear();
 }
 
 void AtomicFileWriter::overwrite_at(std::uint64_t offset, std::string_view bytes) {
   flush();
-  std::size_t done = 0;
-  while (done < bytes.size()) {
-    const ssize_t w =
-        ::pwrite(fd_, bytes.data() + done, bytes.size() - done, static_cast<off_t>(offset + done));
-    if (w < 0) {
-      if (errno == EINTR) continue;
-      fail("write");
-    }
-    done += static_cast<std::size_t>(w);
-  }
+  write_at(offset, bytes.data(), bytes.size());
 }
 
 void AtomicFileWriter::commit() {
   flush();
   if (::fsync(fd_) != 0) fail("flush");
   const int fd = fd_;
-  fd_ = -1;
-  if (::close(fd) != 0) {
-    const std::string reason = std::strerror(errno);
-    std::error_code ignored;
-    std::filesystem::remove(tmp_, ignored);
-    throw std::runtime_error("cannot close " + file_.string() + ": " + reason);
-  }
-  if (std::rename(tmp_.c_str(), file_.c_str()) != 0) {
-    const std::string reason = std::strerror(errno);
-    std::error_code ignored;
-    std::filesystem::remove(tmp_, ignored);
-    throw std::runtime_error("cannot rename onto " + file_.string() + ": " + reason);
-  }
+  fd_ = -1;  // closed below, whatever close() says
+  if (::close(fd) != 0) fail("close");
+  if (std::rename(tmp_.c_str(), file_.c_str()) != 0) fail("rename onto");
 }
 
 void write_file_atomically(const std::filesystem::path& file, std::string_view content) {

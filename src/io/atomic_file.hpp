@@ -40,11 +40,12 @@ class AtomicFileWriter {
  private:
   static constexpr std::size_t kFlushBytes = 1 << 20;
   void flush();
-  void write_all(const char* data, std::size_t size);
+  void write_at(std::uint64_t offset, const char* data, std::size_t size);
   [[noreturn]] void fail(const char* what);
 
   std::filesystem::path file_, tmp_;
   int fd_ = -1;
+  std::uint64_t end_ = 0;  // bytes written to the file so far
   fmt::memory_buffer buffer_;
 };
 

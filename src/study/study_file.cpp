@@ -1,13 +1,12 @@
 #include "study/study_file.hpp"
 
-#include <fstream>
-#include <sstream>
 
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
 #include "config/config_error.hpp"
 #include "config/param_table.hpp"
+#include "io/whole_file.hpp"
 #include "study/override_text.hpp"
 #include "study/paper_study.hpp"
 
@@ -217,11 +216,11 @@ Study load_study_text(const std::string& text, const std::string& origin, const 
 }
 
 Study load_study_file(const fs::path& path) {
-  std::ifstream in(path);
-  if (!in) throw ConfigError(fmt::format("{}: cannot open the study file", path.string()));
-  std::stringstream buffer;
-  buffer << in.rdbuf();
-  return load_study_text(buffer.str(), path.string(), path.parent_path());
+  std::string text;
+  if (!read_whole_file(path, text)) {
+    throw ConfigError(fmt::format("{}: cannot open the study file", path.string()));
+  }
+  return load_study_text(text, path.string(), path.parent_path());
 }
 
 }  // namespace finepack
