@@ -1,6 +1,5 @@
 #include "config/load_case.hpp"
 
-
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 #include <toml++/toml.h>

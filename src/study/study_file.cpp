@@ -1,6 +1,5 @@
 #include "study/study_file.hpp"
 
-
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
