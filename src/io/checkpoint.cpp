@@ -1,5 +1,6 @@
 #include "io/checkpoint.hpp"
 
+#include <array>
 #include <cstring>
 #include <type_traits>
 
@@ -22,6 +23,13 @@ std::uint64_t checksum(std::string_view bytes, std::uint64_t h = kChecksumStart)
     h *= 1099511628211ull;
   }
   return h;
+}
+
+// The bytes of a plain value, as written to the file.
+template <class T>
+std::string_view bytes_of(const T& v) {
+  static_assert(std::is_trivially_copyable_v<T>);
+  return {reinterpret_cast<const char*>(&v), sizeof(T)};
 }
 
 // Streams the payload to the file, keeping its size and checksum.
@@ -188,16 +196,13 @@ void write_checkpoint(const std::filesystem::path& dir, const CheckpointView& c)
   // about 300 MB, which is not copied. The header's size and checksum are
   // filled in once the payload is written.
   AtomicFileWriter out(current);
-  out.write(std::string_view(kMagic, sizeof(kMagic)));
   const std::uint32_t version = kVersion;
-  out.write(std::string_view(reinterpret_cast<const char*>(&version), sizeof version));
-  const std::uint64_t size_and_sum_unknown[2] = {0, 0};
-  out.write(std::string_view(reinterpret_cast<const char*>(size_and_sum_unknown), sizeof size_and_sum_unknown));
+  out.write(bytes_of(kMagic));
+  out.write(bytes_of(version));
+  out.write(bytes_of(std::array<std::uint64_t, 2>{0, 0}));  // size and checksum, below
   Writer w(out);
   encode(c, w);
-  const std::uint64_t size_and_sum[2] = {w.size(), w.sum()};
-  out.overwrite_at(sizeof(kMagic) + sizeof version,
-                   std::string_view(reinterpret_cast<const char*>(size_and_sum), sizeof size_and_sum));
+  out.overwrite_at(sizeof(kMagic) + sizeof version, bytes_of(std::array<std::uint64_t, 2>{w.size(), w.sum()}));
   out.commit();
 }
 
