@@ -42,9 +42,11 @@ class RowShares {
     }
     // Cumulative cost is piecewise linear over the current runs; put the
     // new ends at equal fractions of it.
+    auto run_cost = [&](std::size_t t) {
+      return cost_per_row_[t] * static_cast<double>(end_[t + 1] - end_[t]);
+    };
     double total = 0.0;
-    for (std::size_t t = 0; t < t_count; ++t)
-      total += cost_per_row_[t] * static_cast<double>(end_[t + 1] - end_[t]);
+    for (std::size_t t = 0; t < t_count; ++t) total += run_cost(t);
     std::vector<std::size_t>& next = scratch_;
     next.assign(t_count + 1, 0);
     next[t_count] = rows_;
@@ -52,10 +54,8 @@ class RowShares {
     double before = 0.0;  // cost of the runs before `run`
     for (std::size_t t = 1; t < t_count; ++t) {
       const double target = total * static_cast<double>(t) / static_cast<double>(t_count);
-      while (run + 1 < t_count &&
-             before + cost_per_row_[run] * static_cast<double>(end_[run + 1] - end_[run]) <
-                 target) {
-        before += cost_per_row_[run] * static_cast<double>(end_[run + 1] - end_[run]);
+      while (run + 1 < t_count && before + run_cost(run) < target) {
+        before += run_cost(run);
         ++run;
       }
       const double row = static_cast<double>(end_[run]) + (target - before) / cost_per_row_[run];
