@@ -135,11 +135,13 @@ TEST(EngineInvariants, DampingAndFrictionOnlyRemoveEnergy) {
   EXPECT_LT(previous, 0.9 * e0);
 }
 
-TEST(EngineInvariants, BitIdenticalForOneAndTwoThreads) {
-  // 1, 2 and 3 threads (3 on two cores: an uneven split of the 4 blocks of
-  // 256 rows of a 10 x 10 x 9 gas) must give the same bits.
+// Runs a 10 x 10 x 9 gas for 2000 steps on 1, 2 and 3 threads (3 on two
+// cores: an uneven split of its 4 blocks of 256 rows) and expects the same
+// bits from each.
+void expect_bit_identical_for_1_2_3_threads(RollingMode mode) {
   ForceSettings f = paper_forces(5e-8);
   f.laws.gravity = false;
+  f.laws.rolling_mode = mode;
   const int saved = omp_get_max_threads();
   std::vector<std::vector<Vec3>> xs, ws;
   for (int threads : {1, 2, 3}) {
@@ -160,6 +162,14 @@ TEST(EngineInvariants, BitIdenticalForOneAndTwoThreads) {
   for (std::size_t t = 1; t < xs.size(); ++t) {
     EXPECT_TRUE(xs[0] == xs[t]) << t + 1 << " threads";
     EXPECT_TRUE(ws[0] == ws[t]) << t + 1 << " threads";
+  }
+}
+
+TEST(EngineInvariants, BitIdenticalForOneAndTwoThreads) {
+  // Both rolling modes: relative rolling has its own terms on the partner.
+  for (const RollingMode mode : {RollingMode::kAbsolute, RollingMode::kRelative}) {
+    SCOPED_TRACE(mode == RollingMode::kAbsolute ? "absolute rolling" : "relative rolling");
+    expect_bit_identical_for_1_2_3_threads(mode);
   }
 }
 

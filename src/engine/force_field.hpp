@@ -70,9 +70,9 @@ class ForceField {
   ForceStats compute_and_kick(Particles& particles, const Domain& domain, VerletList& list,
                               NextStep next = {}, StepEnd* end = nullptr);
 
-  // Gives back the stepping path's per-entry scratch (about 150 B per
-  // sphere), for the outputs' own evaluation to use the memory instead; the
-  // next step allocates it again. Changes no result.
+  // Gives back the stepping path's scratch, for the outputs' own
+  // evaluation to use the memory instead; the next step allocates it
+  // again. Changes no result.
   void release_stepping_scratch();
 
   [[nodiscard]] const ForceSettings& settings() const { return s_; }
@@ -87,21 +87,24 @@ class ForceField {
   template <bool kVdw, bool kRelativeRoll>
   ForceStats pipeline(Particles& particles, const Domain& domain, VerletList& list, NextStep next,
                       StepEnd* end);
-  void size_pipeline(std::size_t pairs);
+  void size_pipeline(std::size_t particles);
 
   ForceSettings s_;
   // Scratch of the stepping path.
   struct Pipeline {
     std::vector<PackedPairs> packed;  // one per thread, one block at a time
-    struct Result {                   // per list entry
-      Vec3 force;  // N, on i (j gets minus this)
-      Vec3 arm;    // torque on i is R_i arm, on j R_j arm
-      double fn;   // |Fn|, N
+    // A pair's terms on a partner in a later thread's run, which that
+    // thread adds to its sums after the pair phase (force_pipeline.cpp).
+    struct SeamTerm {
+      std::uint32_t partner;
+      Vec3 force;   // N, on the partner
+      Vec3 torque;  // N m, on the partner (R_j arm, then the rolling term)
+      Vec3 roll;    // N m, relative rolling's term (zero otherwise)
+      double fn;    // |Fn|, N
     };
-    std::vector<Result> result;                // per pair in range, then a zero
-    std::vector<std::uint32_t> slot_of_entry;  // list entry -> its result
-    std::vector<Vec3> roll_torque;  // relative rolling: on i -R_i q, on j +R_j q
-    RowShares pair_shares, gather_shares;  // the threads' runs of rows
+    std::vector<std::vector<SeamTerm>> seam;  // per thread, in falling entry order
+    std::vector<double> fn_sum;               // per particle, sum of |Fn| of its pairs
+    RowShares pair_shares, gather_shares;     // the threads' runs of rows
     // Per thread, per block of its run, last step: pack in one pass.
     std::vector<std::vector<std::uint8_t>> mostly_in_range;
     // Per particle, dt/2 over mass and over moment of inertia, for the

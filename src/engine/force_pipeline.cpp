@@ -2,19 +2,25 @@
 // the per-pair reference in force_field.cpp, arranged for speed.
 //
 //   1. Each thread takes a run of rows (particles), cut into blocks of at most
-//      kBlockRows. No result depends on where runs or blocks are cut (every
-//      sum has one order, each pair's arithmetic is its own), so results are
-//      bit-identical for any number of threads and the runs follow timings.
+//      kBlockRows, and sweeps its blocks from the last to the first.
 //   2. Per block, the inputs of the list entries whose pair is in range
 //      (touching or inside the vdW cut-off) are packed into contiguous arrays,
 //      and a branch-free kernel (contact_kernel.hpp) computes each pair's
-//      force, torque arm and new tangential history, vectorised. Results sit
-//      at the pair's packed position; entries out of range point at a zero.
-//   3. Per particle, a gather adds gravity and the floor, its own pairs, the
-//      pairs where it is the partner (through the list's transposed index)
-//      and rolling friction, then applies the closing half kick and, inside
-//      a stretch of fused steps (Simulation::advance), the next step's
-//      opening half kick and drift.
+//      force, torque arm and new tangential history, vectorised.
+//   3. Each pair's terms are added straight into the two particles' sums
+//      (force, torque, |Fn|), pairs taken in falling entry order. Every sum
+//      thus has one order, the same whatever the threads: a row's partners
+//      come after it, so a particle's terms arrive from its own row first,
+//      then from the rows before it, from the highest entry down. A partner
+//      in a later thread's run is not this thread's to write: its terms wait
+//      in a buffer (in the same falling order), and that thread adds them
+//      after the pair phase, after all of its own (their entries are lower).
+//      No result depends on where runs or blocks are cut, so results are
+//      bit-identical for any number of threads and the runs follow timings.
+//   4. Per particle, a pass adds gravity and the floor to its sums, and
+//      rolling friction, then applies the closing half kick and, inside a
+//      stretch of fused steps (Simulation::advance), the next step's opening
+//      half kick and drift.
 #include <algorithm>
 #include <cmath>
 
@@ -53,8 +59,6 @@ struct EntryArrays {
   double lx, ly, reach;
   Vec3* shear;            // per entry: forgotten when a pair leaves range
   std::uint8_t* touching;
-  std::uint32_t* slot;    // per entry: its result, or zero_slot
-  std::uint32_t zero_slot;
 };
 
 // The pairs in range among entries [base, end) into `pk`, in entry order;
@@ -108,10 +112,9 @@ std::uint32_t find_and_pack(const EntryArrays& e, std::uint32_t base, std::uint3
     owner_out[pairs] = i;
     dx_out[pairs] = dx, dy_out[pairs] = dy, dz_out[pairs] = dz;
     if constexpr (kPackAll) pack_motion(pairs, k, i, j);
-    // Arithmetic, not ?:, so the compiler cannot make it a branch (which
-    // mispredicts when many entries are out of range).
+    // Arithmetic, not a branch (which mispredicts when many entries are
+    // out of range).
     const std::uint32_t in = static_cast<std::uint32_t>(in_range);
-    e.slot[k] = e.zero_slot - in * (e.zero_slot - (base + pairs));
     if (e.touching[k] > in) {  // touched last step, out of range now: forget the history
       e.touching[k] = 0;
       e.shear[k] = Vec3{};
@@ -126,23 +129,19 @@ std::uint32_t find_and_pack(const EntryArrays& e, std::uint32_t base, std::uint3
 
 }  // namespace
 
-void ForceField::size_pipeline(std::size_t pairs) {
+void ForceField::size_pipeline(std::size_t particles) {
   // Same sizes as last step: resize() is a no-op, nothing is allocated.
-  pipe_.packed.resize(static_cast<std::size_t>(omp_get_max_threads()));
-  pipe_.result.resize(pairs + 1);  // the last one stays zero: entries out of range
-  pipe_.result[pairs] = {};
-  pipe_.slot_of_entry.resize(pairs);
-  if (s_.laws.rolling && s_.laws.rolling_mode == RollingMode::kRelative) {
-    pipe_.roll_torque.resize(pairs + 1);
-    pipe_.roll_torque[pairs] = {};
-  }
+  const auto threads = static_cast<std::size_t>(omp_get_max_threads());
+  pipe_.packed.resize(threads);
+  pipe_.seam.resize(threads);
+  pipe_.mostly_in_range.resize(threads);
+  pipe_.fn_sum.resize(particles);
 }
 
 void ForceField::release_stepping_scratch() {
-  std::vector<Pipeline::Result>().swap(pipe_.result);
-  std::vector<std::uint32_t>().swap(pipe_.slot_of_entry);
-  std::vector<Vec3>().swap(pipe_.roll_torque);
   std::vector<PackedPairs>().swap(pipe_.packed);
+  std::vector<std::vector<Pipeline::SeamTerm>>().swap(pipe_.seam);
+  std::vector<double>().swap(pipe_.fn_sum);
 }
 
 ForceStats ForceField::compute_and_kick(Particles& particles, const Domain& domain,
@@ -160,7 +159,7 @@ template <bool kVdw, bool kRelativeRoll>
 ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& list, NextStep next,
                                 StepEnd* end) {
   const std::size_t n = p.size();
-  size_pipeline(list.pair_count());
+  size_pipeline(n);
 
   const MaterialParams& m = s_.material;
   const LawSwitches& laws = s_.laws;
@@ -180,15 +179,11 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
   const double mu_r = m.rolling_friction;
   const contact::FloorInput floor_in{m, laws, m.contact_modulus(), reach, dt, dt, kRelativeRoll};
 
-  Pipeline::Result* const result = pipe_.result.data();
-  std::uint32_t* const slot = pipe_.slot_of_entry.data();
   const std::uint32_t* const partner = list.partners();
   const std::uint32_t* const row_of = list.rows();
-  const std::uint32_t zero_slot = static_cast<std::uint32_t>(list.pair_count());
   const double lx = domain.lx, ly = domain.ly;
   // Spheres lower than this interact with the floor.
   const double floor_reach = laws.vdw && laws.vdw_floor ? reach : 0.0;
-  Vec3* const roll = kRelativeRoll ? pipe_.roll_torque.data() : nullptr;
   const Vec3* const x = p.position.data();
   const Vec3* const v = p.velocity.data();
   const Vec3* const w = p.omega.data();
@@ -196,10 +191,15 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
   const double* const inertia = p.inertia.data();
   Vec3* const shear = list.shear.data();
   std::uint8_t* const touching = list.touching.data();
+  // The pairs' sums per particle. Inside a stretch nothing reads the stored
+  // force and torque (the fused kick takes them from the closing pass), so
+  // their arrays hold the sums until the pass stores the totals.
+  Vec3* const force_sum = p.force.data();
+  Vec3* const torque_sum = p.torque.data();
+  double* const fn_sum = pipe_.fn_sum.data();
 
-  const EntryArrays entries{row_of, partner, x, v, w, radius, lx, ly, reach, shear, touching, slot, zero_slot};
+  const EntryArrays entries{row_of, partner, x, v, w, radius, lx, ly, reach, shear, touching};
   const int planned_threads = omp_get_max_threads();
-  pipe_.mostly_in_range.resize(static_cast<std::size_t>(planned_threads));
   ForceStats total;
   bool moved = false;
   // Read once the pair phase has its largest overlap (after the barrier).
@@ -228,14 +228,17 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
     std::size_t contacts = 0, floor_contacts = 0, vdw_pairs = 0, clamped = 0, sliding = 0;
     double max_overlap_ratio = 0.0;
     const double pairs_started = omp_get_wtime();
-    const std::size_t pair_rows_end = pair_shares.begin(thread + 1, threads);
+    const std::size_t run_begin = pair_shares.begin(thread, threads);
+    const std::size_t run_end = pair_shares.begin(thread + 1, threads);
     // Per thread, as the packed arrays: a region has at most omp_get_max_threads().
     std::vector<std::uint8_t>& mostly_in_range = pipe_.mostly_in_range[static_cast<std::size_t>(thread)];
-    std::size_t b = 0;  // block of this thread's run
-    for (std::size_t first = pair_shares.begin(thread, threads); first < pair_rows_end;
-         first += kBlockRows, ++b) {
-      const std::size_t last = std::min(pair_rows_end, first + kBlockRows);
-      if (mostly_in_range.size() <= b) mostly_in_range.resize(b + 1, 1);
+    std::vector<Pipeline::SeamTerm>& seam = pipe_.seam[static_cast<std::size_t>(thread)];
+    seam.clear();
+    const std::size_t blocks = (run_end - run_begin + kBlockRows - 1) / kBlockRows;
+    if (mostly_in_range.size() < blocks) mostly_in_range.resize(blocks, 1);
+    for (std::size_t b = blocks; b-- > 0;) {  // the last block first: see the top of the file
+      const std::size_t first = run_begin + b * kBlockRows;
+      const std::size_t last = std::min(run_end, first + kBlockRows);
       // Find the pairs in range and pack them for the kernel. Where most
       // entries were in range last step (a bed at a thin skin), in one pass
       // that packs every entry; otherwise (a dilute fall) a second pass
@@ -259,18 +262,42 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
       clamped += kc.clamped;
       sliding += kc.sliding;
       max_overlap_ratio = std::max(max_overlap_ratio, kc.max_overlap_ratio);
-      for (std::uint32_t a = 0; a < pairs; ++a) {
+
+      // No row after this block has its rows as partner, and the rows
+      // before it come later in this sweep: their sums start here.
+      for (std::size_t i = first; i < last; ++i) {
+        force_sum[i] = {};
+        torque_sum[i] = {};
+        fn_sum[i] = 0.0;
+      }
+      for (std::uint32_t a = pairs; a-- > 0;) {  // falling entry order
         const std::uint32_t k = pk.entry[a];
         shear[k] = {pk.ex[a], pk.ey[a], pk.ez[a]};
         touching[k] = pk.touching[a];
-        result[base + a] = {{pk.fx[a], pk.fy[a], pk.fz[a]}, {pk.ax[a], pk.ay[a], pk.az[a]}, pk.fn[a]};
+        const std::uint32_t i = pk.owner[a], j = partner[k];
+        const Vec3 force{pk.fx[a], pk.fy[a], pk.fz[a]};
+        const Vec3 arm{pk.ax[a], pk.ay[a], pk.az[a]};
+        const double fn = pk.fn[a];
+        Vec3 roll_q{};  // relative rolling: on i -R_i q, on j +R_j q
         if constexpr (kRelativeRoll) {
-          const std::uint32_t i = pk.owner[a], j = list.partner(k);
           Vec3 on_i{}, on_j{};
-          contact::relative_rolling(m, pk.fn[a], dt, w[i] - w[j], radius[i], inertia[i],
-                                    radius[j], inertia[j], on_i, on_j);
-          // on_i = -R_i q and on_j = +R_j q for one vector q: store q.
-          roll[base + a] = on_j / radius[j];
+          contact::relative_rolling(m, fn, dt, w[i] - w[j], radius[i], inertia[i], radius[j],
+                                    inertia[j], on_i, on_j);
+          roll_q = on_j / radius[j];
+        }
+        force_sum[i] += force;
+        torque_sum[i] += radius[i] * arm;
+        if constexpr (kRelativeRoll) torque_sum[i] -= radius[i] * roll_q;
+        fn_sum[i] += fn;
+        const Vec3 arm_j = radius[j] * arm;
+        const Vec3 roll_j = kRelativeRoll ? radius[j] * roll_q : Vec3{};
+        if (j < run_end) {
+          force_sum[j] -= force;
+          torque_sum[j] += arm_j;
+          if constexpr (kRelativeRoll) torque_sum[j] += roll_j;
+          fn_sum[j] += fn;
+        } else {  // a later thread's particle: its thread adds this after the pair phase
+          seam.push_back({j, force, arm_j, roll_j, fn});
         }
       }
 
@@ -293,29 +320,37 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
     // alias anything, and would otherwise make the compiler reload every
     // vector's data pointer and every setting after each of them.
     const double* const mass = p.mass.data();
-    Vec3* const force_out = p.force.data();
-    Vec3* const torque_out = p.torque.data();
     Vec3* const velocity_out = p.velocity.data();
     Vec3* const omega_out = p.omega.data();
     Vec3* const position_out = p.position.data();
-    const std::uint32_t* const row_start = list.row_starts();
-    const std::uint32_t* const col_start = list.col_starts();
-    const std::uint32_t* const col_entry = list.col_entries();
     std::uint8_t* const floor_touching = list.floor_touching.data();
     Vec3* const floor_shear = list.floor_shear.data();
     const bool floor_on = domain.floor;
     const bool rolling_abs = laws.rolling && !kRelativeRoll;
     const Domain domain_copy = domain;
 
-    // Gravity, the floor (only for spheres that touch it, touched it last
-    // step or are in its vdW range), the sphere's own pairs, the pairs where
-    // it is the partner, rolling friction (MODEL.md section 5), the closing
-    // half kick; then, if asked, the next step's opening half kick and
-    // drift, while the particle is at hand: one sweep over the particles.
+    // Gravity and the floor (only for spheres that touch it, touched it last
+    // step or are in its vdW range) added to the pairs' sums, rolling
+    // friction (MODEL.md section 5), the closing half kick; then, if asked,
+    // the next step's opening half kick and drift, while the particle is at
+    // hand: one sweep over the particles.
     const double gather_started = omp_get_wtime();
     {
       const std::size_t first = gather_shares.begin(thread, threads);
       const std::size_t last = gather_shares.begin(thread + 1, threads);
+      // First the terms that threads left for particles of another's run
+      // (all the pairs are done), where they belong to this sweep: after
+      // the particle's own run's terms, which have higher entries, and the
+      // nearest thread's first.
+      for (int from = threads - 1; from >= 0; --from) {
+        for (const Pipeline::SeamTerm& s : pipe_.seam[static_cast<std::size_t>(from)]) {
+          if (s.partner < first || s.partner >= last) continue;  // another thread's
+          force_sum[s.partner] -= s.force;
+          torque_sum[s.partner] += s.torque;
+          if constexpr (kRelativeRoll) torque_sum[s.partner] += s.roll;
+          fn_sum[s.partner] += s.fn;
+        }
+      }
       for (std::size_t j = first; j < last; ++j) {
         Vec3 f{0.0, 0.0, -mass[j] * g};
         Vec3 t{};
@@ -334,28 +369,17 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
           }
           if (fl.in_vdw_range) ++vdw_pairs;
         }
-        for (std::uint32_t k = row_start[j]; k < row_start[j + 1]; ++k) {
-          const std::uint32_t q = slot[k];
-          f += result[q].force;
-          t += r_own * result[q].arm;
-          fn += result[q].fn;
-          if constexpr (kRelativeRoll) t -= r_own * roll[q];
-        }
-        for (std::uint32_t c = col_start[j]; c < col_start[j + 1]; ++c) {
-          const std::uint32_t q = slot[col_entry[c]];
-          f -= result[q].force;
-          t += r_own * result[q].arm;
-          fn += result[q].fn;
-          if constexpr (kRelativeRoll) t += r_own * roll[q];
-        }
+        f += force_sum[j];
+        t += torque_sum[j];
+        fn += fn_sum[j];
         Vec3 vj = v[j], wj = w[j];
         if (rolling_abs) t += laws::rolling_torque(wj, mu_r * r_own * fn, inertia[j], dt);
         // Inside a stretch nothing reads the stored force and torque (the
         // fused kick below takes them from here): store them only where the
         // stretch ends, for the next stretch's opening kick and the outputs.
         if (!begin_next) {
-          force_out[j] = f;
-          torque_out[j] = t;
+          force_sum[j] = f;
+          torque_sum[j] = t;
         }
         vj += f * kick_v[j];
         wj += t * kick_w[j];
