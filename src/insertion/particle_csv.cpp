@@ -2,16 +2,17 @@
 
 #include <fmt/format.h>
 
+#include <algorithm>
 #include <array>
 #include <charconv>
 #include <cmath>
 #include <iterator>
-#include <unordered_map>
+#include <numeric>
 #include <vector>
 
 #include "insertion/overlap_check.hpp"
 #include "io/atomic_file.hpp"
-#include "io/whole_file.hpp"
+#include "io/line_reader.hpp"
 
 namespace finepack {
 namespace {
@@ -129,8 +130,9 @@ ParticleCsvError::ParticleCsvError(std::string source, std::size_t line, const s
       source_(std::move(source)),
       line_(line) {}
 
-Particles parse_particle_csv(std::string_view text, double density,
-                             const ParticleCsvOptions& options, std::string_view source) {
+namespace {
+
+void check_arguments(double density, const ParticleCsvOptions& options) {
   if (!std::isfinite(density) || density <= 0.0) {
     throw std::invalid_argument(
         fmt::format("particle list: density must be positive and finite (got {} kg/m^3)", density));
@@ -141,48 +143,97 @@ Particles parse_particle_csv(std::string_view text, double density,
     throw std::invalid_argument(fmt::format(
         "particle list: overlap_tolerance must lie in [0, 1) (got {})", options.overlap_tolerance));
   }
-  const Parser parser(source);
-  // Straight into the particles (no table of rows beside them: a list of a
-  // million spheres is read with the text and the particles in memory).
-  Particles p;
-  std::vector<std::size_t> line_of;  // per particle, its line in the file
-  std::unordered_map<std::int64_t, std::size_t> line_of_id;
-  bool have_header = false;
-  std::size_t number = 0;
-  std::size_t start = 0;
-  while (start <= text.size()) {
-    const std::size_t end = std::min(text.find('\n', start), text.size());
-    const std::string_view line = text.substr(start, end - start);
-    start = end + 1;
-    ++number;
-    const std::string_view content = trim(line);
-    if (content.empty() || content.front() == '#') continue;  // blank or comment
-    if (!have_header) {
-      parser.header(line, number);
-      have_header = true;
-      continue;
-    }
-    Row r = parser.row(line, number);
-    const auto [it, inserted] = line_of_id.emplace(r.id, number);
-    if (!inserted) {
-      parser.fail(number, fmt::format("id {} was already used on line {}", r.id, it->second));
-    }
-    const auto& v = r.value;
-    p.add(v[0], density, {v[1], v[2], v[3]}, {v[4], v[5], v[6]}, {v[7], v[8], v[9]}, r.id);
-    line_of.push_back(number);
+}
+
+// The particles of a list, built from its lines in order: straight into the
+// particles, with no table of rows beside them, and with room made once for
+// as many spheres as the list has lines.
+class ListBuilder {
+ public:
+  ListBuilder(const Parser& parser, double density, std::size_t lines)
+      : parser_(parser), density_(density) {
+    p_.reserve(lines);
+    line_of_.reserve(lines);
   }
-  if (!have_header) parser.fail(0, fmt::format("no header line '{}' found", kParticleCsvHeader));
-  if (options.overlap_domain) check_overlaps(parser, p, line_of, options);
-  return p;
+
+  void line(std::string_view line) {
+    ++number_;
+    const std::string_view content = trim(line);
+    if (content.empty() || content.front() == '#') return;  // blank or comment
+    if (!have_header_) {
+      parser_.header(line, number_);
+      have_header_ = true;
+      return;
+    }
+    const Row r = parser_.row(line, number_);
+    const auto& v = r.value;
+    p_.add(v[0], density_, {v[1], v[2], v[3]}, {v[4], v[5], v[6]}, {v[7], v[8], v[9]}, r.id);
+    line_of_.push_back(number_);
+  }
+
+  Particles finish(const ParticleCsvOptions& options) {
+    if (!have_header_) parser_.fail(0, fmt::format("no header line '{}' found", kParticleCsvHeader));
+    check_unique_ids();
+    if (options.overlap_domain) check_overlaps(parser_, p_, line_of_, options);
+    return std::move(p_);
+  }
+
+ private:
+  // Sorting the spheres by id finds repeats with 4 bytes per sphere, where a
+  // hash map from id to line, filled while reading, took about 50. It names
+  // the repeat that reading in file order would meet first: the smallest
+  // line that repeats an earlier id, and that id's first line.
+  void check_unique_ids() const {
+    std::vector<std::uint32_t> by_id(p_.size());
+    std::iota(by_id.begin(), by_id.end(), 0u);
+    // Stable: equal ids stay in file order.
+    std::stable_sort(by_id.begin(), by_id.end(),
+                     [&](std::uint32_t a, std::uint32_t b) { return p_.user_id[a] < p_.user_id[b]; });
+    std::size_t repeat = by_id.size(), first = 0;
+    for (std::size_t k = 1, group = 0; k < by_id.size(); ++k) {
+      if (p_.user_id[by_id[k]] != p_.user_id[by_id[group]]) {
+        group = k;
+      } else if (repeat == by_id.size() || line_of_[by_id[k]] < line_of_[by_id[repeat]]) {
+        repeat = k;
+        first = group;
+      }
+    }
+    if (repeat == by_id.size()) return;
+    parser_.fail(line_of_[by_id[repeat]], fmt::format("id {} was already used on line {}",
+                                                      p_.user_id[by_id[repeat]], line_of_[by_id[first]]));
+  }
+
+  const Parser& parser_;
+  double density_;
+  Particles p_;
+  std::vector<std::size_t> line_of_;  // per particle, its line in the file
+  bool have_header_ = false;
+  std::size_t number_ = 0;
+};
+
+}  // namespace
+
+Particles parse_particle_csv(std::string_view text, double density,
+                             const ParticleCsvOptions& options, std::string_view source) {
+  check_arguments(density, options);
+  const Parser parser(source);
+  ListBuilder list(parser, density, static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1);
+  for_each_line(text, [&](std::string_view line) { list.line(line); });
+  return list.finish(options);
 }
 
 Particles read_particle_csv(const std::filesystem::path& file, double density,
                             const ParticleCsvOptions& options) {
-  std::string text;
-  if (!read_whole_file(file, text)) {
-    throw ParticleCsvError(file.string(), 0, "cannot open the particle list for reading");
-  }
-  return parse_particle_csv(text, density, options, file.string());
+  // Read twice, a piece at a time: once to count the lines, once to parse.
+  // The text is never held whole (it is larger than the particles it holds).
+  check_arguments(density, options);
+  const Parser parser(file.string());
+  auto unreadable = [&] { return ParticleCsvError(file.string(), 0, "cannot open the particle list for reading"); };
+  std::size_t lines = 0;
+  if (!for_each_file_line(file, [&](std::string_view) { ++lines; })) throw unreadable();
+  ListBuilder list(parser, density, lines);
+  if (!for_each_file_line(file, [&](std::string_view line) { list.line(line); })) throw unreadable();
+  return list.finish(options);
 }
 
 namespace {

@@ -47,6 +47,21 @@ struct Particles {
     return i;
   }
 
+  // Room for n spheres in every array, so that adding them one by one
+  // does not leave up to twice their memory held by the growth.
+  void reserve(std::size_t n) {
+    tag.reserve(n);
+    user_id.reserve(n);
+    radius.reserve(n);
+    mass.reserve(n);
+    inertia.reserve(n);
+    position.reserve(n);
+    velocity.reserve(n);
+    omega.reserve(n);
+    force.reserve(n);
+    torque.reserve(n);
+  }
+
   // Re-orders every array so that new slot k holds old slot order[k].
   void permute(const std::vector<std::uint32_t>& order);
 };
