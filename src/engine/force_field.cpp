@@ -26,17 +26,17 @@ template <bool kRecord>
 ForceStats ForceField::compute_impl(Particles& p, const Domain& domain, VerletList& list,
                                     double history_dt, std::vector<PairRecord>* records) {
   const std::size_t n = p.size();
-  const std::size_t pairs = list.pair_count();
-  // Scratch local to the call (the stepping path has its own): the reference
-  // runs at output time and at the start, and its 56 bytes per list entry
-  // should not stay allocated through a run. Recording needs none of it: it
-  // changes no state (see the header).
-  const std::size_t sides = kRecord ? 0 : pairs;
-  std::vector<Vec3> partner_force(sides);       // j's side of each entry
-  std::vector<Vec3> partner_torque_arm(sides);  // torque on j is R_j times this
-  std::vector<double> partner_normal(sides);    // |Fn| for j's rolling friction
-  std::vector<Vec3> partner_torque;             // extra torque on j (relative rolling)
-  std::vector<double> normal_sum(kRecord ? 0 : n);  // per particle, its own side's sum of |Fn|
+  // Serial, one row after another: each pair's terms on i go to i's running
+  // sum, those on j straight into j's arrays (j's row comes later, so they
+  // arrive before it). No scratch per list entry: the reference runs at the
+  // start and at output time, and must not raise the run's memory peak.
+  // Which of the pipeline's orders the sums take does not matter here: the
+  // two agree to rounding (tests/test_force_pipeline.cpp).
+  std::vector<double> normal_sum(kRecord ? 0 : n);  // per particle, sum of |Fn| of its contacts
+  if constexpr (!kRecord) {
+    std::fill(p.force.begin(), p.force.end(), Vec3{});
+    std::fill(p.torque.begin(), p.torque.end(), Vec3{});
+  }
   if constexpr (kRecord) {
     // Room for every record at once (growing by doubling would hold up to
     // 1.5 times the final size at its peak): the entries in range and the
@@ -54,7 +54,6 @@ ForceStats ForceField::compute_impl(Particles& p, const Domain& domain, VerletLi
     records->reserve(records->size() + at_most);
   }
   const bool relative_roll = s_.laws.rolling && s_.laws.rolling_mode == RollingMode::kRelative;
-  if (relative_roll) partner_torque.resize(sides);
 
   const MaterialParams& m = s_.material;
   const LawSwitches& laws = s_.laws;
@@ -63,18 +62,13 @@ ForceStats ForceField::compute_impl(Particles& p, const Domain& domain, VerletLi
   const double h_min = m.min_separation;
   const double g = laws.gravity ? s_.gravity : 0.0;
   const double dt = s_.dt;
-  const long long count = static_cast<long long>(n);
   const contact::FloorInput floor_in{m, laws, modulus, reach, dt, history_dt, relative_roll};
 
   std::size_t contacts = 0, floor_contacts = 0, vdw_pairs = 0, clamped = 0, sliding = 0;
   double max_overlap_ratio = 0.0;  // a max is order-independent: deterministic
 
-  // Pass 1: each row i sums its own side and leaves j's side in the entry.
-#pragma omp parallel for schedule(dynamic, 64) if (!kRecord) \
-    reduction(+ : contacts, floor_contacts, vdw_pairs, clamped, sliding) \
-    reduction(max : max_overlap_ratio)
-  for (long long ii = 0; ii < count; ++ii) {
-    const auto i = static_cast<std::size_t>(ii);
+  // Pass 1: each row i sums its own side and adds j's side to j.
+  for (std::size_t i = 0; i < n; ++i) {
     const Vec3 xi = p.position[i];
     const Vec3 vi = p.velocity[i];
     const Vec3 wi = p.omega[i];
@@ -90,12 +84,6 @@ ForceStats ForceField::compute_impl(Particles& p, const Domain& domain, VerletLi
       const Vec3 d = domain.minimum_image(xi - p.position[j]);
       const double r2 = norm2(d);
       const double reach_ij = touch + reach;
-      if constexpr (!kRecord) {
-        partner_force[k] = Vec3{};
-        partner_torque_arm[k] = Vec3{};
-        partner_normal[k] = 0.0;
-        if (relative_roll) partner_torque[k] = Vec3{};
-      }
       if (r2 >= reach_ij * reach_ij) {
         if constexpr (!kRecord) {
           list.touching[k] = 0;
@@ -128,7 +116,7 @@ ForceStats ForceField::compute_impl(Particles& p, const Domain& domain, VerletLi
           Vec3 on_i{}, on_j{};
           relative_rolling(m, c.fn, dt, wi - wj, ri, p.inertia[i], rj, p.inertia[j], on_i, on_j);
           t_i += on_i;
-          if constexpr (!kRecord) partner_torque[k] = on_j;
+          if constexpr (!kRecord) p.torque[j] += on_j;
         }
       } else if constexpr (!kRecord) {
         list.touching[k] = 0;
@@ -146,9 +134,9 @@ ForceStats ForceField::compute_impl(Particles& p, const Domain& domain, VerletLi
       if constexpr (kRecord) {
         records->push_back({static_cast<std::uint32_t>(i), j, overlap, c.fn * nrm, c.ft, f_vdw});
       } else {
-        partner_force[k] = f;
-        partner_torque_arm[k] = arm;
-        partner_normal[k] = c.fn;
+        p.force[j] -= f;
+        p.torque[j] += rj * arm;
+        normal_sum[j] += c.fn;
       }
     }
 
@@ -179,34 +167,19 @@ ForceStats ForceField::compute_impl(Particles& p, const Domain& domain, VerletLi
       }
     }
     if constexpr (!kRecord) {
-      p.force[i] = f_i;
-      p.torque[i] = t_i;
-      normal_sum[i] = fn_i;
+      p.force[i] += f_i;
+      p.torque[i] += t_i;
+      normal_sum[i] += fn_i;
     }
   }
   if constexpr (kRecord) return {contacts, floor_contacts, vdw_pairs, clamped, sliding, max_overlap_ratio};
 
-  // Pass 2: each particle gathers its partner-side terms in entry order, then
-  // rolling friction acts on the total (MODEL.md section 5).
-#pragma omp parallel for schedule(static)
-  for (long long jj = 0; jj < count; ++jj) {
-    const auto j = static_cast<std::size_t>(jj);
-    Vec3 f = p.force[j];
-    Vec3 t = p.torque[j];
-    double fn = normal_sum[j];
-    const double rj = p.radius[j];
-    for (std::uint32_t c = list.col_begin(j); c < list.col_end(j); ++c) {
-      const std::uint32_t k = list.col_entry(c);
-      f -= partner_force[k];
-      t += rj * partner_torque_arm[k];
-      fn += partner_normal[k];
-      if (relative_roll) t += partner_torque[k];
+  // Pass 2: rolling friction acts on the total (MODEL.md section 5).
+  if (laws.rolling && !relative_roll) {
+    for (std::size_t j = 0; j < n; ++j) {
+      p.torque[j] += laws::rolling_torque(p.omega[j], m.rolling_friction * p.radius[j] * normal_sum[j],
+                                          p.inertia[j], dt);
     }
-    if (laws.rolling && !relative_roll) {
-      t += laws::rolling_torque(p.omega[j], m.rolling_friction * rj * fn, p.inertia[j], dt);
-    }
-    p.force[j] = f;
-    p.torque[j] = t;
   }
 
   return {contacts, floor_contacts, vdw_pairs, clamped, sliding, max_overlap_ratio};
