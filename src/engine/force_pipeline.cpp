@@ -270,14 +270,40 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
         torque_sum[i] = {};
         fn_sum[i] = 0.0;
       }
-      for (std::uint32_t a = pairs; a-- > 0;) {  // falling entry order
+      // The new histories back to their entries (before the sums: its byte
+      // stores may alias anything, and would make the loop below reload).
+      for (std::uint32_t a = 0; a < pairs; ++a) {
         const std::uint32_t k = pk.entry[a];
         shear[k] = {pk.ex[a], pk.ey[a], pk.ez[a]};
         touching[k] = pk.touching[a];
-        const std::uint32_t i = pk.owner[a], j = partner[k];
-        const Vec3 force{pk.fx[a], pk.fy[a], pk.fz[a]};
-        const Vec3 arm{pk.ax[a], pk.ay[a], pk.az[a]};
-        const double fn = pk.fn[a];
+      }
+      // Each pair's terms into the two particles' sums, in falling entry
+      // order. A row's own pairs come together, while its sums are still
+      // zero (its other terms come from the rows before it, later in this
+      // sweep): they are summed in registers and stored once, the same
+      // additions in the same order as through memory.
+      const std::uint32_t* const entry_of = pk.entry.data();
+      const std::uint32_t* const owner_of = pk.owner.data();
+      const double *const fx = pk.fx.data(), *const fy = pk.fy.data(), *const fz = pk.fz.data();
+      const double *const ax = pk.ax.data(), *const ay = pk.ay.data(), *const az = pk.az.data();
+      const double* const fn_of = pk.fn.data();
+      std::uint32_t owner = pairs > 0 ? owner_of[pairs - 1] : 0;
+      Vec3 f_own{}, t_own{};
+      double fn_own = 0.0;
+      for (std::uint32_t a = pairs; a-- > 0;) {  // falling entry order
+        const std::uint32_t i = owner_of[a], j = partner[entry_of[a]];
+        if (i != owner) {  // the next row down: store the last one's sums
+          force_sum[owner] = f_own;
+          torque_sum[owner] = t_own;
+          fn_sum[owner] = fn_own;
+          owner = i;
+          f_own = {};
+          t_own = {};
+          fn_own = 0.0;
+        }
+        const Vec3 force{fx[a], fy[a], fz[a]};
+        const Vec3 arm{ax[a], ay[a], az[a]};
+        const double fn = fn_of[a];
         Vec3 roll_q{};  // relative rolling: on i -R_i q, on j +R_j q
         if constexpr (kRelativeRoll) {
           Vec3 on_i{}, on_j{};
@@ -285,10 +311,10 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
                                     inertia[j], on_i, on_j);
           roll_q = on_j / radius[j];
         }
-        force_sum[i] += force;
-        torque_sum[i] += radius[i] * arm;
-        if constexpr (kRelativeRoll) torque_sum[i] -= radius[i] * roll_q;
-        fn_sum[i] += fn;
+        f_own += force;
+        t_own += radius[i] * arm;
+        if constexpr (kRelativeRoll) t_own -= radius[i] * roll_q;
+        fn_own += fn;
         const Vec3 arm_j = radius[j] * arm;
         const Vec3 roll_j = kRelativeRoll ? radius[j] * roll_q : Vec3{};
         if (j < run_end) {
@@ -299,6 +325,11 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
         } else {  // a later thread's particle: its thread adds this after the pair phase
           seam.push_back({j, force, arm_j, roll_j, fn});
         }
+      }
+      if (pairs > 0) {
+        force_sum[owner] = f_own;
+        torque_sum[owner] = t_own;
+        fn_sum[owner] = fn_own;
       }
 
       // The floor's overlaps, for the health check that decides below
