@@ -57,9 +57,10 @@ class ForceField {
 
   // The stepping path: the same forces as compute() with history advancing
   // by settings().dt (equal to rounding; a test checks it), evaluated in
-  // blocks of rows by a branch-free kernel over the pairs in range,
-  // followed by the closing half kick of velocity Verlet, fused into the
-  // gather so each particle's state is touched once (force_pipeline.cpp).
+  // blocks of rows by a branch-free kernel over the pairs in range, each
+  // pair's terms added to both particles' sums, followed by a pass over the
+  // particles that adds gravity and the floor and applies the closing half
+  // kick of velocity Verlet (force_pipeline.cpp).
   //
   // With next.begin the closing pass also begins the next step: its opening
   // half kick, drift and the list's displacement check (kick_drift_one, the

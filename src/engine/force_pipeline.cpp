@@ -333,7 +333,8 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
       }
 
       // The floor's overlaps, for the health check that decides below
-      // whether this step may begin the next (its forces come in the gather).
+      // whether this step may begin the next (its forces come in the
+      // closing pass).
       if (domain.floor) {
         for (std::size_t i = first; i < last; ++i) {
           const double gap = x[i].z - radius[i];
