@@ -10,8 +10,17 @@ ForceSamples force_samples(const Particles& particles, const std::vector<PairRec
   if (!(gravity > 0.0)) throw std::invalid_argument("force_samples: gravity must be positive");
   const std::size_t count = particles.size();
   ForceSamples s;
-  s.contact_zc.reserve(2 * pairs.size());
-  s.contact_zv.reserve(2 * pairs.size());
+  // Room for exactly the samples to come (each sphere-sphere pair gives one
+  // per sphere): reserving two per record for both kinds held, without vdW,
+  // 16 B per record for z_v samples that never come.
+  std::size_t contact_samples = 0, vdw_samples = 0;
+  for (const PairRecord& p : pairs) {
+    const std::size_t sides = p.with_floor() ? 1 : 2;
+    if (p.in_contact()) contact_samples += sides;
+    if (norm(p.vdw_force) > 0.0) vdw_samples += sides;
+  }
+  s.contact_zc.reserve(contact_samples);
+  s.contact_zv.reserve(vdw_samples);
   // Resultants per slot; the force on j is minus the recorded force on i.
   std::vector<Vec3> contact_sum(count);
   std::vector<Vec3> vdw_sum(count);
