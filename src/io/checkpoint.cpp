@@ -13,7 +13,7 @@ namespace finepack {
 namespace {
 
 constexpr char kMagic[8] = {'F', 'P', 'C', 'K', 'P', 'T', '\r', '\n'};
-constexpr std::uint32_t kVersion = 2;  // 2: the list's skin
+constexpr std::uint32_t kVersion = 3;  // 2: the list's skin; 3: no transposed index
 
 // FNV-1a, 64 bit: detects truncation and bit flips (not an adversary).
 constexpr std::uint64_t kChecksumStart = 1469598103934665603ull;
@@ -120,8 +120,6 @@ void encode(const CheckpointView& c, Writer& w) {
   const VerletListView& l = c.state.list;
   w.vec(l.row_start);
   w.vec(l.partner);
-  w.vec(l.col_start);
-  w.vec(l.col_entry);
   w.vec(l.built_at);
   w.vec(l.shear);
   w.vec(l.floor_shear);
@@ -160,8 +158,6 @@ Checkpoint decode(std::string_view payload) {
   VerletListState& l = c.state.list;
   l.row_start = r.vec<std::uint32_t>();
   l.partner = r.vec<std::uint32_t>();
-  l.col_start = r.vec<std::uint32_t>();
-  l.col_entry = r.vec<std::uint32_t>();
   l.built_at = r.vec<Vec3>();
   l.shear = r.vec<Vec3>();
   l.floor_shear = r.vec<Vec3>();

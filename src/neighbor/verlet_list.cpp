@@ -80,16 +80,6 @@ void VerletList::build_rows(const Particles& particles, const Domain& domain) {
   }
 }
 
-void VerletList::build_columns(std::size_t n) {
-  col_start_.assign(n + 1, 0);
-  for (std::uint32_t j : partner_) ++col_start_[j + 1];
-  for (std::size_t j = 0; j < n; ++j) col_start_[j + 1] += col_start_[j];
-  col_entry_.resize(partner_.size());
-  std::vector<std::uint32_t> fill(col_start_.begin(), col_start_.end() - 1);
-  // Entries are visited in increasing order, so each column is sorted.
-  for (std::size_t k = 0; k < partner_.size(); ++k) col_entry_[fill[partner_[k]]++] = static_cast<std::uint32_t>(k);
-}
-
 void VerletList::index_rows() {
   row_of_.resize(partner_.size());
   for (std::size_t i = 0; i + 1 < row_start_.size(); ++i) {
@@ -99,15 +89,12 @@ void VerletList::index_rows() {
 
 void VerletList::load(VerletListState st) {
   if (st.row_start.empty() || st.partner.size() != st.row_start.back() ||
-      st.col_entry.size() != st.partner.size() || st.shear.size() != st.partner.size() ||
-      st.touching.size() != st.partner.size() || st.floor_shear.size() != st.floor_touching.size() ||
-      st.col_start.size() != st.row_start.size() || !(st.skin > 0.0)) {
+      st.shear.size() != st.partner.size() || st.touching.size() != st.partner.size() ||
+      st.floor_shear.size() != st.floor_touching.size() || !(st.skin > 0.0)) {
     throw std::invalid_argument("inconsistent neighbour list in checkpoint");
   }
   row_start_ = std::move(st.row_start);
   partner_ = std::move(st.partner);
-  col_start_ = std::move(st.col_start);
-  col_entry_ = std::move(st.col_entry);
   built_at_ = std::move(st.built_at);
   shear = std::move(st.shear);
   floor_shear = std::move(st.floor_shear);
@@ -149,7 +136,6 @@ RebuildStats VerletList::rebuild(Particles& particles, const Domain& domain, boo
   }
 
   build_rows(particles, domain);
-  build_columns(n);
   index_rows();
   shear.assign(partner_.size(), Vec3{});
   touching.assign(partner_.size(), 0);

@@ -3,9 +3,7 @@
 // Row i (CSR) holds the partners j > i within R_i + R_j + reach + skin at the
 // last build, sorted ascending. Beside each entry, column-wise, the contact
 // history: the tangential displacement xi_t of i relative to j and whether
-// the pair touched at the last step. A transposed index lists, for each
-// particle, the entries where it is the partner, so forces can be gathered in
-// a fixed order without atomics (bit-identical for any thread count).
+// the pair touched at the last step.
 #pragma once
 
 #include <cstdint>
@@ -21,7 +19,7 @@ namespace finepack {
 // Everything the list holds, for checkpoints: restoring it gives a run that
 // continues bit for bit.
 struct VerletListState {
-  std::vector<std::uint32_t> row_start, partner, col_start, col_entry;
+  std::vector<std::uint32_t> row_start, partner;
   std::vector<Vec3> built_at, shear, floor_shear;
   std::vector<std::uint8_t> touching, floor_touching;
   std::uint64_t builds = 0;
@@ -33,8 +31,6 @@ struct VerletListState {
 struct VerletListView {
   const std::vector<std::uint32_t>& row_start;
   const std::vector<std::uint32_t>& partner;
-  const std::vector<std::uint32_t>& col_start;
-  const std::vector<std::uint32_t>& col_entry;
   const std::vector<Vec3>& built_at;
   const std::vector<Vec3>& shear;
   const std::vector<Vec3>& floor_shear;
@@ -75,13 +71,8 @@ class VerletList {
   // for hot loops over entries (no row loop, pointers held in registers).
   [[nodiscard]] const std::uint32_t* partners() const { return partner_.data(); }
   [[nodiscard]] const std::uint32_t* rows() const { return row_of_.data(); }
-  // Row starts (n + 1), column starts (n + 1) and column entries, as arrays.
+  // Row starts (n + 1), as an array.
   [[nodiscard]] const std::uint32_t* row_starts() const { return row_start_.data(); }
-  [[nodiscard]] const std::uint32_t* col_starts() const { return col_start_.data(); }
-  [[nodiscard]] const std::uint32_t* col_entries() const { return col_entry_.data(); }
-  [[nodiscard]] std::uint32_t col_begin(std::size_t j) const { return col_start_[j]; }
-  [[nodiscard]] std::uint32_t col_end(std::size_t j) const { return col_start_[j + 1]; }
-  [[nodiscard]] std::uint32_t col_entry(std::size_t m) const { return col_entry_[m]; }
   // Entry of the pair (i, j) with i < j, or -1.
   [[nodiscard]] std::int64_t find(std::uint32_t i, std::uint32_t j) const;
 
@@ -93,7 +84,7 @@ class VerletList {
   std::vector<std::uint8_t> floor_touching;
 
   [[nodiscard]] VerletListView view() const {
-    return {row_start_, partner_, col_start_, col_entry_, built_at_, shear, floor_shear,
+    return {row_start_, partner_, built_at_, shear, floor_shear,
             touching, floor_touching, builds_, skin_};
   }
   void load(VerletListState state);
@@ -106,7 +97,6 @@ class VerletList {
 
  private:
   void build_rows(const Particles& particles, const Domain& domain);
-  void build_columns(std::size_t n);
   void index_rows();
 
   double reach_;
@@ -116,8 +106,6 @@ class VerletList {
   std::vector<std::uint32_t> row_start_{0};
   std::vector<std::uint32_t> partner_;
   std::vector<std::uint32_t> row_of_;
-  std::vector<std::uint32_t> col_start_{0};
-  std::vector<std::uint32_t> col_entry_;
   std::vector<Vec3> built_at_;
 };
 
