@@ -127,6 +127,17 @@ std::uint32_t find_and_pack(const EntryArrays& e, std::uint32_t base, std::uint3
   return pairs;
 }
 
+// A pair's terms on its partner j, added to j's sums: in the pair phase for
+// a partner of this thread's run, after it for one of another's (SeamTerm).
+template <bool kRelativeRoll>
+inline void add_partner_terms(Vec3* force_sum, Vec3* torque_sum, double* fn_sum, std::uint32_t j,
+                              const Vec3& force, const Vec3& torque, const Vec3& roll, double fn) {
+  force_sum[j] -= force;
+  torque_sum[j] += torque;
+  if constexpr (kRelativeRoll) torque_sum[j] += roll;
+  fn_sum[j] += fn;
+}
+
 }  // namespace
 
 void ForceField::size_pipeline(std::size_t particles) {
@@ -318,10 +329,7 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
         const Vec3 arm_j = radius[j] * arm;
         const Vec3 roll_j = kRelativeRoll ? radius[j] * roll_q : Vec3{};
         if (j < run_end) {
-          force_sum[j] -= force;
-          torque_sum[j] += arm_j;
-          if constexpr (kRelativeRoll) torque_sum[j] += roll_j;
-          fn_sum[j] += fn;
+          add_partner_terms<kRelativeRoll>(force_sum, torque_sum, fn_sum, j, force, arm_j, roll_j, fn);
         } else {  // a later thread's particle: its thread adds this after the pair phase
           seam.push_back({j, force, arm_j, roll_j, fn});
         }
@@ -377,10 +385,8 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
       for (int from = threads - 1; from >= 0; --from) {
         for (const Pipeline::SeamTerm& s : pipe_.seam[static_cast<std::size_t>(from)]) {
           if (s.partner < first || s.partner >= last) continue;  // another thread's
-          force_sum[s.partner] -= s.force;
-          torque_sum[s.partner] += s.torque;
-          if constexpr (kRelativeRoll) torque_sum[s.partner] += s.roll;
-          fn_sum[s.partner] += s.fn;
+          add_partner_terms<kRelativeRoll>(force_sum, torque_sum, fn_sum, s.partner, s.force, s.torque,
+                                           s.roll, s.fn);
         }
       }
       for (std::size_t j = first; j < last; ++j) {

@@ -71,8 +71,6 @@ class VerletList {
   // for hot loops over entries (no row loop, pointers held in registers).
   [[nodiscard]] const std::uint32_t* partners() const { return partner_.data(); }
   [[nodiscard]] const std::uint32_t* rows() const { return row_of_.data(); }
-  // Row starts (n + 1), as an array.
-  [[nodiscard]] const std::uint32_t* row_starts() const { return row_start_.data(); }
   // Entry of the pair (i, j) with i < j, or -1.
   [[nodiscard]] std::int64_t find(std::uint32_t i, std::uint32_t j) const;
 
