@@ -29,7 +29,10 @@ struct PackedPairs {
   // Out: force on i, torque arm (torque on i is R_i arm, on j R_j arm), |Fn|,
   // new tangential displacement, touching flag.
   std::vector<double> fx, fy, fz, ax, ay, az, fn, ex, ey, ez;
-  std::vector<std::uint8_t> touching;
+  // 1 for touching, else 0; 8 bytes wide like the doubles, so the loop
+  // vectorises 4 pairs at a time (a byte output made GCC take 32 pairs per
+  // iteration, spilling most of its registers to the stack: 4% of a step).
+  std::vector<std::uint64_t> touching;
   // The list entry and the row (particle i) each packed pair came from.
   std::vector<std::uint32_t> entry, owner;
 
@@ -110,7 +113,7 @@ inline std::size_t contact_kernel(PackedPairs& b, std::size_t count, const Kerne
   double* __restrict ex_out = b.ex.data();
   double* __restrict ey_out = b.ey.data();
   double* __restrict ez_out = b.ez.data();
-  std::uint8_t* __restrict touching_out = b.touching.data();
+  std::uint64_t* __restrict touching_out = b.touching.data();
 
   std::size_t contacts = 0, vdw_pairs = 0, clamped = 0, sliding = 0, steep = 0;
   double max_ratio = 0.0;

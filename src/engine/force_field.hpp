@@ -99,12 +99,24 @@ class ForceField {
     struct SeamTerm {
       std::uint32_t partner;
       Vec3 force;   // N, on the partner
-      Vec3 torque;  // N m, on the partner (R_j arm, then the rolling term)
-      Vec3 roll;    // N m, relative rolling's term (zero otherwise)
+      Vec3 torque;  // N m, on the partner (R_j arm)
       double fn;    // |Fn|, N
     };
     std::vector<std::vector<SeamTerm>> seam;  // per thread, in falling entry order
-    std::vector<double> fn_sum;               // per particle, sum of |Fn| of its pairs
+    // Beside each SeamTerm, relative rolling's torque on the partner (N m),
+    // added after the arm's; kept apart so that the absolute mode's terms
+    // are 64 B, not 88 (at 1,000,000 spheres on 2 threads the seam holds
+    // about 1e5 of them).
+    std::vector<std::vector<Vec3>> seam_roll;
+    // Per particle, the sums of its pairs' terms: one record, so that adding
+    // a pair's terms to its partner touches one or two cache lines, not
+    // three (3% of a step on 1 thread, 5% on 2, against three arrays).
+    struct Sum {
+      Vec3 force;   // N
+      Vec3 torque;  // N m
+      double fn;    // sum of |Fn|, N
+    };
+    std::vector<Sum> sums;
     RowShares pair_shares, gather_shares;     // the threads' runs of rows
     // Per thread, per block of its run, last step: pack in one pass.
     std::vector<std::vector<std::uint8_t>> mostly_in_range;

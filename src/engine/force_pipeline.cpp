@@ -127,15 +127,16 @@ std::uint32_t find_and_pack(const EntryArrays& e, std::uint32_t base, std::uint3
   return pairs;
 }
 
-// A pair's terms on its partner j, added to j's sums: in the pair phase for
-// a partner of this thread's run, after it for one of another's (SeamTerm).
-template <bool kRelativeRoll>
-inline void add_partner_terms(Vec3* force_sum, Vec3* torque_sum, double* fn_sum, std::uint32_t j,
-                              const Vec3& force, const Vec3& torque, const Vec3& roll, double fn) {
-  force_sum[j] -= force;
-  torque_sum[j] += torque;
-  if constexpr (kRelativeRoll) torque_sum[j] += roll;
-  fn_sum[j] += fn;
+// A pair's terms on its partner j, added to j's sums (a Pipeline::Sum): in
+// the pair phase for a partner of this thread's run, after it for one of
+// another's (SeamTerm).
+template <bool kRelativeRoll, class Sum>
+inline void add_partner_terms(Sum* sums, std::uint32_t j, const Vec3& force, const Vec3& torque,
+                              const Vec3& roll, double fn) {
+  sums[j].force -= force;
+  sums[j].torque += torque;
+  if constexpr (kRelativeRoll) sums[j].torque += roll;
+  sums[j].fn += fn;
 }
 
 }  // namespace
@@ -145,14 +146,16 @@ void ForceField::size_pipeline(std::size_t particles) {
   const auto threads = static_cast<std::size_t>(omp_get_max_threads());
   pipe_.packed.resize(threads);
   pipe_.seam.resize(threads);
+  pipe_.seam_roll.resize(threads);
   pipe_.mostly_in_range.resize(threads);
-  pipe_.fn_sum.resize(particles);
+  pipe_.sums.resize(particles);
 }
 
 void ForceField::release_stepping_scratch() {
   std::vector<PackedPairs>().swap(pipe_.packed);
   std::vector<std::vector<Pipeline::SeamTerm>>().swap(pipe_.seam);
-  std::vector<double>().swap(pipe_.fn_sum);
+  std::vector<std::vector<Vec3>>().swap(pipe_.seam_roll);
+  std::vector<Pipeline::Sum>().swap(pipe_.sums);
 }
 
 ForceStats ForceField::compute_and_kick(Particles& particles, const Domain& domain,
@@ -202,12 +205,9 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
   const double* const inertia = p.inertia.data();
   Vec3* const shear = list.shear.data();
   std::uint8_t* const touching = list.touching.data();
-  // The pairs' sums per particle. Inside a stretch nothing reads the stored
-  // force and torque (the fused kick takes them from the closing pass), so
-  // their arrays hold the sums until the pass stores the totals.
-  Vec3* const force_sum = p.force.data();
-  Vec3* const torque_sum = p.torque.data();
-  double* const fn_sum = pipe_.fn_sum.data();
+  // The pairs' sums per particle; the closing pass adds the rest and stores
+  // the totals in the particles' force and torque where a stretch ends.
+  Pipeline::Sum* const sums = pipe_.sums.data();
 
   const EntryArrays entries{row_of, partner, x, v, w, radius, lx, ly, reach, shear, touching};
   const int planned_threads = omp_get_max_threads();
@@ -244,7 +244,9 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
     // Per thread, as the packed arrays: a region has at most omp_get_max_threads().
     std::vector<std::uint8_t>& mostly_in_range = pipe_.mostly_in_range[static_cast<std::size_t>(thread)];
     std::vector<Pipeline::SeamTerm>& seam = pipe_.seam[static_cast<std::size_t>(thread)];
+    std::vector<Vec3>& seam_roll = pipe_.seam_roll[static_cast<std::size_t>(thread)];
     seam.clear();
+    seam_roll.clear();
     const std::size_t blocks = (run_end - run_begin + kBlockRows - 1) / kBlockRows;
     if (mostly_in_range.size() < blocks) mostly_in_range.resize(blocks, 1);
     for (std::size_t b = blocks; b-- > 0;) {  // the last block first: see the top of the file
@@ -277,16 +279,14 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
       // No row after this block has its rows as partner, and the rows
       // before it come later in this sweep: their sums start here.
       for (std::size_t i = first; i < last; ++i) {
-        force_sum[i] = {};
-        torque_sum[i] = {};
-        fn_sum[i] = 0.0;
+        sums[i] = {};
       }
       // The new histories back to their entries (before the sums: its byte
       // stores may alias anything, and would make the loop below reload).
       for (std::uint32_t a = 0; a < pairs; ++a) {
         const std::uint32_t k = pk.entry[a];
         shear[k] = {pk.ex[a], pk.ey[a], pk.ez[a]};
-        touching[k] = pk.touching[a];
+        touching[k] = static_cast<std::uint8_t>(pk.touching[a]);
       }
       // Each pair's terms into the two particles' sums, in falling entry
       // order. A row's own pairs come together, while its sums are still
@@ -304,9 +304,7 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
       for (std::uint32_t a = pairs; a-- > 0;) {  // falling entry order
         const std::uint32_t i = owner_of[a], j = partner[entry_of[a]];
         if (i != owner) {  // the next row down: store the last one's sums
-          force_sum[owner] = f_own;
-          torque_sum[owner] = t_own;
-          fn_sum[owner] = fn_own;
+          sums[owner] = {f_own, t_own, fn_own};
           owner = i;
           f_own = {};
           t_own = {};
@@ -329,15 +327,14 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
         const Vec3 arm_j = radius[j] * arm;
         const Vec3 roll_j = kRelativeRoll ? radius[j] * roll_q : Vec3{};
         if (j < run_end) {
-          add_partner_terms<kRelativeRoll>(force_sum, torque_sum, fn_sum, j, force, arm_j, roll_j, fn);
+          add_partner_terms<kRelativeRoll>(sums, j, force, arm_j, roll_j, fn);
         } else {  // a later thread's particle: its thread adds this after the pair phase
-          seam.push_back({j, force, arm_j, roll_j, fn});
+          seam.push_back({j, force, arm_j, fn});
+          if constexpr (kRelativeRoll) seam_roll.push_back(roll_j);
         }
       }
       if (pairs > 0) {
-        force_sum[owner] = f_own;
-        torque_sum[owner] = t_own;
-        fn_sum[owner] = fn_own;
+        sums[owner] = {f_own, t_own, fn_own};
       }
 
       // The floor's overlaps, for the health check that decides below
@@ -363,6 +360,8 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
     Vec3* const velocity_out = p.velocity.data();
     Vec3* const omega_out = p.omega.data();
     Vec3* const position_out = p.position.data();
+    Vec3* const force_out = p.force.data();
+    Vec3* const torque_out = p.torque.data();
     std::uint8_t* const floor_touching = list.floor_touching.data();
     Vec3* const floor_shear = list.floor_shear.data();
     const bool floor_on = domain.floor;
@@ -383,10 +382,13 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
       // the particle's own run's terms, which have higher entries, and the
       // nearest thread's first.
       for (int from = threads - 1; from >= 0; --from) {
-        for (const Pipeline::SeamTerm& s : pipe_.seam[static_cast<std::size_t>(from)]) {
+        const std::vector<Pipeline::SeamTerm>& terms = pipe_.seam[static_cast<std::size_t>(from)];
+        const std::vector<Vec3>& rolls = pipe_.seam_roll[static_cast<std::size_t>(from)];
+        for (std::size_t q = 0; q < terms.size(); ++q) {
+          const Pipeline::SeamTerm& s = terms[q];
           if (s.partner < first || s.partner >= last) continue;  // another thread's
-          add_partner_terms<kRelativeRoll>(force_sum, torque_sum, fn_sum, s.partner, s.force, s.torque,
-                                           s.roll, s.fn);
+          add_partner_terms<kRelativeRoll>(sums, s.partner, s.force, s.torque,
+                                           kRelativeRoll ? rolls[q] : Vec3{}, s.fn);
         }
       }
       for (std::size_t j = first; j < last; ++j) {
@@ -407,17 +409,17 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
           }
           if (fl.in_vdw_range) ++vdw_pairs;
         }
-        f += force_sum[j];
-        t += torque_sum[j];
-        fn += fn_sum[j];
+        f += sums[j].force;
+        t += sums[j].torque;
+        fn += sums[j].fn;
         Vec3 vj = v[j], wj = w[j];
         if (rolling_abs) t += laws::rolling_torque(wj, mu_r * r_own * fn, inertia[j], dt);
         // Inside a stretch nothing reads the stored force and torque (the
         // fused kick below takes them from here): store them only where the
         // stretch ends, for the next stretch's opening kick and the outputs.
         if (!begin_next) {
-          force_sum[j] = f;
-          torque_sum[j] = t;
+          force_out[j] = f;
+          torque_out[j] = t;
         }
         vj += f * kick_v[j];
         wj += t * kick_w[j];

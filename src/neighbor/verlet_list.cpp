@@ -5,6 +5,8 @@
 
 #include <fmt/format.h>
 
+#include "neighbor/cell_grid.hpp"
+
 namespace finepack {
 namespace {
 
@@ -34,7 +36,10 @@ void VerletList::build_rows(const Particles& particles, const Domain& domain) {
         "use a wider box (more lattice cells in x and y)",
         domain.lx, domain.ly, range));
   }
-  grid_.build(particles.position, domain, range);
+  // A local: its 12 B or so per sphere are needed only while the rows are
+  // found, not held through the steps between rebuilds.
+  CellGrid grid;
+  grid.build(particles.position, domain, range);
 
   std::vector<std::uint32_t> count(n, 0);
   // Two passes (count, fill) so each row is written by one thread only.
@@ -47,14 +52,14 @@ void VerletList::build_rows(const Particles& particles, const Domain& domain) {
       for (std::size_t i = 0; i < n; ++i) {
         const Vec3& xi = particles.position[i];
         const double ri = particles.radius[i];
-        if (grid_.cell_of(i) != stencil_of) {
-          stencil_of = grid_.cell_of(i);
-          grid_.stencil(stencil_of, cells);
+        if (grid.cell_of(i) != stencil_of) {
+          stencil_of = grid.cell_of(i);
+          grid.stencil(stencil_of, cells);
         }
         std::uint32_t found = 0;
         std::uint32_t* out = pass == 1 ? partner_.data() + row_start_[i] : nullptr;
         for (std::uint32_t c : cells) {
-          for (const std::uint32_t* it = grid_.begin(c); it != grid_.end(c); ++it) {
+          for (const std::uint32_t* it = grid.begin(c); it != grid.end(c); ++it) {
             const std::uint32_t j = *it;
             if (j <= i) continue;
             const double cut = ri + particles.radius[j] + reach_ + skin_;
@@ -122,8 +127,9 @@ RebuildStats VerletList::rebuild(Particles& particles, const Domain& domain, boo
   floor_touching.resize(n, 0);
 
   if (sort) {
-    grid_.build(particles.position, domain, 2.0 * max_radius(particles) + reach_ + skin_);
-    const std::vector<std::uint32_t>& order = grid_.cell_order();
+    CellGrid grid;
+    grid.build(particles.position, domain, 2.0 * max_radius(particles) + reach_ + skin_);
+    const std::vector<std::uint32_t>& order = grid.cell_order();
     particles.permute(order);
     std::vector<Vec3> fs(n);
     std::vector<std::uint8_t> ft(n);

@@ -11,7 +11,6 @@
 
 #include "boundary/domain.hpp"
 #include "core/vec3.hpp"
-#include "neighbor/cell_grid.hpp"
 #include "state/particles.hpp"
 
 namespace finepack {
@@ -100,7 +99,6 @@ class VerletList {
   double reach_;
   double skin_;
   std::size_t builds_ = 0;
-  CellGrid grid_;
   std::vector<std::uint32_t> row_start_{0};
   std::vector<std::uint32_t> partner_;
   std::vector<std::uint32_t> row_of_;
