@@ -37,8 +37,10 @@ struct PackedPairs {
   // vectorises 4 pairs at a time (a byte output made GCC take 32 pairs per
   // iteration, spilling most of its registers to the stack: 4% of a step).
   std::vector<std::uint64_t> touching;
-  // The list entry and the row (particle i) each packed pair came from.
-  std::vector<std::uint32_t> entry, owner;
+  // The list entry each packed pair came from (its row and partner are the
+  // list's: not packed, one output stream fewer for find_and_pack, whose
+  // output pointers already outnumber the registers).
+  std::vector<std::uint32_t> entry;
 
   void reserve_for(std::size_t pairs) {
     if (dx.size() >= pairs) return;
@@ -49,7 +51,6 @@ struct PackedPairs {
     }
     touching.resize(pairs);
     entry.resize(pairs);
-    owner.resize(pairs);
   }
 
   // Fills the slots from `pairs` up to the next multiple of kKernelPad with

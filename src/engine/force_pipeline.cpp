@@ -72,7 +72,6 @@ std::uint32_t find_and_pack(const EntryArrays& e, std::uint32_t base, std::uint3
   // Raw pointers: the byte store to `touching` may alias anything, and
   // would otherwise make the compiler reload every vector's data pointer.
   std::uint32_t* const entry_out = pk.entry.data();
-  std::uint32_t* const owner_out = pk.owner.data();
   double* const dx_out = pk.dx.data();
   double* const dy_out = pk.dy.data();
   double* const dz_out = pk.dz.data();
@@ -109,7 +108,6 @@ std::uint32_t find_and_pack(const EntryArrays& e, std::uint32_t base, std::uint3
     const double cut = radius[i] + radius[j] + e.reach;
     const bool in_range = dx * dx + dy * dy + dz * dz < cut * cut;
     entry_out[pairs] = k;
-    owner_out[pairs] = i;
     dx_out[pairs] = dx, dy_out[pairs] = dy, dz_out[pairs] = dz;
     if constexpr (kPackAll) pack_motion(pairs, k, i, j);
     // Arithmetic, not a branch (which mispredicts when many entries are
@@ -122,7 +120,7 @@ std::uint32_t find_and_pack(const EntryArrays& e, std::uint32_t base, std::uint3
     pairs += in;
   }
   if constexpr (!kPackAll) {
-    for (std::uint32_t a = 0; a < pairs; ++a) pack_motion(a, entry_out[a], owner_out[a], e.partner[entry_out[a]]);
+    for (std::uint32_t a = 0; a < pairs; ++a) pack_motion(a, entry_out[a], e.row_of[entry_out[a]], e.partner[entry_out[a]]);
   }
   return pairs;
 }
@@ -294,15 +292,14 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
       // sweep): they are summed in registers and stored once, the same
       // additions in the same order as through memory.
       const std::uint32_t* const entry_of = pk.entry.data();
-      const std::uint32_t* const owner_of = pk.owner.data();
       const double *const fx = pk.fx.data(), *const fy = pk.fy.data(), *const fz = pk.fz.data();
       const double *const ax = pk.ax.data(), *const ay = pk.ay.data(), *const az = pk.az.data();
       const double* const fn_of = pk.fn.data();
-      std::uint32_t owner = pairs > 0 ? owner_of[pairs - 1] : 0;
+      std::uint32_t owner = pairs > 0 ? row_of[entry_of[pairs - 1]] : 0;
       Vec3 f_own{}, t_own{};
       double fn_own = 0.0;
       for (std::uint32_t a = pairs; a-- > 0;) {  // falling entry order
-        const std::uint32_t i = owner_of[a], j = partner[entry_of[a]];
+        const std::uint32_t k = entry_of[a], i = row_of[k], j = partner[k];
         if (i != owner) {  // the next row down: store the last one's sums
           sums[owner] = {f_own, t_own, fn_own};
           owner = i;
