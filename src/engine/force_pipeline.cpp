@@ -69,8 +69,9 @@ struct EntryArrays {
 // otherwise a second pass packs them for the pairs found.
 template <bool kPackAll>
 std::uint32_t find_and_pack(const EntryArrays& e, std::uint32_t base, std::uint32_t end, PackedPairs& pk) {
-  // Raw pointers: the byte store to `touching` may alias anything, and
-  // would otherwise make the compiler reload every vector's data pointer.
+  // Raw pointers and local copies: the byte store to `touching` may alias
+  // anything, and would otherwise make the compiler reload every vector's
+  // data pointer and every field of `e`.
   std::uint32_t* const entry_out = pk.entry.data();
   double* const dx_out = pk.dx.data();
   double* const dy_out = pk.dy.data();
@@ -90,6 +91,11 @@ std::uint32_t find_and_pack(const EntryArrays& e, std::uint32_t base, std::uint3
   const Vec3* const v = e.v;
   const Vec3* const w = e.w;
   const double* const radius = e.radius;
+  const std::uint32_t* const row_of = e.row_of;
+  const std::uint32_t* const partner = e.partner;
+  Vec3* const shear = e.shear;
+  std::uint8_t* const touching = e.touching;
+  const double lx = e.lx, ly = e.ly, reach = e.reach;
   auto pack_motion = [&](std::uint32_t a, std::uint32_t k, std::uint32_t i, std::uint32_t j) {
     const double ri = radius[i], rj = radius[j];
     ri_out[a] = ri, rj_out[a] = rj;
@@ -97,15 +103,15 @@ std::uint32_t find_and_pack(const EntryArrays& e, std::uint32_t base, std::uint3
     cwx[a] = ri * w[i].x + rj * w[j].x;
     cwy[a] = ri * w[i].y + rj * w[j].y;
     cwz[a] = ri * w[i].z + rj * w[j].z;
-    sx[a] = e.shear[k].x, sy[a] = e.shear[k].y, sz[a] = e.shear[k].z;
+    sx[a] = shear[k].x, sy[a] = shear[k].y, sz[a] = shear[k].z;
   };
   std::uint32_t pairs = 0;
   for (std::uint32_t k = base; k < end; ++k) {  // one loop: no row ends to mispredict
-    const std::uint32_t i = e.row_of[k], j = e.partner[k];
-    const double dx = nearest_image_select(x[i].x - x[j].x, e.lx);
-    const double dy = nearest_image_select(x[i].y - x[j].y, e.ly);
+    const std::uint32_t i = row_of[k], j = partner[k];
+    const double dx = nearest_image_select(x[i].x - x[j].x, lx);
+    const double dy = nearest_image_select(x[i].y - x[j].y, ly);
     const double dz = x[i].z - x[j].z;
-    const double cut = radius[i] + radius[j] + e.reach;
+    const double cut = radius[i] + radius[j] + reach;
     const bool in_range = dx * dx + dy * dy + dz * dz < cut * cut;
     entry_out[pairs] = k;
     dx_out[pairs] = dx, dy_out[pairs] = dy, dz_out[pairs] = dz;
@@ -113,14 +119,14 @@ std::uint32_t find_and_pack(const EntryArrays& e, std::uint32_t base, std::uint3
     // Arithmetic, not a branch (which mispredicts when many entries are
     // out of range).
     const std::uint32_t in = static_cast<std::uint32_t>(in_range);
-    if (e.touching[k] > in) {  // touched last step, out of range now: forget the history
-      e.touching[k] = 0;
-      e.shear[k] = Vec3{};
+    if (touching[k] > in) {  // touched last step, out of range now: forget the history
+      touching[k] = 0;
+      shear[k] = Vec3{};
     }
     pairs += in;
   }
   if constexpr (!kPackAll) {
-    for (std::uint32_t a = 0; a < pairs; ++a) pack_motion(a, entry_out[a], e.row_of[entry_out[a]], e.partner[entry_out[a]]);
+    for (std::uint32_t a = 0; a < pairs; ++a) pack_motion(a, entry_out[a], row_of[entry_out[a]], partner[entry_out[a]]);
   }
   return pairs;
 }
