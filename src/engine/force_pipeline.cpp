@@ -302,6 +302,7 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
       const double *const ax = pk.ax.data(), *const ay = pk.ay.data(), *const az = pk.az.data();
       const double* const fn_of = pk.fn.data();
       std::uint32_t owner = pairs > 0 ? row_of[entry_of[pairs - 1]] : 0;
+      double r_owner = radius[owner];  // held: the stores to the sums may alias radius
       Vec3 f_own{}, t_own{};
       double fn_own = 0.0;
       for (std::uint32_t a = pairs; a-- > 0;) {  // falling entry order
@@ -309,6 +310,7 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
         if (i != owner) {  // the next row down: store the last one's sums
           sums[owner] = {f_own, t_own, fn_own};
           owner = i;
+          r_owner = radius[i];
           f_own = {};
           t_own = {};
           fn_own = 0.0;
@@ -324,8 +326,8 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
           roll_q = on_j / radius[j];
         }
         f_own += force;
-        t_own += radius[i] * arm;
-        if constexpr (kRelativeRoll) t_own -= radius[i] * roll_q;
+        t_own += r_owner * arm;
+        if constexpr (kRelativeRoll) t_own -= r_owner * roll_q;
         fn_own += fn;
         const Vec3 arm_j = radius[j] * arm;
         const Vec3 roll_j = kRelativeRoll ? radius[j] * roll_q : Vec3{};
