@@ -5,6 +5,7 @@
 #include <cmath>
 #include <cstdint>
 #include <random>
+#include <stdexcept>
 #include <vector>
 
 #include "analysis/force_distribution.hpp"
@@ -187,6 +188,68 @@ TEST(AnalysisHistogram, QuantileRoundingAndStats) {
   EXPECT_TRUE(std::isnan(empty.mean));
   EXPECT_EQ(empty.integral(), 0.0);
   EXPECT_THROW((void)density_histogram(v, 0), std::invalid_argument);
+}
+
+// The streamed range equals the rounded nearest-rank quantile of the whole
+// table, also where samples sit exactly on a 1-2-5 value or just beside it
+// and where the quantile's rank falls at the edge between two rounded values.
+TEST(AnalysisHistogram, StreamedRangeIsTheRoundedQuantile) {
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> exponent(-6.0, 4.0);
+  for (int trial = 0; trial < 200; ++trial) {
+    std::vector<double> v;
+    const std::size_t n = 1 + rng() % 3000;
+    for (std::size_t k = 0; k < n; ++k) {
+      const double x = std::pow(10.0, exponent(rng));
+      switch (rng() % 5) {
+        case 0: v.push_back(round_up_125(x)); break;                      // on a 1-2-5 value
+        case 1: v.push_back(std::nextafter(round_up_125(x), 0.0)); break;  // just below one
+        case 2: v.push_back(0.0); break;
+        default: v.push_back(x);
+      }
+    }
+    const double expected = round_up_125(quantile(v, kAutoRangeQuantile));
+    const DensityHistogram h = density_histogram(v, 20);
+    ASSERT_EQ(h.z_max, expected > 0.0 ? expected : 1.0) << "trial " << trial << ", " << n << " samples";
+  }
+  // Every sample 0: the range falls back to 1.
+  EXPECT_EQ(density_histogram(std::vector<double>(10, 0.0), 5).z_max, 1.0);
+}
+
+TEST(AnalysisHistogram, BuilderRejectsPassesThatDisagree) {
+  DensityHistogramBuilder b(4);
+  b.survey(1.0);
+  b.survey(2.0);
+  b.end_survey();
+  b.bin(1.0);
+  EXPECT_THROW((void)b.finish(), std::logic_error);
+  DensityHistogramBuilder unsurveyed(4, 1.0);
+  unsurveyed.bin(0.5);
+  EXPECT_THROW((void)unsurveyed.finish(), std::logic_error);
+}
+
+// Two passes over a stream give, bit for bit, the histograms of the sample
+// tables (force_samples), automatic ranges included.
+TEST(AnalysisForceDistribution, StreamedEqualsTables) {
+  const Case c = small_case();
+  const ForceDistributions table = force_distributions(force_samples(c.particles, c.pairs, kG), {});
+  ForceDistributionBuilder b(c.particles, kG, {});
+  for (const PairRecord& r : c.pairs) b.survey(r);
+  EXPECT_EQ(b.records_surveyed(), c.pairs.size());
+  b.end_survey();
+  for (const PairRecord& r : c.pairs) b.bin(r);
+  const ForceDistributions streamed = b.finish();
+  const DensityHistogram* t[] = {&table.contact_zc, &table.contact_zv, &table.particle_zc, &table.particle_zv};
+  const DensityHistogram* s[] = {&streamed.contact_zc, &streamed.contact_zv, &streamed.particle_zc,
+                                 &streamed.particle_zv};
+  for (int k = 0; k < 4; ++k) {
+    EXPECT_EQ(s[k]->samples, t[k]->samples) << k;
+    EXPECT_EQ(s[k]->z_max, t[k]->z_max) << k;
+    EXPECT_EQ(s[k]->density, t[k]->density) << k;
+    EXPECT_EQ(s[k]->mean, t[k]->mean) << k;
+    EXPECT_EQ(s[k]->max, t[k]->max) << k;
+  }
+  EXPECT_GT(streamed.contact_zv.samples, 0u);
 }
 
 }  // namespace

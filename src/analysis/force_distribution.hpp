@@ -61,4 +61,31 @@ struct ForceDistributions {
                                                      double gravity,
                                                      const ForceHistogramOptions& options = {});
 
+// The same distributions from two passes over a stream of pair records (an
+// evaluation can be repeated: Simulation::for_each_pair), holding no
+// samples and no records: survey() sees every record, then bin() the same
+// records in the same order. Between them it holds the two resultants per
+// particle (48 B per particle); the per-particle series are done once the
+// survey ends. Throws std::invalid_argument as force_samples does.
+class ForceDistributionBuilder {
+ public:
+  ForceDistributionBuilder(const Particles& particles, double gravity,
+                           const ForceHistogramOptions& options = {});
+
+  void survey(const PairRecord& record);
+  // Called once, between the passes.
+  void end_survey();
+  void bin(const PairRecord& record);
+  [[nodiscard]] std::size_t records_surveyed() const { return records_; }
+  [[nodiscard]] ForceDistributions finish();
+
+ private:
+  const Particles& particles_;
+  double gravity_;
+  std::size_t records_ = 0;
+  std::vector<Vec3> contact_sum_;  // per slot: resultant of the contact forces
+  std::vector<Vec3> vdw_sum_;      // per slot, sized at the first vdW force
+  DensityHistogramBuilder contact_zc_, contact_zv_, particle_zc_, particle_zv_;
+};
+
 }  // namespace finepack

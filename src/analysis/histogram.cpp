@@ -32,44 +32,79 @@ double round_up_125(double x) {
   return 10.0 * decade;
 }
 
-DensityHistogram density_histogram(const std::vector<double>& samples, std::size_t bins,
-                                   std::optional<double> z_max) {
+DensityHistogramBuilder::DensityHistogramBuilder(std::size_t bins, std::optional<double> z_max)
+    : z_max_(z_max), count_(bins, 0) {
   if (bins == 0) throw std::invalid_argument("density_histogram: bins must be at least 1");
   if (z_max && !(*z_max > 0.0)) {
     throw std::invalid_argument("density_histogram: z_max must be positive");
   }
-  DensityHistogram h;
-  h.samples = samples.size();
-  if (z_max) {
-    h.z_max = *z_max;
-  } else {
-    const double top = round_up_125(quantile(samples, kAutoRangeQuantile));
-    h.z_max = top > 0.0 ? top : 1.0;  // empty or all-zero series: any range will do
-  }
-  h.bin_width = h.z_max / static_cast<double>(bins);
-  h.centre.resize(bins);
-  for (std::size_t k = 0; k < bins; ++k) h.centre[k] = (static_cast<double>(k) + 0.5) * h.bin_width;
+}
 
-  std::vector<std::size_t> count(bins, 0);
-  double sum = 0.0;
-  double largest = -std::numeric_limits<double>::infinity();
-  for (const double z : samples) {
-    sum += z;
-    largest = std::max(largest, z);
-    if (!(z >= 0.0 && z <= h.z_max)) {  // also catches NaN
-      ++h.outside_range;
-      continue;
+void DensityHistogramBuilder::survey(double z) {
+  ++surveyed_;
+  if (!z_max_) ++per_rounded_value_[round_up_125(z)];
+}
+
+void DensityHistogramBuilder::end_survey() {
+  if (z_max_) {
+    h_.z_max = *z_max_;
+  } else {
+    // quantile()'s nearest rank, found by walking the rounded values upwards.
+    const double n = static_cast<double>(surveyed_);
+    const auto rank = static_cast<std::size_t>(std::max(std::ceil(kAutoRangeQuantile * n), 1.0));
+    double top = 0.0;
+    std::size_t below = 0;
+    for (const auto& [rounded, count] : per_rounded_value_) {  // none when empty
+      below += count;
+      if (below >= rank) {
+        top = rounded;
+        break;
+      }
     }
-    const auto k = std::min(static_cast<std::size_t>(z / h.bin_width), bins - 1);
-    ++count[k];
+    h_.z_max = top > 0.0 ? top : 1.0;  // empty or all-zero series: any range will do
+    per_rounded_value_.clear();
   }
-  h.density.assign(bins, 0.0);
-  if (h.samples == 0) return h;
-  const double scale = 1.0 / (static_cast<double>(h.samples) * h.bin_width);
-  for (std::size_t k = 0; k < bins; ++k) h.density[k] = static_cast<double>(count[k]) * scale;
-  h.mean = sum / static_cast<double>(h.samples);
-  h.max = largest;
-  return h;
+  const std::size_t bins = count_.size();
+  h_.bin_width = h_.z_max / static_cast<double>(bins);
+  h_.centre.resize(bins);
+  for (std::size_t k = 0; k < bins; ++k) h_.centre[k] = (static_cast<double>(k) + 0.5) * h_.bin_width;
+  surveyed_all_ = true;
+}
+
+void DensityHistogramBuilder::bin(double z) {
+  ++binned_;
+  sum_ += z;
+  largest_ = std::max(largest_, z);
+  if (!(z >= 0.0 && z <= h_.z_max)) {  // also catches NaN
+    ++h_.outside_range;
+    return;
+  }
+  const auto k = std::min(static_cast<std::size_t>(z / h_.bin_width), count_.size() - 1);
+  ++count_[k];
+}
+
+DensityHistogram DensityHistogramBuilder::finish() {
+  if (!surveyed_all_ || binned_ != surveyed_) {
+    throw std::logic_error("DensityHistogramBuilder: the two passes saw different samples");
+  }
+  const std::size_t bins = count_.size();
+  h_.samples = binned_;
+  h_.density.assign(bins, 0.0);
+  if (h_.samples == 0) return h_;
+  const double scale = 1.0 / (static_cast<double>(h_.samples) * h_.bin_width);
+  for (std::size_t k = 0; k < bins; ++k) h_.density[k] = static_cast<double>(count_[k]) * scale;
+  h_.mean = sum_ / static_cast<double>(h_.samples);
+  h_.max = largest_;
+  return h_;
+}
+
+DensityHistogram density_histogram(const std::vector<double>& samples, std::size_t bins,
+                                   std::optional<double> z_max) {
+  DensityHistogramBuilder b(bins, z_max);
+  for (const double z : samples) b.survey(z);
+  b.end_survey();
+  for (const double z : samples) b.bin(z);
+  return b.finish();
 }
 
 }  // namespace finepack

@@ -4,6 +4,7 @@
 
 #include <cstddef>
 #include <limits>
+#include <map>
 #include <optional>
 #include <vector>
 
@@ -43,5 +44,36 @@ inline constexpr double kAutoRangeQuantile = 0.999;
 [[nodiscard]] DensityHistogram density_histogram(const std::vector<double>& samples,
                                                  std::size_t bins,
                                                  std::optional<double> z_max = std::nullopt);
+
+// The same histogram from two passes over a stream of samples, holding none
+// of them: survey() sees every sample once, then bin() sees the same
+// samples again in the same order. The automatic range needs no sample
+// table: round_up_125 is monotone, so the rounded quantile is the rounded
+// value of the sample at that rank, and the survey counts the samples per
+// rounded value (a few dozen values), which gives it exactly.
+// density_histogram() is this builder over a vector.
+class DensityHistogramBuilder {
+ public:
+  // Throws std::invalid_argument as density_histogram does.
+  DensityHistogramBuilder(std::size_t bins, std::optional<double> z_max = std::nullopt);
+
+  void survey(double z);
+  // Fixes the range; called once, between the passes.
+  void end_survey();
+  void bin(double z);
+  // Throws std::logic_error when the passes saw different sample counts.
+  [[nodiscard]] DensityHistogram finish();
+
+ private:
+  std::optional<double> z_max_;
+  std::map<double, std::size_t> per_rounded_value_;  // survey: round_up_125(z) -> count
+  std::size_t surveyed_ = 0;
+  bool surveyed_all_ = false;
+  DensityHistogram h_;
+  std::vector<std::size_t> count_;
+  std::size_t binned_ = 0;
+  double sum_ = 0.0;
+  double largest_ = -std::numeric_limits<double>::infinity();
+};
 
 }  // namespace finepack

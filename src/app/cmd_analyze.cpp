@@ -55,7 +55,7 @@ int command_analyze(const AnalyzeArgs& args) {
   }
   const fs::path out = args.out_dir.empty() ? csv.parent_path() / "analysis" : fs::path(args.out_dir);
   fs::create_directories(out);
-  nlohmann::json s = analyze_state(p, domain, {}, c, out);
+  nlohmann::json s = analyze_state(p, domain, nullptr, c, out);
   s["n_particles"] = p.size();
   s["box_lengths"] = c.domain.box;
   write_file_atomically(out / "analysis.json", s.dump(2) + "\n");

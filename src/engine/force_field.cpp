@@ -17,14 +17,14 @@ double ForceField::reach() const {
 }
 
 ForceStats ForceField::compute(Particles& particles, const Domain& domain, VerletList& list,
-                               double history_dt, std::vector<PairRecord>* records) {
-  if (records) return compute_impl<true>(particles, domain, list, history_dt, records);
+                               double history_dt, const PairVisitor* visit) {
+  if (visit) return compute_impl<true>(particles, domain, list, history_dt, visit);
   return compute_impl<false>(particles, domain, list, history_dt, nullptr);
 }
 
 template <bool kRecord>
 ForceStats ForceField::compute_impl(Particles& p, const Domain& domain, VerletList& list,
-                                    double history_dt, std::vector<PairRecord>* records) {
+                                    double history_dt, const PairVisitor* visit) {
   const std::size_t n = p.size();
   // Serial, one row after another: each pair's terms on i go to i's running
   // sum, those on j straight into j's arrays (j's row comes later, so they
@@ -36,22 +36,6 @@ ForceStats ForceField::compute_impl(Particles& p, const Domain& domain, VerletLi
   if constexpr (!kRecord) {
     std::fill(p.force.begin(), p.force.end(), Vec3{});
     std::fill(p.torque.begin(), p.torque.end(), Vec3{});
-  }
-  if constexpr (kRecord) {
-    // Room for every record at once (growing by doubling would hold up to
-    // 1.5 times the final size at its peak): the entries in range and the
-    // spheres near the floor, counted first.
-    const double reach_out = reach();
-    std::size_t at_most = 0;
-    for (std::size_t i = 0; i < n; ++i) {
-      for (std::uint32_t k = list.row_begin(i); k < list.row_end(i); ++k) {
-        const std::uint32_t j = list.partner(k);
-        const double reach_ij = p.radius[i] + p.radius[j] + reach_out;
-        at_most += norm2(domain.minimum_image(p.position[i] - p.position[j])) < reach_ij * reach_ij;
-      }
-      at_most += domain.floor && p.position[i].z - p.radius[i] < reach_out;
-    }
-    records->reserve(records->size() + at_most);
   }
   const bool relative_roll = s_.laws.rolling && s_.laws.rolling_mode == RollingMode::kRelative;
 
@@ -132,7 +116,7 @@ ForceStats ForceField::compute_impl(Particles& p, const Domain& domain, VerletLi
       t_i += ri * arm;
       fn_i += c.fn;
       if constexpr (kRecord) {
-        records->push_back({static_cast<std::uint32_t>(i), j, overlap, c.fn * nrm, c.ft, f_vdw});
+        (*visit)({static_cast<std::uint32_t>(i), j, overlap, c.fn * nrm, c.ft, f_vdw});
       } else {
         p.force[j] -= f;
         p.torque[j] += rj * arm;
@@ -161,8 +145,8 @@ ForceStats ForceField::compute_impl(Particles& p, const Domain& domain, VerletLi
       if (fl.in_vdw_range) ++vdw_pairs;
       if constexpr (kRecord) {
         if (fl.touching || norm2(fl.vdw_force) > 0.0) {
-          records->push_back({static_cast<std::uint32_t>(i), PairRecord::kFloor, fl.overlap,
-                              fl.normal_force, fl.tangential_force, fl.vdw_force});
+          (*visit)({static_cast<std::uint32_t>(i), PairRecord::kFloor, fl.overlap, fl.normal_force,
+                    fl.tangential_force, fl.vdw_force});
         }
       }
     }

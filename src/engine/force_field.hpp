@@ -49,11 +49,12 @@ class ForceField {
 
   // Overwrites particles.force and .torque. `history_dt` is the time over
   // which contact history advances (the step; 0 evaluates without advancing).
-  // When `records` is given, every interacting pair is appended to it and
+  // When `visit` is given, it is called with every interacting pair, in
+  // slot order of the rows (each row's partners, then its floor), and
   // nothing else changes: forces, torques and histories stay as they were
-  // (the outputs' evaluation, Simulation::pair_records).
+  // (the outputs' evaluation, Simulation::for_each_pair).
   ForceStats compute(Particles& particles, const Domain& domain, VerletList& list,
-                     double history_dt, std::vector<PairRecord>* records = nullptr);
+                     double history_dt, const PairVisitor* visit = nullptr);
 
   // The stepping path: the same forces as compute() with history advancing
   // by settings().dt (equal to rounding; a test checks it), evaluated in
@@ -83,7 +84,7 @@ class ForceField {
  private:
   template <bool kRecord>
   ForceStats compute_impl(Particles& particles, const Domain& domain, VerletList& list,
-                          double history_dt, std::vector<PairRecord>* records);
+                          double history_dt, const PairVisitor* visit);
 
   template <bool kVdw, bool kRelativeRoll>
   ForceStats pipeline(Particles& particles, const Domain& domain, VerletList& list, NextStep next,

@@ -59,12 +59,16 @@ std::uint64_t Simulation::advance(std::uint64_t steps, double overlap_limit) {
   }
 }
 
-std::vector<PairRecord> Simulation::pair_records() {
+void Simulation::for_each_pair(const PairVisitor& visit) {
   // The stepping scratch is not needed until the next step: its memory goes
-  // to the records (the run's peak at a million spheres).
+  // to the outputs (the run's peak at a million spheres).
   field_.release_stepping_scratch();
+  field_.compute(particles_, domain_, list_, 0.0, &visit);  // changes no state
+}
+
+std::vector<PairRecord> Simulation::pair_records() {
   std::vector<PairRecord> records;
-  field_.compute(particles_, domain_, list_, 0.0, &records);  // changes no state
+  for_each_pair([&records](const PairRecord& r) { records.push_back(r); });
   return records;
 }
 

@@ -67,8 +67,17 @@ class Simulation {
   std::uint64_t advance(std::uint64_t steps,
                         double overlap_limit = std::numeric_limits<double>::infinity());
 
-  // The interacting pairs of the current state, evaluated without advancing
-  // the contact history and leaving the trajectory untouched.
+  // Calls `visit` with each interacting pair of the current state, evaluated
+  // without advancing the contact history and leaving the trajectory
+  // untouched; the same pairs in the same order every time it is called on
+  // the same state, so an analysis can take two passes over them.
+  void for_each_pair(const PairVisitor& visit);
+  // Gives the stepping path's scratch back (the sums and kick factors, 72 B
+  // per particle) when the outputs come next; a later step allocates it
+  // again, with the same results.
+  void release_stepping_scratch() { field_.release_stepping_scratch(); }
+  // The same pairs collected in a table (tests and small runs; the outputs
+  // of a run stream them instead).
   [[nodiscard]] std::vector<PairRecord> pair_records();
 
   // Deterministic (serial, fixed order) energy sums.

@@ -15,6 +15,7 @@ AtomicFileWriter::AtomicFileWriter(std::filesystem::path file)
     : file_(std::move(file)), tmp_(file_.string() + ".tmp") {
   fd_ = ::open(tmp_.c_str(), O_WRONLY | O_CREAT | O_TRUNC, 0644);
   if (fd_ < 0) fail("create");
+  buffer_.reserve(kFlushBytes);
 }
 
 AtomicFileWriter::~AtomicFileWriter() {
@@ -47,12 +48,12 @@ void AtomicFileWriter::write_at(std::uint64_t offset, const char* data, std::siz
 }
 
 void AtomicFileWriter::write(std::string_view text) {
+  if (buffer_.size() + text.size() > kFlushBytes) flush();
   if (text.size() < kFlushBytes) {
     buffer_.append(text.data(), text.data() + text.size());
-    if (buffer_.size() >= kFlushBytes) flush();
     return;
   }
-  flush();  // a large piece goes straight to the file, not through a copy
+  // A large piece goes straight to the file, not through a copy.
   write_at(end_, text.data(), text.size());
   end_ += text.size();
 }

@@ -27,8 +27,8 @@ class AtomicFileWriter {
   void write(std::string_view text);
   template <class... Args>
   void print(fmt::format_string<Args...> format, Args&&... args) {
+    if (buffer_.size() > kFlushBytes - kLineRoom) flush();
     fmt::format_to(std::back_inserter(buffer_), format, std::forward<Args>(args)...);
-    if (buffer_.size() >= kFlushBytes) flush();
   }
   // Replaces bytes already written at `offset` (a header whose sizes and
   // checksum are known only at the end).
@@ -38,7 +38,11 @@ class AtomicFileWriter {
   void commit();
 
  private:
+  // The buffer is reserved once and never grows (a growing buffer holds its
+  // old and new storage at once, 3 MB at a checkpoint): writes that would
+  // overflow it flush first, and print() leaves room for a line.
   static constexpr std::size_t kFlushBytes = 1 << 20;
+  static constexpr std::size_t kLineRoom = 1 << 16;
   void flush();
   void write_at(std::uint64_t offset, const char* data, std::size_t size);
   [[noreturn]] void fail(const char* what);

@@ -6,18 +6,18 @@
 
 namespace finepack {
 
-void write_contacts_csv(const std::filesystem::path& file, const Particles& p,
-                        const std::vector<PairRecord>& pairs) {
-  // Streamed: at a million spheres the text would be several hundred MB.
-  AtomicFileWriter out(file);
-  out.write("id_i,id_j,overlap_m,fn_x_N,fn_y_N,fn_z_N,ft_x_N,ft_y_N,ft_z_N,fv_x_N,fv_y_N,fv_z_N\n");
-  for (const PairRecord& r : pairs) {
-    const long long j = r.with_floor() ? -1 : static_cast<long long>(p.user_id[r.j]);
-    out.print("{},{},{},{},{},{},{},{},{},{},{},{}\n", p.user_id[r.i], j, r.overlap, r.normal_force.x,
-              r.normal_force.y, r.normal_force.z, r.tangential_force.x, r.tangential_force.y,
-              r.tangential_force.z, r.vdw_force.x, r.vdw_force.y, r.vdw_force.z);
-  }
-  out.commit();
+// Streamed: at a million spheres the text would be several hundred MB.
+ContactsCsvWriter::ContactsCsvWriter(const std::filesystem::path& file, const Particles& particles)
+    : particles_(particles), out_(file) {
+  out_.write("id_i,id_j,overlap_m,fn_x_N,fn_y_N,fn_z_N,ft_x_N,ft_y_N,ft_z_N,fv_x_N,fv_y_N,fv_z_N\n");
+}
+
+void ContactsCsvWriter::write(const PairRecord& r) {
+  const long long j = r.with_floor() ? -1 : static_cast<long long>(particles_.user_id[r.j]);
+  out_.print("{},{},{},{},{},{},{},{},{},{},{},{}\n", particles_.user_id[r.i], j, r.overlap,
+             r.normal_force.x, r.normal_force.y, r.normal_force.z, r.tangential_force.x,
+             r.tangential_force.y, r.tangential_force.z, r.vdw_force.x, r.vdw_force.y,
+             r.vdw_force.z);
 }
 
 void write_rdf_csv(const std::filesystem::path& file, const Rdf& rdf) {

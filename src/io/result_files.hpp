@@ -5,6 +5,8 @@
 #include <filesystem>
 #include <vector>
 
+#include "io/atomic_file.hpp"
+
 #include "analysis/coordination.hpp"
 #include "analysis/force_distribution.hpp"
 #include "analysis/rdf.hpp"
@@ -13,8 +15,18 @@
 
 namespace finepack {
 
-void write_contacts_csv(const std::filesystem::path& file, const Particles& p,
-                        const std::vector<PairRecord>& pairs);
+// contacts.csv, one row per pair record as they come (never all held).
+class ContactsCsvWriter {
+ public:
+  ContactsCsvWriter(const std::filesystem::path& file, const Particles& particles);
+  void write(const PairRecord& record);
+  // Without it (an exception on the way) the file is not created.
+  void commit() { out_.commit(); }
+
+ private:
+  const Particles& particles_;
+  AtomicFileWriter out_;
+};
 void write_rdf_csv(const std::filesystem::path& file, const Rdf& rdf);
 void write_coordination_csv(const std::filesystem::path& file, const CoordinationHistogram& h);
 void write_forces_csv(const std::filesystem::path& file, const ForceDistributions& f);

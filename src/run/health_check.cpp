@@ -27,13 +27,13 @@ std::optional<std::string> check_overlap(Simulation& sim, const HealthLimits& li
   const Particles& p = sim.particles();
   PairRecord worst;
   double worst_ratio = -1.0;
-  for (const PairRecord& r : sim.pair_records()) {
+  sim.for_each_pair([&](const PairRecord& r) {
     const double rmin = r.with_floor() ? p.radius[r.i] : std::min(p.radius[r.i], p.radius[r.j]);
     if (r.overlap / rmin > worst_ratio) {
       worst_ratio = r.overlap / rmin;
       worst = r;
     }
-  }
+  });
   const std::string partner = worst.with_floor() ? "the floor" : fmt::format("particle {}", p.user_id[worst.j]);
   return fmt::format("step {} (t = {:.6g} s): particle {} and {} overlap by {:.3g} m, {:.1f}% of the "
                      "smaller radius (limit {:.1f}%, run.max_overlap_fraction); likely cause: {}",

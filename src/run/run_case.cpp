@@ -7,8 +7,9 @@
 #include <chrono>
 #include <cmath>
 #include <csignal>
-#include <mutex>
 #include <fstream>
+#include <mutex>
+#include <optional>
 
 #include <fmt/format.h>
 #include <fmt/os.h>
@@ -122,9 +123,8 @@ class RestCriterion {
 
 }  // namespace
 
-nlohmann::json analyze_state(const Particles& p, const Domain& domain,
-                             const std::vector<PairRecord>& pairs, const CaseConfig& config,
-                             const fs::path& out_dir) {
+nlohmann::json analyze_state(const Particles& p, const Domain& domain, const PairSource* pairs,
+                             const CaseConfig& config, const fs::path& out_dir) {
   nlohmann::json s;
   const std::vector<int> z = coordination_numbers(p, domain);
   const CoordinationHistogram hist = coordination_histogram(z);
@@ -144,17 +144,38 @@ nlohmann::json analyze_state(const Particles& p, const Domain& domain,
   write_rdf_csv(out_dir / "rdf.csv", rdf);
   s["rdf_length_unit_m"] = unit;
 
-  if (!pairs.empty()) {
+  if (pairs) {
+    // Two passes over the pairs (each a force evaluation of the state): the
+    // first counts them and surveys the force samples, the second bins the
+    // samples and writes contacts.csv. No table of records or samples is
+    // held: at a million spheres it would set the run's memory peak.
     const double g = config.laws.gravity ? config.domain.gravity : 0.0;
+    std::optional<ForceDistributionBuilder> forces;
     if (g > 0.0) {
       ForceHistogramOptions opt;
       opt.bins = static_cast<std::size_t>(config.output.force_bins);
-      const ForceDistributions f = force_distributions(p, pairs, g, opt);
-      write_forces_csv(out_dir / "forces.csv", f);
-      s["z_c_mean_per_contact"] = f.contact_zc.mean;
-      s["z_v_mean_per_contact"] = f.contact_zv.mean;
+      forces.emplace(p, g, opt);
     }
-    write_contacts_csv(out_dir / "contacts.csv", p, pairs);
+    std::size_t records = 0;
+    (*pairs)([&](const PairRecord& r) {
+      ++records;
+      if (forces) forces->survey(r);
+    });
+    if (records > 0) {
+      if (forces) forces->end_survey();
+      ContactsCsvWriter contacts(out_dir / "contacts.csv", p);
+      (*pairs)([&](const PairRecord& r) {
+        if (forces) forces->bin(r);
+        contacts.write(r);
+      });
+      contacts.commit();
+      if (forces) {
+        const ForceDistributions f = forces->finish();
+        write_forces_csv(out_dir / "forces.csv", f);
+        s["z_c_mean_per_contact"] = f.contact_zc.mean;
+        s["z_v_mean_per_contact"] = f.contact_zv.mean;
+      }
+    }
   }
   return s;
 }
@@ -346,19 +367,20 @@ RunResult run_impl(const CaseConfig& config, const RunOptions& options, const Ch
   const double wall = wall_before + wall_elapsed();
   const std::size_t memory_stepping = peak_resident_bytes();  // before the outputs add theirs
   progress.finish();
+  sim.release_stepping_scratch();  // the final files' memory comes from it
 
   e = sim.energy();
   if (sim.steps() % energy_every != 0) energy_log.write(sim.time(), e, sim.last_stats());
   snapshot();
   save();  // the final state can be continued too (a longer end_time)
-  const std::vector<PairRecord> pairs = sim.pair_records();
   write_particle_csv(dir / "particles.csv", sim.particles());
+  const PairSource pairs = [&sim](const PairVisitor& visit) { sim.for_each_pair(visit); };
 
   nlohmann::json& s = result.summary;
   s["name"] = config.name;
   s["n_particles"] = sim.particles().size();
   s["box_lengths"] = {sim.domain().lx, sim.domain().ly};
-  s.update(analyze_state(sim.particles(), sim.domain(), pairs, config, dir));
+  s.update(analyze_state(sim.particles(), sim.domain(), &pairs, config, dir));
   s["steps"] = sim.steps();
   s["dt"] = dt;
   s["safe_dt"] = prep.time_step.safe_dt;

@@ -3,6 +3,7 @@
 #pragma once
 
 #include <filesystem>
+#include <functional>
 #include <stdexcept>
 #include <string>
 
@@ -41,11 +42,15 @@ RunResult run_case(const CaseConfig& config, const RunOptions& options);
 // The result is bit-identical to an uninterrupted run, for any thread count.
 RunResult resume_run(const std::filesystem::path& dir, const RunOptions& options);
 
+// An evaluation of a state's interacting pairs that can be repeated, each
+// time giving the same records in the same order (Simulation::for_each_pair).
+using PairSource = std::function<void(const PairVisitor&)>;
+
 // The measurements of a final state (also `finepack analyze`): porosity,
-// coordination, RDF and force distributions, written to out_dir; returns
-// their summary fields. `pairs` may be empty when forces are unknown.
-nlohmann::json analyze_state(const Particles& particles, const Domain& domain,
-                             const std::vector<PairRecord>& pairs, const CaseConfig& config,
-                             const std::filesystem::path& out_dir);
+// coordination, RDF and, when `pairs` is given, the force distributions and
+// contacts.csv, written to out_dir; returns their summary fields. `pairs`
+// is null when the forces are unknown.
+nlohmann::json analyze_state(const Particles& particles, const Domain& domain, const PairSource* pairs,
+                             const CaseConfig& config, const std::filesystem::path& out_dir);
 
 }  // namespace finepack

@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <functional>
 #include <limits>
 
 #include "core/vec3.hpp"
@@ -23,5 +24,10 @@ struct PairRecord {
   [[nodiscard]] bool in_contact() const { return overlap > 0.0; }
   [[nodiscard]] bool with_floor() const { return j == kFloor; }
 };
+
+// Receives the records of one force evaluation one at a time, so that the
+// outputs never hold them all: at 2.4 records per sphere they would take
+// 211 B per sphere, more than half the stepping state.
+using PairVisitor = std::function<void(const PairRecord&)>;
 
 }  // namespace finepack
