@@ -13,6 +13,8 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <iterator>
+#include <span>
 #include <vector>
 
 namespace finepack {
@@ -23,34 +25,50 @@ namespace finepack {
 inline constexpr std::size_t kKernelPad = 8;
 
 struct PackedPairs {
+  // Views of one buffer (reserve_for), each `capacity` doubles long.
   // In: separation x_i - x_j (minimum image), radii, v_i - v_j,
   // R_i w_i + R_j w_j, and the stored tangential displacement.
-  std::vector<double> dx, dy, dz, ri, rj, dvx, dvy, dvz, cwx, cwy, cwz, sx, sy, sz;
+  std::span<double> dx, dy, dz, ri, rj, dvx, dvy, dvz, cwx, cwy, cwz, sx, sy, sz;
   // Out: force on i, torque arm (torque on i is R_i arm, on j R_j arm), |Fn|,
   // new tangential displacement, touching flag.
-  std::vector<double> fx, fy, fz, ax, ay, az, fn, ex, ey, ez;
+  std::span<double> fx, fy, fz, ax, ay, az, fn, ex, ey, ez;
   // Passed between the kernel's loops: the unit normal, xi_max, the normal
   // force with vdW, r, the merged reciprocal, R_eff, 1 - |xi| / xi_max and
   // 1 / |xi| after the cap.
-  std::vector<double> nx, ny, nz, xi_max, f_normal, r, inv_all, r_eff, slack, inv_len;
+  std::span<double> nx, ny, nz, xi_max, f_normal, r, inv_all, r_eff, slack, inv_len;
   // 1 for touching, else 0; 8 bytes wide like the doubles, so the loop
   // vectorises 4 pairs at a time (a byte output made GCC take 32 pairs per
   // iteration, spilling most of its registers to the stack: 4% of a step).
-  std::vector<std::uint64_t> touching;
+  std::span<std::uint64_t> touching;
   // The list entry each packed pair came from (its row and partner are the
   // list's: not packed, one output stream fewer for find_and_pack, whose
   // output pointers already outnumber the registers).
-  std::vector<std::uint32_t> entry;
+  std::span<std::uint32_t> entry;
+
+  PackedPairs() = default;
+  PackedPairs(PackedPairs&&) = default;  // the views stay on the moved buffer
+  PackedPairs& operator=(PackedPairs&&) = default;
+  PackedPairs(const PackedPairs&) = delete;
+  PackedPairs& operator=(const PackedPairs&) = delete;
 
   void reserve_for(std::size_t pairs) {
-    if (dx.size() >= pairs) return;
-    for (auto* a : {&dx, &dy, &dz, &ri, &rj, &dvx, &dvy, &dvz, &cwx, &cwy, &cwz, &sx, &sy, &sz,
-                    &fx, &fy, &fz, &ax, &ay, &az, &fn, &ex, &ey, &ez, &nx, &ny, &nz, &xi_max,
-                    &f_normal, &r, &inv_all, &r_eff, &slack, &inv_len}) {
-      a->resize(pairs);
-    }
-    touching.resize(pairs);
-    entry.resize(pairs);
+    if (capacity_ >= pairs) return;
+    // The arrays lie end to end, each 96 B longer than a whole number of
+    // 4 kB pages, so that at the same pair the 34 of them fall 96 B apart
+    // modulo 4 kB. Arrays a multiple of 4 kB apart make the core take a
+    // load of one for a load of another's pending store (4K aliasing) and
+    // wait: the kernel alone took 13.1 ns per pair at 512 pairs against
+    // 8.7 ns at 520 (separately allocated arrays 4112 B apart).
+    capacity_ = (pairs + 499) / 512 * 512 + 12;  // the least 512 m + 12 >= pairs
+    std::span<double>* const arrays[] = {&dx, &dy, &dz, &ri, &rj, &dvx, &dvy, &dvz, &cwx, &cwy, &cwz, &sx, &sy,
+                                         &sz, &fx, &fy, &fz, &ax, &ay, &az, &fn, &ex, &ey, &ez, &nx, &ny,
+                                         &nz, &xi_max, &f_normal, &r, &inv_all, &r_eff, &slack, &inv_len};
+    storage_.assign(std::size(arrays) * capacity_, 0.0);
+    for (std::size_t k = 0; k < std::size(arrays); ++k) *arrays[k] = {storage_.data() + k * capacity_, capacity_};
+    touching_storage_.assign(capacity_, 0);
+    touching = touching_storage_;
+    entry_storage_.assign(capacity_, 0);
+    entry = entry_storage_;
   }
 
   // Fills the slots from `pairs` up to the next multiple of kKernelPad with
@@ -66,6 +84,12 @@ struct PackedPairs {
     }
     return padded;
   }
+
+ private:
+  std::size_t capacity_ = 0;
+  std::vector<double> storage_;
+  std::vector<std::uint64_t> touching_storage_;
+  std::vector<std::uint32_t> entry_storage_;
 };
 
 struct KernelConstants {
