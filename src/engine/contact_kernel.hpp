@@ -33,9 +33,13 @@ struct PackedPairs {
   // new tangential displacement, touching flag.
   std::span<double> fx, fy, fz, ax, ay, az, fn, ex, ey, ez;
   // Passed between the kernel's loops: the unit normal, xi_max, the normal
-  // force with vdW, r, the merged reciprocal, R_eff, 1 - |xi| / xi_max and
-  // 1 / |xi| after the cap.
-  std::span<double> nx, ny, nz, xi_max, f_normal, r, inv_all, r_eff, slack, inv_len;
+  // force with vdW, r, the merged reciprocal, R_eff, 1 - |xi| / xi_max,
+  // 1 / |xi| after the cap and the cap's factor on the displacement (applied
+  // in the last loop: written back over its input in the cap's loop, GCC
+  // made the scaled displacement a masked store behind a branch on whether
+  // any lane was capped, a third slower in vectors with pairs out of
+  // contact; in arrays of its own it cost all pairs 1 ns more).
+  std::span<double> nx, ny, nz, xi_max, f_normal, r, inv_all, r_eff, slack, inv_len, cap_scale;
   // 1 for touching, else 0; 8 bytes wide like the doubles, so the loop
   // vectorises 4 pairs at a time (a byte output made GCC take 32 pairs per
   // iteration, spilling most of its registers to the stack: 4% of a step).
@@ -54,7 +58,7 @@ struct PackedPairs {
   void reserve_for(std::size_t pairs) {
     if (capacity_ >= pairs) return;
     // The arrays lie end to end, each 96 B longer than a whole number of
-    // 4 kB pages, so that at the same pair the 34 of them fall 96 B apart
+    // 4 kB pages, so that at the same pair the 35 of them fall 96 B apart
     // modulo 4 kB. Arrays a multiple of 4 kB apart make the core take a
     // load of one for a load of another's pending store (4K aliasing) and
     // wait: the kernel alone took 13.1 ns per pair at 512 pairs against
@@ -62,7 +66,8 @@ struct PackedPairs {
     capacity_ = (pairs + 499) / 512 * 512 + 12;  // the least 512 m + 12 >= pairs
     std::span<double>* const arrays[] = {&dx, &dy, &dz, &ri, &rj, &dvx, &dvy, &dvz, &cwx, &cwy, &cwz, &sx, &sy,
                                          &sz, &fx, &fy, &fz, &ax, &ay, &az, &fn, &ex, &ey, &ez, &nx, &ny,
-                                         &nz, &xi_max, &f_normal, &r, &inv_all, &r_eff, &slack, &inv_len};
+                                         &nz, &xi_max, &f_normal, &r, &inv_all, &r_eff, &slack, &inv_len,
+                                         &cap_scale};
     storage_.assign(std::size(arrays) * capacity_, 0.0);
     for (std::size_t k = 0; k < std::size(arrays); ++k) *arrays[k] = {storage_.data() + k * capacity_, capacity_};
     touching_storage_.assign(capacity_, 0);
@@ -154,6 +159,7 @@ inline std::size_t contact_kernel(PackedPairs& b, std::size_t count, const Kerne
   double* __restrict r_eff_of = b.r_eff.data();
   double* __restrict slack_of = b.slack.data();
   double* __restrict inv_len_of = b.inv_len.data();
+  double* __restrict cap_scale_of = b.cap_scale.data();
 
   std::size_t contacts = 0, vdw_pairs = 0, clamped = 0, sliding = 0, steep = 0;
   double max_ratio = 0.0;
@@ -262,7 +268,7 @@ inline std::size_t contact_kernel(PackedPairs& b, std::size_t count, const Kerne
 
 #pragma omp simd reduction(+ : sliding)
   for (std::size_t q = 0; q < count; ++q) {  // the cap at xi_max (MODEL.md section 3)
-    double ex = ex_out[q], ey = ey_out[q], ez = ez_out[q];
+    const double ex = ex_out[q], ey = ey_out[q], ez = ez_out[q];
     const double xi_max = xi_max_of[q];
     const bool keep_history = (touching_out[q] != 0) & tangential;
     const double len2 = ex * ex + ey * ey + ez * ez;
@@ -272,10 +278,7 @@ inline std::size_t contact_kernel(PackedPairs& b, std::size_t count, const Kerne
     const double inv_div = 1.0 / (len_xi_max > 0.0 ? len_xi_max : 1.0);
     const double inv = len_xi_max > 0.0 ? inv_div : 0.0;
     const bool capped = len2 > xi_max * xi_max;
-    const double cap_scale = capped ? xi_max * xi_max * inv : 1.0;  // xi_max / |xi|
-    ex_out[q] = ex * cap_scale;
-    ey_out[q] = ey * cap_scale;
-    ez_out[q] = ez * cap_scale;
+    cap_scale_of[q] = capped ? xi_max * xi_max * inv : 1.0;  // xi_max / |xi|
     slack_of[q] = capped ? 0.0 : 1.0 - len2 * inv;           // 1 - |xi| / xi_max
     inv_len_of[q] = capped ? len * inv : xi_max * inv;  // 1 / |xi| after the cap
     sliding += (keep_history & (len2 >= xi_max * xi_max * (1.0 - 1e-12))) ? 1 : 0;
@@ -283,7 +286,8 @@ inline std::size_t contact_kernel(PackedPairs& b, std::size_t count, const Kerne
 
 #pragma omp simd
   for (std::size_t q = 0; q < count; ++q) {  // the tangential force; the pair's outputs
-    const double ex = ex_out[q], ey = ey_out[q], ez = ez_out[q];
+    const double cap_scale = cap_scale_of[q];
+    const double ex = ex_out[q] * cap_scale, ey = ey_out[q] * cap_scale, ez = ez_out[q] * cap_scale;
     const double nx = n_x[q], ny = n_y[q], nz = n_z[q];
     const double s = slack_of[q];
     const double mobilised = 1.0 - s * std::sqrt(s);  // eq. 6 without pow
