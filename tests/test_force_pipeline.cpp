@@ -6,11 +6,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <bit>
 #include <cmath>
 #include <random>
 #include <string>
 
 #include "engine/contact_kernel.hpp"
+#include "engine/pair_finder.hpp"
 #include "engine_fixtures.hpp"
 #include "integrate/velocity_verlet.hpp"
 
@@ -177,6 +179,74 @@ TEST(ContactKernel, APairsResultDoesNotDependOnTheOtherPairsOfItsBlock) {
     EXPECT_EQ(alone.ey[a], beside_steep.ey[b]) << "pair " << a;
     EXPECT_EQ(alone.ez[a], beside_steep.ez[b]) << "pair " << a;
   }
+}
+
+// Every packed array of the first `pairs` slots, bit for bit.
+void expect_same_packing(const PackedPairs& a, const PackedPairs& b, std::uint32_t pairs) {
+  for (std::uint32_t q = 0; q < pairs; ++q) {
+    ASSERT_EQ(a.entry[q], b.entry[q]) << "pair " << q;
+    const std::span<const double> in_a[] = {a.dx, a.dy, a.dz, a.ri, a.rj, a.dvx, a.dvy, a.dvz,
+                                            a.cwx, a.cwy, a.cwz, a.sx, a.sy, a.sz};
+    const std::span<const double> in_b[] = {b.dx, b.dy, b.dz, b.ri, b.rj, b.dvx, b.dvy, b.dvz,
+                                            b.cwx, b.cwy, b.cwz, b.sx, b.sy, b.sz};
+    for (std::size_t f = 0; f < std::size(in_a); ++f) {
+      ASSERT_EQ(std::bit_cast<std::uint64_t>(in_a[f][q]), std::bit_cast<std::uint64_t>(in_b[f][q]))
+          << "pair " << q << ", array " << f;
+    }
+  }
+}
+
+TEST(PairFinder, FourWideFormPacksWhatTheScalarLoopPacks) {
+  // A hot gas in a periodic box (pairs across both seams), some entries out
+  // of range, some in, some touched last step but out of range now (their
+  // history must be forgotten), with blocks of every length modulo four so
+  // that the scalar tail of the four-wide form runs too. Without AVX2 both
+  // calls are the scalar loop and the test checks nothing new.
+  const double spacing = 52e-6;
+  Domain domain;
+  domain.lx = domain.ly = 6 * spacing;
+  domain.floor = true;
+  Particles p = testing::random_gas(6, 6, 5, spacing, 20e-6, 27e-6, 0.3, 17);
+  VerletList list(4e-7, 8e-6);
+  list.rebuild(p, domain, true);
+  std::mt19937_64 rng(3);
+  std::uniform_real_distribution<double> u(-1e-9, 1e-9);
+  for (std::size_t k = 0; k < list.pair_count(); ++k) {
+    list.touching[k] = static_cast<std::uint8_t>(k % 3 == 0);
+    list.shear[k] = list.touching[k] ? Vec3{u(rng), u(rng), u(rng)} : Vec3{};
+  }
+  for (std::size_t i = 0; i < p.size(); ++i) p.omega[i] = {u(rng) * 1e9, u(rng) * 1e9, u(rng) * 1e9};
+  const std::uint32_t entries = static_cast<std::uint32_t>(list.pair_count());
+  ASSERT_GT(entries, 200u);
+
+  std::size_t in_range = 0, considered = 0, forgotten = 0;
+  for (std::uint32_t length : {1u, 2u, 3u, 4u, 5u, 7u, 64u, 130u, entries}) {
+    for (std::uint32_t base = 0; base + length <= entries; base += std::max(length, entries / 3)) {
+      VerletList list_scalar = list, list_wide = list;
+      const EntryArrays scalar_entries{list.rows(), list.partners(), p.position.data(), p.velocity.data(),
+                                       p.omega.data(), p.radius.data(), domain.lx, domain.ly,
+                                       list.reach(), list_scalar.shear.data(), list_scalar.touching.data()};
+      EntryArrays wide_entries = scalar_entries;
+      wide_entries.shear = list_wide.shear.data();
+      wide_entries.touching = list_wide.touching.data();
+      PackedPairs scalar, wide;
+      scalar.reserve_for(length + kKernelPad);
+      wide.reserve_for(length + kKernelPad);
+      const std::uint32_t got_scalar = find_and_pack_scalar<true>(scalar_entries, base, base + length, scalar);
+      const std::uint32_t got_wide = find_and_pack<true>(wide_entries, base, base + length, wide);
+      ASSERT_EQ(got_scalar, got_wide) << "block " << base << " + " << length;
+      expect_same_packing(scalar, wide, got_scalar);
+      EXPECT_EQ(list_scalar.touching, list_wide.touching);
+      EXPECT_EQ(list_scalar.shear, list_wide.shear);
+      in_range += got_scalar;
+      considered += length;
+      for (std::size_t k = 0; k < entries; ++k) forgotten += list.touching[k] != list_scalar.touching[k];
+    }
+  }
+  // The gas must give both outcomes and the forgetting.
+  EXPECT_GT(in_range, 0u);
+  EXPECT_LT(in_range, considered);
+  EXPECT_GT(forgotten, 0u);
 }
 
 }  // namespace

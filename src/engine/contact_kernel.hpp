@@ -40,6 +40,9 @@ struct PackedPairs {
   // any lane was capped, a third slower in vectors with pairs out of
   // contact; in arrays of its own it cost all pairs 1 ns more).
   std::span<double> nx, ny, nz, xi_max, f_normal, r, inv_all, r_eff, slack, inv_len, cap_scale;
+  // After the kernel, per pair 8 doubles: its outputs as pair_terms()
+  // records (pair_terms.hpp), for the sums.
+  std::span<double> terms;
   // 1 for touching, else 0; 8 bytes wide like the doubles, so the loop
   // vectorises 4 pairs at a time (a byte output made GCC take 32 pairs per
   // iteration, spilling most of its registers to the stack: 4% of a step).
@@ -68,8 +71,12 @@ struct PackedPairs {
                                          &sz, &fx, &fy, &fz, &ax, &ay, &az, &fn, &ex, &ey, &ez, &nx, &ny,
                                          &nz, &xi_max, &f_normal, &r, &inv_all, &r_eff, &slack, &inv_len,
                                          &cap_scale};
-    storage_.assign(std::size(arrays) * capacity_, 0.0);
-    for (std::size_t k = 0; k < std::size(arrays); ++k) *arrays[k] = {storage_.data() + k * capacity_, capacity_};
+    // The buffer starts on a cache line (the terms' 64-byte records each
+    // fill one).
+    storage_.assign((std::size(arrays) + kTermDoubles) * capacity_ + 7, 0.0);
+    double* const start = storage_.data() + (64 - reinterpret_cast<std::uintptr_t>(storage_.data()) % 64) % 64 / 8;
+    for (std::size_t k = 0; k < std::size(arrays); ++k) *arrays[k] = {start + k * capacity_, capacity_};
+    terms = {start + std::size(arrays) * capacity_, kTermDoubles * capacity_};
     touching_storage_.assign(capacity_, 0);
     touching = touching_storage_;
     entry_storage_.assign(capacity_, 0);
@@ -91,6 +98,7 @@ struct PackedPairs {
   }
 
  private:
+  static constexpr std::size_t kTermDoubles = 8;
   std::size_t capacity_ = 0;
   std::vector<double> storage_;
   std::vector<std::uint64_t> touching_storage_;

@@ -112,10 +112,13 @@ class ForceField {
     // Per particle, the sums of its pairs' terms: one record, so that adding
     // a pair's terms to its partner touches one or two cache lines, not
     // three (3% of a step on 1 thread, 5% on 2, against three arrays).
-    struct Sum {
+    // 64 bytes on a cache line: two vectors of pair_terms.hpp, in the
+    // order of a pair's terms record.
+    struct alignas(64) Sum {
       Vec3 force;   // N
       Vec3 torque;  // N m
       double fn;    // sum of |Fn|, N
+      double unused = 0.0;
     };
     std::vector<Sum> sums;
     RowShares pair_shares, gather_shares;     // the threads' runs of rows

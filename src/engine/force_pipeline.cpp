@@ -29,6 +29,8 @@
 #include "engine/contact_kernel.hpp"
 #include "engine/contact_terms.hpp"
 #include "engine/force_field.hpp"
+#include "engine/pair_finder.hpp"
+#include "engine/pair_terms.hpp"
 #include "integrate/velocity_verlet.hpp"
 #include "laws/rolling.hpp"
 
@@ -41,96 +43,6 @@ namespace {
 // at 32 and 64 rows against 8.0e6 at 128, before the kernel padding).
 constexpr std::size_t kBlockRows = 256;
 
-// Minimum image for positions inside the box (|d| < L) with two selects:
-// equal, bit for bit, to Domain::minimum_image on such separations.
-inline double nearest_image_select(double d, double l) {
-  const double h = 0.5 * l;
-  d = d > h ? d - l : d;
-  d = d < -h ? d + l : d;
-  return d;
-}
-
-// What find_and_pack reads and writes besides the packed arrays.
-struct EntryArrays {
-  const std::uint32_t* row_of;   // per entry, its row i
-  const std::uint32_t* partner;  // per entry, its partner j
-  const Vec3 *x, *v, *w;
-  const double* radius;
-  double lx, ly, reach;
-  Vec3* shear;            // per entry: forgotten when a pair leaves range
-  std::uint8_t* touching;
-};
-
-// The pairs in range among entries [base, end) into `pk`, in entry order;
-// returns their number. Every entry is written at the next position, which
-// advances only for those in range (no branch), so one out of range is
-// overwritten by the next. kPackAll also packs each entry's motion and
-// history in that pass (one pass; worth it when most are in range);
-// otherwise a second pass packs them for the pairs found.
-template <bool kPackAll>
-std::uint32_t find_and_pack(const EntryArrays& e, std::uint32_t base, std::uint32_t end, PackedPairs& pk) {
-  // Raw pointers and local copies: the byte store to `touching` may alias
-  // anything, and would otherwise make the compiler reload every vector's
-  // data pointer and every field of `e`.
-  std::uint32_t* const entry_out = pk.entry.data();
-  double* const dx_out = pk.dx.data();
-  double* const dy_out = pk.dy.data();
-  double* const dz_out = pk.dz.data();
-  double* const ri_out = pk.ri.data();
-  double* const rj_out = pk.rj.data();
-  double* const dvx = pk.dvx.data();
-  double* const dvy = pk.dvy.data();
-  double* const dvz = pk.dvz.data();
-  double* const cwx = pk.cwx.data();
-  double* const cwy = pk.cwy.data();
-  double* const cwz = pk.cwz.data();
-  double* const sx = pk.sx.data();
-  double* const sy = pk.sy.data();
-  double* const sz = pk.sz.data();
-  const Vec3* const x = e.x;
-  const Vec3* const v = e.v;
-  const Vec3* const w = e.w;
-  const double* const radius = e.radius;
-  const std::uint32_t* const row_of = e.row_of;
-  const std::uint32_t* const partner = e.partner;
-  Vec3* const shear = e.shear;
-  std::uint8_t* const touching = e.touching;
-  const double lx = e.lx, ly = e.ly, reach = e.reach;
-  auto pack_motion = [&](std::uint32_t a, std::uint32_t k, std::uint32_t i, std::uint32_t j) {
-    const double ri = radius[i], rj = radius[j];
-    ri_out[a] = ri, rj_out[a] = rj;
-    dvx[a] = v[i].x - v[j].x, dvy[a] = v[i].y - v[j].y, dvz[a] = v[i].z - v[j].z;
-    cwx[a] = ri * w[i].x + rj * w[j].x;
-    cwy[a] = ri * w[i].y + rj * w[j].y;
-    cwz[a] = ri * w[i].z + rj * w[j].z;
-    sx[a] = shear[k].x, sy[a] = shear[k].y, sz[a] = shear[k].z;
-  };
-  std::uint32_t pairs = 0;
-  for (std::uint32_t k = base; k < end; ++k) {  // one loop: no row ends to mispredict
-    const std::uint32_t i = row_of[k], j = partner[k];
-    const double dx = nearest_image_select(x[i].x - x[j].x, lx);
-    const double dy = nearest_image_select(x[i].y - x[j].y, ly);
-    const double dz = x[i].z - x[j].z;
-    const double cut = radius[i] + radius[j] + reach;
-    const bool in_range = dx * dx + dy * dy + dz * dz < cut * cut;
-    entry_out[pairs] = k;
-    dx_out[pairs] = dx, dy_out[pairs] = dy, dz_out[pairs] = dz;
-    if constexpr (kPackAll) pack_motion(pairs, k, i, j);
-    // Arithmetic, not a branch (which mispredicts when many entries are
-    // out of range).
-    const std::uint32_t in = static_cast<std::uint32_t>(in_range);
-    if (touching[k] > in) {  // touched last step, out of range now: forget the history
-      touching[k] = 0;
-      shear[k] = Vec3{};
-    }
-    pairs += in;
-  }
-  if constexpr (!kPackAll) {
-    for (std::uint32_t a = 0; a < pairs; ++a) pack_motion(a, entry_out[a], row_of[entry_out[a]], partner[entry_out[a]]);
-  }
-  return pairs;
-}
-
 // A pair's terms on its partner j, added to j's sums (a Pipeline::Sum): in
 // the pair phase for a partner of this thread's run, after it for one of
 // another's (SeamTerm).
@@ -141,6 +53,118 @@ inline void add_partner_terms(Sum* sums, std::uint32_t j, const Vec3& force, con
   sums[j].torque += torque;
   if constexpr (kRelativeRoll) sums[j].torque += roll;
   sums[j].fn += fn;
+}
+
+// Where a block's pair terms go: the sums of this thread's run, or the seam
+// buffer for a partner in a later thread's run.
+template <class Sum, class SeamTerm>
+struct SumTargets {
+  const std::uint32_t* row_of;
+  const std::uint32_t* partner;
+  const double* radius;
+  std::size_t run_end;  // first row of the next thread's run
+  Sum* sums;
+  std::vector<SeamTerm>& seam;
+};
+
+// The pairs' terms into the sums, in falling entry order. A row's own pairs
+// come together, while its sums are still zero (its other terms come from
+// the rows before it, later in the sweep): they are summed in registers. On
+// i: F, R_i arm, |Fn|; on j: -F, R_j arm, |Fn|. Each pair's terms and each
+// particle's sums are two vectors of four doubles (pair_terms.hpp), added
+// lane by lane (times -1 and 1 are exact): 3% faster than seven scalar
+// additions each, and the running sums are stored after every pair instead
+// of at each row's end (a branch that mispredicts): 2% more.
+template <class Sum, class SeamTerm>
+void add_pair_sums(PackedPairs& pk, std::size_t padded, std::uint32_t pairs, const SumTargets<Sum, SeamTerm>& to) {
+  static_assert(sizeof(Sum) == 8 * sizeof(double), "a Sum is two vectors of four doubles");
+  double* const terms = pk.terms.data();
+  pair_terms(pk.fx.data(), pk.fy.data(), pk.fz.data(), pk.ax.data(), pk.ay.data(), pk.az.data(),
+             pk.fn.data(), padded, terms);
+  const std::uint32_t* const entry_of = pk.entry.data();
+  const std::uint32_t *const row_of = to.row_of, *const partner = to.partner;
+  const double* const radius = to.radius;
+  Sum* const sums = to.sums;
+  std::uint32_t owner = UINT32_MAX;
+  Lanes4 own_a{}, own_b{};
+  for (std::uint32_t a = pairs; a-- > 0;) {
+    const std::uint32_t k = entry_of[a], i = row_of[k], j = partner[k];
+    const long long same_row = -static_cast<long long>(i == owner);  // a new row starts from zero
+    owner = i;
+    own_a = reinterpret_cast<Lanes4>(reinterpret_cast<LaneIndex4>(own_a) & same_row);
+    own_b = reinterpret_cast<Lanes4>(reinterpret_cast<LaneIndex4>(own_b) & same_row);
+    const double ri = radius[i];
+    const Lanes4 term_a = load_lanes(terms + 8 * a), term_b = load_lanes(terms + 8 * a + 4);
+    own_a += term_a * Lanes4{1.0, 1.0, 1.0, ri};
+    own_b += term_b * Lanes4{ri, ri, 1.0, 1.0};
+    double* const sum_i = &sums[i].force.x;
+    store_lanes(sum_i, own_a);
+    store_lanes(sum_i + 4, own_b);
+    const double rj = radius[j];
+    const Lanes4 on_j_a = term_a * Lanes4{-1.0, -1.0, -1.0, rj};
+    const Lanes4 on_j_b = term_b * Lanes4{rj, rj, 1.0, 1.0};
+    if (j < to.run_end) {
+      double* const sum_j = &sums[j].force.x;
+      store_lanes(sum_j, load_lanes(sum_j) + on_j_a);
+      store_lanes(sum_j + 4, load_lanes(sum_j + 4) + on_j_b);
+    } else {  // a later thread's particle: its thread adds this after the pair phase
+      to.seam.push_back({j, {term_a[0], term_a[1], term_a[2]}, {on_j_a[3], on_j_b[0], on_j_b[1]}, term_b[2]});
+    }
+  }
+}
+
+// What the relative-rolling option reads per pair.
+struct RelativeRolling {
+  const MaterialParams& m;
+  double dt;
+  const Vec3* w;
+  const double* inertia;
+};
+
+// add_pair_sums with the relative-rolling torque of each pair (on i -R_i q,
+// on j +R_j q), in scalars.
+template <class Sum, class SeamTerm>
+void add_pair_sums_relative(const PackedPairs& pk, std::uint32_t pairs, const SumTargets<Sum, SeamTerm>& to,
+                            const RelativeRolling& rr, std::vector<Vec3>& seam_roll) {
+  const std::uint32_t* const entry_of = pk.entry.data();
+  const std::uint32_t *const row_of = to.row_of, *const partner = to.partner;
+  const double* const radius = to.radius;
+  Sum* const sums = to.sums;
+  std::uint32_t owner = pairs > 0 ? row_of[entry_of[pairs - 1]] : 0;
+  Vec3 f_own{}, t_own{};
+  double fn_own = 0.0;
+  for (std::uint32_t a = pairs; a-- > 0;) {
+    const std::uint32_t k = entry_of[a], i = row_of[k], j = partner[k];
+    if (i != owner) {  // the next row down: store the last one's sums
+      sums[owner] = {f_own, t_own, fn_own};
+      owner = i;
+      f_own = {};
+      t_own = {};
+      fn_own = 0.0;
+    }
+    const Vec3 force{pk.fx[a], pk.fy[a], pk.fz[a]};
+    const Vec3 arm{pk.ax[a], pk.ay[a], pk.az[a]};
+    const double fn = pk.fn[a];
+    Vec3 on_i{}, on_j{};
+    contact::relative_rolling(rr.m, fn, rr.dt, rr.w[i] - rr.w[j], radius[i], rr.inertia[i], radius[j],
+                              rr.inertia[j], on_i, on_j);
+    const Vec3 roll_q = on_j / radius[j];
+    f_own += force;
+    t_own += radius[i] * arm;
+    t_own -= radius[i] * roll_q;
+    fn_own += fn;
+    const Vec3 arm_j = radius[j] * arm;
+    const Vec3 roll_j = radius[j] * roll_q;
+    if (j < to.run_end) {
+      add_partner_terms<true>(sums, j, force, arm_j, roll_j, fn);
+    } else {  // a later thread's particle: its thread adds this after the pair phase
+      to.seam.push_back({j, force, arm_j, fn});
+      seam_roll.push_back(roll_j);
+    }
+  }
+  if (pairs > 0) {
+    sums[owner] = {f_own, t_own, fn_own};
+  }
 }
 
 }  // namespace
@@ -295,53 +319,12 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
         touching[k] = static_cast<std::uint8_t>(pk.touching[a]);
       }
       // Each pair's terms into the two particles' sums, in falling entry
-      // order. A row's own pairs come together, while its sums are still
-      // zero (its other terms come from the rows before it, later in this
-      // sweep): they are summed in registers and stored once, the same
-      // additions in the same order as through memory.
-      const std::uint32_t* const entry_of = pk.entry.data();
-      const double *const fx = pk.fx.data(), *const fy = pk.fy.data(), *const fz = pk.fz.data();
-      const double *const ax = pk.ax.data(), *const ay = pk.ay.data(), *const az = pk.az.data();
-      const double* const fn_of = pk.fn.data();
-      std::uint32_t owner = pairs > 0 ? row_of[entry_of[pairs - 1]] : 0;
-      double r_owner = radius[owner];  // held: the stores to the sums may alias radius
-      Vec3 f_own{}, t_own{};
-      double fn_own = 0.0;
-      for (std::uint32_t a = pairs; a-- > 0;) {  // falling entry order
-        const std::uint32_t k = entry_of[a], i = row_of[k], j = partner[k];
-        if (i != owner) {  // the next row down: store the last one's sums
-          sums[owner] = {f_own, t_own, fn_own};
-          owner = i;
-          r_owner = radius[i];
-          f_own = {};
-          t_own = {};
-          fn_own = 0.0;
-        }
-        const Vec3 force{fx[a], fy[a], fz[a]};
-        const Vec3 arm{ax[a], ay[a], az[a]};
-        const double fn = fn_of[a];
-        Vec3 roll_q{};  // relative rolling: on i -R_i q, on j +R_j q
-        if constexpr (kRelativeRoll) {
-          Vec3 on_i{}, on_j{};
-          contact::relative_rolling(m, fn, dt, w[i] - w[j], radius[i], inertia[i], radius[j],
-                                    inertia[j], on_i, on_j);
-          roll_q = on_j / radius[j];
-        }
-        f_own += force;
-        t_own += r_owner * arm;
-        if constexpr (kRelativeRoll) t_own -= r_owner * roll_q;
-        fn_own += fn;
-        const Vec3 arm_j = radius[j] * arm;
-        const Vec3 roll_j = kRelativeRoll ? radius[j] * roll_q : Vec3{};
-        if (j < run_end) {
-          add_partner_terms<kRelativeRoll>(sums, j, force, arm_j, roll_j, fn);
-        } else {  // a later thread's particle: its thread adds this after the pair phase
-          seam.push_back({j, force, arm_j, fn});
-          if constexpr (kRelativeRoll) seam_roll.push_back(roll_j);
-        }
-      }
-      if (pairs > 0) {
-        sums[owner] = {f_own, t_own, fn_own};
+      // order (see the top of the file).
+      const SumTargets<Pipeline::Sum, Pipeline::SeamTerm> targets{row_of, partner, radius, run_end, sums, seam};
+      if constexpr (kRelativeRoll) {
+        add_pair_sums_relative(pk, pairs, targets, RelativeRolling{m, dt, w, inertia}, seam_roll);
+      } else {
+        add_pair_sums(pk, padded, pairs, targets);
       }
 
       // The floor's overlaps, for the health check that decides below

@@ -1,0 +1,268 @@
+// The first stage of the stepping force evaluation (force_pipeline.cpp):
+// of a block's Verlet list entries, find the pairs in range (touching or
+// inside the vdW cut-off) and pack what the kernel reads for them into
+// PackedPairs' contiguous arrays, in entry order.
+//
+// Two forms with the same arithmetic, lane for lane, so the same bits (a
+// test compares them): a scalar loop, and on machines with AVX2 one that
+// takes four entries at a time. The scalar loop runs about 125 instructions
+// per entry, a third of them address arithmetic and reloads of the 23
+// pointers it needs; the four-wide form gathers each particle's vectors with
+// 16- and 8-byte loads, computes with four lanes and stores each packed
+// array once per four entries.
+#pragma once
+
+#include <cstdint>
+#include <cstring>
+
+#include "core/vec3.hpp"
+#include "engine/contact_kernel.hpp"
+
+#if defined(__AVX2__)
+#include <immintrin.h>
+#endif
+
+namespace finepack {
+
+// Minimum image for positions inside the box (|d| < L) with two selects:
+// equal, bit for bit, to Domain::minimum_image on such separations.
+inline double nearest_image_select(double d, double l) {
+  const double h = 0.5 * l;
+  d = d > h ? d - l : d;
+  d = d < -h ? d + l : d;
+  return d;
+}
+
+// What the finder reads and writes besides the packed arrays.
+struct EntryArrays {
+  const std::uint32_t* row_of;   // per entry, its row i
+  const std::uint32_t* partner;  // per entry, its partner j
+  const Vec3 *x, *v, *w;
+  const double* radius;
+  double lx, ly, reach;
+  Vec3* shear;            // per entry: forgotten when a pair leaves range
+  std::uint8_t* touching;
+};
+
+// The pairs in range among entries [base, end) into `pk` from position
+// `pairs` on, in entry order; returns the new number of pairs. Every entry
+// is written at the next position, which advances only for those in range
+// (no branch), so one out of range is overwritten by the next. kPackAll
+// also packs each entry's motion and history in that pass (one pass; worth
+// it when most are in range); otherwise a second pass packs them for the
+// pairs found.
+template <bool kPackAll>
+std::uint32_t find_and_pack_scalar(const EntryArrays& e, std::uint32_t base, std::uint32_t end,
+                                   PackedPairs& pk, std::uint32_t pairs = 0) {
+  // Raw pointers and local copies: the byte store to `touching` may alias
+  // anything, and would otherwise make the compiler reload every vector's
+  // data pointer and every field of `e`.
+  std::uint32_t* const entry_out = pk.entry.data();
+  double* const dx_out = pk.dx.data();
+  double* const dy_out = pk.dy.data();
+  double* const dz_out = pk.dz.data();
+  double* const ri_out = pk.ri.data();
+  double* const rj_out = pk.rj.data();
+  double* const dvx = pk.dvx.data();
+  double* const dvy = pk.dvy.data();
+  double* const dvz = pk.dvz.data();
+  double* const cwx = pk.cwx.data();
+  double* const cwy = pk.cwy.data();
+  double* const cwz = pk.cwz.data();
+  double* const sx = pk.sx.data();
+  double* const sy = pk.sy.data();
+  double* const sz = pk.sz.data();
+  const Vec3* const x = e.x;
+  const Vec3* const v = e.v;
+  const Vec3* const w = e.w;
+  const double* const radius = e.radius;
+  const std::uint32_t* const row_of = e.row_of;
+  const std::uint32_t* const partner = e.partner;
+  Vec3* const shear = e.shear;
+  std::uint8_t* const touching = e.touching;
+  const double lx = e.lx, ly = e.ly, reach = e.reach;
+  auto pack_motion = [&](std::uint32_t a, std::uint32_t k, std::uint32_t i, std::uint32_t j) {
+    const double ri = radius[i], rj = radius[j];
+    ri_out[a] = ri, rj_out[a] = rj;
+    dvx[a] = v[i].x - v[j].x, dvy[a] = v[i].y - v[j].y, dvz[a] = v[i].z - v[j].z;
+    cwx[a] = ri * w[i].x + rj * w[j].x;
+    cwy[a] = ri * w[i].y + rj * w[j].y;
+    cwz[a] = ri * w[i].z + rj * w[j].z;
+    sx[a] = shear[k].x, sy[a] = shear[k].y, sz[a] = shear[k].z;
+  };
+  const std::uint32_t first_pair = pairs;
+  for (std::uint32_t k = base; k < end; ++k) {  // one loop: no row ends to mispredict
+    const std::uint32_t i = row_of[k], j = partner[k];
+    const double dx = nearest_image_select(x[i].x - x[j].x, lx);
+    const double dy = nearest_image_select(x[i].y - x[j].y, ly);
+    const double dz = x[i].z - x[j].z;
+    const double cut = radius[i] + radius[j] + reach;
+    const bool in_range = dx * dx + dy * dy + dz * dz < cut * cut;
+    entry_out[pairs] = k;
+    dx_out[pairs] = dx, dy_out[pairs] = dy, dz_out[pairs] = dz;
+    if constexpr (kPackAll) pack_motion(pairs, k, i, j);
+    // Arithmetic, not a branch (which mispredicts when many entries are
+    // out of range).
+    const std::uint32_t in = static_cast<std::uint32_t>(in_range);
+    if (touching[k] > in) {  // touched last step, out of range now: forget the history
+      touching[k] = 0;
+      shear[k] = Vec3{};
+    }
+    pairs += in;
+  }
+  if constexpr (!kPackAll) {
+    for (std::uint32_t a = first_pair; a < pairs; ++a) {
+      pack_motion(a, entry_out[a], row_of[entry_out[a]], partner[entry_out[a]]);
+    }
+  }
+  return pairs;
+}
+
+#if defined(__AVX2__)
+namespace avx2 {
+
+// The x, y and z of four particles' vectors, one lane per particle.
+struct Lanes3 {
+  __m256d x, y, z;
+};
+
+inline Lanes3 gather(const Vec3* base, std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) {
+  const double *pa = &base[a].x, *pb = &base[b].x, *pc = &base[c].x, *pd = &base[d].x;
+  const __m256d xy_ac = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(pa)), _mm_loadu_pd(pc), 1);
+  const __m256d xy_bd = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(pb)), _mm_loadu_pd(pd), 1);
+  const __m128d z_ab = _mm_loadh_pd(_mm_load_sd(pa + 2), pb + 2);
+  const __m128d z_cd = _mm_loadh_pd(_mm_load_sd(pc + 2), pd + 2);
+  return {_mm256_unpacklo_pd(xy_ac, xy_bd), _mm256_unpackhi_pd(xy_ac, xy_bd),
+          _mm256_insertf128_pd(_mm256_castpd128_pd256(z_ab), z_cd, 1)};
+}
+
+inline __m256d gather(const double* base, std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) {
+  return _mm256_set_pd(base[d], base[c], base[b], base[a]);
+}
+
+inline __m256d nearest_image_select(__m256d d, double l) {
+  const __m256d h = _mm256_set1_pd(0.5 * l), minus_h = _mm256_set1_pd(-(0.5 * l)), len = _mm256_set1_pd(l);
+  d = _mm256_blendv_pd(d, _mm256_sub_pd(d, len), _mm256_cmp_pd(d, h, _CMP_GT_OQ));
+  d = _mm256_blendv_pd(d, _mm256_add_pd(d, len), _mm256_cmp_pd(d, minus_h, _CMP_LT_OQ));
+  return d;
+}
+
+// For each 4-bit mask of lanes in range, the float-lane indices that move
+// those lanes, in order, to the front (the rest: lane 0, overwritten later).
+struct CompactTable {
+  __m256i index[16];
+  CompactTable() {
+    for (int mask = 0; mask < 16; ++mask) {
+      alignas(32) std::int32_t lanes[8] = {0, 1, 0, 1, 0, 1, 0, 1};
+      int to = 0;
+      for (int lane = 0; lane < 4; ++lane) {
+        if (mask & (1 << lane)) {
+          lanes[2 * to] = 2 * lane;
+          lanes[2 * to + 1] = 2 * lane + 1;
+          ++to;
+        }
+      }
+      index[mask] = _mm256_load_si256(reinterpret_cast<const __m256i*>(lanes));
+    }
+  }
+};
+
+inline void store_compacted(double* to, __m256d lanes, __m256i index) {
+  _mm256_storeu_pd(to, _mm256_castps_pd(_mm256_permutevar8x32_ps(_mm256_castpd_ps(lanes), index)));
+}
+
+// find_and_pack_scalar<true>, four entries at a time; the last entries of
+// the block that do not fill four go through the scalar loop. Each packed
+// array gets one store of four lanes per four entries, starting at the next
+// position: the lanes in range first, so those out of range are overwritten.
+inline std::uint32_t find_and_pack_all(const EntryArrays& e, std::uint32_t base, std::uint32_t end,
+                                       PackedPairs& pk) {
+  static const CompactTable table;
+  std::uint32_t* const entry_out = pk.entry.data();
+  double* const dx_out = pk.dx.data();
+  double* const dy_out = pk.dy.data();
+  double* const dz_out = pk.dz.data();
+  double* const ri_out = pk.ri.data();
+  double* const rj_out = pk.rj.data();
+  double* const dvx = pk.dvx.data();
+  double* const dvy = pk.dvy.data();
+  double* const dvz = pk.dvz.data();
+  double* const cwx = pk.cwx.data();
+  double* const cwy = pk.cwy.data();
+  double* const cwz = pk.cwz.data();
+  double* const sx = pk.sx.data();
+  double* const sy = pk.sy.data();
+  double* const sz = pk.sz.data();
+  const std::uint32_t* const row_of = e.row_of;
+  const std::uint32_t* const partner = e.partner;
+  Vec3* const shear = e.shear;
+  std::uint8_t* const touching = e.touching;
+  const __m256d reach = _mm256_set1_pd(e.reach);
+  std::uint32_t pairs = 0;
+  std::uint32_t k = base;
+  for (; k + 4 <= end; k += 4) {
+    const std::uint32_t i0 = row_of[k], i1 = row_of[k + 1], i2 = row_of[k + 2], i3 = row_of[k + 3];
+    const std::uint32_t j0 = partner[k], j1 = partner[k + 1], j2 = partner[k + 2], j3 = partner[k + 3];
+    const Lanes3 xi = gather(e.x, i0, i1, i2, i3), xj = gather(e.x, j0, j1, j2, j3);
+    const __m256d dx = nearest_image_select(_mm256_sub_pd(xi.x, xj.x), e.lx);
+    const __m256d dy = nearest_image_select(_mm256_sub_pd(xi.y, xj.y), e.ly);
+    const __m256d dz = _mm256_sub_pd(xi.z, xj.z);
+    const __m256d ri = gather(e.radius, i0, i1, i2, i3), rj = gather(e.radius, j0, j1, j2, j3);
+    const __m256d cut = _mm256_add_pd(_mm256_add_pd(ri, rj), reach);
+    const __m256d r2 = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)),
+                                     _mm256_mul_pd(dz, dz));
+    const int in = _mm256_movemask_pd(_mm256_cmp_pd(r2, _mm256_mul_pd(cut, cut), _CMP_LT_OQ));
+    const __m256i index = table.index[in];
+    store_compacted(dx_out + pairs, dx, index);
+    store_compacted(dy_out + pairs, dy, index);
+    store_compacted(dz_out + pairs, dz, index);
+    store_compacted(ri_out + pairs, ri, index);
+    store_compacted(rj_out + pairs, rj, index);
+    const Lanes3 vi = gather(e.v, i0, i1, i2, i3), vj = gather(e.v, j0, j1, j2, j3);
+    store_compacted(dvx + pairs, _mm256_sub_pd(vi.x, vj.x), index);
+    store_compacted(dvy + pairs, _mm256_sub_pd(vi.y, vj.y), index);
+    store_compacted(dvz + pairs, _mm256_sub_pd(vi.z, vj.z), index);
+    const Lanes3 wi = gather(e.w, i0, i1, i2, i3), wj = gather(e.w, j0, j1, j2, j3);
+    store_compacted(cwx + pairs, _mm256_add_pd(_mm256_mul_pd(ri, wi.x), _mm256_mul_pd(rj, wj.x)), index);
+    store_compacted(cwy + pairs, _mm256_add_pd(_mm256_mul_pd(ri, wi.y), _mm256_mul_pd(rj, wj.y)), index);
+    store_compacted(cwz + pairs, _mm256_add_pd(_mm256_mul_pd(ri, wi.z), _mm256_mul_pd(rj, wj.z)), index);
+    const Lanes3 s = gather(shear, k, k + 1, k + 2, k + 3);
+    store_compacted(sx + pairs, s.x, index);
+    store_compacted(sy + pairs, s.y, index);
+    store_compacted(sz + pairs, s.z, index);
+    std::uint32_t at = pairs;
+    for (std::uint32_t q = 0; q < 4; ++q) {  // unrolled: no branch
+      entry_out[at] = k + q;
+      at += static_cast<std::uint32_t>(in >> q) & 1u;
+    }
+    // Touched last step, out of range now: forget the history (rare).
+    std::uint32_t touched;
+    std::memcpy(&touched, touching + k, sizeof touched);  // four flags of 0 or 1
+    const std::uint32_t touched_lanes = (touched | touched >> 7 | touched >> 14 | touched >> 21) & 0xFu;
+    const std::uint32_t forget = touched_lanes & ~static_cast<std::uint32_t>(in);
+    if (forget != 0) {
+      for (std::uint32_t q = 0; q < 4; ++q) {
+        if ((forget >> q) & 1u) {
+          touching[k + q] = 0;
+          shear[k + q] = Vec3{};
+        }
+      }
+    }
+    pairs = at;
+  }
+  return find_and_pack_scalar<true>(e, k, end, pk, pairs);
+}
+
+}  // namespace avx2
+#endif
+
+// find_and_pack_scalar's result, the four-wide form where it exists.
+template <bool kPackAll>
+std::uint32_t find_and_pack(const EntryArrays& e, std::uint32_t base, std::uint32_t end, PackedPairs& pk) {
+#if defined(__AVX2__)
+  if constexpr (kPackAll) return avx2::find_and_pack_all(e, base, end, pk);
+#endif
+  return find_and_pack_scalar<kPackAll>(e, base, end, pk);
+}
+
+}  // namespace finepack
