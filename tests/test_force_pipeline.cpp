@@ -11,6 +11,7 @@
 #include <random>
 #include <string>
 
+#include "engine/closing_pass.hpp"
 #include "engine/contact_kernel.hpp"
 #include "engine/pair_finder.hpp"
 #include "engine_fixtures.hpp"
@@ -247,6 +248,117 @@ TEST(PairFinder, FourWideFormPacksWhatTheScalarLoopPacks) {
   EXPECT_GT(in_range, 0u);
   EXPECT_LT(in_range, considered);
   EXPECT_GT(forgotten, 0u);
+}
+
+// Random particles of the closing pass, near the box's faces (the wrap
+// runs), some with the floor's terms, some at rest or without contacts (the
+// rolling torque's early returns).
+struct ClosingState {
+  struct Sum {
+    Vec3 force, torque;
+    double fn, unused;
+  };
+  std::vector<Sum> sums;
+  std::vector<double> mass, radius, inertia, kick_v, kick_w;
+  std::vector<Vec3> built_at, position, velocity, omega, force, torque;
+  FloorChunk floor;
+
+  explicit ClosingState(std::size_t n, const Domain& domain) {
+    std::mt19937_64 rng(9);
+    std::uniform_real_distribution<double> u(-1.0, 1.0), unit(0.0, 1.0);
+    auto in_box = [&] {
+      // Half near a face in x or y, so that a drift of 1 um crosses it.
+      const double edge = 1e-6 * u(rng);
+      const double a = unit(rng) < 0.5 ? std::fmod(edge + domain.lx, domain.lx) : unit(rng) * domain.lx;
+      return Vec3{a, unit(rng) * domain.ly, 1e-4 * unit(rng)};
+    };
+    for (std::size_t i = 0; i < n; ++i) {
+      const double r = 25e-6 * (1.0 + 0.1 * u(rng));
+      radius.push_back(r);
+      mass.push_back(2500.0 * 4.18879 * r * r * r);
+      inertia.push_back(0.4 * mass.back() * r * r);
+      kick_v.push_back(0.5e-7 / mass.back());
+      kick_w.push_back(0.5e-7 / inertia.back());
+      const bool resting = i % 7 == 0, free = i % 5 == 0;
+      sums.push_back({{1e-6 * u(rng), 1e-6 * u(rng), 1e-6 * u(rng)},
+                      {1e-11 * u(rng), 1e-11 * u(rng), 1e-11 * u(rng)},
+                      free ? 0.0 : 1e-6 * unit(rng), 0.0});
+      position.push_back(in_box());
+      built_at.push_back(unit(rng) < 0.5 ? position.back() : in_box());
+      velocity.push_back({10.0 * u(rng), 10.0 * u(rng), u(rng)});  // up to 1 um per step: crosses faces
+      omega.push_back(resting ? Vec3{} : Vec3{1e3 * u(rng), 1e3 * u(rng), 1e3 * u(rng)});
+    }
+    // One a hair below x = 0 after the drift: the wrap's lx - 1e-20 rounds
+    // to lx, which its last guard maps to 0.
+    sums[1].force = {};
+    position[1].x = 0.0;
+    velocity[1].x = -1e-13;
+    for (std::size_t q = 0; q < FloorChunk::kSize; ++q) {
+      floor.on[q] = q % 3 == 0;
+      floor.fx[q] = 1e-6 * u(rng), floor.fy[q] = 1e-6 * u(rng), floor.fz[q] = 1e-6 * u(rng);
+      floor.tx[q] = 1e-11 * u(rng), floor.ty[q] = 1e-11 * u(rng), floor.tz[q] = 1e-11 * u(rng);
+      floor.fn[q] = 1e-6 * unit(rng);
+    }
+    force.resize(n);
+    torque.resize(n);
+  }
+
+  ClosingPass<Sum> pass(const Domain& domain, bool rolling, bool begin_next) {
+    return {sums.data(), mass.data(), radius.data(), inertia.data(), kick_v.data(), kick_w.data(),
+            built_at.data(), position.data(), velocity.data(), omega.data(), force.data(), torque.data(),
+            9.81, 0.1, 1e-7, 1e-12, domain, rolling, begin_next};
+  }
+};
+
+std::uint64_t bits(double d) { return std::bit_cast<std::uint64_t>(d); }
+
+void expect_same_bits(const std::vector<Vec3>& a, const std::vector<Vec3>& b, const char* what) {
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    ASSERT_TRUE(bits(a[i].x) == bits(b[i].x) && bits(a[i].y) == bits(b[i].y) && bits(a[i].z) == bits(b[i].z))
+        << what << " of particle " << i;
+  }
+}
+
+TEST(ClosingPassForms, FourWideFormGivesTheBitsOfOneAtATime) {
+  // Without AVX2 there is only one form and the test checks nothing new.
+  Domain domain;
+  domain.lx = 3e-4;
+  domain.ly = 2e-4;
+  constexpr std::size_t kParticles = FloorChunk::kSize;
+  for (const bool rolling : {false, true}) {
+    for (const bool begin_next : {false, true}) {
+      ClosingState one(kParticles, domain), four(kParticles, domain);
+      const ClosingPass<ClosingState::Sum> pass_one = one.pass(domain, rolling, begin_next);
+      const ClosingPass<ClosingState::Sum> pass_four = four.pass(domain, rolling, begin_next);
+      std::size_t moved_one = 0, moved_four = 0;
+      for (std::size_t j = 0; j < kParticles; ++j) moved_one += close_one(pass_one, one.floor, j, j);
+      std::size_t j = 0;
+#if defined(__AVX2__)
+      for (; j + 4 <= kParticles; j += 4) moved_four += avx2::close_four(pass_four, four.floor, j, j);
+#endif
+      for (; j < kParticles; ++j) moved_four += close_one(pass_four, four.floor, j, j);
+      SCOPED_TRACE(std::string("rolling ") + (rolling ? "on" : "off") + ", begin_next " +
+                   (begin_next ? "on" : "off"));
+      expect_same_bits(one.velocity, four.velocity, "velocity");
+      expect_same_bits(one.omega, four.omega, "omega");
+      expect_same_bits(one.position, four.position, "position");
+      expect_same_bits(one.force, four.force, "force");
+      expect_same_bits(one.torque, four.torque, "torque");
+      // "moved" is one flag per four particles in the wide form: compare
+      // whether any moved, and make sure both outcomes occur across groups.
+      EXPECT_EQ(moved_one > 0, moved_four > 0);
+      if (begin_next) {
+        EXPECT_GT(moved_one, 0u);
+        EXPECT_LT(moved_one, kParticles);
+        std::size_t wrapped = 0;
+        ClosingState start(kParticles, domain);
+        for (std::size_t i = 0; i < kParticles; ++i) {
+          wrapped += std::abs(one.position[i].x - start.position[i].x) > 0.5 * domain.lx;
+        }
+        EXPECT_GT(wrapped, 0u);
+      }
+    }
+  }
 }
 
 }  // namespace

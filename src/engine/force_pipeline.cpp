@@ -4,11 +4,11 @@
 //   1. Each thread takes a run of rows (particles), cut into blocks of at most
 //      kBlockRows, and sweeps its blocks from the last to the first.
 //   2. Per block, the inputs of the list entries whose pair is in range
-//      (touching or inside the vdW cut-off) are packed into contiguous arrays,
-//      and a branch-free kernel (contact_kernel.hpp) computes each pair's
+//      (touching or inside the vdW cut-off) are packed into contiguous arrays
+//      (pair_finder.hpp), and a branch-free kernel (contact_kernel.hpp) computes each pair's
 //      force, torque arm and new tangential history, vectorised.
 //   3. Each pair's terms are added straight into the two particles' sums
-//      (force, torque, |Fn|), pairs taken in falling entry order. Every sum
+//      (force, torque, |Fn|; pair_terms.hpp), pairs taken in falling entry order. Every sum
 //      thus has one order, the same whatever the threads: a row's partners
 //      come after it, so a particle's terms arrive from its own row first,
 //      then from the rows before it, from the highest entry down. A partner
@@ -20,13 +20,14 @@
 //   4. Per particle, a pass adds gravity and the floor to its sums, and
 //      rolling friction, then applies the closing half kick and, inside a
 //      stretch of fused steps (Simulation::advance), the next step's opening
-//      half kick and drift.
+//      half kick and drift (closing_pass.hpp).
 #include <algorithm>
 #include <cmath>
 
 #include <omp.h>
 
 #include "engine/contact_kernel.hpp"
+#include "engine/closing_pass.hpp"
 #include "engine/contact_terms.hpp"
 #include "engine/force_field.hpp"
 #include "engine/pair_finder.hpp"
@@ -362,7 +363,8 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
     // step or are in its vdW range) added to the pairs' sums, rolling
     // friction (MODEL.md section 5), the closing half kick; then, if asked,
     // the next step's opening half kick and drift, while the particle is at
-    // hand: one sweep over the particles.
+    // hand: one sweep over the particles, in chunks whose floor terms come
+    // first, then the rest four particles at a time (closing_pass.hpp).
     const double gather_started = omp_get_wtime();
     {
       const std::size_t first = gather_shares.begin(thread, threads);
@@ -381,17 +383,21 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
                                            kRelativeRoll ? rolls[q] : Vec3{}, s.fn);
         }
       }
-      for (std::size_t j = first; j < last; ++j) {
-        Vec3 f{0.0, 0.0, -mass[j] * g};
-        Vec3 t{};
-        double fn = 0.0;
-        const double r_own = radius[j];
-        if (floor_on && (x[j].z - r_own < floor_reach || floor_touching[j])) {
+      const ClosingPass<Pipeline::Sum> closing{sums, mass, radius, inertia, kick_v, kick_w, built_at,
+                                               position_out, velocity_out, omega_out, force_out, torque_out,
+                                               g, mu_r, dt, move_limit2, domain_copy, rolling_abs, begin_next};
+      FloorChunk floor_terms;
+      for (std::size_t chunk = first; chunk < last; chunk += FloorChunk::kSize) {
+        const std::size_t chunk_end = std::min(last, chunk + FloorChunk::kSize);
+        for (std::size_t j = chunk; j < chunk_end; ++j) {
+          const std::size_t q = j - chunk;
+          floor_terms.on[q] = floor_on && (x[j].z - radius[j] < floor_reach || floor_touching[j]);
+          if (!floor_terms.on[q]) continue;
           const contact::FloorTerms fl = contact::floor_interaction(
-              floor_in, x[j], v[j], w[j], r_own, inertia[j], floor_shear[j], floor_touching[j]);
-          f += fl.force;
-          t = fl.torque;
-          fn = fl.fn;
+              floor_in, x[j], v[j], w[j], radius[j], inertia[j], floor_shear[j], floor_touching[j]);
+          floor_terms.fx[q] = fl.force.x, floor_terms.fy[q] = fl.force.y, floor_terms.fz[q] = fl.force.z;
+          floor_terms.tx[q] = fl.torque.x, floor_terms.ty[q] = fl.torque.y, floor_terms.tz[q] = fl.torque.z;
+          floor_terms.fn[q] = fl.fn;
           if (fl.touching) {
             ++floor_contacts;
             clamped += fl.clamped;
@@ -399,29 +405,11 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
           }
           if (fl.in_vdw_range) ++vdw_pairs;
         }
-        f += sums[j].force;
-        t += sums[j].torque;
-        fn += sums[j].fn;
-        Vec3 vj = v[j], wj = w[j];
-        if (rolling_abs) t += laws::rolling_torque(wj, mu_r * r_own * fn, inertia[j], dt);
-        // Inside a stretch nothing reads the stored force and torque (the
-        // fused kick below takes them from here): store them only where the
-        // stretch ends, for the next stretch's opening kick and the outputs.
-        if (!begin_next) {
-          force_out[j] = f;
-          torque_out[j] = t;
-        }
-        vj += f * kick_v[j];
-        wj += t * kick_w[j];
-        if (begin_next) {
-          Vec3 xj = x[j];
-          moved = kick_drift_one(xj, vj, wj, f, t, kick_v[j], kick_w[j], dt, domain_copy, built_at[j],
-                                 move_limit2) ||
-                  moved;
-          position_out[j] = xj;
-        }
-        velocity_out[j] = vj;
-        omega_out[j] = wj;
+        std::size_t j = chunk;
+#if defined(__AVX2__)
+        for (; j + 4 <= chunk_end; j += 4) moved = avx2::close_four(closing, floor_terms, j - chunk, j) || moved;
+#endif
+        for (; j < chunk_end; ++j) moved = close_one(closing, floor_terms, j - chunk, j) || moved;
       }
     }
     gather_shares.record(thread, omp_get_wtime() - gather_started);

@@ -1,0 +1,209 @@
+// The last stage of the stepping force evaluation (force_pipeline.cpp), per
+// particle: gravity and the floor's terms added to the pairs' sums, rolling
+// friction (MODEL.md section 5), the closing half kick and, inside a stretch
+// of fused steps, the next step's opening half kick, drift and the list's
+// displacement check (the arithmetic of kick_drift_one).
+//
+// Two forms with the same arithmetic, lane for lane, so the same bits (a
+// test compares them): one particle at a time, and on machines with AVX2 four
+// at a time. The floor's terms (a few spheres, with branches) come first for
+// a chunk of particles (FloorChunk); both forms then select them per lane.
+// One particle at a time, the chains of a square root and two divisions
+// (the rolling torque) of successive particles did not overlap.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+
+#include "boundary/domain.hpp"
+#include "core/vec3.hpp"
+#include "engine/pair_finder.hpp"
+#include "integrate/velocity_verlet.hpp"
+#include "laws/rolling.hpp"
+
+#if defined(__AVX2__)
+#include <immintrin.h>
+#endif
+
+namespace finepack {
+
+// The floor's terms for a chunk of consecutive particles: `on` is 1 for a
+// particle that interacts with the floor (then the rest holds its terms).
+struct FloorChunk {
+  static constexpr std::size_t kSize = 64;
+  double fx[kSize] = {}, fy[kSize] = {}, fz[kSize] = {};  // N
+  double tx[kSize] = {}, ty[kSize] = {}, tz[kSize] = {};  // N m
+  double fn[kSize] = {};                                  // |Fn|, N
+  std::uint64_t on[kSize] = {};
+};
+
+// What the closing pass reads and writes. `Sum` is the pair phase's record
+// per particle: force, torque, |Fn| and one unused double (64 bytes).
+template <class Sum>
+struct ClosingPass {
+  const Sum* sums;
+  const double *mass, *radius, *inertia, *kick_v, *kick_w;  // kick: dt/2 over mass, over inertia
+  const Vec3* built_at;  // positions at the last list build
+  Vec3 *position, *velocity, *omega, *force, *torque;
+  double g, mu_r, dt, move_limit2;
+  Domain domain;
+  bool rolling;     // absolute rolling friction
+  bool begin_next;  // also the next step's opening kick and drift; else store force and torque
+};
+
+// Particle j (slot q of the floor chunk); returns whether it moved beyond
+// the list's limit (only with begin_next).
+template <class Sum>
+inline bool close_one(const ClosingPass<Sum>& c, const FloorChunk& fl, std::size_t q, std::size_t j) {
+  Vec3 f{0.0, 0.0, -c.mass[j] * c.g};
+  Vec3 t{};
+  double fn = 0.0;
+  if (fl.on[q]) {
+    f += Vec3{fl.fx[q], fl.fy[q], fl.fz[q]};
+    t = {fl.tx[q], fl.ty[q], fl.tz[q]};
+    fn = fl.fn[q];
+  }
+  f += c.sums[j].force;
+  t += c.sums[j].torque;
+  fn += c.sums[j].fn;
+  Vec3 v = c.velocity[j], w = c.omega[j];
+  if (c.rolling) t += laws::rolling_torque(w, c.mu_r * c.radius[j] * fn, c.inertia[j], c.dt);
+  // Inside a stretch nothing reads the stored force and torque (the fused
+  // kick below takes them from here): store them only where the stretch
+  // ends, for the next stretch's opening kick and the outputs.
+  if (!c.begin_next) {
+    c.force[j] = f;
+    c.torque[j] = t;
+  }
+  v += f * c.kick_v[j];
+  w += t * c.kick_w[j];
+  bool moved = false;
+  if (c.begin_next) {
+    Vec3 x = c.position[j];
+    moved = kick_drift_one(x, v, w, f, t, c.kick_v[j], c.kick_w[j], c.dt, c.domain, c.built_at[j], c.move_limit2);
+    c.position[j] = x;
+  }
+  c.velocity[j] = v;
+  c.omega[j] = w;
+  return moved;
+}
+
+#if defined(__AVX2__)
+namespace avx2 {
+
+// Four consecutive Vec3 (12 doubles) as their x, y and z lanes, and back.
+inline Lanes3 load_consecutive(const Vec3* from) {
+  const double* p = &from->x;
+  const __m256d a = _mm256_loadu_pd(p), b = _mm256_loadu_pd(p + 4), c = _mm256_loadu_pd(p + 8);
+  const __m256d xy_xy = _mm256_blend_pd(a, b, 0b1100);   // x0 y0 x2 y2
+  const __m256d yz_yz = _mm256_blend_pd(b, c, 0b1100);   // y1 z1 y3 z3
+  const __m256d zx_zx = _mm256_permute2f128_pd(a, c, 0x21);  // z0 x1 z2 x3
+  return {_mm256_shuffle_pd(xy_xy, zx_zx, 0b1010), _mm256_shuffle_pd(xy_xy, yz_yz, 0b0101),
+          _mm256_shuffle_pd(zx_zx, yz_yz, 0b1010)};
+}
+
+inline void store_consecutive(Vec3* to, const Lanes3& l) {
+  double* p = &to->x;
+  const __m256d xy_xy = _mm256_shuffle_pd(l.x, l.y, 0b0000);
+  const __m256d yz_yz = _mm256_shuffle_pd(l.y, l.z, 0b1111);
+  const __m256d zx_zx = _mm256_shuffle_pd(l.z, l.x, 0b1010);
+  _mm256_storeu_pd(p, _mm256_permute2f128_pd(xy_xy, zx_zx, 0x20));
+  _mm256_storeu_pd(p + 4, _mm256_permute2f128_pd(yz_yz, xy_xy, 0x30));
+  _mm256_storeu_pd(p + 8, _mm256_permute2f128_pd(zx_zx, yz_yz, 0x31));
+}
+
+// Lane q of out[k] = element k of in[q] (a 4 x 4 transpose).
+inline void transpose(const __m256d in[4], __m256d out[4]) {
+  const __m256d lo01 = _mm256_unpacklo_pd(in[0], in[1]), hi01 = _mm256_unpackhi_pd(in[0], in[1]);
+  const __m256d lo23 = _mm256_unpacklo_pd(in[2], in[3]), hi23 = _mm256_unpackhi_pd(in[2], in[3]);
+  out[0] = _mm256_permute2f128_pd(lo01, lo23, 0x20);
+  out[1] = _mm256_permute2f128_pd(hi01, hi23, 0x20);
+  out[2] = _mm256_permute2f128_pd(lo01, lo23, 0x31);
+  out[3] = _mm256_permute2f128_pd(hi01, hi23, 0x31);
+}
+
+inline __m256d add(__m256d a, __m256d b) { return _mm256_add_pd(a, b); }
+inline __m256d mul(__m256d a, __m256d b) { return _mm256_mul_pd(a, b); }
+inline __m256d select(__m256d mask, __m256d yes, __m256d no) { return _mm256_blendv_pd(no, yes, mask); }
+
+// close_one for particles j .. j + 3 (slots q .. q + 3); returns "moved".
+template <class Sum>
+inline bool close_four(const ClosingPass<Sum>& c, const FloorChunk& fl, std::size_t q, std::size_t j) {
+  static_assert(sizeof(Sum) == 8 * sizeof(double));
+  const __m256d zero = _mm256_setzero_pd();
+  __m256d head[4], tail[4], s_a[4], s_b[4];  // per particle: Fx Fy Fz Tx, Ty Tz |Fn| -
+  for (int p = 0; p < 4; ++p) {
+    const double* sum = &c.sums[j + static_cast<std::size_t>(p)].force.x;
+    head[p] = _mm256_loadu_pd(sum);
+    tail[p] = _mm256_loadu_pd(sum + 4);
+  }
+  transpose(head, s_a);
+  transpose(tail, s_b);
+  const __m256d on = _mm256_castsi256_pd(
+      _mm256_cmpgt_epi64(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(fl.on + q)), _mm256_setzero_si256()));
+  // f = {0, 0, -m g}, plus the floor's force where on; then the sums.
+  const __m256d minus_mg = _mm256_mul_pd(_mm256_xor_pd(_mm256_loadu_pd(c.mass + j), _mm256_set1_pd(-0.0)),
+                                         _mm256_set1_pd(c.g));
+  Lanes3 f{select(on, add(zero, _mm256_loadu_pd(fl.fx + q)), zero),
+           select(on, add(zero, _mm256_loadu_pd(fl.fy + q)), zero),
+           select(on, add(minus_mg, _mm256_loadu_pd(fl.fz + q)), minus_mg)};
+  Lanes3 t{select(on, _mm256_loadu_pd(fl.tx + q), zero), select(on, _mm256_loadu_pd(fl.ty + q), zero),
+           select(on, _mm256_loadu_pd(fl.tz + q), zero)};
+  __m256d fn = select(on, _mm256_loadu_pd(fl.fn + q), zero);
+  f = {add(f.x, s_a[0]), add(f.y, s_a[1]), add(f.z, s_a[2])};
+  t = {add(t.x, s_a[3]), add(t.y, s_b[0]), add(t.z, s_b[1])};
+  fn = add(fn, s_b[2]);
+  Lanes3 v = load_consecutive(c.velocity + j), w = load_consecutive(c.omega + j);
+  if (c.rolling) {  // laws::rolling_torque, its two early returns as a select
+    const __m256d inertia = _mm256_loadu_pd(c.inertia + j);
+    const __m256d magnitude = mul(mul(_mm256_set1_pd(c.mu_r), _mm256_loadu_pd(c.radius + j)), fn);
+    const __m256d w_len = _mm256_sqrt_pd(add(add(mul(w.x, w.x), mul(w.y, w.y)), mul(w.z, w.z)));
+    const __m256d active = _mm256_and_pd(_mm256_cmp_pd(magnitude, zero, _CMP_NLE_UQ),
+                                         _mm256_cmp_pd(w_len, zero, _CMP_NEQ_UQ));
+    const __m256d cap = _mm256_div_pd(mul(inertia, w_len), _mm256_set1_pd(c.dt));
+    const __m256d limited = select(_mm256_cmp_pd(magnitude, cap, _CMP_LT_OQ), magnitude, cap);
+    const __m256d scale = _mm256_div_pd(_mm256_xor_pd(limited, _mm256_set1_pd(-0.0)), w_len);
+    t = {add(t.x, select(active, mul(w.x, scale), zero)), add(t.y, select(active, mul(w.y, scale), zero)),
+         add(t.z, select(active, mul(w.z, scale), zero))};
+  }
+  if (!c.begin_next) {
+    store_consecutive(c.force + j, f);
+    store_consecutive(c.torque + j, t);
+  }
+  const __m256d kick_v = _mm256_loadu_pd(c.kick_v + j), kick_w = _mm256_loadu_pd(c.kick_w + j);
+  v = {add(v.x, mul(f.x, kick_v)), add(v.y, mul(f.y, kick_v)), add(v.z, mul(f.z, kick_v))};
+  w = {add(w.x, mul(t.x, kick_w)), add(w.y, mul(t.y, kick_w)), add(w.z, mul(t.z, kick_w))};
+  bool moved = false;
+  if (c.begin_next) {
+    v = {add(v.x, mul(f.x, kick_v)), add(v.y, mul(f.y, kick_v)), add(v.z, mul(f.z, kick_v))};
+    w = {add(w.x, mul(t.x, kick_w)), add(w.y, mul(t.y, kick_w)), add(w.z, mul(t.z, kick_w))};
+    const __m256d dt = _mm256_set1_pd(c.dt);
+    const Lanes3 x0 = load_consecutive(c.position + j);
+    Lanes3 x{add(x0.x, mul(v.x, dt)), add(x0.y, mul(v.y, dt)), add(x0.z, mul(v.z, dt))};
+    // kick_drift_one: Domain::wrap, then the minimum image, which for two
+    // positions in the box is two selects.
+    const __m256d lx = _mm256_set1_pd(c.domain.lx), ly = _mm256_set1_pd(c.domain.ly);
+    auto wrap = [&](__m256d u, __m256d len) {
+      const __m256d outside = _mm256_or_pd(_mm256_cmp_pd(u, zero, _CMP_LT_OQ), _mm256_cmp_pd(u, len, _CMP_GE_OQ));
+      u = select(outside, _mm256_sub_pd(u, mul(len, _mm256_floor_pd(_mm256_div_pd(u, len)))), u);
+      return select(_mm256_cmp_pd(u, len, _CMP_GE_OQ), _mm256_sub_pd(u, len), u);
+    };
+    x.x = wrap(x.x, lx);
+    x.y = wrap(x.y, ly);
+    const Lanes3 ref = load_consecutive(c.built_at + j);
+    const __m256d dx = nearest_image_select(_mm256_sub_pd(x.x, ref.x), c.domain.lx);
+    const __m256d dy = nearest_image_select(_mm256_sub_pd(x.y, ref.y), c.domain.ly);
+    const __m256d dz = _mm256_sub_pd(x.z, ref.z);
+    const __m256d d2 = add(add(mul(dx, dx), mul(dy, dy)), mul(dz, dz));
+    moved = _mm256_movemask_pd(_mm256_cmp_pd(d2, _mm256_set1_pd(c.move_limit2), _CMP_GT_OQ)) != 0;
+    store_consecutive(c.position + j, x);
+  }
+  store_consecutive(c.velocity + j, v);
+  store_consecutive(c.omega + j, w);
+  return moved;
+}
+
+}  // namespace avx2
+#endif
+
+}  // namespace finepack
