@@ -47,6 +47,11 @@ target_compile_options(finepack_core PRIVATE $<$<CONFIG:Release>:-O3>)
 target_compile_options(finepack_core PUBLIC -fno-math-errno -fno-trapping-math -ffp-contract=off)
 if(FINEPACK_NATIVE)
   target_compile_options(finepack_core PUBLIC -march=native)
+else()
+  # Without AVX, GCC notes that passing the 32-byte vectors of
+  # engine/pair_terms.hpp by value has another ABI; those functions are all
+  # inline, so no call crosses into code built otherwise.
+  target_compile_options(finepack_core PUBLIC -Wno-psabi)
 endif()
 target_link_libraries(finepack_core PUBLIC OpenMP::OpenMP_CXX tomlplusplus::tomlplusplus
                       nlohmann_json::nlohmann_json fmt::fmt)
