@@ -12,6 +12,7 @@
 // array once per four entries.
 #pragma once
 
+#include <bit>
 #include <cstdint>
 #include <cstring>
 
@@ -149,20 +150,26 @@ inline __m256d nearest_image_select(__m256d d, double l) {
 
 // For each 4-bit mask of lanes in range, the float-lane indices that move
 // those lanes, in order, to the front (the rest: lane 0, overwritten later).
+// `index` moves doubles (pairs of float lanes), `entry_bytes` moves four
+// 32-bit entries (bytes, for a 16-byte shuffle).
 struct CompactTable {
   __m256i index[16];
+  __m128i entry_bytes[16];
   CompactTable() {
     for (int mask = 0; mask < 16; ++mask) {
       alignas(32) std::int32_t lanes[8] = {0, 1, 0, 1, 0, 1, 0, 1};
+      alignas(16) std::int8_t bytes[16] = {};
       int to = 0;
       for (int lane = 0; lane < 4; ++lane) {
         if (mask & (1 << lane)) {
           lanes[2 * to] = 2 * lane;
           lanes[2 * to + 1] = 2 * lane + 1;
+          for (int b = 0; b < 4; ++b) bytes[4 * to + b] = static_cast<std::int8_t>(4 * lane + b);
           ++to;
         }
       }
       index[mask] = _mm256_load_si256(reinterpret_cast<const __m256i*>(lanes));
+      entry_bytes[mask] = _mm_load_si128(reinterpret_cast<const __m128i*>(bytes));
     }
   }
 };
@@ -230,11 +237,8 @@ inline std::uint32_t find_and_pack_all(const EntryArrays& e, std::uint32_t base,
     store_compacted(sx + pairs, s.x, index);
     store_compacted(sy + pairs, s.y, index);
     store_compacted(sz + pairs, s.z, index);
-    std::uint32_t at = pairs;
-    for (std::uint32_t q = 0; q < 4; ++q) {  // unrolled: no branch
-      entry_out[at] = k + q;
-      at += static_cast<std::uint32_t>(in >> q) & 1u;
-    }
+    const __m128i entries = _mm_add_epi32(_mm_set1_epi32(static_cast<int>(k)), _mm_setr_epi32(0, 1, 2, 3));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(entry_out + pairs), _mm_shuffle_epi8(entries, table.entry_bytes[in]));
     // Touched last step, out of range now: forget the history (rare).
     std::uint32_t touched;
     std::memcpy(&touched, touching + k, sizeof touched);  // four flags of 0 or 1
@@ -248,7 +252,7 @@ inline std::uint32_t find_and_pack_all(const EntryArrays& e, std::uint32_t base,
         }
       }
     }
-    pairs = at;
+    pairs += static_cast<std::uint32_t>(std::popcount(static_cast<unsigned>(in)));
   }
   return find_and_pack_scalar<true>(e, k, end, pk, pairs);
 }
