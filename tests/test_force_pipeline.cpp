@@ -279,7 +279,9 @@ struct ClosingState {
       inertia.push_back(0.4 * mass.back() * r * r);
       kick_v.push_back(0.5e-7 / mass.back());
       kick_w.push_back(0.5e-7 / inertia.back());
-      const bool resting = i % 7 == 0, free = i % 5 == 0;
+      // Particles 8-11 (one group of four) all without contacts: the wide
+      // form skips the rolling torque's arithmetic there.
+      const bool resting = i % 7 == 0, free = i % 5 == 0 || (i >= 8 && i < 12);
       sums.push_back({{1e-6 * u(rng), 1e-6 * u(rng), 1e-6 * u(rng)},
                       {1e-11 * u(rng), 1e-11 * u(rng), 1e-11 * u(rng)},
                       free ? 0.0 : 1e-6 * unit(rng), 0.0});
@@ -294,7 +296,7 @@ struct ClosingState {
     position[1].x = 0.0;
     velocity[1].x = -1e-13;
     for (std::size_t q = 0; q < FloorChunk::kSize; ++q) {
-      floor.on[q] = q % 3 == 0;
+      floor.on[q] = q % 3 == 0 && !(q >= 8 && q < 12);
       floor.fx[q] = 1e-6 * u(rng), floor.fy[q] = 1e-6 * u(rng), floor.fz[q] = 1e-6 * u(rng);
       floor.tx[q] = 1e-11 * u(rng), floor.ty[q] = 1e-11 * u(rng), floor.tz[q] = 1e-11 * u(rng);
       floor.fn[q] = 1e-6 * unit(rng);

@@ -154,12 +154,17 @@ inline bool close_four(const ClosingPass<Sum>& c, const FloorChunk& fl, std::siz
   t = {add(t.x, s_a[3]), add(t.y, s_b[0]), add(t.z, s_b[1])};
   fn = add(fn, s_b[2]);
   Lanes3 v = load_consecutive(c.velocity + j), w = load_consecutive(c.omega + j);
-  if (c.rolling) {  // laws::rolling_torque, its two early returns as a select
+  const __m256d magnitude = mul(mul(_mm256_set1_pd(c.mu_r), _mm256_loadu_pd(c.radius + j)), fn);
+  const __m256d pressed = _mm256_cmp_pd(magnitude, zero, _CMP_NLE_UQ);
+  if (c.rolling && _mm256_movemask_pd(pressed) == 0) {
+    // No sphere of the four has a contact (most of a dilute fall): the
+    // torque is zero, added as rolling_torque's Vec3{} is, without its
+    // square root and divisions.
+    t = {add(t.x, zero), add(t.y, zero), add(t.z, zero)};
+  } else if (c.rolling) {  // laws::rolling_torque, its two early returns as a select
     const __m256d inertia = _mm256_loadu_pd(c.inertia + j);
-    const __m256d magnitude = mul(mul(_mm256_set1_pd(c.mu_r), _mm256_loadu_pd(c.radius + j)), fn);
     const __m256d w_len = _mm256_sqrt_pd(add(add(mul(w.x, w.x), mul(w.y, w.y)), mul(w.z, w.z)));
-    const __m256d active = _mm256_and_pd(_mm256_cmp_pd(magnitude, zero, _CMP_NLE_UQ),
-                                         _mm256_cmp_pd(w_len, zero, _CMP_NEQ_UQ));
+    const __m256d active = _mm256_and_pd(pressed, _mm256_cmp_pd(w_len, zero, _CMP_NEQ_UQ));
     const __m256d cap = _mm256_div_pd(mul(inertia, w_len), _mm256_set1_pd(c.dt));
     const __m256d limited = select(_mm256_cmp_pd(magnitude, cap, _CMP_LT_OQ), magnitude, cap);
     const __m256d scale = _mm256_div_pd(_mm256_xor_pd(limited, _mm256_set1_pd(-0.0)), w_len);

@@ -396,10 +396,20 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
       FloorChunk floor_terms;
       for (std::size_t chunk = first; chunk < last; chunk += FloorChunk::kSize) {
         const std::size_t chunk_end = std::min(last, chunk + FloorChunk::kSize);
+        // Which spheres meet the floor, then their terms one after another
+        // (a branch per sphere mispredicted in the bottom rows, where about
+        // half of them do).
+        std::uint32_t on_floor[FloorChunk::kSize];
+        std::uint32_t count = 0;
         for (std::size_t j = chunk; j < chunk_end; ++j) {
           const std::size_t q = j - chunk;
-          floor_terms.on[q] = floor_on && (x[j].z - radius[j] < floor_reach || floor_touching[j]);
-          if (!floor_terms.on[q]) continue;
+          const bool on = floor_on && (x[j].z - radius[j] < floor_reach || floor_touching[j]);
+          floor_terms.on[q] = on;
+          on_floor[count] = static_cast<std::uint32_t>(q);
+          count += on;
+        }
+        for (std::uint32_t c = 0; c < count; ++c) {
+          const std::size_t q = on_floor[c], j = chunk + q;
           const contact::FloorTerms fl = contact::floor_interaction(
               floor_in, x[j], v[j], w[j], radius[j], inertia[j], floor_shear[j], floor_touching[j]);
           floor_terms.fx[q] = fl.force.x, floor_terms.fy[q] = fl.force.y, floor_terms.fz[q] = fl.force.z;

@@ -17,6 +17,10 @@ inline Vec3 rotate_into_plane(const Vec3& xi, const Vec3& n) {
   Vec3 t = xi - dot(xi, n) * n;
   const double new_len2 = norm2(t);
   if (new_len2 == 0.0) return Vec3{};
+  // Already in the plane (the floor's history always is: its normal never
+  // turns): for finite lengths the factor below is sqrt(1) = 1 exactly, so
+  // skipping its square root and division changes no bit.
+  if (new_len2 == old_len2) return t;
   return t * std::sqrt(old_len2 / new_len2);
 }
 
