@@ -250,6 +250,33 @@ TEST(PairFinder, FourWideFormPacksWhatTheScalarLoopPacks) {
   EXPECT_GT(forgotten, 0u);
 }
 
+TEST(PairFinder, FourWideWriteBackStoresWhatTheScalarLoopStores) {
+  // Packed pairs whose entries run in consecutive groups of four, with gaps
+  // between some (the scalar path for those groups) and a tail that does
+  // not fill four.
+  constexpr std::uint32_t kPairs = 43;
+  PackedPairs pk;
+  pk.reserve_for(kPairs + kKernelPad);
+  std::mt19937_64 rng(21);
+  std::uniform_real_distribution<double> u(-1e-9, 1e-9);
+  std::uint32_t k = 0;
+  for (std::uint32_t a = 0; a < kPairs; ++a) {
+    k += (a % 9 == 5) ? 3 : 1;  // a gap now and then
+    pk.entry[a] = k;
+    pk.ex[a] = u(rng), pk.ey[a] = u(rng), pk.ez[a] = u(rng);
+    pk.touching[a] = static_cast<std::uint64_t>(a % 3 != 0);
+  }
+  const std::size_t entries = k + 1;
+  std::vector<Vec3> shear_scalar(entries, Vec3{1.0, 2.0, 3.0}), shear_wide = shear_scalar;
+  std::vector<std::uint8_t> touching_scalar(entries, 7), touching_wide = touching_scalar;
+  write_back_history_scalar(pk, 0, kPairs, shear_scalar.data(), touching_scalar.data());
+  write_back_history(pk, kPairs, shear_wide.data(), touching_wide.data());
+  EXPECT_EQ(shear_scalar, shear_wide);
+  EXPECT_EQ(touching_scalar, touching_wide);
+  EXPECT_EQ(shear_scalar[pk.entry[kPairs - 1]], (Vec3{pk.ex[kPairs - 1], pk.ey[kPairs - 1], pk.ez[kPairs - 1]}));
+  EXPECT_EQ(touching_scalar[pk.entry[1]], 1);
+}
+
 // Random particles of the closing pass, near the box's faces (the wrap
 // runs), some with the floor's terms, some at rest or without contacts (the
 // rolling torque's early returns).

@@ -17,13 +17,9 @@
 
 #include "boundary/domain.hpp"
 #include "core/vec3.hpp"
-#include "engine/pair_finder.hpp"
+#include "engine/avx2_lanes.hpp"
 #include "integrate/velocity_verlet.hpp"
 #include "laws/rolling.hpp"
-
-#if defined(__AVX2__)
-#include <immintrin.h>
-#endif
 
 namespace finepack {
 
@@ -90,37 +86,6 @@ inline bool close_one(const ClosingPass<Sum>& c, const FloorChunk& fl, std::size
 
 #if defined(__AVX2__)
 namespace avx2 {
-
-// Four consecutive Vec3 (12 doubles) as their x, y and z lanes, and back.
-inline Lanes3 load_consecutive(const Vec3* from) {
-  const double* p = &from->x;
-  const __m256d a = _mm256_loadu_pd(p), b = _mm256_loadu_pd(p + 4), c = _mm256_loadu_pd(p + 8);
-  const __m256d xy_xy = _mm256_blend_pd(a, b, 0b1100);   // x0 y0 x2 y2
-  const __m256d yz_yz = _mm256_blend_pd(b, c, 0b1100);   // y1 z1 y3 z3
-  const __m256d zx_zx = _mm256_permute2f128_pd(a, c, 0x21);  // z0 x1 z2 x3
-  return {_mm256_shuffle_pd(xy_xy, zx_zx, 0b1010), _mm256_shuffle_pd(xy_xy, yz_yz, 0b0101),
-          _mm256_shuffle_pd(zx_zx, yz_yz, 0b1010)};
-}
-
-inline void store_consecutive(Vec3* to, const Lanes3& l) {
-  double* p = &to->x;
-  const __m256d xy_xy = _mm256_shuffle_pd(l.x, l.y, 0b0000);
-  const __m256d yz_yz = _mm256_shuffle_pd(l.y, l.z, 0b1111);
-  const __m256d zx_zx = _mm256_shuffle_pd(l.z, l.x, 0b1010);
-  _mm256_storeu_pd(p, _mm256_permute2f128_pd(xy_xy, zx_zx, 0x20));
-  _mm256_storeu_pd(p + 4, _mm256_permute2f128_pd(yz_yz, xy_xy, 0x30));
-  _mm256_storeu_pd(p + 8, _mm256_permute2f128_pd(zx_zx, yz_yz, 0x31));
-}
-
-// Lane q of out[k] = element k of in[q] (a 4 x 4 transpose).
-inline void transpose(const __m256d in[4], __m256d out[4]) {
-  const __m256d lo01 = _mm256_unpacklo_pd(in[0], in[1]), hi01 = _mm256_unpackhi_pd(in[0], in[1]);
-  const __m256d lo23 = _mm256_unpacklo_pd(in[2], in[3]), hi23 = _mm256_unpackhi_pd(in[2], in[3]);
-  out[0] = _mm256_permute2f128_pd(lo01, lo23, 0x20);
-  out[1] = _mm256_permute2f128_pd(hi01, hi23, 0x20);
-  out[2] = _mm256_permute2f128_pd(lo01, lo23, 0x31);
-  out[3] = _mm256_permute2f128_pd(hi01, hi23, 0x31);
-}
 
 inline __m256d add(__m256d a, __m256d b) { return _mm256_add_pd(a, b); }
 inline __m256d mul(__m256d a, __m256d b) { return _mm256_mul_pd(a, b); }

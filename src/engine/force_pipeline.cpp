@@ -314,18 +314,7 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
       }
       // The new histories back to their entries (before the sums: its byte
       // stores may alias anything, and would make the loop below reload).
-      // Local pointers: through pk's views, every byte store made the
-      // compiler reload all four data pointers.
-      {
-        const std::uint32_t* const entry_of = pk.entry.data();
-        const double *const ex = pk.ex.data(), *const ey = pk.ey.data(), *const ez = pk.ez.data();
-        const std::uint64_t* const touching_now = pk.touching.data();
-        for (std::uint32_t a = 0; a < pairs; ++a) {
-          const std::uint32_t k = entry_of[a];
-          shear[k] = {ex[a], ey[a], ez[a]};
-          touching[k] = static_cast<std::uint8_t>(touching_now[a]);
-        }
-      }
+      write_back_history(pk, pairs, shear, touching);
       // Each pair's terms into the two particles' sums, in falling entry
       // order (see the top of the file).
       const SumTargets<Pipeline::Sum, Pipeline::SeamTerm> targets{row_of, partner, radius, run_end, sums, seam};

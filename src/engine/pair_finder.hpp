@@ -1,7 +1,8 @@
 // The first stage of the stepping force evaluation (force_pipeline.cpp):
 // of a block's Verlet list entries, find the pairs in range (touching or
 // inside the vdW cut-off) and pack what the kernel reads for them into
-// PackedPairs' contiguous arrays, in entry order.
+// PackedPairs' contiguous arrays, in entry order; and after the kernel,
+// write the pairs' new histories back to their entries.
 //
 // Two forms with the same arithmetic, lane for lane, so the same bits (a
 // test compares them): a scalar loop, and on machines with AVX2 one that
@@ -17,11 +18,8 @@
 #include <cstring>
 
 #include "core/vec3.hpp"
+#include "engine/avx2_lanes.hpp"
 #include "engine/contact_kernel.hpp"
-
-#if defined(__AVX2__)
-#include <immintrin.h>
-#endif
 
 namespace finepack {
 
@@ -119,34 +117,24 @@ std::uint32_t find_and_pack_scalar(const EntryArrays& e, std::uint32_t base, std
   return pairs;
 }
 
+// The kernel's new histories back to the pairs' list entries (the
+// inverse of the packing), pairs [from, pairs) of `pk`.
+inline void write_back_history_scalar(const PackedPairs& pk, std::uint32_t from, std::uint32_t pairs, Vec3* shear,
+                                      std::uint8_t* touching) {
+  // Local pointers: through pk's views, every byte store made the compiler
+  // reload all four data pointers.
+  const std::uint32_t* const entry_of = pk.entry.data();
+  const double *const ex = pk.ex.data(), *const ey = pk.ey.data(), *const ez = pk.ez.data();
+  const std::uint64_t* const touching_now = pk.touching.data();
+  for (std::uint32_t a = from; a < pairs; ++a) {
+    const std::uint32_t k = entry_of[a];
+    shear[k] = {ex[a], ey[a], ez[a]};
+    touching[k] = static_cast<std::uint8_t>(touching_now[a]);
+  }
+}
+
 #if defined(__AVX2__)
 namespace avx2 {
-
-// The x, y and z of four particles' vectors, one lane per particle.
-struct Lanes3 {
-  __m256d x, y, z;
-};
-
-inline Lanes3 gather(const Vec3* base, std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) {
-  const double *pa = &base[a].x, *pb = &base[b].x, *pc = &base[c].x, *pd = &base[d].x;
-  const __m256d xy_ac = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(pa)), _mm_loadu_pd(pc), 1);
-  const __m256d xy_bd = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(pb)), _mm_loadu_pd(pd), 1);
-  const __m128d z_ab = _mm_loadh_pd(_mm_load_sd(pa + 2), pb + 2);
-  const __m128d z_cd = _mm_loadh_pd(_mm_load_sd(pc + 2), pd + 2);
-  return {_mm256_unpacklo_pd(xy_ac, xy_bd), _mm256_unpackhi_pd(xy_ac, xy_bd),
-          _mm256_insertf128_pd(_mm256_castpd128_pd256(z_ab), z_cd, 1)};
-}
-
-inline __m256d gather(const double* base, std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) {
-  return _mm256_set_pd(base[d], base[c], base[b], base[a]);
-}
-
-inline __m256d nearest_image_select(__m256d d, double l) {
-  const __m256d h = _mm256_set1_pd(0.5 * l), minus_h = _mm256_set1_pd(-(0.5 * l)), len = _mm256_set1_pd(l);
-  d = _mm256_blendv_pd(d, _mm256_sub_pd(d, len), _mm256_cmp_pd(d, h, _CMP_GT_OQ));
-  d = _mm256_blendv_pd(d, _mm256_add_pd(d, len), _mm256_cmp_pd(d, minus_h, _CMP_LT_OQ));
-  return d;
-}
 
 // For each 4-bit mask of lanes in range, the float-lane indices that move
 // those lanes, in order, to the front (the rest: lane 0, overwritten later).
@@ -233,7 +221,7 @@ inline std::uint32_t find_and_pack_all(const EntryArrays& e, std::uint32_t base,
     store_compacted(cwx + pairs, _mm256_add_pd(_mm256_mul_pd(ri, wi.x), _mm256_mul_pd(rj, wj.x)), index);
     store_compacted(cwy + pairs, _mm256_add_pd(_mm256_mul_pd(ri, wi.y), _mm256_mul_pd(rj, wj.y)), index);
     store_compacted(cwz + pairs, _mm256_add_pd(_mm256_mul_pd(ri, wi.z), _mm256_mul_pd(rj, wj.z)), index);
-    const Lanes3 s = gather(shear, k, k + 1, k + 2, k + 3);
+    const Lanes3 s = load_consecutive(shear + k);  // entries k .. k + 3: 96 contiguous bytes
     store_compacted(sx + pairs, s.x, index);
     store_compacted(sy + pairs, s.y, index);
     store_compacted(sz + pairs, s.z, index);
@@ -257,8 +245,40 @@ inline std::uint32_t find_and_pack_all(const EntryArrays& e, std::uint32_t base,
   return find_and_pack_scalar<true>(e, k, end, pk, pairs);
 }
 
+// write_back_history_scalar, four pairs at a time where their entries are
+// consecutive (most groups in a settled bed): their histories are 96
+// contiguous bytes, three stores instead of eight, and their four flags
+// one store instead of four.
+inline void write_back_history(const PackedPairs& pk, std::uint32_t pairs, Vec3* shear, std::uint8_t* touching) {
+  const std::uint32_t* const entry_of = pk.entry.data();
+  const double *const ex = pk.ex.data(), *const ey = pk.ey.data(), *const ez = pk.ez.data();
+  const std::uint64_t* const touching_now = pk.touching.data();
+  std::uint32_t a = 0;
+  for (; a + 4 <= pairs; a += 4) {
+    const std::uint32_t k = entry_of[a];
+    if (entry_of[a + 3] == k + 3) {
+      store_consecutive(shear + k, {_mm256_loadu_pd(ex + a), _mm256_loadu_pd(ey + a), _mm256_loadu_pd(ez + a)});
+      const std::uint32_t flags = static_cast<std::uint32_t>(touching_now[a] | touching_now[a + 1] << 8 |
+                                                             touching_now[a + 2] << 16 | touching_now[a + 3] << 24);
+      std::memcpy(touching + k, &flags, sizeof flags);
+    } else {
+      write_back_history_scalar(pk, a, a + 4, shear, touching);
+    }
+  }
+  write_back_history_scalar(pk, a, pairs, shear, touching);
+}
+
 }  // namespace avx2
 #endif
+
+// The four-wide form where it exists.
+inline void write_back_history(const PackedPairs& pk, std::uint32_t pairs, Vec3* shear, std::uint8_t* touching) {
+#if defined(__AVX2__)
+  avx2::write_back_history(pk, pairs, shear, touching);
+#else
+  write_back_history_scalar(pk, 0, pairs, shear, touching);
+#endif
+}
 
 // find_and_pack_scalar's result, the four-wide form where it exists.
 template <bool kPackAll>

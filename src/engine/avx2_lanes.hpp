@@ -1,0 +1,76 @@
+// Four doubles at a time with AVX2 intrinsics: the helpers the four-wide
+// forms of the pair finder and the closing pass share (pair_finder.hpp,
+// closing_pass.hpp). Each is a fixed set of loads, shuffles or IEEE
+// operations per lane, so a four-wide form computes what its scalar form
+// does, lane for lane. Only on machines with AVX2 (-march=native here);
+// elsewhere the scalar forms run.
+#pragma once
+
+#if defined(__AVX2__)
+#include <immintrin.h>
+
+#include <cstdint>
+
+#include "core/vec3.hpp"
+
+namespace finepack::avx2 {
+
+// The x, y and z of four particles' vectors, one lane per particle.
+struct Lanes3 {
+  __m256d x, y, z;
+};
+
+inline Lanes3 gather(const Vec3* base, std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) {
+  const double *pa = &base[a].x, *pb = &base[b].x, *pc = &base[c].x, *pd = &base[d].x;
+  const __m256d xy_ac = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(pa)), _mm_loadu_pd(pc), 1);
+  const __m256d xy_bd = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(pb)), _mm_loadu_pd(pd), 1);
+  const __m128d z_ab = _mm_loadh_pd(_mm_load_sd(pa + 2), pb + 2);
+  const __m128d z_cd = _mm_loadh_pd(_mm_load_sd(pc + 2), pd + 2);
+  return {_mm256_unpacklo_pd(xy_ac, xy_bd), _mm256_unpackhi_pd(xy_ac, xy_bd),
+          _mm256_insertf128_pd(_mm256_castpd128_pd256(z_ab), z_cd, 1)};
+}
+
+inline __m256d gather(const double* base, std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) {
+  return _mm256_set_pd(base[d], base[c], base[b], base[a]);
+}
+
+inline __m256d nearest_image_select(__m256d d, double l) {
+  const __m256d h = _mm256_set1_pd(0.5 * l), minus_h = _mm256_set1_pd(-(0.5 * l)), len = _mm256_set1_pd(l);
+  d = _mm256_blendv_pd(d, _mm256_sub_pd(d, len), _mm256_cmp_pd(d, h, _CMP_GT_OQ));
+  d = _mm256_blendv_pd(d, _mm256_add_pd(d, len), _mm256_cmp_pd(d, minus_h, _CMP_LT_OQ));
+  return d;
+}
+
+// Four consecutive Vec3 (12 doubles) as their x, y and z lanes, and back.
+inline Lanes3 load_consecutive(const Vec3* from) {
+  const double* p = &from->x;
+  const __m256d a = _mm256_loadu_pd(p), b = _mm256_loadu_pd(p + 4), c = _mm256_loadu_pd(p + 8);
+  const __m256d xy_xy = _mm256_blend_pd(a, b, 0b1100);   // x0 y0 x2 y2
+  const __m256d yz_yz = _mm256_blend_pd(b, c, 0b1100);   // y1 z1 y3 z3
+  const __m256d zx_zx = _mm256_permute2f128_pd(a, c, 0x21);  // z0 x1 z2 x3
+  return {_mm256_shuffle_pd(xy_xy, zx_zx, 0b1010), _mm256_shuffle_pd(xy_xy, yz_yz, 0b0101),
+          _mm256_shuffle_pd(zx_zx, yz_yz, 0b1010)};
+}
+
+inline void store_consecutive(Vec3* to, const Lanes3& l) {
+  double* p = &to->x;
+  const __m256d xy_xy = _mm256_shuffle_pd(l.x, l.y, 0b0000);
+  const __m256d yz_yz = _mm256_shuffle_pd(l.y, l.z, 0b1111);
+  const __m256d zx_zx = _mm256_shuffle_pd(l.z, l.x, 0b1010);
+  _mm256_storeu_pd(p, _mm256_permute2f128_pd(xy_xy, zx_zx, 0x20));
+  _mm256_storeu_pd(p + 4, _mm256_permute2f128_pd(yz_yz, xy_xy, 0x30));
+  _mm256_storeu_pd(p + 8, _mm256_permute2f128_pd(zx_zx, yz_yz, 0x31));
+}
+
+// Lane q of out[k] = element k of in[q] (a 4 x 4 transpose).
+inline void transpose(const __m256d in[4], __m256d out[4]) {
+  const __m256d lo01 = _mm256_unpacklo_pd(in[0], in[1]), hi01 = _mm256_unpackhi_pd(in[0], in[1]);
+  const __m256d lo23 = _mm256_unpacklo_pd(in[2], in[3]), hi23 = _mm256_unpackhi_pd(in[2], in[3]);
+  out[0] = _mm256_permute2f128_pd(lo01, lo23, 0x20);
+  out[1] = _mm256_permute2f128_pd(hi01, hi23, 0x20);
+  out[2] = _mm256_permute2f128_pd(lo01, lo23, 0x31);
+  out[3] = _mm256_permute2f128_pd(hi01, hi23, 0x31);
+}
+
+}  // namespace finepack::avx2
+#endif
