@@ -370,6 +370,8 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
       // the particle's own run's terms, which have higher entries, and the
       // nearest thread's first.
       for (int from = threads - 1; from >= 0; --from) {
+        // Thread `from` left terms only for partners past its own run.
+        if (last <= pair_shares.begin(from + 1, threads)) continue;
         const std::vector<Pipeline::SeamTerm>& terms = pipe_.seam[static_cast<std::size_t>(from)];
         const std::vector<Vec3>& rolls = pipe_.seam_roll[static_cast<std::size_t>(from)];
         for (std::size_t q = 0; q < terms.size(); ++q) {
