@@ -43,6 +43,19 @@ struct EntryArrays {
   std::uint8_t* touching;
 };
 
+// PackedPairs' input arrays as raw pointers, for the loops that fill them:
+// a local of this type is held in registers, while through the views every
+// byte store to the list's flags (which may alias anything) would make the
+// compiler reload every data pointer.
+struct PackedInputs {
+  std::uint32_t* entry;
+  double *dx, *dy, *dz, *ri, *rj, *dvx, *dvy, *dvz, *cwx, *cwy, *cwz, *sx, *sy, *sz;
+  explicit PackedInputs(PackedPairs& pk)
+      : entry(pk.entry.data()), dx(pk.dx.data()), dy(pk.dy.data()), dz(pk.dz.data()), ri(pk.ri.data()),
+        rj(pk.rj.data()), dvx(pk.dvx.data()), dvy(pk.dvy.data()), dvz(pk.dvz.data()), cwx(pk.cwx.data()),
+        cwy(pk.cwy.data()), cwz(pk.cwz.data()), sx(pk.sx.data()), sy(pk.sy.data()), sz(pk.sz.data()) {}
+};
+
 // The pairs in range among entries [base, end) into `pk` from position
 // `pairs` on, in entry order; returns the new number of pairs. Every entry
 // is written at the next position, which advances only for those in range
@@ -56,21 +69,7 @@ std::uint32_t find_and_pack_scalar(const EntryArrays& e, std::uint32_t base, std
   // Raw pointers and local copies: the byte store to `touching` may alias
   // anything, and would otherwise make the compiler reload every vector's
   // data pointer and every field of `e`.
-  std::uint32_t* const entry_out = pk.entry.data();
-  double* const dx_out = pk.dx.data();
-  double* const dy_out = pk.dy.data();
-  double* const dz_out = pk.dz.data();
-  double* const ri_out = pk.ri.data();
-  double* const rj_out = pk.rj.data();
-  double* const dvx = pk.dvx.data();
-  double* const dvy = pk.dvy.data();
-  double* const dvz = pk.dvz.data();
-  double* const cwx = pk.cwx.data();
-  double* const cwy = pk.cwy.data();
-  double* const cwz = pk.cwz.data();
-  double* const sx = pk.sx.data();
-  double* const sy = pk.sy.data();
-  double* const sz = pk.sz.data();
+  const PackedInputs out(pk);
   const Vec3* const x = e.x;
   const Vec3* const v = e.v;
   const Vec3* const w = e.w;
@@ -82,12 +81,12 @@ std::uint32_t find_and_pack_scalar(const EntryArrays& e, std::uint32_t base, std
   const double lx = e.lx, ly = e.ly, reach = e.reach;
   auto pack_motion = [&](std::uint32_t a, std::uint32_t k, std::uint32_t i, std::uint32_t j) {
     const double ri = radius[i], rj = radius[j];
-    ri_out[a] = ri, rj_out[a] = rj;
-    dvx[a] = v[i].x - v[j].x, dvy[a] = v[i].y - v[j].y, dvz[a] = v[i].z - v[j].z;
-    cwx[a] = ri * w[i].x + rj * w[j].x;
-    cwy[a] = ri * w[i].y + rj * w[j].y;
-    cwz[a] = ri * w[i].z + rj * w[j].z;
-    sx[a] = shear[k].x, sy[a] = shear[k].y, sz[a] = shear[k].z;
+    out.ri[a] = ri, out.rj[a] = rj;
+    out.dvx[a] = v[i].x - v[j].x, out.dvy[a] = v[i].y - v[j].y, out.dvz[a] = v[i].z - v[j].z;
+    out.cwx[a] = ri * w[i].x + rj * w[j].x;
+    out.cwy[a] = ri * w[i].y + rj * w[j].y;
+    out.cwz[a] = ri * w[i].z + rj * w[j].z;
+    out.sx[a] = shear[k].x, out.sy[a] = shear[k].y, out.sz[a] = shear[k].z;
   };
   const std::uint32_t first_pair = pairs;
   for (std::uint32_t k = base; k < end; ++k) {  // one loop: no row ends to mispredict
@@ -97,8 +96,8 @@ std::uint32_t find_and_pack_scalar(const EntryArrays& e, std::uint32_t base, std
     const double dz = x[i].z - x[j].z;
     const double cut = radius[i] + radius[j] + reach;
     const bool in_range = dx * dx + dy * dy + dz * dz < cut * cut;
-    entry_out[pairs] = k;
-    dx_out[pairs] = dx, dy_out[pairs] = dy, dz_out[pairs] = dz;
+    out.entry[pairs] = k;
+    out.dx[pairs] = dx, out.dy[pairs] = dy, out.dz[pairs] = dz;
     if constexpr (kPackAll) pack_motion(pairs, k, i, j);
     // Arithmetic, not a branch (which mispredicts when many entries are
     // out of range).
@@ -111,7 +110,7 @@ std::uint32_t find_and_pack_scalar(const EntryArrays& e, std::uint32_t base, std
   }
   if constexpr (!kPackAll) {
     for (std::uint32_t a = first_pair; a < pairs; ++a) {
-      pack_motion(a, entry_out[a], row_of[entry_out[a]], partner[entry_out[a]]);
+      pack_motion(a, out.entry[a], row_of[out.entry[a]], partner[out.entry[a]]);
     }
   }
   return pairs;
@@ -173,21 +172,7 @@ inline void store_compacted(double* to, __m256d lanes, __m256i index) {
 inline std::uint32_t find_and_pack_all(const EntryArrays& e, std::uint32_t base, std::uint32_t end,
                                        PackedPairs& pk) {
   static const CompactTable table;
-  std::uint32_t* const entry_out = pk.entry.data();
-  double* const dx_out = pk.dx.data();
-  double* const dy_out = pk.dy.data();
-  double* const dz_out = pk.dz.data();
-  double* const ri_out = pk.ri.data();
-  double* const rj_out = pk.rj.data();
-  double* const dvx = pk.dvx.data();
-  double* const dvy = pk.dvy.data();
-  double* const dvz = pk.dvz.data();
-  double* const cwx = pk.cwx.data();
-  double* const cwy = pk.cwy.data();
-  double* const cwz = pk.cwz.data();
-  double* const sx = pk.sx.data();
-  double* const sy = pk.sy.data();
-  double* const sz = pk.sz.data();
+  const PackedInputs out(pk);
   const std::uint32_t* const row_of = e.row_of;
   const std::uint32_t* const partner = e.partner;
   Vec3* const shear = e.shear;
@@ -208,25 +193,25 @@ inline std::uint32_t find_and_pack_all(const EntryArrays& e, std::uint32_t base,
                                      _mm256_mul_pd(dz, dz));
     const int in = _mm256_movemask_pd(_mm256_cmp_pd(r2, _mm256_mul_pd(cut, cut), _CMP_LT_OQ));
     const __m256i index = table.index[in];
-    store_compacted(dx_out + pairs, dx, index);
-    store_compacted(dy_out + pairs, dy, index);
-    store_compacted(dz_out + pairs, dz, index);
-    store_compacted(ri_out + pairs, ri, index);
-    store_compacted(rj_out + pairs, rj, index);
+    store_compacted(out.dx + pairs, dx, index);
+    store_compacted(out.dy + pairs, dy, index);
+    store_compacted(out.dz + pairs, dz, index);
+    store_compacted(out.ri + pairs, ri, index);
+    store_compacted(out.rj + pairs, rj, index);
     const Lanes3 vi = gather(e.v, i0, i1, i2, i3), vj = gather(e.v, j0, j1, j2, j3);
-    store_compacted(dvx + pairs, _mm256_sub_pd(vi.x, vj.x), index);
-    store_compacted(dvy + pairs, _mm256_sub_pd(vi.y, vj.y), index);
-    store_compacted(dvz + pairs, _mm256_sub_pd(vi.z, vj.z), index);
+    store_compacted(out.dvx + pairs, _mm256_sub_pd(vi.x, vj.x), index);
+    store_compacted(out.dvy + pairs, _mm256_sub_pd(vi.y, vj.y), index);
+    store_compacted(out.dvz + pairs, _mm256_sub_pd(vi.z, vj.z), index);
     const Lanes3 wi = gather(e.w, i0, i1, i2, i3), wj = gather(e.w, j0, j1, j2, j3);
-    store_compacted(cwx + pairs, _mm256_add_pd(_mm256_mul_pd(ri, wi.x), _mm256_mul_pd(rj, wj.x)), index);
-    store_compacted(cwy + pairs, _mm256_add_pd(_mm256_mul_pd(ri, wi.y), _mm256_mul_pd(rj, wj.y)), index);
-    store_compacted(cwz + pairs, _mm256_add_pd(_mm256_mul_pd(ri, wi.z), _mm256_mul_pd(rj, wj.z)), index);
+    store_compacted(out.cwx + pairs, _mm256_add_pd(_mm256_mul_pd(ri, wi.x), _mm256_mul_pd(rj, wj.x)), index);
+    store_compacted(out.cwy + pairs, _mm256_add_pd(_mm256_mul_pd(ri, wi.y), _mm256_mul_pd(rj, wj.y)), index);
+    store_compacted(out.cwz + pairs, _mm256_add_pd(_mm256_mul_pd(ri, wi.z), _mm256_mul_pd(rj, wj.z)), index);
     const Lanes3 s = load_consecutive(shear + k);  // entries k .. k + 3: 96 contiguous bytes
-    store_compacted(sx + pairs, s.x, index);
-    store_compacted(sy + pairs, s.y, index);
-    store_compacted(sz + pairs, s.z, index);
+    store_compacted(out.sx + pairs, s.x, index);
+    store_compacted(out.sy + pairs, s.y, index);
+    store_compacted(out.sz + pairs, s.z, index);
     const __m128i entries = _mm_add_epi32(_mm_set1_epi32(static_cast<int>(k)), _mm_setr_epi32(0, 1, 2, 3));
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(entry_out + pairs), _mm_shuffle_epi8(entries, table.entry_bytes[in]));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out.entry + pairs), _mm_shuffle_epi8(entries, table.entry_bytes[in]));
     // Touched last step, out of range now: forget the history (rare).
     std::uint32_t touched;
     std::memcpy(&touched, touching + k, sizeof touched);  // four flags of 0 or 1
