@@ -62,15 +62,5 @@ inline void store_consecutive(Vec3* to, const Lanes3& l) {
   _mm256_storeu_pd(p + 8, _mm256_permute2f128_pd(zx_zx, yz_yz, 0x31));
 }
 
-// Lane q of out[k] = element k of in[q] (a 4 x 4 transpose).
-inline void transpose(const __m256d in[4], __m256d out[4]) {
-  const __m256d lo01 = _mm256_unpacklo_pd(in[0], in[1]), hi01 = _mm256_unpackhi_pd(in[0], in[1]);
-  const __m256d lo23 = _mm256_unpacklo_pd(in[2], in[3]), hi23 = _mm256_unpackhi_pd(in[2], in[3]);
-  out[0] = _mm256_permute2f128_pd(lo01, lo23, 0x20);
-  out[1] = _mm256_permute2f128_pd(hi01, hi23, 0x20);
-  out[2] = _mm256_permute2f128_pd(lo01, lo23, 0x31);
-  out[3] = _mm256_permute2f128_pd(hi01, hi23, 0x31);
-}
-
 }  // namespace finepack::avx2
 #endif

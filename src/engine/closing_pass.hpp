@@ -18,6 +18,7 @@
 #include "boundary/domain.hpp"
 #include "core/vec3.hpp"
 #include "engine/avx2_lanes.hpp"
+#include "engine/pair_terms.hpp"
 #include "integrate/velocity_verlet.hpp"
 #include "laws/rolling.hpp"
 
@@ -96,14 +97,13 @@ template <class Sum>
 inline bool close_four(const ClosingPass<Sum>& c, const FloorChunk& fl, std::size_t q, std::size_t j) {
   static_assert(sizeof(Sum) == 8 * sizeof(double));
   const __m256d zero = _mm256_setzero_pd();
-  __m256d head[4], tail[4], s_a[4], s_b[4];  // per particle: Fx Fy Fz Tx, Ty Tz |Fn| -
-  for (int p = 0; p < 4; ++p) {
-    const double* sum = &c.sums[j + static_cast<std::size_t>(p)].force.x;
-    head[p] = _mm256_loadu_pd(sum);
-    tail[p] = _mm256_loadu_pd(sum + 4);
-  }
-  transpose(head, s_a);
-  transpose(tail, s_b);
+  // Per particle its sums record, Fx Fy Fz Tx and Ty Tz |Fn| -, turned into
+  // one vector per quantity.
+  const double *const s0 = &c.sums[j].force.x, *const s1 = &c.sums[j + 1].force.x;
+  const double *const s2 = &c.sums[j + 2].force.x, *const s3 = &c.sums[j + 3].force.x;
+  Lanes4 s_a[4], s_b[4];
+  transpose_lanes(load_lanes(s0), load_lanes(s1), load_lanes(s2), load_lanes(s3), s_a);
+  transpose_lanes(load_lanes(s0 + 4), load_lanes(s1 + 4), load_lanes(s2 + 4), load_lanes(s3 + 4), s_b);
   const __m256d on = _mm256_castsi256_pd(
       _mm256_cmpgt_epi64(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(fl.on + q)), _mm256_setzero_si256()));
   // f = {0, 0, -m g}, plus the floor's force where on; then the sums.
