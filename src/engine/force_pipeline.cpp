@@ -32,8 +32,6 @@
 #include "engine/force_field.hpp"
 #include "engine/pair_finder.hpp"
 #include "engine/pair_terms.hpp"
-#include "integrate/velocity_verlet.hpp"
-#include "laws/rolling.hpp"
 
 namespace finepack {
 namespace {
