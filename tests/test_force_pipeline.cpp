@@ -14,6 +14,7 @@
 #include "engine/closing_pass.hpp"
 #include "engine/contact_kernel.hpp"
 #include "engine/pair_finder.hpp"
+#include "engine/seam_buffer.hpp"
 #include "engine_fixtures.hpp"
 #include "integrate/velocity_verlet.hpp"
 
@@ -360,12 +361,17 @@ TEST(ClosingPassForms, FourWideFormGivesTheBitsOfOneAtATime) {
       const ClosingPass<ClosingState::Sum> pass_one = one.pass(domain, rolling, begin_next);
       const ClosingPass<ClosingState::Sum> pass_four = four.pass(domain, rolling, begin_next);
       std::size_t moved_one = 0, moved_four = 0;
-      for (std::size_t j = 0; j < kParticles; ++j) moved_one += close_one(pass_one, one.floor, j, j);
+      double drift_one = 0.0, drift_four = 0.0;
+      for (std::size_t j = 0; j < kParticles; ++j) moved_one += close_one(pass_one, one.floor, j, j, drift_one);
       std::size_t j = 0;
 #if defined(__AVX2__)
-      for (; j + 4 <= kParticles; j += 4) moved_four += avx2::close_four(pass_four, four.floor, j, j);
+      __m256d drift_lanes = _mm256_setzero_pd();
+      for (; j + 4 <= kParticles; j += 4) moved_four += avx2::close_four(pass_four, four.floor, j, j, drift_lanes);
+      alignas(32) double lanes[4];
+      _mm256_store_pd(lanes, drift_lanes);
+      for (const double lane : lanes) drift_four = std::max(drift_four, lane);
 #endif
-      for (; j < kParticles; ++j) moved_four += close_one(pass_four, four.floor, j, j);
+      for (; j < kParticles; ++j) moved_four += close_one(pass_four, four.floor, j, j, drift_four);
       SCOPED_TRACE(std::string("rolling ") + (rolling ? "on" : "off") + ", begin_next " +
                    (begin_next ? "on" : "off"));
       expect_same_bits(one.velocity, four.velocity, "velocity");
@@ -376,6 +382,12 @@ TEST(ClosingPassForms, FourWideFormGivesTheBitsOfOneAtATime) {
       // "moved" is one flag per four particles in the wide form: compare
       // whether any moved, and make sure both outcomes occur across groups.
       EXPECT_EQ(moved_one > 0, moved_four > 0);
+      // The drift's largest squared speed, for the next step's overlap
+      // bound: the drift's own velocities, the same in both forms.
+      EXPECT_EQ(bits(drift_one), bits(drift_four));
+      double speed2 = 0.0;
+      for (const Vec3& v : one.velocity) speed2 = std::max(speed2, norm2(v));
+      EXPECT_EQ(drift_one, begin_next ? speed2 : 0.0);
       if (begin_next) {
         EXPECT_GT(moved_one, 0u);
         EXPECT_LT(moved_one, kParticles);
@@ -388,6 +400,33 @@ TEST(ClosingPassForms, FourWideFormGivesTheBitsOfOneAtATime) {
       }
     }
   }
+}
+
+TEST(SeamBuffer, StreamedTermsReadBackAsWritten) {
+  // append() writes each term as a cache line of streamed stores: every
+  // field must land where SeamTerm has it, and growing keeps the terms held.
+  SeamBuffer seam;
+  const auto term = [](std::uint32_t q) {
+    const double a = 1.0 + q;
+    return SeamTerm{3 * q + 1, {a, -2 * a, 3 * a}, {1e-9 * a, -1e-8 * a, 1e-7 * a}, 0.5 * a};
+  };
+  for (const std::uint32_t batch : {3u, 200u, 1u}) {
+    seam.reserve_more(batch);
+    for (std::uint32_t q = 0; q < batch; ++q) {
+      const SeamTerm t = term(static_cast<std::uint32_t>(seam.size()));
+      seam.append(t.partner, t.force, t.torque, t.fn);
+    }
+  }
+  SeamBuffer::publish();
+  ASSERT_EQ(seam.size(), 204u);
+  for (std::uint32_t q = 0; q < seam.size(); ++q) {
+    const SeamTerm want = term(q), &got = seam[q];
+    ASSERT_EQ(got.partner, want.partner) << q;
+    EXPECT_TRUE(got.force == want.force && got.torque == want.torque && got.fn == want.fn) << q;
+    EXPECT_EQ(reinterpret_cast<std::uintptr_t>(&got) % 64, 0u) << q;
+  }
+  seam.clear();
+  EXPECT_EQ(seam.size(), 0u);
 }
 
 }  // namespace

@@ -49,9 +49,12 @@ struct ClosingPass {
 };
 
 // Particle j (slot q of the floor chunk); returns whether it moved beyond
-// the list's limit (only with begin_next).
+// the list's limit (only with begin_next). With begin_next, raises
+// `drift_speed2` to the squared speed of its drift if that is larger (m^2/s^2:
+// the next step's overlap bound, force_pipeline.cpp).
 template <class Sum>
-inline bool close_one(const ClosingPass<Sum>& c, const FloorChunk& fl, std::size_t q, std::size_t j) {
+inline bool close_one(const ClosingPass<Sum>& c, const FloorChunk& fl, std::size_t q, std::size_t j,
+                      double& drift_speed2) {
   Vec3 f{0.0, 0.0, -c.mass[j] * c.g};
   Vec3 t{};
   double fn = 0.0;
@@ -79,6 +82,8 @@ inline bool close_one(const ClosingPass<Sum>& c, const FloorChunk& fl, std::size
     Vec3 x = c.position[j];
     moved = kick_drift_one(x, v, w, f, t, c.kick_v[j], c.kick_w[j], c.dt, c.domain, c.built_at[j], c.move_limit2);
     c.position[j] = x;
+    const double speed2 = norm2(v);
+    drift_speed2 = drift_speed2 > speed2 ? drift_speed2 : speed2;  // as _mm256_max_pd: the same max
   }
   c.velocity[j] = v;
   c.omega[j] = w;
@@ -93,8 +98,13 @@ inline __m256d mul(__m256d a, __m256d b) { return _mm256_mul_pd(a, b); }
 inline __m256d select(__m256d mask, __m256d yes, __m256d no) { return _mm256_blendv_pd(no, yes, mask); }
 
 // close_one for particles j .. j + 3 (slots q .. q + 3); returns "moved".
+// `drift_speed2` holds a running max per lane. Always inlined: called out of
+// line (GCC's choice), it reloaded the settings and the running max from
+// memory per call, and the settled bed on 2 threads ran 2% slower than
+// without the max; inlined, 1-2% faster than before it (quick bench).
 template <class Sum>
-inline bool close_four(const ClosingPass<Sum>& c, const FloorChunk& fl, std::size_t q, std::size_t j) {
+[[gnu::always_inline]] inline bool close_four(const ClosingPass<Sum>& c, const FloorChunk& fl, std::size_t q, std::size_t j,
+                       __m256d& drift_speed2) {
   static_assert(sizeof(Sum) == 8 * sizeof(double));
   const __m256d zero = _mm256_setzero_pd();
   // Per particle its sums record, Fx Fy Fz Tx and Ty Tz |Fn| -, turned into
@@ -147,6 +157,8 @@ inline bool close_four(const ClosingPass<Sum>& c, const FloorChunk& fl, std::siz
   if (c.begin_next) {
     v = {add(v.x, mul(f.x, kick_v)), add(v.y, mul(f.y, kick_v)), add(v.z, mul(f.z, kick_v))};
     w = {add(w.x, mul(t.x, kick_w)), add(w.y, mul(t.y, kick_w)), add(w.z, mul(t.z, kick_w))};
+    const __m256d speed2 = add(add(mul(v.x, v.x), mul(v.y, v.y)), mul(v.z, v.z));  // norm2's order
+    drift_speed2 = _mm256_max_pd(drift_speed2, speed2);
     const __m256d dt = _mm256_set1_pd(c.dt);
     const Lanes3 x0 = load_consecutive(c.position + j);
     Lanes3 x{add(x0.x, mul(v.x, dt)), add(x0.y, mul(v.y, dt)), add(x0.z, mul(v.z, dt))};

@@ -5,11 +5,14 @@
 
 #include <cstddef>
 #include <cstdint>
+#include <limits>
 #include <vector>
 
 #include "boundary/domain.hpp"
-#include "engine/row_shares.hpp"
 #include "engine/contact_kernel.hpp"
+#include "engine/pair_phase_handoff.hpp"
+#include "engine/row_shares.hpp"
+#include "engine/seam_buffer.hpp"
 #include "laws/material.hpp"
 #include "neighbor/verlet_list.hpp"
 #include "state/pair_record.hpp"
@@ -97,13 +100,7 @@ class ForceField {
     std::vector<PackedPairs> packed;  // one per thread, one block at a time
     // A pair's terms on a partner in a later thread's run, which that
     // thread adds to its sums after the pair phase (force_pipeline.cpp).
-    struct SeamTerm {
-      std::uint32_t partner;
-      Vec3 force;   // N, on the partner
-      Vec3 torque;  // N m, on the partner (R_j arm)
-      double fn;    // |Fn|, N
-    };
-    std::vector<std::vector<SeamTerm>> seam;  // per thread, in falling entry order
+    std::vector<SeamBuffer> seam;  // per thread, in falling entry order
     // Beside each SeamTerm, relative rolling's torque on the partner (N m),
     // added after the arm's; kept apart so that the absolute mode's terms
     // are 64 B, not 88 (at 1,000,000 spheres on 2 threads the seam holds
@@ -121,7 +118,12 @@ class ForceField {
       double unused = 0.0;
     };
     std::vector<Sum> sums;
-    RowShares pair_shares, gather_shares;     // the threads' runs of rows
+    RowShares shares;          // the threads' runs of rows, one cut for both phases
+    PairPhaseHandoff handoff;  // which threads have finished their pairs this step
+    // A bound on this step's largest overlap ratio from the last step, which
+    // began this one (force_pipeline.cpp); infinite when there is none.
+    double overlap_bound = std::numeric_limits<double>::infinity();
+    double min_radius = 0.0;  // m, the smallest sphere's radius (with the kick factors)
     // Per thread, per block of its run, last step: pack in one pass.
     std::vector<std::vector<std::uint8_t>> mostly_in_range;
     // Per particle, dt/2 over mass and over moment of inertia, for the

@@ -13,16 +13,23 @@
 //      come after it, so a particle's terms arrive from its own row first,
 //      then from the rows before it, from the highest entry down. A partner
 //      in a later thread's run is not this thread's to write: its terms wait
-//      in a buffer (in the same falling order), and that thread adds them
-//      after the pair phase, after all of its own (their entries are lower).
-//      No result depends on where runs or blocks are cut, so results are
-//      bit-identical for any number of threads and the runs follow timings.
+//      in a buffer (in the same falling order, seam_buffer.hpp), and that
+//      thread adds them once the earlier threads have finished their pairs,
+//      after all of its own (their entries are lower). No result depends on
+//      where runs or blocks are cut, so results are bit-identical for any
+//      number of threads and the runs follow timings.
 //   4. Per particle, a pass adds gravity and the floor to its sums, and
 //      rolling friction, then applies the closing half kick and, inside a
 //      stretch of fused steps (Simulation::advance), the next step's opening
-//      half kick and drift (closing_pass.hpp).
+//      half kick and drift (closing_pass.hpp). Each thread takes the same
+//      run as in the pair phase, and starts as soon as the threads before it
+//      have their pairs (pair_phase_handoff.hpp): no barrier between the
+//      phases, except where the step's overlap may be near the limit that
+//      decides whether it begins the next (overlap_bound_after).
 #include <algorithm>
 #include <cmath>
+#include <limits>
+#include <stdexcept>
 
 #include <omp.h>
 
@@ -31,7 +38,9 @@
 #include "engine/contact_terms.hpp"
 #include "engine/force_field.hpp"
 #include "engine/pair_finder.hpp"
+#include "engine/pair_phase_handoff.hpp"
 #include "engine/pair_terms.hpp"
+#include "engine/seam_buffer.hpp"
 
 namespace finepack {
 namespace {
@@ -42,9 +51,24 @@ namespace {
 // at 32 and 64 rows against 8.0e6 at 128, before the kernel padding).
 constexpr std::size_t kBlockRows = 256;
 
+constexpr double kUnknownBound = std::numeric_limits<double>::infinity();
+
+// An upper bound on the next step's largest overlap ratio (overlap over the
+// smaller radius, or over the radius at the floor), from this step's and
+// the drift between them: a pair's overlap grows by at most the two
+// spheres' displacements, each at most dt times the largest drift speed;
+// a pair not in the list does not touch (the list holds every pair within
+// the reach and the skin), nor does a pair that comes into range (ratio
+// <= 0 now). The margin covers the rounding of the overlaps (about 1e-16
+// of a radius).
+double overlap_bound_after(double max_overlap_ratio, double dt, double drift_speed2, double min_radius) {
+  constexpr double kMargin = 1e-9;
+  return max_overlap_ratio + 2.0 * dt * std::sqrt(drift_speed2) / min_radius + kMargin;
+}
+
 // A pair's terms on its partner j, added to j's sums (a Pipeline::Sum): in
 // the pair phase for a partner of this thread's run, after it for one of
-// another's (SeamTerm).
+// another's (a SeamTerm).
 template <bool kRelativeRoll, class Sum>
 inline void add_partner_terms(Sum* sums, std::uint32_t j, const Vec3& force, const Vec3& torque,
                               const Vec3& roll, double fn) {
@@ -56,14 +80,14 @@ inline void add_partner_terms(Sum* sums, std::uint32_t j, const Vec3& force, con
 
 // Where a block's pair terms go: the sums of this thread's run, or the seam
 // buffer for a partner in a later thread's run.
-template <class Sum, class SeamTerm>
+template <class Sum>
 struct SumTargets {
   const std::uint32_t* row_of;
   const std::uint32_t* partner;
   const double* radius;
   std::size_t run_end;  // first row of the next thread's run
   Sum* sums;
-  std::vector<SeamTerm>& seam;
+  SeamBuffer& seam;  // with room for the block's pairs
 };
 
 // The pairs' terms into the sums, in falling entry order. A row's own pairs
@@ -74,8 +98,8 @@ struct SumTargets {
 // lane by lane (times -1 and 1 are exact): 3% faster than seven scalar
 // additions each, and the running sums are stored after every pair instead
 // of at each row's end (a branch that mispredicts): 2% more.
-template <class Sum, class SeamTerm>
-void add_pair_sums(PackedPairs& pk, std::size_t padded, std::uint32_t pairs, const SumTargets<Sum, SeamTerm>& to) {
+template <class Sum>
+void add_pair_sums(PackedPairs& pk, std::size_t padded, std::uint32_t pairs, const SumTargets<Sum>& to) {
   static_assert(sizeof(Sum) == 8 * sizeof(double), "a Sum is two vectors of four doubles");
   double* const terms = pk.terms.data();
   pair_terms(pk.fx.data(), pk.fy.data(), pk.fz.data(), pk.ax.data(), pk.ay.data(), pk.az.data(),
@@ -107,7 +131,7 @@ void add_pair_sums(PackedPairs& pk, std::size_t padded, std::uint32_t pairs, con
       store_lanes(sum_j, load_lanes(sum_j) + on_j_a);
       store_lanes(sum_j + 4, load_lanes(sum_j + 4) + on_j_b);
     } else {  // a later thread's particle: its thread adds this after the pair phase
-      to.seam.push_back({j, {term_a[0], term_a[1], term_a[2]}, {on_j_a[3], on_j_b[0], on_j_b[1]}, term_b[2]});
+      to.seam.append(j, {term_a[0], term_a[1], term_a[2]}, {on_j_a[3], on_j_b[0], on_j_b[1]}, term_b[2]);
     }
   }
 }
@@ -122,8 +146,8 @@ struct RelativeRolling {
 
 // add_pair_sums with the relative-rolling torque of each pair (on i -R_i q,
 // on j +R_j q), in scalars.
-template <class Sum, class SeamTerm>
-void add_pair_sums_relative(const PackedPairs& pk, std::uint32_t pairs, const SumTargets<Sum, SeamTerm>& to,
+template <class Sum>
+void add_pair_sums_relative(const PackedPairs& pk, std::uint32_t pairs, const SumTargets<Sum>& to,
                             const RelativeRolling& rr, std::vector<Vec3>& seam_roll) {
   const std::uint32_t* const entry_of = pk.entry.data();
   const std::uint32_t *const row_of = to.row_of, *const partner = to.partner;
@@ -157,7 +181,7 @@ void add_pair_sums_relative(const PackedPairs& pk, std::uint32_t pairs, const Su
     if (j < to.run_end) {
       add_partner_terms<true>(sums, j, force, arm_j, roll_j, fn);
     } else {  // a later thread's particle: its thread adds this after the pair phase
-      to.seam.push_back({j, force, arm_j, fn});
+      to.seam.append(j, force, arm_j, fn);
       seam_roll.push_back(roll_j);
     }
   }
@@ -180,7 +204,7 @@ void ForceField::size_pipeline(std::size_t particles) {
 
 void ForceField::release_stepping_scratch() {
   std::vector<PackedPairs>().swap(pipe_.packed);
-  std::vector<std::vector<Pipeline::SeamTerm>>().swap(pipe_.seam);
+  std::vector<SeamBuffer>().swap(pipe_.seam);
   std::vector<std::vector<Vec3>>().swap(pipe_.seam_roll);
   std::vector<Pipeline::Sum>().swap(pipe_.sums);
   std::vector<double>().swap(pipe_.kick_v);  // recomputed, the same, when a step needs them
@@ -242,25 +266,34 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
   const int planned_threads = omp_get_max_threads();
   ForceStats total;
   bool moved = false;
-  // Read once the pair phase has its largest overlap (after the barrier).
+  // Read once every thread's pairs are done (after a barrier, or the region).
   const auto may_begin_next = [&] { return next.begin && total.max_overlap_ratio <= next.overlap_limit; };
+  // Whether this step may begin the next depends on its largest overlap,
+  // known only when every thread has its pairs: a barrier. The last step,
+  // which began this one, bounds it instead (overlap_bound_after), and where
+  // that bound is within the limit no thread waits for a later one.
+  const bool wait_for_all = next.begin && !(pipe_.overlap_bound <= next.overlap_limit);
+  pipe_.overlap_bound = kUnknownBound;  // a bound holds for the one step after it
   const Vec3* const built_at = list.built_at().data();
   const double move_limit2 = list.move_limit2();
   if (pipe_.kick_for_build != list.builds() || pipe_.kick_v.size() != n) {
     pipe_.kick_v.resize(n);
     pipe_.kick_w.resize(n);
+    pipe_.min_radius = std::numeric_limits<double>::infinity();
     for (std::size_t i = 0; i < n; ++i) {
       pipe_.kick_v[i] = 0.5 * dt / p.mass[i];
       pipe_.kick_w[i] = 0.5 * dt / p.inertia[i];
+      pipe_.min_radius = std::min(pipe_.min_radius, p.radius[i]);
     }
     pipe_.kick_for_build = list.builds();
   }
   const double* const kick_v = pipe_.kick_v.data();
   const double* const kick_w = pipe_.kick_w.data();
-  RowShares& pair_shares = pipe_.pair_shares;
-  RowShares& gather_shares = pipe_.gather_shares;
-  pair_shares.prepare(n, planned_threads);
-  gather_shares.prepare(n, planned_threads);
+  RowShares& shares = pipe_.shares;
+  shares.prepare(n, planned_threads);
+  PairPhaseHandoff& handoff = pipe_.handoff;
+  handoff.begin_step(planned_threads);
+  double drift_speed2 = 0.0;  // the largest squared speed of this step's drift, m^2/s^2
 
 #pragma omp parallel reduction(|| : moved)
   {
@@ -268,11 +301,11 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
     std::size_t contacts = 0, floor_contacts = 0, vdw_pairs = 0, clamped = 0, sliding = 0;
     double max_overlap_ratio = 0.0;
     const double pairs_started = omp_get_wtime();
-    const std::size_t run_begin = pair_shares.begin(thread, threads);
-    const std::size_t run_end = pair_shares.begin(thread + 1, threads);
+    const std::size_t run_begin = shares.begin(thread, threads);
+    const std::size_t run_end = shares.begin(thread + 1, threads);
     // Per thread, as the packed arrays: a region has at most omp_get_max_threads().
     std::vector<std::uint8_t>& mostly_in_range = pipe_.mostly_in_range[static_cast<std::size_t>(thread)];
-    std::vector<Pipeline::SeamTerm>& seam = pipe_.seam[static_cast<std::size_t>(thread)];
+    SeamBuffer& seam = pipe_.seam[static_cast<std::size_t>(thread)];
     std::vector<Vec3>& seam_roll = pipe_.seam_roll[static_cast<std::size_t>(thread)];
     seam.clear();
     seam_roll.clear();
@@ -315,7 +348,8 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
       write_back_history(pk, pairs, shear, touching);
       // Each pair's terms into the two particles' sums, in falling entry
       // order (see the top of the file).
-      const SumTargets<Pipeline::Sum, Pipeline::SeamTerm> targets{row_of, partner, radius, run_end, sums, seam};
+      if (run_end < n) seam.reserve_more(pairs);
+      const SumTargets<Pipeline::Sum> targets{row_of, partner, radius, run_end, sums, seam};
       if constexpr (kRelativeRoll) {
         add_pair_sums_relative(pk, pairs, targets, RelativeRolling{m, dt, w, inertia}, seam_roll);
       } else {
@@ -332,12 +366,18 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
         }
       }
     }
-    pair_shares.record(thread, omp_get_wtime() - pairs_started);
+    SeamBuffer::publish();
+    const double pairs_time = omp_get_wtime() - pairs_started;
 
 #pragma omp critical(finepack_force_stats)
     total.max_overlap_ratio = std::max(total.max_overlap_ratio, max_overlap_ratio);
+    handoff.done(thread);
+    if (wait_for_all) {
 #pragma omp barrier
-    const bool begin_next = may_begin_next();
+    } else {
+      handoff.wait_for_earlier(thread);  // the seam terms for this thread's particles
+    }
+    const bool begin_next = wait_for_all ? may_begin_next() : next.begin;
     // Raw pointers and local copies: the byte stores to floor_touching may
     // alias anything, and would otherwise make the compiler reload every
     // vector's data pointer and every setting after each of them.
@@ -359,26 +399,29 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
     // the next step's opening half kick and drift, while the particle is at
     // hand: one sweep over the particles, in chunks whose floor terms come
     // first, then the rest four particles at a time (closing_pass.hpp).
-    const double gather_started = omp_get_wtime();
+    const double closing_started = omp_get_wtime();
+    double drift_speed2_own = 0.0;
     {
-      const std::size_t first = gather_shares.begin(thread, threads);
-      const std::size_t last = gather_shares.begin(thread + 1, threads);
-      // First the terms that threads left for particles of another's run
-      // (all the pairs are done), where they belong to this sweep: after
+      const std::size_t first = run_begin, last = run_end;
+      // First the terms that earlier threads left for particles of this run
+      // (their pairs are done), where they belong to this sweep: after
       // the particle's own run's terms, which have higher entries, and the
       // nearest thread's first.
       for (int from = threads - 1; from >= 0; --from) {
         // Thread `from` left terms only for partners past its own run.
-        if (last <= pair_shares.begin(from + 1, threads)) continue;
-        const std::vector<Pipeline::SeamTerm>& terms = pipe_.seam[static_cast<std::size_t>(from)];
+        if (last <= shares.begin(from + 1, threads)) continue;
+        const SeamBuffer& terms = pipe_.seam[static_cast<std::size_t>(from)];
         const std::vector<Vec3>& rolls = pipe_.seam_roll[static_cast<std::size_t>(from)];
         for (std::size_t q = 0; q < terms.size(); ++q) {
-          const Pipeline::SeamTerm& s = terms[q];
+          const SeamTerm& s = terms[q];
           if (s.partner < first || s.partner >= last) continue;  // another thread's
           add_partner_terms<kRelativeRoll>(sums, s.partner, s.force, s.torque,
                                            kRelativeRoll ? rolls[q] : Vec3{}, s.fn);
         }
       }
+#if defined(__AVX2__)
+      __m256d drift_speed2_four = _mm256_setzero_pd();
+#endif
       const ClosingPass<Pipeline::Sum> closing{sums, mass, radius, inertia, kick_v, kick_w, built_at,
                                                position_out, velocity_out, omega_out, force_out, torque_out,
                                                g, mu_r, dt, move_limit2, domain_copy, rolling_abs, begin_next};
@@ -413,12 +456,20 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
         }
         std::size_t j = chunk;
 #if defined(__AVX2__)
-        for (; j + 4 <= chunk_end; j += 4) moved = avx2::close_four(closing, floor_terms, j - chunk, j) || moved;
+        for (; j + 4 <= chunk_end; j += 4) {
+          moved = avx2::close_four(closing, floor_terms, j - chunk, j, drift_speed2_four) || moved;
+        }
 #endif
-        for (; j < chunk_end; ++j) moved = close_one(closing, floor_terms, j - chunk, j) || moved;
+        for (; j < chunk_end; ++j) moved = close_one(closing, floor_terms, j - chunk, j, drift_speed2_own) || moved;
       }
+#if defined(__AVX2__)
+      alignas(32) double lanes[4];
+      _mm256_store_pd(lanes, drift_speed2_four);
+      for (const double lane : lanes) drift_speed2_own = std::max(drift_speed2_own, lane);
+#endif
     }
-    gather_shares.record(thread, omp_get_wtime() - gather_started);
+    // Both phases in one: the same cut serves both.
+    shares.record(thread, pairs_time + (omp_get_wtime() - closing_started));
 
     // Integer sums and a max: the same whatever the order.
 #pragma omp critical(finepack_force_stats)
@@ -428,10 +479,16 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
       total.vdw_pairs += vdw_pairs;
       total.clamped += clamped;
       total.sliding += sliding;
+      drift_speed2 = std::max(drift_speed2, drift_speed2_own);
     }
   }
 
-  if (end) *end = {may_begin_next(), moved};
+  const bool began_next = wait_for_all ? may_begin_next() : next.begin;
+  if (began_next != may_begin_next()) {
+    throw std::logic_error("force pipeline: a step began the next although its overlap exceeds the limit");
+  }
+  if (began_next) pipe_.overlap_bound = overlap_bound_after(total.max_overlap_ratio, dt, drift_speed2, pipe_.min_radius);
+  if (end) *end = {began_next, moved};
   return total;
 }
 
