@@ -1,6 +1,7 @@
-// Which rows (particles) each thread takes in one phase of the stepping
-// force evaluation: one run of consecutive rows per thread, its ends moved
-// each step toward equal time from the time each thread took last step.
+// Which rows (particles) each thread takes in the stepping force
+// evaluation, for the pair phase and the closing pass alike: one run of
+// consecutive rows per thread, its ends moved each step toward equal time
+// from the time each thread took last step (both phases together).
 //
 // Measured time, not entry counts: the bottom of a bed (the floor, more
 // contacts) and the rows beside another thread's run (their partners' data
