@@ -367,9 +367,7 @@ TEST(ClosingPassForms, FourWideFormGivesTheBitsOfOneAtATime) {
 #if defined(__AVX2__)
       __m256d drift_lanes = _mm256_setzero_pd();
       for (; j + 4 <= kParticles; j += 4) moved_four += avx2::close_four(pass_four, four.floor, j, j, drift_lanes);
-      alignas(32) double lanes[4];
-      _mm256_store_pd(lanes, drift_lanes);
-      for (const double lane : lanes) drift_four = std::max(drift_four, lane);
+      avx2::raise_to_max_lane(drift_four, drift_lanes);
 #endif
       for (; j < kParticles; ++j) moved_four += close_one(pass_four, four.floor, j, j, drift_four);
       SCOPED_TRACE(std::string("rolling ") + (rolling ? "on" : "off") + ", begin_next " +

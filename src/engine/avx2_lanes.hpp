@@ -62,5 +62,12 @@ inline void store_consecutive(Vec3* to, const Lanes3& l) {
   _mm256_storeu_pd(p + 8, _mm256_permute2f128_pd(zx_zx, yz_yz, 0x31));
 }
 
+// Raises `into` to the largest of the four lanes where that is larger.
+inline void raise_to_max_lane(double& into, __m256d v) {
+  alignas(32) double lanes[4];
+  _mm256_store_pd(lanes, v);
+  for (const double lane : lanes) into = into > lane ? into : lane;
+}
+
 }  // namespace finepack::avx2
 #endif

@@ -463,9 +463,7 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
         for (; j < chunk_end; ++j) moved = close_one(closing, floor_terms, j - chunk, j, drift_speed2_own) || moved;
       }
 #if defined(__AVX2__)
-      alignas(32) double lanes[4];
-      _mm256_store_pd(lanes, drift_speed2_four);
-      for (const double lane : lanes) drift_speed2_own = std::max(drift_speed2_own, lane);
+      avx2::raise_to_max_lane(drift_speed2_own, drift_speed2_four);
 #endif
     }
     // Both phases in one: the same cut serves both.
@@ -483,8 +481,8 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
     }
   }
 
-  const bool began_next = wait_for_all ? may_begin_next() : next.begin;
-  if (began_next != may_begin_next()) {
+  const bool began_next = may_begin_next();
+  if (!wait_for_all && began_next != next.begin) {  // the closing pass went on without the check
     throw std::logic_error("force pipeline: a step began the next although its overlap exceeds the limit");
   }
   if (began_next) pipe_.overlap_bound = overlap_bound_after(total.max_overlap_ratio, dt, drift_speed2, pipe_.min_radius);
