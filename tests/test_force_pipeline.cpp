@@ -11,9 +11,11 @@
 #include <random>
 #include <string>
 
+#include "engine/apart_pairs.hpp"
 #include "engine/closing_pass.hpp"
 #include "engine/contact_kernel.hpp"
 #include "engine/pair_finder.hpp"
+#include "engine/pair_terms.hpp"
 #include "engine/seam_buffer.hpp"
 #include "engine_fixtures.hpp"
 #include "integrate/velocity_verlet.hpp"
@@ -276,6 +278,89 @@ TEST(PairFinder, FourWideWriteBackStoresWhatTheScalarLoopStores) {
   EXPECT_EQ(touching_scalar, touching_wide);
   EXPECT_EQ(shear_scalar[pk.entry[kPairs - 1]], (Vec3{pk.ex[kPairs - 1], pk.ey[kPairs - 1], pk.ez[kPairs - 1]}));
   EXPECT_EQ(touching_scalar[pk.entry[1]], 1);
+}
+
+TEST(ApartPairs, SplitBlockGivesTheFullKernelsTermsAndHistories) {
+  // A gas whose lattice neighbours are touching, apart within the vdW
+  // cut-off, or out of range, some with contact flags and histories from
+  // "last step" (those must stay with the full kernel, which forgets their
+  // history when they are apart). The same block through the full kernel
+  // and through the split (apart_pairs.hpp) must give each pair the same
+  // terms record (==: zeros' signs may differ, which no sum can see), the
+  // same histories and flags, and the same counts.
+  const double spacing = 52e-6, reach = 6e-6;
+  Domain domain;
+  domain.lx = domain.ly = 6 * spacing;
+  Particles p = testing::random_gas(6, 6, 5, spacing, 20e-6, 27e-6, 0.3, 23);
+  VerletList list(reach, 8e-6);
+  list.rebuild(p, domain, false);
+  std::mt19937_64 rng(4);
+  std::uniform_real_distribution<double> u(-1e-9, 1e-9);
+  for (std::size_t k = 0; k < list.pair_count(); ++k) {
+    list.touching[k] = static_cast<std::uint8_t>(k % 4 == 0);
+    list.shear[k] = list.touching[k] ? Vec3{u(rng), u(rng), u(rng)} : Vec3{};
+  }
+  const std::uint32_t entries = static_cast<std::uint32_t>(list.pair_count());
+  ForceSettings f = testing::paper_forces(5e-8);
+  const MaterialParams& m = f.material;
+  const KernelConstants c{m.contact_modulus(), m.damping, m.slip_ratio(), m.friction, true, f.dt,
+                          reach, m.min_separation, m.hamaker / 6.0 * 64.0};
+
+  VerletList list_full = list, list_split = list;
+  auto entry_arrays = [&](VerletList& l) {
+    return EntryArrays{list.rows(), list.partners(), p.position.data(), p.velocity.data(), p.omega.data(),
+                       p.radius.data(), domain.lx, domain.ly, reach, l.shear.data(), l.touching.data()};
+  };
+  auto kernel_and_terms = [&](PackedPairs& pk, std::uint32_t pairs, KernelCounts& counts) {
+    const std::size_t padded = pk.pad(pairs);
+    if (contact_kernel<true, false>(pk, padded, c, counts) > 0) contact_kernel<true, true>(pk, padded, c, counts);
+    pair_terms(pk.fx.data(), pk.fy.data(), pk.fz.data(), pk.ax.data(), pk.ay.data(), pk.az.data(), pk.fn.data(),
+               padded, pk.terms.data());
+  };
+
+  PackedPairs full;
+  full.reserve_for(entries + kKernelPad);
+  const std::uint32_t pairs = find_and_pack_scalar<false>(entry_arrays(list_full), 0, entries, full);
+  KernelCounts full_counts;
+  kernel_and_terms(full, pairs, full_counts);
+  write_back_history(full, pairs, list_full.shear.data(), list_full.touching.data());
+
+  PackedPairs contact;
+  ApartPairs apart;
+  contact.reserve_for(entries + kKernelPad);
+  apart.reserve_for(entries + kKernelPad);
+  const EntryArrays split_entries = entry_arrays(list_split);
+  ASSERT_EQ(find_in_range_scalar<false>(split_entries, 0, entries, contact), pairs);
+  std::uint32_t apart_count = 0;
+  const std::uint32_t contact_count = split_off_apart(split_entries, contact, pairs, apart, apart_count);
+  ASSERT_EQ(contact_count + apart_count, pairs);
+  KernelCounts contact_counts;
+  kernel_and_terms(contact, contact_count, contact_counts);
+  const std::size_t apart_in_vdw = apart_kernel(apart, apart.pad(apart_count), c);
+  write_back_history(contact, contact_count, list_split.shear.data(), list_split.touching.data());
+
+  // Both kinds, and contacts apart now whose history must be forgotten.
+  std::size_t apart_with_old_flag = 0;
+  for (std::uint32_t q = 0; q < contact_count; ++q) {
+    apart_with_old_flag += list.touching[contact.entry[q]] != 0 && contact.touching[q] == 0;
+  }
+  EXPECT_GT(apart_count, 20u);
+  EXPECT_GT(full_counts.contacts, 10u);
+  EXPECT_GT(apart_with_old_flag, 0u);
+
+  for (std::uint32_t a = 0; a < pairs; ++a) {
+    ASSERT_EQ(apart.entry[a], full.entry[a]) << "pair " << a;
+    const std::uint32_t s = apart.source[a];
+    const double* got = (s & ApartPairs::kApart) ? &apart.terms[8 * (s & ~ApartPairs::kApart)] : &contact.terms[8 * s];
+    for (int z = 0; z < 8; ++z) EXPECT_EQ(got[z], full.terms[8 * a + z]) << "pair " << a << ", term " << z;
+  }
+  EXPECT_EQ(list_split.shear, list_full.shear);
+  EXPECT_EQ(list_split.touching, list_full.touching);
+  EXPECT_EQ(contact_counts.contacts, full_counts.contacts);
+  EXPECT_EQ(contact_counts.vdw_pairs + apart_in_vdw, full_counts.vdw_pairs);
+  EXPECT_EQ(contact_counts.sliding, full_counts.sliding);
+  EXPECT_EQ(contact_counts.clamped, full_counts.clamped);
+  EXPECT_EQ(contact_counts.max_overlap_ratio, full_counts.max_overlap_ratio);
 }
 
 // Random particles of the closing pass, near the box's faces (the wrap

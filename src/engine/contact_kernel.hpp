@@ -122,6 +122,18 @@ struct KernelCounts {
   double max_overlap_ratio = 0.0;
 };
 
+// Hamaker's sphere-sphere force, eq. 10 (MODEL.md section 4): its
+// magnitude (attractive) at the gap max(-overlap, h_min), touch = R_i + R_j.
+// Shared by contact_kernel and apart_kernel (apart_pairs.hpp), whose
+// results must agree bit for bit.
+inline double hamaker_force(double overlap, double ri, double rj, double touch, const KernelConstants& c) {
+  const double h = -overlap > c.h_min ? -overlap : c.h_min;
+  const double a = h * h + 2.0 * touch * h;
+  const double bb = a + 4.0 * ri * rj;
+  const double rr = ri * rj;
+  return c.hamaker_64_6 * rr * rr * rr * (h + touch) / (a * a * bb * bb);
+}
+
 // Largest c (see the kernel) for which the rotation uses its series.
 inline constexpr double kTiltSeries = 1e-4;
 
@@ -262,12 +274,7 @@ inline std::size_t contact_kernel(PackedPairs& b, std::size_t count, const Kerne
     double f_normal = fn;
     if constexpr (kVdw) {  // Hamaker, eq. 10, attractive (MODEL.md section 4)
       const bool in_vdw = overlap > -c.reach;
-      const double h = -overlap > c.h_min ? -overlap : c.h_min;
-      const double a = h * h + 2.0 * touch * h;
-      const double bb = a + 4.0 * ri * rj;
-      const double rr = ri * rj;
-      const double f_vdw = c.hamaker_64_6 * rr * rr * rr * (h + touch) / (a * a * bb * bb);
-      f_normal -= in_vdw ? f_vdw : 0.0;
+      f_normal -= in_vdw ? hamaker_force(overlap, ri, rj, touch, c) : 0.0;
       vdw_pairs += in_vdw ? 1 : 0;
     }
     f_normal_of[q] = f_normal;

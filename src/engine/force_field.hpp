@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "boundary/domain.hpp"
+#include "engine/apart_pairs.hpp"
 #include "engine/contact_kernel.hpp"
 #include "engine/pair_phase_handoff.hpp"
 #include "engine/row_shares.hpp"
@@ -98,6 +99,7 @@ class ForceField {
   // Scratch of the stepping path.
   struct Pipeline {
     std::vector<PackedPairs> packed;  // one per thread, one block at a time
+    std::vector<ApartPairs> apart;    // the same, for the pairs split off from them
     // A pair's terms on a partner in a later thread's run, which that
     // thread adds to its sums after the pair phase (force_pipeline.cpp).
     std::vector<SeamBuffer> seam;  // per thread, in falling entry order

@@ -33,6 +33,7 @@
 
 #include <omp.h>
 
+#include "engine/apart_pairs.hpp"
 #include "engine/contact_kernel.hpp"
 #include "engine/closing_pass.hpp"
 #include "engine/contact_terms.hpp"
@@ -90,6 +91,29 @@ struct SumTargets {
   SeamBuffer& seam;  // with room for the block's pairs
 };
 
+// Where add_pair_sums finds pair a's list entry and terms record (pairs in
+// entry order): every pair from contact_kernel, in its order ...
+struct TermsInOrder {
+  const std::uint32_t* entry;
+  const double* terms;
+  std::uint32_t entry_of(std::uint32_t a) const { return entry[a]; }
+  const double* record(std::uint32_t a) const { return terms + 8 * a; }
+};
+
+// ... or the pairs that may touch from contact_kernel and the apart ones
+// from apart_kernel, merged back into entry order (apart_pairs.hpp).
+struct TermsOfTwoKinds {
+  const std::uint32_t* entry;
+  const std::uint32_t* source;
+  const double* contact_terms;
+  const double* apart_terms;
+  std::uint32_t entry_of(std::uint32_t a) const { return entry[a]; }
+  const double* record(std::uint32_t a) const {
+    const std::uint32_t s = source[a];
+    return ((s & ApartPairs::kApart) ? apart_terms : contact_terms) + 8 * (s & ~ApartPairs::kApart);
+  }
+};
+
 // The pairs' terms into the sums, in falling entry order. A row's own pairs
 // come together, while its sums are still zero (its other terms come from
 // the rows before it, later in the sweep): they are summed in registers. On
@@ -98,26 +122,23 @@ struct SumTargets {
 // lane by lane (times -1 and 1 are exact): 3% faster than seven scalar
 // additions each, and the running sums are stored after every pair instead
 // of at each row's end (a branch that mispredicts): 2% more.
-template <class Sum>
-void add_pair_sums(PackedPairs& pk, std::size_t padded, std::uint32_t pairs, const SumTargets<Sum>& to) {
+template <class Sum, class Terms>
+void add_pair_sums(const Terms& in, std::uint32_t pairs, const SumTargets<Sum>& to) {
   static_assert(sizeof(Sum) == 8 * sizeof(double), "a Sum is two vectors of four doubles");
-  double* const terms = pk.terms.data();
-  pair_terms(pk.fx.data(), pk.fy.data(), pk.fz.data(), pk.ax.data(), pk.ay.data(), pk.az.data(),
-             pk.fn.data(), padded, terms);
-  const std::uint32_t* const entry_of = pk.entry.data();
   const std::uint32_t *const row_of = to.row_of, *const partner = to.partner;
   const double* const radius = to.radius;
   Sum* const sums = to.sums;
   std::uint32_t owner = UINT32_MAX;
   Lanes4 own_a{}, own_b{};
   for (std::uint32_t a = pairs; a-- > 0;) {
-    const std::uint32_t k = entry_of[a], i = row_of[k], j = partner[k];
+    const std::uint32_t k = in.entry_of(a), i = row_of[k], j = partner[k];
     const long long same_row = -static_cast<long long>(i == owner);  // a new row starts from zero
     owner = i;
     own_a = reinterpret_cast<Lanes4>(reinterpret_cast<LaneIndex4>(own_a) & same_row);
     own_b = reinterpret_cast<Lanes4>(reinterpret_cast<LaneIndex4>(own_b) & same_row);
     const double ri = radius[i];
-    const Lanes4 term_a = load_lanes(terms + 8 * a), term_b = load_lanes(terms + 8 * a + 4);
+    const double* const record = in.record(a);
+    const Lanes4 term_a = load_lanes(record), term_b = load_lanes(record + 4);
     own_a += term_a * Lanes4{1.0, 1.0, 1.0, ri};
     own_b += term_b * Lanes4{ri, ri, 1.0, 1.0};
     double* const sum_i = &sums[i].force.x;
@@ -196,6 +217,7 @@ void ForceField::size_pipeline(std::size_t particles) {
   // Same sizes as last step: resize() is a no-op, nothing is allocated.
   const auto threads = static_cast<std::size_t>(omp_get_max_threads());
   pipe_.packed.resize(threads);
+  pipe_.apart.resize(threads);
   pipe_.seam.resize(threads);
   pipe_.seam_roll.resize(threads);
   pipe_.mostly_in_range.resize(threads);
@@ -204,6 +226,7 @@ void ForceField::size_pipeline(std::size_t particles) {
 
 void ForceField::release_stepping_scratch() {
   std::vector<PackedPairs>().swap(pipe_.packed);
+  std::vector<ApartPairs>().swap(pipe_.apart);
   std::vector<SeamBuffer>().swap(pipe_.seam);
   std::vector<std::vector<Vec3>>().swap(pipe_.seam_roll);
   std::vector<Pipeline::Sum>().swap(pipe_.sums);
@@ -317,21 +340,34 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
       // Find the pairs in range and pack them for the kernel. Where most
       // entries were in range last step (a bed at a thin skin), in one pass
       // that packs every entry; otherwise (a dilute fall) a second pass
-      // packs only the pairs found. Both give the same packed arrays.
+      // packs only the pairs found. Both give the same packed arrays. In
+      // that second pass with vdW, the pairs apart without history are
+      // split off for a kernel of their own (apart_pairs.hpp).
       const std::uint32_t base = list.row_begin(first);
       const std::uint32_t entries_end = list.row_begin(last);
       PackedPairs& pk = pipe_.packed[static_cast<std::size_t>(thread)];
+      ApartPairs& apart = pipe_.apart[static_cast<std::size_t>(thread)];
       pk.reserve_for(entries_end - base + kKernelPad);
-      const std::uint32_t pairs = mostly_in_range[b] ? find_and_pack<true>(entries, base, entries_end, pk)
-                                                     : find_and_pack<false>(entries, base, entries_end, pk);
+      const bool split = kVdw && !kRelativeRoll && !mostly_in_range[b];
+      std::uint32_t pairs = 0, contact_pairs = 0, apart_pairs = 0;
+      if (mostly_in_range[b]) {
+        contact_pairs = pairs = find_and_pack<true>(entries, base, entries_end, pk);
+      } else if (split) {
+        apart.reserve_for(entries_end - base + kKernelPad);
+        pairs = find_in_range_scalar<false>(entries, base, entries_end, pk);
+        contact_pairs = split_off_apart(entries, pk, pairs, apart, apart_pairs);
+      } else {
+        contact_pairs = pairs = find_and_pack<false>(entries, base, entries_end, pk);
+      }
       mostly_in_range[b] = pairs > 0.7 * (entries_end - base);
       // Pad to whole vectors with pairs far apart, so the kernel never runs
       // its scalar remainder (several times the cost per pair).
-      const std::size_t padded = pk.pad(pairs);
+      const std::size_t padded = pk.pad(contact_pairs);
       KernelCounts kc;
       if (contact_kernel<kVdw, false>(pk, padded, kc_in, kc) > 0) {
         contact_kernel<kVdw, true>(pk, padded, kc_in, kc);
       }
+      if (split) vdw_pairs += apart_kernel(apart, apart.pad(apart_pairs), kc_in);
       contacts += kc.contacts;
       vdw_pairs += kc.vdw_pairs;
       clamped += kc.clamped;
@@ -345,7 +381,7 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
       }
       // The new histories back to their entries (before the sums: its byte
       // stores may alias anything, and would make the loop below reload).
-      write_back_history(pk, pairs, shear, touching);
+      write_back_history(pk, contact_pairs, shear, touching);
       // Each pair's terms into the two particles' sums, in falling entry
       // order (see the top of the file).
       if (run_end < n) seam.reserve_more(pairs);
@@ -353,7 +389,14 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
       if constexpr (kRelativeRoll) {
         add_pair_sums_relative(pk, pairs, targets, RelativeRolling{m, dt, w, inertia}, seam_roll);
       } else {
-        add_pair_sums(pk, padded, pairs, targets);
+        pair_terms(pk.fx.data(), pk.fy.data(), pk.fz.data(), pk.ax.data(), pk.ay.data(), pk.az.data(),
+                   pk.fn.data(), padded, pk.terms.data());
+        if (split) {
+          add_pair_sums(TermsOfTwoKinds{apart.entry.data(), apart.source.data(), pk.terms.data(), apart.terms.data()},
+                        pairs, targets);
+        } else {
+          add_pair_sums(TermsInOrder{pk.entry.data(), pk.terms.data()}, pairs, targets);
+        }
       }
 
       // The floor's overlaps, for the health check that decides below

@@ -56,39 +56,40 @@ struct PackedInputs {
         cwy(pk.cwy.data()), cwz(pk.cwz.data()), sx(pk.sx.data()), sy(pk.sy.data()), sz(pk.sz.data()) {}
 };
 
+// What the kernel reads of a pair's motion and history, for entry k of
+// row i and partner j, into packed slot a.
+inline void pack_motion(const PackedInputs& out, const EntryArrays& e, std::uint32_t a, std::uint32_t k,
+                        std::uint32_t i, std::uint32_t j) {
+  const double ri = e.radius[i], rj = e.radius[j];
+  out.ri[a] = ri, out.rj[a] = rj;
+  out.dvx[a] = e.v[i].x - e.v[j].x, out.dvy[a] = e.v[i].y - e.v[j].y, out.dvz[a] = e.v[i].z - e.v[j].z;
+  out.cwx[a] = ri * e.w[i].x + rj * e.w[j].x;
+  out.cwy[a] = ri * e.w[i].y + rj * e.w[j].y;
+  out.cwz[a] = ri * e.w[i].z + rj * e.w[j].z;
+  out.sx[a] = e.shear[k].x, out.sy[a] = e.shear[k].y, out.sz[a] = e.shear[k].z;
+}
+
 // The pairs in range among entries [base, end) into `pk` from position
-// `pairs` on, in entry order; returns the new number of pairs. Every entry
-// is written at the next position, which advances only for those in range
-// (no branch), so one out of range is overwritten by the next. kPackAll
-// also packs each entry's motion and history in that pass (one pass; worth
-// it when most are in range); otherwise a second pass packs them for the
-// pairs found.
+// `pairs` on, in entry order: their entries and separations, and with
+// kPackAll also their motion and history (one pass; worth it when most
+// entries are in range). Returns the new number of pairs. Every entry is
+// written at the next position, which advances only for those in range (no
+// branch), so one out of range is overwritten by the next.
 template <bool kPackAll>
-std::uint32_t find_and_pack_scalar(const EntryArrays& e, std::uint32_t base, std::uint32_t end,
-                                   PackedPairs& pk, std::uint32_t pairs = 0) {
+std::uint32_t find_in_range_scalar(const EntryArrays& e, std::uint32_t base, std::uint32_t end, PackedPairs& pk,
+                                   std::uint32_t pairs = 0) {
   // Raw pointers and local copies: the byte store to `touching` may alias
   // anything, and would otherwise make the compiler reload every vector's
   // data pointer and every field of `e`.
   const PackedInputs out(pk);
+  const EntryArrays local = e;
   const Vec3* const x = e.x;
-  const Vec3* const v = e.v;
-  const Vec3* const w = e.w;
   const double* const radius = e.radius;
   const std::uint32_t* const row_of = e.row_of;
   const std::uint32_t* const partner = e.partner;
   Vec3* const shear = e.shear;
   std::uint8_t* const touching = e.touching;
   const double lx = e.lx, ly = e.ly, reach = e.reach;
-  auto pack_motion = [&](std::uint32_t a, std::uint32_t k, std::uint32_t i, std::uint32_t j) {
-    const double ri = radius[i], rj = radius[j];
-    out.ri[a] = ri, out.rj[a] = rj;
-    out.dvx[a] = v[i].x - v[j].x, out.dvy[a] = v[i].y - v[j].y, out.dvz[a] = v[i].z - v[j].z;
-    out.cwx[a] = ri * w[i].x + rj * w[j].x;
-    out.cwy[a] = ri * w[i].y + rj * w[j].y;
-    out.cwz[a] = ri * w[i].z + rj * w[j].z;
-    out.sx[a] = shear[k].x, out.sy[a] = shear[k].y, out.sz[a] = shear[k].z;
-  };
-  const std::uint32_t first_pair = pairs;
   for (std::uint32_t k = base; k < end; ++k) {  // one loop: no row ends to mispredict
     const std::uint32_t i = row_of[k], j = partner[k];
     const double dx = nearest_image_select(x[i].x - x[j].x, lx);
@@ -98,7 +99,7 @@ std::uint32_t find_and_pack_scalar(const EntryArrays& e, std::uint32_t base, std
     const bool in_range = dx * dx + dy * dy + dz * dz < cut * cut;
     out.entry[pairs] = k;
     out.dx[pairs] = dx, out.dy[pairs] = dy, out.dz[pairs] = dz;
-    if constexpr (kPackAll) pack_motion(pairs, k, i, j);
+    if constexpr (kPackAll) pack_motion(out, local, pairs, k, i, j);
     // Arithmetic, not a branch (which mispredicts when many entries are
     // out of range).
     const std::uint32_t in = static_cast<std::uint32_t>(in_range);
@@ -108,9 +109,23 @@ std::uint32_t find_and_pack_scalar(const EntryArrays& e, std::uint32_t base, std
     }
     pairs += in;
   }
+  return pairs;
+}
+
+// find_in_range_scalar, then, unless kPackAll packed them in that pass, the
+// motion and history of the pairs found, in a second pass (a dilute fall,
+// where most entries are out of range). Both give the same packed arrays.
+template <bool kPackAll>
+std::uint32_t find_and_pack_scalar(const EntryArrays& e, std::uint32_t base, std::uint32_t end,
+                                   PackedPairs& pk, std::uint32_t pairs = 0) {
+  const std::uint32_t first_pair = pairs;
+  pairs = find_in_range_scalar<kPackAll>(e, base, end, pk, pairs);
   if constexpr (!kPackAll) {
+    const PackedInputs out(pk);
+    const EntryArrays local = e;
     for (std::uint32_t a = first_pair; a < pairs; ++a) {
-      pack_motion(a, out.entry[a], row_of[out.entry[a]], partner[out.entry[a]]);
+      const std::uint32_t k = out.entry[a];
+      pack_motion(out, local, a, k, local.row_of[k], local.partner[k]);
     }
   }
   return pairs;
