@@ -242,6 +242,18 @@ TEST(PairFinder, FourWideFormPacksWhatTheScalarLoopPacks) {
       expect_same_packing(scalar, wide, got_scalar);
       EXPECT_EQ(list_scalar.touching, list_wide.touching);
       EXPECT_EQ(list_scalar.shear, list_wide.shear);
+      // The two-pass form (a dilute block): a four-wide first pass, then
+      // the pairs' motion; the same packing as the one-pass forms.
+      VerletList list_two_pass = list;
+      EntryArrays two_pass_entries = scalar_entries;
+      two_pass_entries.shear = list_two_pass.shear.data();
+      two_pass_entries.touching = list_two_pass.touching.data();
+      PackedPairs two_pass;
+      two_pass.reserve_for(length + kKernelPad);
+      ASSERT_EQ(find_and_pack<false>(two_pass_entries, base, base + length, two_pass), got_scalar);
+      expect_same_packing(scalar, two_pass, got_scalar);
+      EXPECT_EQ(list_scalar.touching, list_two_pass.touching);
+      EXPECT_EQ(list_scalar.shear, list_two_pass.shear);
       in_range += got_scalar;
       considered += length;
       for (std::size_t k = 0; k < entries; ++k) forgotten += list.touching[k] != list_scalar.touching[k];
@@ -330,7 +342,7 @@ TEST(ApartPairs, SplitBlockGivesTheFullKernelsTermsAndHistories) {
   contact.reserve_for(entries + kKernelPad);
   apart.reserve_for(entries + kKernelPad);
   const EntryArrays split_entries = entry_arrays(list_split);
-  ASSERT_EQ(find_in_range_scalar<false>(split_entries, 0, entries, contact), pairs);
+  ASSERT_EQ(find_in_range<false>(split_entries, 0, entries, contact), pairs);
   std::uint32_t apart_count = 0;
   const std::uint32_t contact_count = split_off_apart(split_entries, contact, pairs, apart, apart_count);
   ASSERT_EQ(contact_count + apart_count, pairs);

@@ -75,7 +75,7 @@ struct ApartPairs {
   std::vector<std::uint32_t> index_storage_;
 };
 
-// Of the `pairs` pairs that find_in_range_scalar<false> left in pk (entries
+// Of the `pairs` pairs that find_in_range<false> left in pk (entries
 // and separations), those that may touch (touching last step, or not
 // clearly apart now) stay in pk, moved to its front with their motion and
 // history packed, for contact_kernel; the others go to `apart`. Returns the

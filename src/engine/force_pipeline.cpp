@@ -354,7 +354,7 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
         contact_pairs = pairs = find_and_pack<true>(entries, base, entries_end, pk);
       } else if (split) {
         apart.reserve_for(entries_end - base + kKernelPad);
-        pairs = find_in_range_scalar<false>(entries, base, entries_end, pk);
+        pairs = find_in_range<false>(entries, base, entries_end, pk);
         contact_pairs = split_off_apart(entries, pk, pairs, apart, apart_pairs);
       } else {
         contact_pairs = pairs = find_and_pack<false>(entries, base, entries_end, pk);

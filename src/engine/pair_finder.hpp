@@ -10,7 +10,9 @@
 // per entry, a third of them address arithmetic and reloads of the 23
 // pointers it needs; the four-wide form gathers each particle's vectors with
 // 16- and 8-byte loads, computes with four lanes and stores each packed
-// array once per four entries.
+// array once per four entries. A dilute block (most entries out of range)
+// takes two passes, both ways: the four-wide first pass finds the pairs and
+// packs their separations, a second packs the motion of those found.
 #pragma once
 
 #include <bit>
@@ -112,6 +114,16 @@ std::uint32_t find_in_range_scalar(const EntryArrays& e, std::uint32_t base, std
   return pairs;
 }
 
+// pack_motion for the pairs [from, pairs) that a first pass left in pk.
+inline void pack_motion_of(const EntryArrays& e, PackedPairs& pk, std::uint32_t from, std::uint32_t pairs) {
+  const PackedInputs out(pk);
+  const EntryArrays local = e;
+  for (std::uint32_t a = from; a < pairs; ++a) {
+    const std::uint32_t k = out.entry[a];
+    pack_motion(out, local, a, k, local.row_of[k], local.partner[k]);
+  }
+}
+
 // find_in_range_scalar, then, unless kPackAll packed them in that pass, the
 // motion and history of the pairs found, in a second pass (a dilute fall,
 // where most entries are out of range). Both give the same packed arrays.
@@ -120,14 +132,7 @@ std::uint32_t find_and_pack_scalar(const EntryArrays& e, std::uint32_t base, std
                                    PackedPairs& pk, std::uint32_t pairs = 0) {
   const std::uint32_t first_pair = pairs;
   pairs = find_in_range_scalar<kPackAll>(e, base, end, pk, pairs);
-  if constexpr (!kPackAll) {
-    const PackedInputs out(pk);
-    const EntryArrays local = e;
-    for (std::uint32_t a = first_pair; a < pairs; ++a) {
-      const std::uint32_t k = out.entry[a];
-      pack_motion(out, local, a, k, local.row_of[k], local.partner[k]);
-    }
-  }
+  if constexpr (!kPackAll) pack_motion_of(e, pk, first_pair, pairs);
   return pairs;
 }
 
@@ -180,12 +185,12 @@ inline void store_compacted(double* to, __m256d lanes, __m256i index) {
   _mm256_storeu_pd(to, _mm256_castps_pd(_mm256_permutevar8x32_ps(_mm256_castpd_ps(lanes), index)));
 }
 
-// find_and_pack_scalar<true>, four entries at a time; the last entries of
-// the block that do not fill four go through the scalar loop. Each packed
-// array gets one store of four lanes per four entries, starting at the next
+// find_in_range_scalar, four entries at a time; the last entries of the
+// block that do not fill four go through the scalar loop. Each packed array
+// gets one store of four lanes per four entries, starting at the next
 // position: the lanes in range first, so those out of range are overwritten.
-inline std::uint32_t find_and_pack_all(const EntryArrays& e, std::uint32_t base, std::uint32_t end,
-                                       PackedPairs& pk) {
+template <bool kPackAll>
+std::uint32_t find_in_range(const EntryArrays& e, std::uint32_t base, std::uint32_t end, PackedPairs& pk) {
   static const CompactTable table;
   const PackedInputs out(pk);
   const std::uint32_t* const row_of = e.row_of;
@@ -211,20 +216,22 @@ inline std::uint32_t find_and_pack_all(const EntryArrays& e, std::uint32_t base,
     store_compacted(out.dx + pairs, dx, index);
     store_compacted(out.dy + pairs, dy, index);
     store_compacted(out.dz + pairs, dz, index);
-    store_compacted(out.ri + pairs, ri, index);
-    store_compacted(out.rj + pairs, rj, index);
-    const Lanes3 vi = gather(e.v, i0, i1, i2, i3), vj = gather(e.v, j0, j1, j2, j3);
-    store_compacted(out.dvx + pairs, _mm256_sub_pd(vi.x, vj.x), index);
-    store_compacted(out.dvy + pairs, _mm256_sub_pd(vi.y, vj.y), index);
-    store_compacted(out.dvz + pairs, _mm256_sub_pd(vi.z, vj.z), index);
-    const Lanes3 wi = gather(e.w, i0, i1, i2, i3), wj = gather(e.w, j0, j1, j2, j3);
-    store_compacted(out.cwx + pairs, _mm256_add_pd(_mm256_mul_pd(ri, wi.x), _mm256_mul_pd(rj, wj.x)), index);
-    store_compacted(out.cwy + pairs, _mm256_add_pd(_mm256_mul_pd(ri, wi.y), _mm256_mul_pd(rj, wj.y)), index);
-    store_compacted(out.cwz + pairs, _mm256_add_pd(_mm256_mul_pd(ri, wi.z), _mm256_mul_pd(rj, wj.z)), index);
-    const Lanes3 s = load_consecutive(shear + k);  // entries k .. k + 3: 96 contiguous bytes
-    store_compacted(out.sx + pairs, s.x, index);
-    store_compacted(out.sy + pairs, s.y, index);
-    store_compacted(out.sz + pairs, s.z, index);
+    if constexpr (kPackAll) {
+      store_compacted(out.ri + pairs, ri, index);
+      store_compacted(out.rj + pairs, rj, index);
+      const Lanes3 vi = gather(e.v, i0, i1, i2, i3), vj = gather(e.v, j0, j1, j2, j3);
+      store_compacted(out.dvx + pairs, _mm256_sub_pd(vi.x, vj.x), index);
+      store_compacted(out.dvy + pairs, _mm256_sub_pd(vi.y, vj.y), index);
+      store_compacted(out.dvz + pairs, _mm256_sub_pd(vi.z, vj.z), index);
+      const Lanes3 wi = gather(e.w, i0, i1, i2, i3), wj = gather(e.w, j0, j1, j2, j3);
+      store_compacted(out.cwx + pairs, _mm256_add_pd(_mm256_mul_pd(ri, wi.x), _mm256_mul_pd(rj, wj.x)), index);
+      store_compacted(out.cwy + pairs, _mm256_add_pd(_mm256_mul_pd(ri, wi.y), _mm256_mul_pd(rj, wj.y)), index);
+      store_compacted(out.cwz + pairs, _mm256_add_pd(_mm256_mul_pd(ri, wi.z), _mm256_mul_pd(rj, wj.z)), index);
+      const Lanes3 s = load_consecutive(shear + k);  // entries k .. k + 3: 96 contiguous bytes
+      store_compacted(out.sx + pairs, s.x, index);
+      store_compacted(out.sy + pairs, s.y, index);
+      store_compacted(out.sz + pairs, s.z, index);
+    }
     const __m128i entries = _mm_add_epi32(_mm_set1_epi32(static_cast<int>(k)), _mm_setr_epi32(0, 1, 2, 3));
     _mm_storeu_si128(reinterpret_cast<__m128i*>(out.entry + pairs), _mm_shuffle_epi8(entries, table.entry_bytes[in]));
     // Touched last step, out of range now: forget the history (rare).
@@ -242,7 +249,7 @@ inline std::uint32_t find_and_pack_all(const EntryArrays& e, std::uint32_t base,
     }
     pairs += static_cast<std::uint32_t>(std::popcount(static_cast<unsigned>(in)));
   }
-  return find_and_pack_scalar<true>(e, k, end, pk, pairs);
+  return find_in_range_scalar<kPackAll>(e, k, end, pk, pairs);
 }
 
 // write_back_history_scalar, four pairs at a time where their entries are
@@ -280,13 +287,23 @@ inline void write_back_history(const PackedPairs& pk, std::uint32_t pairs, Vec3*
 #endif
 }
 
-// find_and_pack_scalar's result, the four-wide form where it exists.
+// find_in_range_scalar's result, the four-wide form where it exists.
+template <bool kPackAll>
+std::uint32_t find_in_range(const EntryArrays& e, std::uint32_t base, std::uint32_t end, PackedPairs& pk) {
+#if defined(__AVX2__)
+  return avx2::find_in_range<kPackAll>(e, base, end, pk);
+#else
+  return find_in_range_scalar<kPackAll>(e, base, end, pk);
+#endif
+}
+
+// find_and_pack_scalar's result, with the four-wide first pass where it
+// exists.
 template <bool kPackAll>
 std::uint32_t find_and_pack(const EntryArrays& e, std::uint32_t base, std::uint32_t end, PackedPairs& pk) {
-#if defined(__AVX2__)
-  if constexpr (kPackAll) return avx2::find_and_pack_all(e, base, end, pk);
-#endif
-  return find_and_pack_scalar<kPackAll>(e, base, end, pk);
+  const std::uint32_t pairs = find_in_range<kPackAll>(e, base, end, pk);
+  if constexpr (!kPackAll) pack_motion_of(e, pk, 0, pairs);
+  return pairs;
 }
 
 }  // namespace finepack
