@@ -52,26 +52,38 @@ void CellGrid::build(const std::vector<Vec3>& positions, const Domain& domain, d
   for (std::size_t i = 0; i < n; ++i) sorted_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
 }
 
-void CellGrid::stencil(std::uint32_t c, std::vector<std::uint32_t>& out) const {
+void CellGrid::stencil(std::uint32_t c, std::vector<std::uint32_t>& out, bool from_c) const {
   out.clear();
   const int cx = static_cast<int>(c % nx_);
   const int cy = static_cast<int>((c / nx_) % ny_);
   const int cz = static_cast<int>(c / (static_cast<std::size_t>(nx_) * ny_));
-  for (int dz = -1; dz <= 1; ++dz) {
+  for (int dz = from_c ? 0 : -1; dz <= 1; ++dz) {  // cells below c in z all have lower indices
     const int z = cz + dz;
     if (z < 0 || z >= nz_) continue;
     for (int dy = -1; dy <= 1; ++dy) {
       const int y = (cy + dy + ny_) % ny_;
       for (int dx = -1; dx <= 1; ++dx) {
         const int x = (cx + dx + nx_) % nx_;
-        out.push_back(static_cast<std::uint32_t>((static_cast<std::size_t>(z) * ny_ + y) * nx_ + x));
+        const auto cell = static_cast<std::uint32_t>((static_cast<std::size_t>(z) * ny_ + y) * nx_ + x);
+        if (!from_c || cell >= c) out.push_back(cell);
       }
     }
   }
   // With fewer than three cells along a periodic axis the block wraps onto
-  // itself; each cell must be visited once.
-  std::sort(out.begin(), out.end());
-  out.erase(std::unique(out.begin(), out.end()), out.end());
+  // itself; each cell must be visited once. (With three or more the 27 are
+  // distinct, and sorting them, a fifth of a dilute fall's list build, is
+  // not needed: their order does not matter.)
+  if (nx_ < 3 || ny_ < 3) {
+    std::sort(out.begin(), out.end());
+    out.erase(std::unique(out.begin(), out.end()), out.end());
+  }
+}
+
+bool CellGrid::in_particle_order() const {
+  for (std::size_t k = 0; k < sorted_.size(); ++k) {
+    if (sorted_[k] != k) return false;
+  }
+  return true;
 }
 
 }  // namespace finepack

@@ -21,8 +21,13 @@ class CellGrid {
   // Particles of cell c, in increasing particle order.
   [[nodiscard]] const std::uint32_t* begin(std::uint32_t c) const { return &sorted_[cell_start_[c]]; }
   [[nodiscard]] const std::uint32_t* end(std::uint32_t c) const { return &sorted_[cell_start_[c + 1]]; }
-  // The distinct cells of the 3x3x3 block around cell c (periodic in x, y).
-  void stencil(std::uint32_t c, std::vector<std::uint32_t>& out) const;
+  // The distinct cells of the 3x3x3 block around cell c (periodic in x, y),
+  // in no particular order; with from_c only those with index >= c.
+  void stencil(std::uint32_t c, std::vector<std::uint32_t>& out, bool from_c = false) const;
+  // Whether particle indices already follow the cells (cell_order() is the
+  // identity, as after a sorting rebuild): then a cell's particles all come
+  // after those of every lower cell.
+  [[nodiscard]] bool in_particle_order() const;
   // Particle indices ordered by cell (stable): a locality-preserving order.
   [[nodiscard]] const std::vector<std::uint32_t>& cell_order() const { return sorted_; }
 

@@ -41,6 +41,9 @@ void VerletList::build_rows(const Particles& particles, const Domain& domain) {
   CellGrid grid;
   grid.build(particles.position, domain, range);
 
+  // Rows hold partners j > i only. With the particles in cell order, no
+  // cell below i's holds one: half the stencil is enough.
+  const bool forward_only = grid.in_particle_order();
   std::vector<std::uint32_t> count(n, 0);
   // Two passes (count, fill) so each row is written by one thread only.
   for (int pass = 0; pass < 2; ++pass) {
@@ -54,7 +57,7 @@ void VerletList::build_rows(const Particles& particles, const Domain& domain) {
         const double ri = particles.radius[i];
         if (grid.cell_of(i) != stencil_of) {
           stencil_of = grid.cell_of(i);
-          grid.stencil(stencil_of, cells);
+          grid.stencil(stencil_of, cells, forward_only);
         }
         std::uint32_t found = 0;
         std::uint32_t* out = pass == 1 ? partner_.data() + row_start_[i] : nullptr;
