@@ -165,13 +165,20 @@ template <class Sum>
     // kick_drift_one: Domain::wrap, then the minimum image, which for two
     // positions in the box is two selects.
     const __m256d lx = _mm256_set1_pd(c.domain.lx), ly = _mm256_set1_pd(c.domain.ly);
-    auto wrap = [&](__m256d u, __m256d len) {
-      const __m256d outside = _mm256_or_pd(_mm256_cmp_pd(u, zero, _CMP_LT_OQ), _mm256_cmp_pd(u, len, _CMP_GE_OQ));
-      u = select(outside, _mm256_sub_pd(u, mul(len, _mm256_floor_pd(_mm256_div_pd(u, len)))), u);
+    auto outside = [&](__m256d u, __m256d len) {
+      return _mm256_or_pd(_mm256_cmp_pd(u, zero, _CMP_LT_OQ), _mm256_cmp_pd(u, len, _CMP_GE_OQ));
+    };
+    auto wrap = [&](__m256d u, __m256d len, __m256d out) {
+      u = select(out, _mm256_sub_pd(u, mul(len, _mm256_floor_pd(_mm256_div_pd(u, len)))), u);
       return select(_mm256_cmp_pd(u, len, _CMP_GE_OQ), _mm256_sub_pd(u, len), u);
     };
-    x.x = wrap(x.x, lx);
-    x.y = wrap(x.y, ly);
+    const __m256d out_x = outside(x.x, lx), out_y = outside(x.y, ly);
+    // Both selects keep u for a lane inside the box: where no lane of the
+    // four crossed a face (nearly always), the two divisions are skipped.
+    if (_mm256_movemask_pd(_mm256_or_pd(out_x, out_y)) != 0) {
+      x.x = wrap(x.x, lx, out_x);
+      x.y = wrap(x.y, ly, out_y);
+    }
     const Lanes3 ref = load_consecutive(c.built_at + j);
     const __m256d dx = nearest_image_select(_mm256_sub_pd(x.x, ref.x), c.domain.lx);
     const __m256d dy = nearest_image_select(_mm256_sub_pd(x.y, ref.y), c.domain.ly);
