@@ -480,6 +480,14 @@ TEST(ClosingPassForms, FourWideFormGivesTheBitsOfOneAtATime) {
       // The drift's largest squared speed, for the next step's overlap
       // bound: the drift's own velocities, the same in both forms.
       EXPECT_EQ(bits(drift_one), bits(drift_four));
+      // Both leave every sums record zero (+0) for the next step's pairs.
+      for (const ClosingState* state : {&one, &four}) {
+        for (const ClosingState::Sum& sum : state->sums) {
+          const double fields[] = {sum.force.x, sum.force.y, sum.force.z, sum.torque.x,
+                                   sum.torque.y, sum.torque.z, sum.fn, sum.unused};
+          for (const double d : fields) ASSERT_EQ(bits(d), 0u) << (state == &one ? "one at a time" : "four wide");
+        }
+      }
       double speed2 = 0.0;
       for (const Vec3& v : one.velocity) speed2 = std::max(speed2, norm2(v));
       EXPECT_EQ(drift_one, begin_next ? speed2 : 0.0);

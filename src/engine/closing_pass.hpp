@@ -38,7 +38,10 @@ struct FloorChunk {
 // per particle: force, torque, |Fn| and one unused double (64 bytes).
 template <class Sum>
 struct ClosingPass {
-  const Sum* sums;
+  // Read, then zeroed for the next step's pair phase (which adds partners'
+  // terms to rows without pairs of their own): the lines are at hand here,
+  // where a separate clearing pass cost 4% of a dilute fall.
+  Sum* sums;
   const double *mass, *radius, *inertia, *kick_v, *kick_w;  // kick: dt/2 over mass, over inertia
   const Vec3* built_at;  // positions at the last list build
   Vec3 *position, *velocity, *omega, *force, *torque;
@@ -66,6 +69,7 @@ inline bool close_one(const ClosingPass<Sum>& c, const FloorChunk& fl, std::size
   f += c.sums[j].force;
   t += c.sums[j].torque;
   fn += c.sums[j].fn;
+  c.sums[j] = {};
   Vec3 v = c.velocity[j], w = c.omega[j];
   if (c.rolling) t += laws::rolling_torque(w, c.mu_r * c.radius[j] * fn, c.inertia[j], c.dt);
   // Inside a stretch nothing reads the stored force and torque (the fused
@@ -109,11 +113,15 @@ template <class Sum>
   const __m256d zero = _mm256_setzero_pd();
   // Per particle its sums record, Fx Fy Fz Tx and Ty Tz |Fn| -, turned into
   // one vector per quantity.
-  const double *const s0 = &c.sums[j].force.x, *const s1 = &c.sums[j + 1].force.x;
-  const double *const s2 = &c.sums[j + 2].force.x, *const s3 = &c.sums[j + 3].force.x;
+  double *const s0 = &c.sums[j].force.x, *const s1 = &c.sums[j + 1].force.x;
+  double *const s2 = &c.sums[j + 2].force.x, *const s3 = &c.sums[j + 3].force.x;
   Lanes4 s_a[4], s_b[4];
   transpose_lanes(load_lanes(s0), load_lanes(s1), load_lanes(s2), load_lanes(s3), s_a);
   transpose_lanes(load_lanes(s0 + 4), load_lanes(s1 + 4), load_lanes(s2 + 4), load_lanes(s3 + 4), s_b);
+  for (double* const record : {s0, s1, s2, s3}) {
+    store_lanes(record, Lanes4{});
+    store_lanes(record + 4, Lanes4{});
+  }
   const __m256d on = _mm256_castsi256_pd(
       _mm256_cmpgt_epi64(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(fl.on + q)), _mm256_setzero_si256()));
   // f = {0, 0, -m g}, plus the floor's force where on; then the sums.

@@ -281,8 +281,9 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
   const double* const inertia = p.inertia.data();
   Vec3* const shear = list.shear.data();
   std::uint8_t* const touching = list.touching.data();
-  // The pairs' sums per particle; the closing pass adds the rest and stores
-  // the totals in the particles' force and torque where a stretch ends.
+  // The pairs' sums per particle, zero at the start of a step; the closing
+  // pass adds the rest, stores the totals in the particles' force and torque
+  // where a stretch ends, and zeroes the sums again.
   Pipeline::Sum* const sums = pipe_.sums.data();
 
   const EntryArrays entries{row_of, partner, x, v, w, radius, lx, ly, reach, shear, touching};
@@ -374,11 +375,6 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
       sliding += kc.sliding;
       max_overlap_ratio = std::max(max_overlap_ratio, kc.max_overlap_ratio);
 
-      // No row after this block has its rows as partner, and the rows
-      // before it come later in this sweep: their sums start here.
-      for (std::size_t i = first; i < last; ++i) {
-        sums[i] = {};
-      }
       // The new histories back to their entries (before the sums: its byte
       // stores may alias anything, and would make the loop below reload).
       write_back_history(pk, contact_pairs, shear, touching);
