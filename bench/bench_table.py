@@ -26,9 +26,14 @@ for ours in ("finepack", "finepack-skin0.2"):
 if all(("finepack-vdw", p, n) in rows for p, n in cols):
     print("| vdW cost (finepack / finepack-vdw) | " + " | ".join(
         f"{rows[('finepack', p, n)] / rows[('finepack-vdw', p, n)]:.2f}" for p, n in cols) + " |")
+if all(("finepack-vdw-weak", p, n) in rows for p, n in cols):
+    print("| vdW cost, same trajectory (finepack / finepack-vdw-weak) | " + " | ".join(
+        f"{rows[('finepack', p, n)] / rows[('finepack-vdw-weak', p, n)]:.2f}" for p, n in cols) + " |")
 if all((c, p, n) in rows for c in ("finepack", "finepack-vdw") for p, n in cols):
     print("\n4. two threads / one thread (settled bed): "
           f"finepack {rows[('finepack', 'dense', 2)] / rows[('finepack', 'dense', 1)]:.2f}x, "
           f"vdW on {rows[('finepack-vdw', 'dense', 2)] / rows[('finepack-vdw', 'dense', 1)]:.2f}x")
 print("\nparticle-steps per second (median of the repeats); columns: phase, threads or MPI ranks;")
-print("finepack: its default automatic skin (at most the peers' 0.2 d); finepack-skin0.2: the peers' fixed skin")
+print("finepack: its default automatic skin (at most the peers' 0.2 d); finepack-skin0.2: the peers' fixed skin;")
+print("finepack-vdw: the full model (vdW on); finepack-vdw-weak: vdW on at the same cut-off with 1e-10 of the")
+print("Hamaker constant, which leaves the trajectory of the run without vdW (the law's own cost)")

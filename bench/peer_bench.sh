@@ -7,8 +7,10 @@
 #
 # Usage: bench/peer_bench.sh [REPEATS] [--no-peers]
 #   PEERS_DIR  the peers' folder (default: ../shared/peers beside the repo)
-# Also runs finepack's full model (vdW on) on both states for target 3, and
-# finepack with the peers' fixed skin (a numerical setting, not physics).
+# Also runs finepack's full model (vdW on) on both states for target 3, the
+# same with a Hamaker constant too weak to change the trajectory (the law's
+# own cost), and finepack with the peers' fixed skin (a numerical setting,
+# not physics).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 repeats=${1:-3}
@@ -54,6 +56,13 @@ for phase in dilute dense; do
   for t in 1 2; do
     finepack_case finepack "$phase" "$t"
     finepack_case finepack-vdw "$phase" "$t" --set forces.vdw=true
+    # The Hamaker law's own cost on the trajectory without cohesion: vdW on
+    # at the paper's cut-off (the last run's), its constant 1e-10 of the
+    # paper's 6.5e-20 J, so that no pair sticks (with cohesion the fall is
+    # another trajectory, with far more contacts).
+    cutoff=$(/usr/bin/python3 -c "import json;print(json.load(open('$work/run/summary.json'))['vdw_cutoff_m'])")
+    finepack_case finepack-vdw-weak "$phase" "$t" --set forces.vdw=true --set material.hamaker=6.5e-30 \
+      --set material.vdw_cutoff="$cutoff"
     # The peers' own numerical setting: a fixed skin of 0.2 d (finepack's
     # default chooses its skin at each rebuild, at most 0.2 d; same forces).
     finepack_case finepack-skin0.2 "$phase" "$t" --set neighbor.auto_skin=false
