@@ -6,7 +6,9 @@
 //   2. Per block, the inputs of the list entries whose pair is in range
 //      (touching or inside the vdW cut-off) are packed into contiguous arrays
 //      (pair_finder.hpp), and a branch-free kernel (contact_kernel.hpp) computes each pair's
-//      force, torque arm and new tangential history, vectorised.
+//      force, torque arm and new tangential history, vectorised. In a
+//      dilute block with vdW, the pairs apart without history go to a
+//      kernel of their own instead (apart_pairs.hpp: the same bits).
 //   3. Each pair's terms are added straight into the two particles' sums
 //      (force, torque, |Fn|; pair_terms.hpp), pairs taken in falling entry order. Every sum
 //      thus has one order, the same whatever the threads: a row's partners
@@ -21,7 +23,8 @@
 //   4. Per particle, a pass adds gravity and the floor to its sums, and
 //      rolling friction, then applies the closing half kick and, inside a
 //      stretch of fused steps (Simulation::advance), the next step's opening
-//      half kick and drift (closing_pass.hpp). Each thread takes the same
+//      half kick and drift (closing_pass.hpp), and zeroes the particle's
+//      sums for the next step. Each thread takes the same
 //      run as in the pair phase, and starts as soon as the threads before it
 //      have their pairs (pair_phase_handoff.hpp): no barrier between the
 //      phases, except where the step's overlap may be near the limit that
