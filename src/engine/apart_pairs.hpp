@@ -44,14 +44,9 @@ struct ApartPairs {
 
   void reserve_for(std::size_t pairs) {
     if (capacity_ >= pairs) return;
-    // Arrays end to end 96 B past whole 4 kB pages, as in PackedPairs (so
-    // that no two of them alias modulo 4 kB at the same pair).
-    capacity_ = (pairs + 499) / 512 * 512 + 12;
+    capacity_ = block_capacity(pairs);
     std::span<double>* const arrays[] = {&dx, &dy, &dz, &ri, &rj};
-    storage_.assign((std::size(arrays) + kTermDoubles) * capacity_ + 7, 0.0);
-    double* const start = storage_.data() + (64 - reinterpret_cast<std::uintptr_t>(storage_.data()) % 64) % 64 / 8;
-    for (std::size_t k = 0; k < std::size(arrays); ++k) *arrays[k] = {start + k * capacity_, capacity_};
-    terms = {start + std::size(arrays) * capacity_, kTermDoubles * capacity_};
+    lay_out_block_arrays(storage_, arrays, terms, capacity_);
     index_storage_.assign(2 * capacity_, 0);
     entry = {index_storage_.data(), capacity_};
     source = {index_storage_.data() + capacity_, capacity_};
@@ -69,7 +64,6 @@ struct ApartPairs {
   }
 
  private:
-  static constexpr std::size_t kTermDoubles = 8;
   std::size_t capacity_ = 0;
   std::vector<double> storage_;
   std::vector<std::uint32_t> index_storage_;

@@ -24,6 +24,29 @@ namespace finepack {
 // up to 8 doubles).
 inline constexpr std::size_t kKernelPad = 8;
 
+// Doubles per pair in a terms record (pair_terms.hpp).
+inline constexpr std::size_t kTermDoubles = 8;
+
+// The buffer of a block's pair arrays: `arrays` (each `capacity` doubles),
+// then the terms records (kTermDoubles per pair), end to end in `storage`
+// from its first cache line (each record fills one), zeroed. `capacity` is
+// block_capacity(pairs): each array 96 B longer than a whole number of 4 kB
+// pages, so that at the same pair the arrays fall 96 B apart modulo 4 kB.
+// Arrays a multiple of 4 kB apart make the core take a load of one for a
+// load of another's pending store (4K aliasing) and wait: the kernel alone
+// took 13.1 ns per pair at 512 pairs against 8.7 ns at 520 (separately
+// allocated arrays 4112 B apart).
+inline std::size_t block_capacity(std::size_t pairs) {
+  return (pairs + 499) / 512 * 512 + 12;  // the least 512 m + 12 >= pairs
+}
+inline void lay_out_block_arrays(std::vector<double>& storage, std::span<std::span<double>* const> arrays,
+                                 std::span<double>& terms, std::size_t capacity) {
+  storage.assign((arrays.size() + kTermDoubles) * capacity + 7, 0.0);
+  double* const start = storage.data() + (64 - reinterpret_cast<std::uintptr_t>(storage.data()) % 64) % 64 / 8;
+  for (std::size_t k = 0; k < arrays.size(); ++k) *arrays[k] = {start + k * capacity, capacity};
+  terms = {start + arrays.size() * capacity, kTermDoubles * capacity};
+}
+
 struct PackedPairs {
   // Views of one buffer (reserve_for), each `capacity` doubles long.
   // In: separation x_i - x_j (minimum image), radii, v_i - v_j,
@@ -60,23 +83,12 @@ struct PackedPairs {
 
   void reserve_for(std::size_t pairs) {
     if (capacity_ >= pairs) return;
-    // The arrays lie end to end, each 96 B longer than a whole number of
-    // 4 kB pages, so that at the same pair the 35 of them fall 96 B apart
-    // modulo 4 kB. Arrays a multiple of 4 kB apart make the core take a
-    // load of one for a load of another's pending store (4K aliasing) and
-    // wait: the kernel alone took 13.1 ns per pair at 512 pairs against
-    // 8.7 ns at 520 (separately allocated arrays 4112 B apart).
-    capacity_ = (pairs + 499) / 512 * 512 + 12;  // the least 512 m + 12 >= pairs
+    capacity_ = block_capacity(pairs);
     std::span<double>* const arrays[] = {&dx, &dy, &dz, &ri, &rj, &dvx, &dvy, &dvz, &cwx, &cwy, &cwz, &sx, &sy,
                                          &sz, &fx, &fy, &fz, &ax, &ay, &az, &fn, &ex, &ey, &ez, &nx, &ny,
                                          &nz, &xi_max, &f_normal, &r, &inv_all, &r_eff, &slack, &inv_len,
                                          &cap_scale};
-    // The buffer starts on a cache line (the terms' 64-byte records each
-    // fill one).
-    storage_.assign((std::size(arrays) + kTermDoubles) * capacity_ + 7, 0.0);
-    double* const start = storage_.data() + (64 - reinterpret_cast<std::uintptr_t>(storage_.data()) % 64) % 64 / 8;
-    for (std::size_t k = 0; k < std::size(arrays); ++k) *arrays[k] = {start + k * capacity_, capacity_};
-    terms = {start + std::size(arrays) * capacity_, kTermDoubles * capacity_};
+    lay_out_block_arrays(storage_, arrays, terms, capacity_);
     touching_storage_.assign(capacity_, 0);
     touching = touching_storage_;
     entry_storage_.assign(capacity_, 0);
@@ -98,7 +110,6 @@ struct PackedPairs {
   }
 
  private:
-  static constexpr std::size_t kTermDoubles = 8;
   std::size_t capacity_ = 0;
   std::vector<double> storage_;
   std::vector<std::uint64_t> touching_storage_;
