@@ -1,8 +1,9 @@
 // The pairs of a block that are apart, inside the vdW cut-off, and had no
-// contact last step: in a dilute fall with cohesion most pairs in range are
-// of this kind (16 million of 17 million pair-steps in the peers' fall at
-// the paper's cut-off, with the Hamaker constant turned down so that the
-// trajectory is the fall without vdW). Their whole result is the Hamaker
+// contact last step: in a dilute fall most pairs in range are of this kind
+// (in the peers' fall at the paper's cut-off, with the Hamaker constant
+// turned down so that the trajectory is the fall without vdW, 16.2 million
+// pair-steps in range against 1.45 million in contact; with cohesion about
+// half of 27 million). Their whole result is the Hamaker
 // force along the normal: no Hertz, no history, no torque. The full kernel
 // (contact_kernel.hpp) gives them that too, after computing everything else
 // to zero, and the finder first gathers their motion and history for it.
