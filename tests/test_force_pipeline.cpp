@@ -236,7 +236,7 @@ TEST(PairFinder, FourWideFormPacksWhatTheScalarLoopPacks) {
       PackedPairs scalar, wide;
       scalar.reserve_for(length + kKernelPad);
       wide.reserve_for(length + kKernelPad);
-      const std::uint32_t got_scalar = find_and_pack_scalar<true>(scalar_entries, base, base + length, scalar);
+      const std::uint32_t got_scalar = find_in_range_scalar<true>(scalar_entries, base, base + length, scalar);
       const std::uint32_t got_wide = find_and_pack<true>(wide_entries, base, base + length, wide);
       ASSERT_EQ(got_scalar, got_wide) << "block " << base << " + " << length;
       expect_same_packing(scalar, wide, got_scalar);
@@ -332,7 +332,7 @@ TEST(ApartPairs, SplitBlockGivesTheFullKernelsTermsAndHistories) {
 
   PackedPairs full;
   full.reserve_for(entries + kKernelPad);
-  const std::uint32_t pairs = find_and_pack_scalar<false>(entry_arrays(list_full), 0, entries, full);
+  const std::uint32_t pairs = find_and_pack<false>(entry_arrays(list_full), 0, entries, full);
   KernelCounts full_counts;
   kernel_and_terms(full, pairs, full_counts);
   write_back_history(full, pairs, list_full.shear.data(), list_full.touching.data());

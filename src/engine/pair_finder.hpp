@@ -114,26 +114,14 @@ std::uint32_t find_in_range_scalar(const EntryArrays& e, std::uint32_t base, std
   return pairs;
 }
 
-// pack_motion for the pairs [from, pairs) that a first pass left in pk.
-inline void pack_motion_of(const EntryArrays& e, PackedPairs& pk, std::uint32_t from, std::uint32_t pairs) {
+// pack_motion for the `pairs` pairs that a first pass left in pk.
+inline void pack_motion_of(const EntryArrays& e, PackedPairs& pk, std::uint32_t pairs) {
   const PackedInputs out(pk);
   const EntryArrays local = e;
-  for (std::uint32_t a = from; a < pairs; ++a) {
+  for (std::uint32_t a = 0; a < pairs; ++a) {
     const std::uint32_t k = out.entry[a];
     pack_motion(out, local, a, k, local.row_of[k], local.partner[k]);
   }
-}
-
-// find_in_range_scalar, then, unless kPackAll packed them in that pass, the
-// motion and history of the pairs found, in a second pass (a dilute fall,
-// where most entries are out of range). Both give the same packed arrays.
-template <bool kPackAll>
-std::uint32_t find_and_pack_scalar(const EntryArrays& e, std::uint32_t base, std::uint32_t end,
-                                   PackedPairs& pk, std::uint32_t pairs = 0) {
-  const std::uint32_t first_pair = pairs;
-  pairs = find_in_range_scalar<kPackAll>(e, base, end, pk, pairs);
-  if constexpr (!kPackAll) pack_motion_of(e, pk, first_pair, pairs);
-  return pairs;
 }
 
 // The kernel's new histories back to the pairs' list entries (the
@@ -297,12 +285,15 @@ std::uint32_t find_in_range(const EntryArrays& e, std::uint32_t base, std::uint3
 #endif
 }
 
-// find_and_pack_scalar's result, with the four-wide first pass where it
-// exists.
+// The pairs in range, packed for the kernel: in one pass with kPackAll
+// (find_in_range), otherwise a first pass that finds them and packs their
+// separations, then a second for the motion and history of those found (a
+// dilute fall, where most entries are out of range). Both give the same
+// packed arrays.
 template <bool kPackAll>
 std::uint32_t find_and_pack(const EntryArrays& e, std::uint32_t base, std::uint32_t end, PackedPairs& pk) {
   const std::uint32_t pairs = find_in_range<kPackAll>(e, base, end, pk);
-  if constexpr (!kPackAll) pack_motion_of(e, pk, 0, pairs);
+  if constexpr (!kPackAll) pack_motion_of(e, pk, pairs);
   return pairs;
 }
 
