@@ -3,3 +3,9 @@
 find_package(benchmark REQUIRED)
 add_executable(finepack_micro micro_benchmarks.cpp)
 target_link_libraries(finepack_micro PRIVATE finepack_core benchmark::benchmark)
+
+# One cache line passed between cores 0 and 1: what every line the two
+# threads of a step share costs. build/bench/finepack_core_handoff
+find_package(Threads REQUIRED)
+add_executable(finepack_core_handoff core_handoff.cpp)
+target_link_libraries(finepack_core_handoff PRIVATE Threads::Threads)
