@@ -60,8 +60,10 @@ int main(int argc, char** argv) {
   const auto start = std::chrono::steady_clock::now();
   pass_back_and_forth(passes, 0);
   other.join();
-  const double ns = std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - start).count();
-  std::printf("one pass between cores 0 and 1: %.1f ns (%ld passes%s)\n", ns / static_cast<double>(passes), passes,
+  const double ns =
+      std::chrono::duration<double, std::nano>(std::chrono::steady_clock::now() - start).count();
+  std::printf("one pass between cores 0 and 1: %.1f ns (%ld passes%s)\n",
+              ns / static_cast<double>(passes), passes,
               this_pinned && other_pinned ? "" : ", threads not pinned");
   return 0;
 }
