@@ -7,6 +7,9 @@
 // takes 180-220 ns (runs differ), as long as a load from memory: the two
 // cores share no cache that a line could move through quickly.
 //
+// Run it on a quiet machine: where another program keeps a core busy, a
+// pass also waits for the scheduler (960 ns seen here during a build).
+//
 //   build-bench/bench/finepack_core_handoff [passes]
 #include <pthread.h>
 #include <sched.h>
