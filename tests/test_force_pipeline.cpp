@@ -9,6 +9,7 @@
 #include <bit>
 #include <cmath>
 #include <random>
+#include <span>
 #include <string>
 
 #include "engine/apart_pairs.hpp"
@@ -31,14 +32,14 @@ struct Variant {
   bool damping;
 };
 
-double largest(const std::vector<Vec3>& a) {
+double largest(std::span<const Vec3> a) {
   double m = 0.0;
   for (const Vec3& x : a) m = std::max(m, norm(x));
   return m;
 }
 
 // Largest difference between two vector series, over the largest magnitude.
-double relative_gap(const std::vector<Vec3>& a, const std::vector<Vec3>& b) {
+double relative_gap(std::span<const Vec3> a, std::span<const Vec3> b) {
   double gap = 0.0;
   for (std::size_t i = 0; i < a.size(); ++i) gap = std::max(gap, norm(a[i] - b[i]));
   return gap / std::max(largest(a), 1e-300);
@@ -439,7 +440,7 @@ struct ClosingState {
 
 std::uint64_t bits(double d) { return std::bit_cast<std::uint64_t>(d); }
 
-void expect_same_bits(const std::vector<Vec3>& a, const std::vector<Vec3>& b, const char* what) {
+void expect_same_bits(std::span<const Vec3> a, std::span<const Vec3> b, const char* what) {
   for (std::size_t i = 0; i < a.size(); ++i) {
     ASSERT_TRUE(bits(a[i].x) == bits(b[i].x) && bits(a[i].y) == bits(b[i].y) && bits(a[i].z) == bits(b[i].z))
         << what << " of particle " << i;

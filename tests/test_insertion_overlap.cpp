@@ -25,14 +25,16 @@ std::optional<OverlapPair> brute_force(const std::vector<Vec3>& x, const std::ve
 TEST(InsertionOverlap, FindsPairsAcrossPeriodicFaces) {
   const Domain dom{1.0, 1.0, true};
   const std::vector<double> r = {0.05, 0.05};
-  EXPECT_FALSE(find_overlap({{0.5, 0.5, 0.5}, {0.61, 0.5, 0.5}}, r, dom));
-  const auto across_x = find_overlap({{0.02, 0.5, 0.5}, {0.95, 0.5, 0.5}}, r, dom);
+  EXPECT_FALSE(find_overlap(std::vector<Vec3>{{0.5, 0.5, 0.5}, {0.61, 0.5, 0.5}}, r, dom));
+  const auto across_x = find_overlap(std::vector<Vec3>{{0.02, 0.5, 0.5}, {0.95, 0.5, 0.5}}, r, dom);
   ASSERT_TRUE(across_x);
   EXPECT_NEAR(across_x->overlap, 0.03, 1e-12);
-  EXPECT_TRUE(find_overlap({{0.5, 0.99, 0.5}, {0.5, 1.05, 0.5}}, r, dom));       // outside the box
-  EXPECT_FALSE(find_overlap({{0.5, 0.5, 0.5}, {0.5, 0.5, 0.59}}, r, dom, 0.2));  // within tolerance
-  EXPECT_TRUE(
-      find_overlap({{0.5, 0.5, 0.5}, {0.5, 0.5, 0.79}}, {0.05, 0.25}, dom));  // unequal sizes
+  EXPECT_TRUE(find_overlap(std::vector<Vec3>{{0.5, 0.99, 0.5}, {0.5, 1.05, 0.5}}, r,
+                           dom));  // outside the box
+  EXPECT_FALSE(find_overlap(std::vector<Vec3>{{0.5, 0.5, 0.5}, {0.5, 0.5, 0.59}}, r, dom,
+                            0.2));  // within tolerance
+  EXPECT_TRUE(find_overlap(std::vector<Vec3>{{0.5, 0.5, 0.5}, {0.5, 0.5, 0.79}},
+                           std::vector<double>{0.05, 0.25}, dom));  // unequal sizes
 }
 
 TEST(InsertionOverlap, AgreesWithBruteForce) {

@@ -83,7 +83,7 @@ TEST(SkinPolicy, AutomaticSkinIsBitIdenticalForOneAndTwoThreads) {
     omp_set_num_threads(threads);
     Simulation sim = falling_gas(automatic_skin());
     for (int stretch = 0; stretch < 8; ++stretch) sim.advance(250);
-    xs.push_back(sim.particles().position);
+    xs.emplace_back(sim.particles().position.begin(), sim.particles().position.end());
     builds.push_back(sim.rebuilds());
   }
   omp_set_num_threads(saved);

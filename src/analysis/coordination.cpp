@@ -19,7 +19,7 @@ std::vector<int> coordination_numbers(const Particles& particles, const Domain& 
   // largest spheres; each pair is then tested against its own threshold.
   const double r_max = *std::max_element(particles.radius.begin(), particles.radius.end());
   const PairGrid grid(particles.position, domain, contact_factor * 2.0 * r_max);
-  const std::vector<double>& radius = particles.radius;
+  const HotArray<double>& radius = particles.radius;
   grid.for_each_pair([&](std::uint32_t i, std::uint32_t j, const Vec3&, double r2) {
     const double reach = contact_factor * (radius[i] + radius[j]);
     if (r2 < reach * reach) {

@@ -23,8 +23,8 @@ int cell_of(double u, double lo, double h, int n) {
 
 }  // namespace
 
-PairGrid::PairGrid(const std::vector<Vec3>& positions, const Domain& domain, double cutoff)
-    : positions_(&positions), domain_(domain) {
+PairGrid::PairGrid(std::span<const Vec3> positions, const Domain& domain, double cutoff)
+    : positions_(positions), domain_(domain) {
   if (!(cutoff > 0.0)) throw std::invalid_argument("PairGrid: the cutoff must be positive");
   if (cutoff > 0.5 * std::min(domain.lx, domain.ly)) {
     throw std::invalid_argument("PairGrid: cutoff " + std::to_string(cutoff) +

@@ -12,6 +12,7 @@
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "boundary/domain.hpp"
@@ -24,7 +25,7 @@ class PairGrid {
   // Bins `positions`, which must outlive the grid. Throws std::invalid_argument
   // when cutoff is not positive or exceeds half the periodic box (only the
   // nearest image of a pair is seen) or when a position is not finite.
-  PairGrid(const std::vector<Vec3>& positions, const Domain& domain, double cutoff);
+  PairGrid(std::span<const Vec3> positions, const Domain& domain, double cutoff);
 
   // Calls visit(i, j, d, r2) once for every unordered pair i < j whose
   // minimum-image centre distance is below the cutoff; d = x_j - x_i
@@ -43,7 +44,7 @@ class PairGrid {
            static_cast<std::size_t>(cx);
   }
 
-  const std::vector<Vec3>* positions_;
+  std::span<const Vec3> positions_;
   Domain domain_;
   double cutoff2_ = 0.0;
   int nx_ = 1;
@@ -57,7 +58,7 @@ class PairGrid {
 
 template <class Visit>
 void PairGrid::for_each_pair(Visit&& visit) const {
-  const std::vector<Vec3>& x = *positions_;
+  const std::span<const Vec3> x = positions_;
   // With fewer than three cells along a periodic axis the offsets -1 and +1
   // would reach the same cell twice; the constructor then uses a single cell,
   // whose only offset is 0.

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "boundary/domain.hpp"
+#include "core/hot_array.hpp"
 #include "engine/apart_pairs.hpp"
 #include "engine/contact_kernel.hpp"
 #include "engine/pair_phase_handoff.hpp"
@@ -119,7 +120,7 @@ class ForceField {
       double fn;    // sum of |Fn|, N
       double unused = 0.0;
     };
-    std::vector<Sum> sums;
+    HotArray<Sum> sums;
     RowShares shares;          // the threads' runs of rows, one cut for both phases
     PairPhaseHandoff handoff;  // which threads have finished their pairs this step
     // A bound on this step's largest overlap ratio from the last step, which
@@ -131,7 +132,7 @@ class ForceField {
     // Per particle, dt/2 over mass and over moment of inertia, for the
     // kicks: computed when the list is rebuilt (particles re-order only
     // then) instead of two divisions per kick. Same values, same results.
-    std::vector<double> kick_v, kick_w;
+    HotArray<double> kick_v, kick_w;
     std::size_t kick_for_build = SIZE_MAX;
   } pipe_;
 };

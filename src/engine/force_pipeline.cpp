@@ -232,9 +232,9 @@ void ForceField::release_stepping_scratch() {
   std::vector<ApartPairs>().swap(pipe_.apart);
   std::vector<SeamBuffer>().swap(pipe_.seam);
   std::vector<std::vector<Vec3>>().swap(pipe_.seam_roll);
-  std::vector<Pipeline::Sum>().swap(pipe_.sums);
-  std::vector<double>().swap(pipe_.kick_v);  // recomputed, the same, when a step needs them
-  std::vector<double>().swap(pipe_.kick_w);
+  HotArray<Pipeline::Sum>().swap(pipe_.sums);
+  HotArray<double>().swap(pipe_.kick_v);  // recomputed, the same, when a step needs them
+  HotArray<double>().swap(pipe_.kick_w);
 }
 
 ForceStats ForceField::compute_and_kick(Particles& particles, const Domain& domain,

@@ -36,8 +36,8 @@ std::vector<std::int64_t> periodic_neighbours(std::int64_t c, std::int64_t n) {
 
 }  // namespace
 
-std::optional<OverlapPair> find_overlap(const std::vector<Vec3>& position,
-                                        const std::vector<double>& radius, const Domain& domain,
+std::optional<OverlapPair> find_overlap(std::span<const Vec3> position,
+                                        std::span<const double> radius, const Domain& domain,
                                         double tolerance) {
   if (position.size() != radius.size()) throw std::invalid_argument("find_overlap: size mismatch");
   if (!(domain.lx > 0.0) || !(domain.ly > 0.0)) {
@@ -101,8 +101,8 @@ std::optional<OverlapPair> find_overlap(const std::vector<Vec3>& position,
   return std::nullopt;
 }
 
-std::optional<std::size_t> find_floor_penetration(const std::vector<Vec3>& position,
-                                                  const std::vector<double>& radius,
+std::optional<std::size_t> find_floor_penetration(std::span<const Vec3> position,
+                                                  std::span<const double> radius,
                                                   const Domain& domain, double tolerance) {
   if (!domain.floor) return std::nullopt;
   for (std::size_t i = 0; i < position.size(); ++i) {

@@ -8,6 +8,7 @@
 
 #include <cstddef>
 #include <optional>
+#include <span>
 #include <vector>
 
 #include "boundary/domain.hpp"
@@ -25,14 +26,14 @@ struct OverlapPair {
 // Pairs count when their overlap exceeds tolerance * (R_i + R_j); tolerance
 // 0 flags any overlap, a small positive one accepts the tiny overlaps of a
 // settled packing. Positions may lie outside the periodic box.
-std::optional<OverlapPair> find_overlap(const std::vector<Vec3>& position,
-                                        const std::vector<double>& radius, const Domain& domain,
+std::optional<OverlapPair> find_overlap(std::span<const Vec3> position,
+                                        std::span<const double> radius, const Domain& domain,
                                         double tolerance = 0.0);
 
 // The first sphere reaching below the floor by more than tolerance * R, if
 // the domain has a floor.
-std::optional<std::size_t> find_floor_penetration(const std::vector<Vec3>& position,
-                                                  const std::vector<double>& radius,
+std::optional<std::size_t> find_floor_penetration(std::span<const Vec3> position,
+                                                  std::span<const double> radius,
                                                   const Domain& domain, double tolerance = 0.0);
 
 }  // namespace finepack

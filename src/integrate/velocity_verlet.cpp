@@ -23,7 +23,7 @@ void drift(Particles& p, const Domain& domain, double dt) {
   }
 }
 
-bool kick_drift(Particles& p, const Domain& domain, double dt, const std::vector<Vec3>& reference,
+bool kick_drift(Particles& p, const Domain& domain, double dt, std::span<const Vec3> reference,
                 double limit2) {
   if (reference.size() != p.size()) {  // no build yet: rebuild regardless
     half_kick(p, dt);

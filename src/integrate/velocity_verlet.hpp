@@ -2,6 +2,7 @@
 // drift so the force evaluation sits between them.
 #pragma once
 
+#include <span>
 #include <vector>
 
 #include "boundary/domain.hpp"
@@ -19,7 +20,7 @@ void drift(Particles& p, const Domain& domain, double dt);
 // also reports whether any particle has moved more than sqrt(limit2) from
 // `reference` (its position at the last neighbour build). The stepping loop
 // uses this; the closing half kick is fused into the force gather.
-bool kick_drift(Particles& p, const Domain& domain, double dt, const std::vector<Vec3>& reference,
+bool kick_drift(Particles& p, const Domain& domain, double dt, std::span<const Vec3> reference,
                 double limit2);
 
 // kick_drift for one particle, on its state held in locals (x, v, w) with

@@ -41,8 +41,8 @@ class Writer {
     static_assert(std::is_trivially_copyable_v<T>);
     bytes(&v, sizeof(T));
   }
-  template <class T>
-  void vec(const std::vector<T>& v) {
+  template <class T, class Allocator>
+  void vec(const std::vector<T, Allocator>& v) {
     pod<std::uint64_t>(v.size());
     bytes(v.data(), v.size() * sizeof(T));
   }
@@ -76,11 +76,16 @@ class Reader {
   }
   template <class T>
   std::vector<T> vec() {
+    std::vector<T> v;
+    vec_into(v);
+    return v;
+  }
+  template <class T, class Allocator>
+  void vec_into(std::vector<T, Allocator>& v) {
     const auto n = pod<std::uint64_t>();
     if (n > (in_.size() - pos_) / sizeof(T)) throw CheckpointError("truncated (array longer than the file)");
-    std::vector<T> v(n);
+    v.resize(n);
     take(v.data(), n * sizeof(T));
-    return v;
   }
   std::string str() {
     const auto n = pod<std::uint64_t>();
@@ -147,14 +152,14 @@ Checkpoint decode(std::string_view payload) {
   Particles& p = c.state.particles;
   p.tag = r.vec<std::uint32_t>();
   p.user_id = r.vec<std::int64_t>();
-  p.radius = r.vec<double>();
-  p.mass = r.vec<double>();
-  p.inertia = r.vec<double>();
-  p.position = r.vec<Vec3>();
-  p.velocity = r.vec<Vec3>();
-  p.omega = r.vec<Vec3>();
-  p.force = r.vec<Vec3>();
-  p.torque = r.vec<Vec3>();
+  r.vec_into(p.radius);
+  r.vec_into(p.mass);
+  r.vec_into(p.inertia);
+  r.vec_into(p.position);
+  r.vec_into(p.velocity);
+  r.vec_into(p.omega);
+  r.vec_into(p.force);
+  r.vec_into(p.torque);
   VerletListState& l = c.state.list;
   l.row_start = r.vec<std::uint32_t>();
   l.partner = r.vec<std::uint32_t>();

@@ -1,6 +1,7 @@
 #include "io/vtu_writer.hpp"
 
 #include <fstream>
+#include <span>
 #include <stdexcept>
 
 #include <fmt/format.h>
@@ -17,15 +18,15 @@ std::vector<std::size_t> tag_order(const Particles& p) {
   return slot;
 }
 
-void vector_array(AtomicFileWriter& out, const char* name, const std::vector<Vec3>& v,
+void vector_array(AtomicFileWriter& out, const char* name, std::span<const Vec3> v,
                   const std::vector<std::size_t>& order) {
   out.print("        <DataArray type=\"Float64\" Name=\"{}\" NumberOfComponents=\"3\" format=\"ascii\">\n", name);
   for (std::size_t s : order) out.print("{} {} {}\n", v[s].x, v[s].y, v[s].z);
   out.write("        </DataArray>\n");
 }
 
-template <class T>
-void scalar_array(AtomicFileWriter& out, const char* type, const char* name, const std::vector<T>& v,
+template <class T, class Allocator>
+void scalar_array(AtomicFileWriter& out, const char* type, const char* name, const std::vector<T, Allocator>& v,
                   const std::vector<std::size_t>& order, double scale = 1.0) {
   out.print("        <DataArray type=\"{}\" Name=\"{}\" format=\"ascii\">\n", type, name);
   for (std::size_t s : order) {

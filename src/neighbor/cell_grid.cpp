@@ -8,7 +8,7 @@
 
 namespace finepack {
 
-void CellGrid::build(const std::vector<Vec3>& positions, const Domain& domain, double min_cell) {
+void CellGrid::build(std::span<const Vec3> positions, const Domain& domain, double min_cell) {
   const std::size_t n = positions.size();
   double z_lo = 0.0, z_hi = 0.0;
   if (n > 0) {

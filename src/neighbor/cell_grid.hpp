@@ -4,6 +4,7 @@
 #pragma once
 
 #include <cstdint>
+#include <span>
 #include <vector>
 
 #include "boundary/domain.hpp"
@@ -14,7 +15,7 @@ namespace finepack {
 class CellGrid {
  public:
   // Bins the positions; z extent is taken from the positions themselves.
-  void build(const std::vector<Vec3>& positions, const Domain& domain, double min_cell);
+  void build(std::span<const Vec3> positions, const Domain& domain, double min_cell);
 
   [[nodiscard]] std::uint32_t cell_of(std::size_t particle) const { return cell_of_[particle]; }
   [[nodiscard]] std::size_t cell_count() const { return cell_start_.size() - 1; }

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "boundary/domain.hpp"
+#include "core/hot_array.hpp"
 #include "core/vec3.hpp"
 #include "state/particles.hpp"
 
@@ -28,13 +29,13 @@ struct VerletListState {
 // The same, by reference to a live list, for writing a checkpoint without
 // copying it.
 struct VerletListView {
-  const std::vector<std::uint32_t>& row_start;
-  const std::vector<std::uint32_t>& partner;
-  const std::vector<Vec3>& built_at;
-  const std::vector<Vec3>& shear;
-  const std::vector<Vec3>& floor_shear;
-  const std::vector<std::uint8_t>& touching;
-  const std::vector<std::uint8_t>& floor_touching;
+  const HotArray<std::uint32_t>& row_start;
+  const HotArray<std::uint32_t>& partner;
+  const HotArray<Vec3>& built_at;
+  const HotArray<Vec3>& shear;
+  const HotArray<Vec3>& floor_shear;
+  const HotArray<std::uint8_t>& touching;
+  const HotArray<std::uint8_t>& floor_touching;
   std::uint64_t builds;
   double skin;
 };
@@ -59,7 +60,7 @@ class VerletList {
   // Positions at the last build and the squared displacement that calls for
   // a rebuild, (skin/2)^2: the stepping loop checks it in its drift pass
   // (kick_drift in src/integrate).
-  [[nodiscard]] const std::vector<Vec3>& built_at() const { return built_at_; }
+  [[nodiscard]] const HotArray<Vec3>& built_at() const { return built_at_; }
   [[nodiscard]] double move_limit2() const { return 0.25 * skin_ * skin_; }
 
   [[nodiscard]] std::size_t pair_count() const { return partner_.size(); }
@@ -74,11 +75,11 @@ class VerletList {
   [[nodiscard]] std::int64_t find(std::uint32_t i, std::uint32_t j) const;
 
   // Contact history, one per entry.
-  std::vector<Vec3> shear;
-  std::vector<std::uint8_t> touching;
+  HotArray<Vec3> shear;
+  HotArray<std::uint8_t> touching;
   // Sphere-floor history, one per particle slot.
-  std::vector<Vec3> floor_shear;
-  std::vector<std::uint8_t> floor_touching;
+  HotArray<Vec3> floor_shear;
+  HotArray<std::uint8_t> floor_touching;
 
   [[nodiscard]] VerletListView view() const {
     return {row_start_, partner_, built_at_, shear, floor_shear,
@@ -99,10 +100,10 @@ class VerletList {
   double reach_;
   double skin_;
   std::size_t builds_ = 0;
-  std::vector<std::uint32_t> row_start_{0};
-  std::vector<std::uint32_t> partner_;
-  std::vector<std::uint32_t> row_of_;
-  std::vector<Vec3> built_at_;
+  HotArray<std::uint32_t> row_start_{0};
+  HotArray<std::uint32_t> partner_;
+  HotArray<std::uint32_t> row_of_;
+  HotArray<Vec3> built_at_;
 };
 
 }  // namespace finepack

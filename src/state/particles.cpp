@@ -3,9 +3,9 @@
 namespace finepack {
 namespace {
 
-template <class T>
-void apply_order(std::vector<T>& a, const std::vector<std::uint32_t>& order) {
-  std::vector<T> out(a.size());
+template <class Array>
+void apply_order(Array& a, const std::vector<std::uint32_t>& order) {
+  Array out(a.size());
   for (std::size_t k = 0; k < order.size(); ++k) out[k] = a[order[k]];
   a.swap(out);
 }

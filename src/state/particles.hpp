@@ -11,21 +11,24 @@
 #include <numbers>
 #include <vector>
 
+#include "core/hot_array.hpp"
 #include "core/vec3.hpp"
 
 namespace finepack {
 
+// The per-sphere arrays that the stepping threads sweep are HotArrays, each
+// on pages of its own (core/hot_array.hpp); tag and user_id are not swept.
 struct Particles {
   std::vector<std::uint32_t> tag;
   std::vector<std::int64_t> user_id;
-  std::vector<double> radius;   // m
-  std::vector<double> mass;     // kg
-  std::vector<double> inertia;  // kg m^2, 0.4 m R^2 (solid sphere)
-  std::vector<Vec3> position;   // m
-  std::vector<Vec3> velocity;   // m/s
-  std::vector<Vec3> omega;      // rad/s
-  std::vector<Vec3> force;      // N, total force of the last force evaluation
-  std::vector<Vec3> torque;     // N m
+  HotArray<double> radius;   // m
+  HotArray<double> mass;     // kg
+  HotArray<double> inertia;  // kg m^2, 0.4 m R^2 (solid sphere)
+  HotArray<Vec3> position;   // m
+  HotArray<Vec3> velocity;   // m/s
+  HotArray<Vec3> omega;      // rad/s
+  HotArray<Vec3> force;      // N, total force of the last force evaluation
+  HotArray<Vec3> torque;     // N m
 
   [[nodiscard]] std::size_t size() const { return radius.size(); }
 

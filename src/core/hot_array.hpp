@@ -1,0 +1,62 @@
+// The arrays that the stepping threads sweep, each on pages of its own.
+//
+// Why: the hardware prefetchers run ahead of a sweep to the edge of its
+// 4 KiB page, so they fetch lines past the end (or before the start) of the
+// array being swept. glibc puts arrays of a few tens of kB one after the
+// other, and those lines were then the first or last rows of the next
+// array: rows of the other thread's run. Thread 0, sweeping down to row 0
+// of one array, pulled the last rows of the array before it out of the
+// other core's cache, and one line between the cores costs about 200 ns
+// here (bench/core_handoff.cpp). On pages of their own, the settled bed's
+// floor block took its one-thread time again on two threads
+// (docs/PERFORMANCE.md, "Two threads on the settled bed").
+//
+// The cost is at most three pages per array (a guard page before it, the
+// rest of its last page and one after), nothing per element. A start on a
+// page boundary also puts the threads' cuts, multiples of 64 rows, on
+// cache-line boundaries.
+#pragma once
+
+#include <cstddef>
+#include <cstdlib>
+#include <new>
+#include <vector>
+
+namespace finepack {
+
+inline constexpr std::size_t kPageBytes = 4096;
+
+template <class T>
+struct PageGuardedAllocator {
+  using value_type = T;
+
+  PageGuardedAllocator() = default;
+  template <class U>
+  PageGuardedAllocator(const PageGuardedAllocator<U>& /*other*/) noexcept {
+  }  // NOLINT: rebinding is implicit
+
+  T* allocate(std::size_t n) {
+    if (n > (static_cast<std::size_t>(-1) - 3 * kPageBytes) / sizeof(T))
+      throw std::bad_array_new_length();
+    // A guard page, then the elements from a page boundary, then at least a
+    // page more; aligned_alloc wants a multiple of the alignment.
+    const std::size_t bytes =
+        (n * sizeof(T) + kPageBytes - 1) / kPageBytes * kPageBytes + 2 * kPageBytes;
+    void* const block = std::aligned_alloc(kPageBytes, bytes);
+    if (block == nullptr) throw std::bad_alloc();
+    return reinterpret_cast<T*>(static_cast<char*>(block) + kPageBytes);
+  }
+  void deallocate(T* p, std::size_t /*n*/) noexcept {
+    std::free(reinterpret_cast<char*>(p) - kPageBytes);
+  }
+
+  template <class U>
+  bool operator==(const PageGuardedAllocator<U>& /*other*/) const noexcept {
+    return true;  // stateless: memory from one is freed by any
+  }
+};
+
+template <class T>
+using HotArray = std::vector<T, PageGuardedAllocator<T>>;
+
+}  // namespace finepack
