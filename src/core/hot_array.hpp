@@ -31,9 +31,10 @@ struct PageGuardedAllocator {
   using value_type = T;
 
   PageGuardedAllocator() = default;
+  // Implicit, as std::allocator's: the vector converts it to its own types.
   template <class U>
-  PageGuardedAllocator(const PageGuardedAllocator<U>& /*other*/) noexcept {
-  }  // NOLINT: rebinding is implicit
+  // NOLINTNEXTLINE(google-explicit-constructor)
+  PageGuardedAllocator(const PageGuardedAllocator<U>& /*other*/) noexcept {}
 
   T* allocate(std::size_t n) {
     if (n > (static_cast<std::size_t>(-1) - 3 * kPageBytes) / sizeof(T))
