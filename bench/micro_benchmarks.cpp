@@ -97,7 +97,7 @@ BENCHMARK(BM_Integrator)->Arg(16)->Arg(32)->Unit(benchmark::kMicrosecond);
 // The fused opening half kick, drift and displacement check of a step.
 void BM_KickDrift(benchmark::State& state) {
   Bed bed(static_cast<int>(state.range(0)), false);
-  const std::vector<Vec3> reference = bed.p.position;
+  const HotArray<Vec3> reference = bed.p.position;
   for (auto _ : state) {
     benchmark::DoNotOptimize(kick_drift(bed.p, bed.d, 1e-7, reference, 1.0));
   }
