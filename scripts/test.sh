@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Sets everything up (Debian packages, build) and runs the test suite, then
+# Sets everything up (Debian packages, build) and runs the test suite, builds
+# the benchmarks, then
 # runs it once more built with AddressSanitizer and UndefinedBehaviorSanitizer.
 # Usage: scripts/test.sh [--no-sanitize]
 set -euo pipefail
@@ -7,6 +8,10 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 build=${BUILD_DIR:-"$here/build"}
 "$here/scripts/setup.sh" "$build"
 ctest --test-dir "$build" --output-on-failure -j2 --timeout 900
+# The benchmarks are commands, not tests, but they must keep building (a
+# change of the engine's array types once broke them unnoticed).
+cmake -S "$here" -B "$build" -DFINEPACK_BENCH=ON >/dev/null
+cmake --build "$build" -j"$(nproc)" --target finepack_micro finepack_core_handoff
 
 if [ "${1:-}" != "--no-sanitize" ]; then
   asan="$here/build-asan"
