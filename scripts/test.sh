@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
-# Sets everything up (Debian packages, build) and runs the test suite, builds
-# the benchmarks, then
-# runs it once more built with AddressSanitizer and UndefinedBehaviorSanitizer.
+# Sets everything up (Debian packages, build), runs the test suite, builds
+# the benchmarks, then runs the suite once more built with AddressSanitizer
+# and UndefinedBehaviorSanitizer.
 # Usage: scripts/test.sh [--no-sanitize]
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
