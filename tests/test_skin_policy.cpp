@@ -77,13 +77,13 @@ TEST(SkinPolicy, ListWithAChangingSkinHoldsEveryInteractingPair) {
 
 TEST(SkinPolicy, AutomaticSkinIsBitIdenticalForOneAndTwoThreads) {
   const int saved = omp_get_max_threads();
-  std::vector<std::vector<Vec3>> xs;
+  std::vector<HotArray<Vec3>> xs;
   std::vector<std::size_t> builds;
   for (int threads : {1, 2}) {
     omp_set_num_threads(threads);
     Simulation sim = falling_gas(automatic_skin());
     for (int stretch = 0; stretch < 8; ++stretch) sim.advance(250);
-    xs.emplace_back(sim.particles().position.begin(), sim.particles().position.end());
+    xs.push_back(sim.particles().position);
     builds.push_back(sim.rebuilds());
   }
   omp_set_num_threads(saved);

@@ -101,13 +101,13 @@ void VerletList::load(VerletListState st) {
       st.floor_shear.size() != st.floor_touching.size() || !(st.skin > 0.0)) {
     throw std::invalid_argument("inconsistent neighbour list in checkpoint");
   }
-  row_start_.assign(st.row_start.begin(), st.row_start.end());
-  partner_.assign(st.partner.begin(), st.partner.end());
-  built_at_.assign(st.built_at.begin(), st.built_at.end());
-  shear.assign(st.shear.begin(), st.shear.end());
-  floor_shear.assign(st.floor_shear.begin(), st.floor_shear.end());
-  touching.assign(st.touching.begin(), st.touching.end());
-  floor_touching.assign(st.floor_touching.begin(), st.floor_touching.end());
+  row_start_ = std::move(st.row_start);
+  partner_ = std::move(st.partner);
+  built_at_ = std::move(st.built_at);
+  shear = std::move(st.shear);
+  floor_shear = std::move(st.floor_shear);
+  touching = std::move(st.touching);
+  floor_touching = std::move(st.floor_touching);
   builds_ = st.builds;
   skin_ = st.skin;
   index_rows();

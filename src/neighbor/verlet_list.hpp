@@ -19,9 +19,9 @@ namespace finepack {
 // Everything the list holds, for checkpoints: restoring it gives a run that
 // continues bit for bit.
 struct VerletListState {
-  std::vector<std::uint32_t> row_start, partner;
-  std::vector<Vec3> built_at, shear, floor_shear;
-  std::vector<std::uint8_t> touching, floor_touching;
+  HotArray<std::uint32_t> row_start, partner;
+  HotArray<Vec3> built_at, shear, floor_shear;
+  HotArray<std::uint8_t> touching, floor_touching;
   std::uint64_t builds = 0;
   double skin = 0.0;  // m, the skin of this list (it may change at each rebuild)
 };
