@@ -2,10 +2,17 @@
 # finepack against LAMMPS and LIGGGHTS on the peers' mono50 benchmark, side by
 # side in one invocation, on this machine: the dilute fall from the lattice
 # and the settled bed (shared/peers/mono50_settled.data), 20,000 steps of
-# 1e-7 s, 1 and 2 threads/ranks, REPEATS timings each (median reported).
-# Throughput = particles x steps / stepping-loop time (each code's own timer).
+# 1e-7 s, 1 and 2 threads/ranks. Throughput = particles x steps /
+# stepping-loop time (each code's own timer).
 #
-# Usage: bench/peer_bench.sh [REPEATS] [--no-peers]
+# The timings come in ROUNDS: each round times every case once, finepack's
+# and the peers' one after the other for each state and thread count, so
+# that a drift of the machine's speed (on one of these VMs the same run went
+# from 4.5e7 to 6.8e7 particle-steps/s within minutes) meets every code
+# alike. The table gives each case's median over the rounds, and each ratio
+# as the median of the rounds' own ratios.
+#
+# Usage: bench/peer_bench.sh [ROUNDS] [--no-peers]   (default 5 rounds)
 #   PEERS_DIR  the peers' folder (default: ../shared/peers beside the repo)
 # Also runs finepack's full model (vdW on) on both states for target 3, the
 # same with a Hamaker constant too weak to change the trajectory (the law's
@@ -13,7 +20,9 @@
 # not physics).
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
-repeats=${1:-3}
+rounds=${1:-5}
+with_peers=true
+[ "${2:-}" = "--no-peers" ] && with_peers=false
 peers=${PEERS_DIR:-"$here/../shared/peers"}
 built="$here/build/finepack"
 [ -x "$built" ] || "$here/scripts/setup.sh" "$here/build"
@@ -21,61 +30,62 @@ work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 # Each timing runs its own fresh copy of the binary: on this VM one file of
 # the binary can run, reproducibly, 17% slower than a byte-identical copy of
-# itself (docs/PERFORMANCE.md), so the median of the repeats is taken over
-# several copies.
+# itself (docs/PERFORMANCE.md), so the median is taken over several copies.
 bin="$work/finepack"
 box=$(/usr/bin/python3 "$here/bench/lammps_data_to_csv.py" "$peers/mono50_settled.data" "$work/settled.csv")
 read -r lx ly <<<"$box"
 results="$here/bench/results.txt"
 : > "$results"
 
-median() { sort -g | awk '{a[NR]=$1} END {print (NR%2 ? a[(NR+1)/2] : (a[NR/2]+a[NR/2+1])/2)}'; }
-
-# finepack_case NAME PHASE THREADS [--set ...]
-finepack_case() {
-  local name=$1 phase=$2 threads=$3
-  shift 3
+# finepack_run ROUND NAME PHASE THREADS [--set ...]: one timing
+finepack_run() {
+  local round=$1 name=$2 phase=$3 threads=$4
+  shift 4
   local extra=()
   if [ "$phase" = dense ]; then
     extra=(--set insertion.method='"list"' --set insertion.file="\"$work/settled.csv\""
            --set "domain.box=[$lx,$ly]")
   fi
-  local rates=()
-  for _ in $(seq "$repeats"); do
-    rm -f "$bin" && cp "$built" "$bin"
-    "$bin" run "$here/bench/peer_physics.toml" --quiet --overwrite --out "$work/run" --threads "$threads" \
-      "${extra[@]}" "$@"
-    rates+=("$(/usr/bin/python3 -c "import json;print(json.load(open('$work/run/summary.json'))['particle_steps_per_s'])")")
-  done
-  local m
-  m=$(printf '%s\n' "${rates[@]}" | median)
-  echo "PEER=$name PHASE=$phase NP=$threads particle_steps_per_s=$m runs=${rates[*]}" | tee -a "$results"
+  rm -f "$bin" && cp "$built" "$bin"
+  "$bin" run "$here/bench/peer_physics.toml" --quiet --overwrite --out "$work/run" --threads "$threads" \
+    "${extra[@]}" "$@"
+  local rate
+  rate=$(/usr/bin/python3 -c "import json;print(json.load(open('$work/run/summary.json'))['particle_steps_per_s'])")
+  echo "ROUND=$round PEER=$name PHASE=$phase NP=$threads particle_steps_per_s=$rate" | tee -a "$results"
 }
 
-for phase in dilute dense; do
-  for t in 1 2; do
-    finepack_case finepack "$phase" "$t"
-    finepack_case finepack-vdw "$phase" "$t" --set forces.vdw=true
-    # The Hamaker law's own cost on the trajectory without cohesion: vdW on
-    # at the paper's cut-off (the last run's), its constant 1e-10 of the
-    # paper's 6.5e-20 J, so that no pair sticks (with cohesion the fall is
-    # another trajectory, with far more contacts).
-    cutoff=$(/usr/bin/python3 -c "import json;print(json.load(open('$work/run/summary.json'))['vdw_cutoff_m'])")
-    finepack_case finepack-vdw-weak "$phase" "$t" --set forces.vdw=true --set material.hamaker=6.5e-30 \
-      --set material.vdw_cutoff="$cutoff"
-    # The peers' own numerical setting: a fixed skin of 0.2 d (finepack's
-    # default chooses its skin at each rebuild, at most 0.2 d; same forces).
-    finepack_case finepack-skin0.2 "$phase" "$t" --set neighbor.auto_skin=false
+# peer_run ROUND CODE PHASE PROCS: one timing through the peers' runner
+peer_run() {
+  local line
+  line=$("$peers/run.sh" "$2" "$3" "$4" 1 | tail -1)
+  echo "ROUND=$1 $line" | tee -a "$results"
+}
+
+# The paper's vdW cut-off for these spheres (the weak-Hamaker case keeps it).
+"$built" run "$here/bench/peer_physics.toml" --quiet --overwrite --out "$work/probe" --set forces.vdw=true \
+  --set run.end_time=1e-6
+cutoff=$(/usr/bin/python3 -c "import json;print(json.load(open('$work/probe/summary.json'))['vdw_cutoff_m'])")
+
+for round in $(seq "$rounds"); do
+  for phase in dilute dense; do
+    for t in 1 2; do
+      finepack_run "$round" finepack "$phase" "$t"
+      finepack_run "$round" finepack-vdw "$phase" "$t" --set forces.vdw=true
+      # The Hamaker law's own cost on the trajectory without cohesion: vdW on
+      # at the paper's cut-off, its constant 1e-10 of the paper's 6.5e-20 J,
+      # so that no pair sticks (with cohesion the fall is another
+      # trajectory, with far more contacts).
+      finepack_run "$round" finepack-vdw-weak "$phase" "$t" --set forces.vdw=true --set material.hamaker=6.5e-30 \
+        --set material.vdw_cutoff="$cutoff"
+      # The peers' own numerical setting: a fixed skin of 0.2 d (finepack's
+      # default chooses its skin at each rebuild, at most 0.2 d; same forces).
+      finepack_run "$round" finepack-skin0.2 "$phase" "$t" --set neighbor.auto_skin=false
+      if $with_peers; then
+        peer_run "$round" liggghts "$phase" "$t"
+        peer_run "$round" lammps "$phase" "$t"
+      fi
+    done
   done
 done
 
-if [ "${2:-}" != "--no-peers" ]; then
-  for code in liggghts lammps; do
-    for phase in dilute dense; do
-      for np in 1 2; do
-        "$peers/run.sh" "$code" "$phase" "$np" "$repeats" | tail -1 | tee -a "$results"
-      done
-    done
-  done
-fi
 /usr/bin/python3 "$here/bench/bench_table.py" "$results"
