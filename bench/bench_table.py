@@ -57,6 +57,10 @@ two_over_one = {c: median_ratio((c, "dense", 2), (c, "dense", 1)) for c in ("fin
 if all(r is not None for r in two_over_one.values()):
     print("\n4. two threads / one thread (settled bed): "
           f"finepack {two_over_one['finepack']:.2f}x, vdW on {two_over_one['finepack-vdw']:.2f}x")
+side_by_side = median_ratio(("finepack", "dense", 2), ("finepack-side-by-side", "dense", 1))
+if side_by_side is not None:
+    print("   two threads / the mean of two one-thread runs side by side, one on each core: "
+          f"{side_by_side:.2f}x")
 print(f"\nparticle-steps per second, median of {rounds} rounds; ratios: median of the rounds' ratios;")
 print("columns: phase, threads or MPI ranks;")
 print("finepack: its default automatic skin (at most the peers' 0.2 d); finepack-skin0.2: the peers' fixed skin;")

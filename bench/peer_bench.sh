@@ -54,6 +54,31 @@ finepack_run() {
   echo "ROUND=$round PEER=$name PHASE=$phase NP=$threads particle_steps_per_s=$rate" | tee -a "$results"
 }
 
+# side_by_side_run ROUND: two one-thread runs of the settled bed at once, one
+# pinned to each core, recorded as their mean (PEER=finepack-side-by-side).
+# On a VM whose cores are slowed by other guests, by up to a fifth and each
+# at its own times, two threads against one thread timed before or after
+# measures the neighbours as much as finepack; two threads against these
+# two runs, which meet the same neighbours, measures what the second
+# thread adds (target 4).
+side_by_side_run() {
+  local round=$1 extra=(--set insertion.method='"list"' --set insertion.file="\"$work/settled.csv\""
+                        --set "domain.box=[$lx,$ly]")
+  local c
+  for c in 0 1; do
+    rm -f "$bin.$c" && cp "$built" "$bin.$c"
+  done
+  for c in 0 1; do
+    taskset -c "$c" "$bin.$c" run "$here/bench/peer_physics.toml" --quiet --overwrite --out "$work/run.$c" \
+      --threads 1 "${extra[@]}" &
+  done
+  wait
+  local rate
+  rate=$(/usr/bin/python3 -c "import json
+print(sum(json.load(open(f'$work/run.{c}/summary.json'))['particle_steps_per_s'] for c in (0, 1)) / 2)")
+  echo "ROUND=$round PEER=finepack-side-by-side PHASE=dense NP=1 particle_steps_per_s=$rate" | tee -a "$results"
+}
+
 # peer_run ROUND CODE PHASE PROCS: one timing through the peers' runner
 peer_run() {
   local line
@@ -80,6 +105,7 @@ for round in $(seq "$rounds"); do
       # The peers' own numerical setting: a fixed skin of 0.2 d (finepack's
       # default chooses its skin at each rebuild, at most 0.2 d; same forces).
       finepack_run "$round" finepack-skin0.2 "$phase" "$t" --set neighbor.auto_skin=false
+      if [ "$phase" = dense ] && [ "$t" = 2 ] && command -v taskset > /dev/null; then side_by_side_run "$round"; fi
       if $with_peers; then
         peer_run "$round" liggghts "$phase" "$t"
         peer_run "$round" lammps "$phase" "$t"
