@@ -36,16 +36,15 @@ box=$(/usr/bin/python3 "$here/bench/lammps_data_to_csv.py" "$peers/mono50_settle
 read -r lx ly <<<"$box"
 results="$here/bench/results.txt"
 : > "$results"
+# finepack's input of the peers' settled bed
+dense_input=(--set insertion.method='"list"' --set insertion.file="\"$work/settled.csv\"" --set "domain.box=[$lx,$ly]")
 
 # finepack_run ROUND NAME PHASE THREADS [--set ...]: one timing
 finepack_run() {
   local round=$1 name=$2 phase=$3 threads=$4
   shift 4
   local extra=()
-  if [ "$phase" = dense ]; then
-    extra=(--set insertion.method='"list"' --set insertion.file="\"$work/settled.csv\""
-           --set "domain.box=[$lx,$ly]")
-  fi
+  if [ "$phase" = dense ]; then extra=("${dense_input[@]}"); fi
   rm -f "$bin" && cp "$built" "$bin"
   "$bin" run "$here/bench/peer_physics.toml" --quiet --overwrite --out "$work/run" --threads "$threads" \
     "${extra[@]}" "$@"
@@ -56,21 +55,19 @@ finepack_run() {
 
 # side_by_side_run ROUND: two one-thread runs of the settled bed at once, one
 # pinned to each core, recorded as their mean (PEER=finepack-side-by-side).
-# On a VM whose cores are slowed by other guests, by up to a fifth and each
-# at its own times, two threads against one thread timed before or after
-# measures the neighbours as much as finepack; two threads against these
-# two runs, which meet the same neighbours, measures what the second
-# thread adds (target 4).
+# On a VM whose cores are slowed from outside (other guests, presumably), by
+# up to a fifth and each at its own times, two threads against one thread
+# timed before or after measures the neighbours as much as finepack; two
+# threads against these two runs, which meet the same neighbours, measures
+# what the second thread adds (target 4).
 side_by_side_run() {
-  local round=$1 extra=(--set insertion.method='"list"' --set insertion.file="\"$work/settled.csv\""
-                        --set "domain.box=[$lx,$ly]")
-  local c
+  local round=$1 c
   for c in 0 1; do
     rm -f "$bin.$c" && cp "$built" "$bin.$c"
   done
   for c in 0 1; do
     taskset -c "$c" "$bin.$c" run "$here/bench/peer_physics.toml" --quiet --overwrite --out "$work/run.$c" \
-      --threads 1 "${extra[@]}" &
+      --threads 1 "${dense_input[@]}" &
   done
   wait
   local rate
