@@ -65,4 +65,6 @@ print(f"\nparticle-steps per second, median of {rounds} rounds; ratios: median o
 print("columns: phase, threads or MPI ranks;")
 print("finepack: its default automatic skin (at most the peers' 0.2 d); finepack-skin0.2: the peers' fixed skin;")
 print("finepack-vdw: the full model (vdW on); finepack-vdw-weak: vdW on at the same cut-off with 1e-10 of the")
-print("Hamaker constant, which leaves the trajectory of the run without vdW (the law's own cost)")
+print("Hamaker constant, which leaves the trajectory of the run without vdW")
+print("(the law's own cost); finepack-side-by-side: the mean of two one-thread runs of the settled bed at once,")
+print("one pinned to each core (the reference for two threads that meets the same neighbours on a shared VM)")
