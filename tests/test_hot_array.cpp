@@ -1,9 +1,13 @@
 // HotArray (core/hot_array.hpp): the elements start on a page boundary and
 // no other allocation shares their pages, whatever the size, through the
 // vector's growth, copies and moves; the values are those of a plain vector.
+// Large arrays are advised onto huge pages (Linux).
 #include <gtest/gtest.h>
 
 #include <cstdint>
+#include <fstream>
+#include <sstream>
+#include <string>
 #include <vector>
 
 #include "core/hot_array.hpp"
@@ -62,6 +66,37 @@ TEST(HotArray, GrowsCopiesAndMovesLikeAVector) {
   HotArray<double> moved = std::move(a);
   EXPECT_EQ(moved.data(), data);  // the allocator is stateless: a move keeps the block
   EXPECT_EQ(moved, copy);
+}
+
+// The VmFlags of the mapping that holds `address`, from /proc/self/smaps,
+// or "" where there is no such file.
+std::string mapping_flags(const void* address) {
+  std::ifstream smaps("/proc/self/smaps");
+  const auto at = reinterpret_cast<std::uintptr_t>(address);
+  bool inside = false;
+  for (std::string line; std::getline(smaps, line);) {
+    std::uintptr_t from = 0, to = 0;
+    char dash = 0;
+    std::istringstream head(line);
+    if (head >> std::hex >> from >> dash >> to && dash == '-') {
+      inside = from <= at && at < to;
+    } else if (inside && line.rfind("VmFlags:", 0) == 0) {
+      return line;
+    }
+  }
+  return "";
+}
+
+TEST(HotArray, LargeArraysAreAdvisedOntoHugePages) {
+  static const int in_static_data = 0;
+  if (mapping_flags(&in_static_data).empty()) GTEST_SKIP() << "no /proc/self/smaps here";
+  HotArray<double> large(4 * kHugePageBytes /
+                         sizeof(double));  // 8 MiB: at least 3 whole huge pages
+  EXPECT_NE(mapping_flags(large.data() + large.size() / 2).find(" hg"), std::string::npos)
+      << mapping_flags(large.data() + large.size() / 2);
+  HotArray<double> small(1000);  // a few pages: left as they are
+  EXPECT_EQ(mapping_flags(small.data()).find(" hg"), std::string::npos)
+      << mapping_flags(small.data());
 }
 
 }  // namespace

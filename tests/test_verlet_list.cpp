@@ -2,8 +2,9 @@
 // hold exactly the partners j > i within R_i + R_j + reach + skin (minimum
 // image in x and y), in increasing order, whether or not the rebuild sorts
 // the particles by cell (a sorted rebuild searches half the cell stencil),
-// with many cells across the box and with fewer than three (the stencil
-// wraps onto itself).
+// with many cells across the box, with fewer than three (the stencil wraps
+// onto itself) and with more than one tile of cells (CellGrid numbers cells
+// tile by tile, and a cell below may then have a higher number).
 #include <gtest/gtest.h>
 
 #include <cstdint>
@@ -28,7 +29,8 @@ Particles random_spheres(std::size_t n, const Domain& domain, double height, std
   return p;
 }
 
-std::vector<std::vector<std::uint32_t>> brute_force_rows(const Particles& p, const Domain& domain, double extra) {
+std::vector<std::vector<std::uint32_t>> brute_force_rows(const Particles& p, const Domain& domain,
+                                                         double extra) {
   std::vector<std::vector<std::uint32_t>> rows(p.size());
   for (std::size_t i = 0; i < p.size(); ++i) {
     for (std::size_t j = i + 1; j < p.size(); ++j) {
@@ -41,20 +43,21 @@ std::vector<std::vector<std::uint32_t>> brute_force_rows(const Particles& p, con
   return rows;
 }
 
-void expect_rows_match_brute_force(double box, bool sort, std::uint64_t seed) {
+void expect_rows_match_brute_force(double box, bool sort, std::uint64_t seed, std::size_t n = 600) {
   SCOPED_TRACE(testing::Message() << "box " << box << (sort ? ", sorted" : ", unsorted"));
   Domain domain;
   domain.lx = domain.ly = box;
   domain.floor = true;
   const double reach = 4e-7, skin = 5e-6;
-  Particles p = random_spheres(600, domain, 4e-4, seed);
+  Particles p = random_spheres(n, domain, 4e-4, seed);
   VerletList list(reach, skin);
   list.rebuild(p, domain, sort);  // may re-order p: compare after it
   const auto expected = brute_force_rows(p, domain, reach + skin);
   std::size_t entries = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
     std::vector<std::uint32_t> row;
-    for (std::uint32_t k = list.row_begin(i); k < list.row_end(i); ++k) row.push_back(list.partner(k));
+    for (std::uint32_t k = list.row_begin(i); k < list.row_end(i); ++k)
+      row.push_back(list.partner(k));
     ASSERT_EQ(row, expected[i]) << "row " << i;
     entries += row.size();
   }
@@ -65,6 +68,8 @@ TEST(VerletList, RowsMatchBruteForceSortedOrNot) {
   for (const bool sort : {true, false}) {
     expect_rows_match_brute_force(6e-4, sort, 1);    // about 8 cells across
     expect_rows_match_brute_force(1.4e-4, sort, 2);  // 2 cells across: the stencil wraps
+    // 21 cells across: tiles of 16 and 5 columns in x and y
+    expect_rows_match_brute_force(1.4e-3, sort, 3, 4000);
   }
 }
 

@@ -18,13 +18,36 @@
 #pragma once
 
 #include <cstddef>
+#include <cstdint>
 #include <cstdlib>
 #include <new>
 #include <vector>
 
+#if defined(__linux__)
+#include <sys/mman.h>
+#endif
+
 namespace finepack {
 
 inline constexpr std::size_t kPageBytes = 4096;
+inline constexpr std::size_t kHugePageBytes = 2 * 1024 * 1024;
+
+// Asks the kernel to back the whole 2 MiB pages inside [block, block +
+// bytes) with huge pages. A sweep over a million spheres' state runs a
+// dozen arrays of tens of MB at once, and its partners' gathers jump
+// between them: on 4 KiB pages that needs more translations than the TLB
+// holds. Only pages wholly inside the block change, so no memory is added.
+inline void advise_huge_pages(void* block, std::size_t bytes) {
+#if defined(__linux__) && defined(MADV_HUGEPAGE)
+  const auto begin = reinterpret_cast<std::uintptr_t>(block);
+  const std::uintptr_t first = (begin + kHugePageBytes - 1) / kHugePageBytes * kHugePageBytes;
+  const std::uintptr_t last = (begin + bytes) / kHugePageBytes * kHugePageBytes;
+  if (last > first) madvise(reinterpret_cast<void*>(first), last - first, MADV_HUGEPAGE);  // a hint
+#else
+  (void)block;
+  (void)bytes;
+#endif
+}
 
 template <class T>
 struct PageGuardedAllocator {
@@ -37,7 +60,8 @@ struct PageGuardedAllocator {
   PageGuardedAllocator(const PageGuardedAllocator<U>& /*other*/) noexcept {}
 
   T* allocate(std::size_t n) {
-    if (n > (static_cast<std::size_t>(-1) - 3 * kPageBytes) / sizeof(T))
+    // (At most PTRDIFF_MAX bytes in all, the largest object there can be.)
+    if (n > (static_cast<std::size_t>(PTRDIFF_MAX) - 3 * kPageBytes) / sizeof(T))
       throw std::bad_array_new_length();
     // A guard page, then the elements from a page boundary, then at least a
     // page more; aligned_alloc wants a multiple of the alignment.
@@ -45,6 +69,7 @@ struct PageGuardedAllocator {
         (n * sizeof(T) + kPageBytes - 1) / kPageBytes * kPageBytes + 2 * kPageBytes;
     void* const block = std::aligned_alloc(kPageBytes, bytes);
     if (block == nullptr) throw std::bad_alloc();
+    if (bytes >= 2 * kHugePageBytes) advise_huge_pages(block, bytes);
     return reinterpret_cast<T*>(static_cast<char*>(block) + kPageBytes);
   }
   void deallocate(T* p, std::size_t /*n*/) noexcept {

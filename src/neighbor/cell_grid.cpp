@@ -1,10 +1,10 @@
 #include "neighbor/cell_grid.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <stdexcept>
-
-#include <fmt/format.h>
 
 namespace finepack {
 
@@ -24,14 +24,18 @@ void CellGrid::build(std::span<const Vec3> positions, const Domain& domain, doub
   // A particle shot far above the bed would make the grid huge: refuse it
   // (the health checks normally stop such a run first).
   if (!(layers < 1e6)) {
-    throw std::runtime_error(fmt::format("the particles span {:.4g} m in height ({:.3g} neighbour cells); "
-                                         "a particle has escaped", z_hi - z_lo, layers));
+    throw std::runtime_error(
+        fmt::format("the particles span {:.4g} m in height ({:.3g} neighbour cells); "
+                    "a particle has escaped",
+                    z_hi - z_lo, layers));
   }
   nz_ = std::max(1, static_cast<int>(layers));
   hx_ = domain.lx / nx_;
   hy_ = domain.ly / ny_;
   hz_ = min_cell;
   z0_ = z_lo;
+
+  number_columns();
 
   const std::size_t cells = static_cast<std::size_t>(nx_) * ny_ * nz_;
   cell_of_.resize(n);
@@ -41,7 +45,7 @@ void CellGrid::build(std::span<const Vec3> positions, const Domain& domain, doub
     const int cx = std::clamp(static_cast<int>(p.x / hx_), 0, nx_ - 1);
     const int cy = std::clamp(static_cast<int>(p.y / hy_), 0, ny_ - 1);
     const int cz = std::clamp(static_cast<int>((p.z - z0_) / hz_), 0, nz_ - 1);
-    const auto c = static_cast<std::uint32_t>((static_cast<std::size_t>(cz) * ny_ + cy) * nx_ + cx);
+    const std::uint32_t c = index(cx, cy, cz);
     cell_of_[i] = c;
     ++cell_start_[c + 1];
   }
@@ -52,19 +56,62 @@ void CellGrid::build(std::span<const Vec3> positions, const Domain& domain, doub
   for (std::size_t i = 0; i < n; ++i) sorted_[fill[cell_of_[i]]++] = static_cast<std::uint32_t>(i);
 }
 
+void CellGrid::number_columns() {
+  constexpr int T = kTileColumns;
+  const std::size_t nz = static_cast<std::size_t>(nz_);
+  column_base_.resize(static_cast<std::size_t>(nx_) * ny_);
+  layer_stride_.resize(column_base_.size());
+  for (int cy = 0; cy < ny_; ++cy) {
+    const int ty = cy / T, ly = cy % T;
+    const int h = std::min(T, ny_ - ty * T);  // the last row of tiles may be narrower
+    for (int cx = 0; cx < nx_; ++cx) {
+      const int tx = cx / T, lx = cx % T;
+      const int w = std::min(T, nx_ - tx * T);
+      // Tile rows before this one, tiles before this one in its row, then
+      // the column's place in its tile's bottom layer.
+      const std::size_t base = static_cast<std::size_t>(ty) * T * nx_ * nz +
+                               static_cast<std::size_t>(tx) * T * h * nz +
+                               static_cast<std::size_t>(ly) * w + lx;
+      const std::size_t column = static_cast<std::size_t>(cy) * nx_ + cx;
+      column_base_[column] = static_cast<std::uint32_t>(base);
+      layer_stride_[column] = static_cast<std::uint32_t>(w * h);
+    }
+  }
+}
+
+CellGrid::Coords CellGrid::coords(std::uint32_t c) const {
+  constexpr int T = kTileColumns;
+  const std::size_t nz = static_cast<std::size_t>(nz_);
+  const int tile_rows = (ny_ + T - 1) / T, tiles_per_row = (nx_ + T - 1) / T;
+  std::size_t rest = c;
+  const int ty = static_cast<int>(
+      std::min<std::size_t>(rest / (static_cast<std::size_t>(T) * nx_ * nz), tile_rows - 1));
+  rest -= static_cast<std::size_t>(ty) * T * nx_ * nz;
+  const int h = std::min(T, ny_ - ty * T);
+  const int tx = static_cast<int>(
+      std::min<std::size_t>(rest / (static_cast<std::size_t>(T) * h * nz), tiles_per_row - 1));
+  rest -= static_cast<std::size_t>(tx) * T * h * nz;
+  const int w = std::min(T, nx_ - tx * T);
+  const auto layer = static_cast<std::size_t>(w) * h;
+  const int z = static_cast<int>(rest / layer);
+  rest -= z * layer;
+  return {tx * T + static_cast<int>(rest % w), ty * T + static_cast<int>(rest / w), z};
+}
+
 void CellGrid::stencil(std::uint32_t c, std::vector<std::uint32_t>& out, bool from_c) const {
   out.clear();
-  const int cx = static_cast<int>(c % nx_);
-  const int cy = static_cast<int>((c / nx_) % ny_);
-  const int cz = static_cast<int>(c / (static_cast<std::size_t>(nx_) * ny_));
-  for (int dz = from_c ? 0 : -1; dz <= 1; ++dz) {  // cells below c in z all have lower indices
-    const int z = cz + dz;
+  const Coords at = coords(c);
+  // In a grid of one tile every cell below c has a lower number; with
+  // several, a cell below c in a later tile has a higher one.
+  const bool one_tile = nx_ <= kTileColumns && ny_ <= kTileColumns;
+  for (int dz = from_c && one_tile ? 0 : -1; dz <= 1; ++dz) {
+    const int z = at.z + dz;
     if (z < 0 || z >= nz_) continue;
     for (int dy = -1; dy <= 1; ++dy) {
-      const int y = (cy + dy + ny_) % ny_;
+      const int y = (at.y + dy + ny_) % ny_;
       for (int dx = -1; dx <= 1; ++dx) {
-        const int x = (cx + dx + nx_) % nx_;
-        const auto cell = static_cast<std::uint32_t>((static_cast<std::size_t>(z) * ny_ + y) * nx_ + x);
+        const int x = (at.x + dx + nx_) % nx_;
+        const std::uint32_t cell = index(x, y, z);
         if (!from_c || cell >= c) out.push_back(cell);
       }
     }

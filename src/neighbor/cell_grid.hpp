@@ -1,6 +1,19 @@
 // Uniform cell grid over the periodic box (x, y) and the occupied height (z),
 // used to build Verlet lists in O(N). Cells are at least `min_cell` wide, so
 // every partner within that range lies in the 27 cells around a particle.
+//
+// Cells are numbered tile by tile: the x-y plane is cut into tiles of
+// kTileColumns x kTileColumns columns, the tiles are numbered row by row, and
+// inside a tile the cells go layer by layer (z slowest, then y, then x). The
+// particles are sorted by this number, so a tile's particles lie together
+// in memory. Why: a plain layer-by-layer numbering puts a particle's partners
+// in the layers above and below a whole layer of the box away; in a bed a
+// thousand particles wide (the 1,012,500-sphere benchmark) that is megabytes,
+// and each particle's data is fetched from memory three times per step. A
+// tile is about the paper's box (4,500 spheres), small enough that its three
+// layers stay in the core's cache. A grid of one tile (every box up to 16
+// cells wide, the paper's included) is numbered plainly layer by layer, as
+// before there were tiles, so its results have not changed.
 #pragma once
 
 #include <cstdint>
@@ -14,14 +27,23 @@ namespace finepack {
 
 class CellGrid {
  public:
+  // Columns per tile side. The paper's box (15 lattice cells of 1.1 largest
+  // diameters) is at most 16 grid cells wide, since a grid cell is at least
+  // a diameter: one tile, numbered as before there were tiles.
+  static constexpr int kTileColumns = 16;
+
   // Bins the positions; z extent is taken from the positions themselves.
   void build(std::span<const Vec3> positions, const Domain& domain, double min_cell);
 
   [[nodiscard]] std::uint32_t cell_of(std::size_t particle) const { return cell_of_[particle]; }
   [[nodiscard]] std::size_t cell_count() const { return cell_start_.size() - 1; }
   // Particles of cell c, in increasing particle order.
-  [[nodiscard]] const std::uint32_t* begin(std::uint32_t c) const { return &sorted_[cell_start_[c]]; }
-  [[nodiscard]] const std::uint32_t* end(std::uint32_t c) const { return &sorted_[cell_start_[c + 1]]; }
+  [[nodiscard]] const std::uint32_t* begin(std::uint32_t c) const {
+    return &sorted_[cell_start_[c]];
+  }
+  [[nodiscard]] const std::uint32_t* end(std::uint32_t c) const {
+    return &sorted_[cell_start_[c + 1]];
+  }
   // The distinct cells of the 3x3x3 block around cell c (periodic in x, y),
   // in no particular order; with from_c only those with index >= c.
   void stencil(std::uint32_t c, std::vector<std::uint32_t>& out, bool from_c = false) const;
@@ -32,9 +54,27 @@ class CellGrid {
   // Particle indices ordered by cell (stable): a locality-preserving order.
   [[nodiscard]] const std::vector<std::uint32_t>& cell_order() const { return sorted_; }
 
+  // The grid's shape, and the number of the cell at column (cx, cy), layer
+  // cz, and back (for tests and the stencil).
+  struct Coords {
+    int x, y, z;
+  };
+  [[nodiscard]] Coords shape() const { return {nx_, ny_, nz_}; }
+  [[nodiscard]] std::uint32_t index(int cx, int cy, int cz) const {
+    const std::size_t column = static_cast<std::size_t>(cy) * nx_ + cx;
+    return column_base_[column] + static_cast<std::uint32_t>(cz) * layer_stride_[column];
+  }
+  [[nodiscard]] Coords coords(std::uint32_t c) const;
+
  private:
+  void number_columns();
+
   int nx_ = 1, ny_ = 1, nz_ = 1;
   double z0_ = 0.0, hx_ = 1.0, hy_ = 1.0, hz_ = 1.0;
+  // Per column (cy * nx + cx): the number of its bottom cell and the step
+  // from one layer to the next (its tile's width times height).
+  std::vector<std::uint32_t> column_base_;
+  std::vector<std::uint32_t> layer_stride_;
   std::vector<std::uint32_t> cell_of_;
   std::vector<std::uint32_t> cell_start_;
   std::vector<std::uint32_t> sorted_;

@@ -1,0 +1,119 @@
+// CellGrid's tiled numbering (neighbor/cell_grid.hpp): every cell gets one
+// number and back; each tile's cells are one run of numbers, layer by layer
+// inside it; a grid of one tile keeps the plain layer-by-layer numbering
+// (so the paper's boxes keep their results); and the stencil is the 3x3x3
+// block of cells around a cell, whatever tile each of them is in.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <cstdint>
+#include <set>
+#include <vector>
+
+#include "boundary/domain.hpp"
+#include "core/vec3.hpp"
+#include "neighbor/cell_grid.hpp"
+
+namespace finepack {
+namespace {
+
+constexpr double kCell = 1e-4;  // m
+
+// A grid of `columns` x `columns` cells and `layers` layers: the box is half
+// a cell wider than that many cells (no rounding at the edge), and two
+// positions fix the height.
+CellGrid grid_of(int columns, int layers) {
+  Domain domain;
+  domain.lx = domain.ly = (columns + 0.5) * kCell;
+  const std::vector<Vec3> positions{{0.0, 0.0, 0.0}, {0.0, 0.0, (layers - 0.5) * kCell}};
+  CellGrid grid;
+  grid.build(positions, domain, kCell);
+  return grid;
+}
+
+int wrap(int v, int n) { return (v + n) % n; }
+
+TEST(CellGrid, EveryCellHasOneNumberAndBack) {
+  for (const int columns : {5, 16, 35}) {  // one tile, exactly one, three with a narrow last
+    SCOPED_TRACE(columns);
+    const CellGrid grid = grid_of(columns, 4);
+    const CellGrid::Coords shape = grid.shape();
+    ASSERT_EQ(shape.x, columns);
+    ASSERT_EQ(shape.y, columns);
+    ASSERT_EQ(shape.z, 4);
+    std::vector<int> seen(grid.cell_count(), 0);
+    for (int z = 0; z < shape.z; ++z) {
+      for (int y = 0; y < shape.y; ++y) {
+        for (int x = 0; x < shape.x; ++x) {
+          const std::uint32_t c = grid.index(x, y, z);
+          ASSERT_LT(c, grid.cell_count());
+          ++seen[c];
+          const CellGrid::Coords back = grid.coords(c);
+          EXPECT_EQ(back.x, x);
+          EXPECT_EQ(back.y, y);
+          EXPECT_EQ(back.z, z);
+        }
+      }
+    }
+    EXPECT_TRUE(std::all_of(seen.begin(), seen.end(), [](int k) { return k == 1; }));
+  }
+}
+
+TEST(CellGrid, OneTileIsNumberedLayerByLayer) {
+  const CellGrid grid = grid_of(CellGrid::kTileColumns, 3);
+  const int n = CellGrid::kTileColumns;
+  for (int z = 0; z < 3; ++z) {
+    for (int y = 0; y < n; ++y) {
+      for (int x = 0; x < n; ++x)
+        EXPECT_EQ(grid.index(x, y, z), static_cast<std::uint32_t>((z * n + y) * n + x));
+    }
+  }
+}
+
+TEST(CellGrid, EachTileIsOneRunOfNumbersLayerByLayer) {
+  const int columns = 35, layers = 4, t = CellGrid::kTileColumns;
+  const CellGrid grid = grid_of(columns, layers);
+  std::uint32_t next = 0;  // tiles in order: rows of tiles in y, tiles in x within a row
+  for (int ty = 0; ty * t < columns; ++ty) {
+    for (int tx = 0; tx * t < columns; ++tx) {
+      const int w = std::min(t, columns - tx * t), h = std::min(t, columns - ty * t);
+      for (int z = 0; z < layers; ++z) {
+        for (int ly = 0; ly < h; ++ly) {
+          for (int lx = 0; lx < w; ++lx) ASSERT_EQ(grid.index(tx * t + lx, ty * t + ly, z), next++);
+        }
+      }
+    }
+  }
+  EXPECT_EQ(next, grid.cell_count());
+}
+
+TEST(CellGrid, StencilIsTheBlockAroundACellAcrossTiles) {
+  const int columns = 35, layers = 4;
+  const CellGrid grid = grid_of(columns, layers);
+  std::vector<std::uint32_t> cells;
+  for (std::uint32_t c = 0; c < grid.cell_count(); ++c) {
+    const CellGrid::Coords at = grid.coords(c);
+    std::set<std::uint32_t> block;
+    for (int dz = -1; dz <= 1; ++dz) {
+      if (at.z + dz < 0 || at.z + dz >= layers) continue;
+      for (int dy = -1; dy <= 1; ++dy) {
+        for (int dx = -1; dx <= 1; ++dx) {
+          block.insert(grid.index(wrap(at.x + dx, columns), wrap(at.y + dy, columns), at.z + dz));
+        }
+      }
+    }
+    grid.stencil(c, cells);
+    ASSERT_EQ(std::set<std::uint32_t>(cells.begin(), cells.end()), block) << "cell " << c;
+    ASSERT_EQ(cells.size(), block.size()) << "cell " << c << ": a cell listed twice";
+    std::set<std::uint32_t> forward;
+    for (std::uint32_t b : block) {
+      if (b >= c) forward.insert(b);
+    }
+    grid.stencil(c, cells, true);
+    ASSERT_EQ(std::set<std::uint32_t>(cells.begin(), cells.end()), forward)
+        << "cell " << c << ", from c";
+  }
+}
+
+}  // namespace
+}  // namespace finepack
