@@ -1,14 +1,28 @@
 #!/usr/bin/env python3
-"""Plot bench/scaling.csv: throughput and bytes per particle against N."""
+"""Plot bench/scaling.csv: throughput and bytes per particle against N
+(with several rounds, each point is the median of its rounds)."""
 import csv
+import statistics
 import sys
+from collections import defaultdict
 
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 
-rows = list(csv.DictReader(open(sys.argv[1])))
+runs = list(csv.DictReader(line for line in open(sys.argv[1]) if not line.startswith("#")))
+grouped = defaultdict(list)
+for r in runs:
+    grouped[(int(r["particles"]), r["threads"])].append(r)
+columns = ["particle_steps_per_s", "bytes_per_particle", "stepping_bytes_per_particle"]
+rows = []
+for (n, threads), group in sorted(grouped.items()):
+    row = {"particles": str(n), "threads": threads}
+    for c in columns:
+        if c in group[0]:
+            row[c] = str(statistics.median(float(g[c]) for g in group))
+    rows.append(row)
 fig, (ax1, ax2) = plt.subplots(1, 2, figsize=(10, 4))
 for threads in sorted({r["threads"] for r in rows}):
     sel = [r for r in rows if r["threads"] == threads]
