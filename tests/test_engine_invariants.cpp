@@ -135,10 +135,10 @@ TEST(EngineInvariants, DampingAndFrictionOnlyRemoveEnergy) {
   EXPECT_LT(previous, 0.9 * e0);
 }
 
-// Runs a 10 x 10 x 9 gas for 2000 steps on 1, 2 and 3 threads (3 on two
-// cores: an uneven split of its 4 blocks of 256 rows) and expects the same
+// Runs an nx x ny x nz gas for `steps` steps on 1, 2 and 3 threads (3 on two
+// cores: an uneven split of its blocks of 256 rows) and expects the same
 // bits from each.
-void expect_bit_identical_for_1_2_3_threads(RollingMode mode) {
+void expect_bit_identical_for_1_2_3_threads(RollingMode mode, int nx, int ny, int nz, int steps) {
   ForceSettings f = paper_forces(5e-8);
   f.laws.gravity = false;
   f.laws.rolling_mode = mode;
@@ -147,9 +147,9 @@ void expect_bit_identical_for_1_2_3_threads(RollingMode mode) {
   for (int threads : {1, 2, 3}) {
     omp_set_num_threads(threads);
     const double spacing = 52e-6;
-    Simulation sim(random_gas(10, 10, 9, spacing, 24e-6, 25.9e-6, 0.3, 7),
-                   periodic_box(10 * spacing, 10 * spacing, false), f, {});
-    for (int s = 0; s < 2000; ++s) sim.step();
+    Simulation sim(random_gas(nx, ny, nz, spacing, 24e-6, 25.9e-6, 0.3, 7),
+                   periodic_box(nx * spacing, ny * spacing, false), f, {});
+    for (int s = 0; s < steps; ++s) sim.step();
     std::vector<Vec3> x(sim.particles().size()), w(sim.particles().size());
     for (std::size_t k = 0; k < x.size(); ++k) {
       x[sim.particles().tag[k]] = sim.particles().position[k];
@@ -169,8 +169,15 @@ TEST(EngineInvariants, BitIdenticalForOneAndTwoThreads) {
   // Both rolling modes: relative rolling has its own terms on the partner.
   for (const RollingMode mode : {RollingMode::kAbsolute, RollingMode::kRelative}) {
     SCOPED_TRACE(mode == RollingMode::kAbsolute ? "absolute rolling" : "relative rolling");
-    expect_bit_identical_for_1_2_3_threads(mode);
+    expect_bit_identical_for_1_2_3_threads(mode, 10, 10, 9, 2000);
   }
+}
+
+TEST(EngineInvariants, BitIdenticalForOneAndTwoThreadsInABoxOfSeveralCellTiles) {
+  // 26 x 52 um = 1.35 mm across: with cells of under 84 um (a diameter of
+  // 52 um, the skin and the vdW range) more than 16 cells, so the cells are
+  // numbered in tiles and a sphere's partners lie in other tiles too.
+  expect_bit_identical_for_1_2_3_threads(RollingMode::kAbsolute, 26, 26, 2, 1000);
 }
 
 TEST(EngineInvariants, FusedStepsAreBitIdenticalWithSingleSteps) {
