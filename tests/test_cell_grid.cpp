@@ -87,8 +87,8 @@ TEST(CellGrid, EachTileIsOneRunOfNumbersLayerByLayer) {
   EXPECT_EQ(next, grid.cell_count());
 }
 
-TEST(CellGrid, StencilIsTheBlockAroundACellAcrossTiles) {
-  const int columns = 35, layers = 4;
+void expect_stencils_are_the_blocks_around_cells(int columns, int layers) {
+  SCOPED_TRACE(testing::Message() << columns << " columns");
   const CellGrid grid = grid_of(columns, layers);
   std::vector<std::uint32_t> cells;
   for (std::uint32_t c = 0; c < grid.cell_count(); ++c) {
@@ -113,6 +113,11 @@ TEST(CellGrid, StencilIsTheBlockAroundACellAcrossTiles) {
     ASSERT_EQ(std::set<std::uint32_t>(cells.begin(), cells.end()), forward)
         << "cell " << c << ", from c";
   }
+}
+
+TEST(CellGrid, StencilIsTheBlockAroundACellAcrossTiles) {
+  expect_stencils_are_the_blocks_around_cells(5, 4);   // one tile (its own decoding)
+  expect_stencils_are_the_blocks_around_cells(35, 4);  // three tiles a side, the last 3 wide
 }
 
 }  // namespace

@@ -58,6 +58,8 @@ void CellGrid::build(std::span<const Vec3> positions, const Domain& domain, doub
 
 void CellGrid::number_columns() {
   constexpr int T = kTileColumns;
+  one_tile_ = nx_ <= T && ny_ <= T;
+  if (one_tile_) return;  // index() needs no tables then
   const std::size_t nz = static_cast<std::size_t>(nz_);
   column_base_.resize(static_cast<std::size_t>(nx_) * ny_);
   layer_stride_.resize(column_base_.size());
@@ -79,7 +81,7 @@ void CellGrid::number_columns() {
   }
 }
 
-CellGrid::Coords CellGrid::coords(std::uint32_t c) const {
+CellGrid::Coords CellGrid::tiled_coords(std::uint32_t c) const {
   constexpr int T = kTileColumns;
   const std::size_t nz = static_cast<std::size_t>(nz_);
   const int tile_rows = (ny_ + T - 1) / T, tiles_per_row = (nx_ + T - 1) / T;
@@ -101,17 +103,23 @@ CellGrid::Coords CellGrid::coords(std::uint32_t c) const {
 void CellGrid::stencil(std::uint32_t c, std::vector<std::uint32_t>& out, bool from_c) const {
   out.clear();
   const Coords at = coords(c);
+  // Locals: each push_back may alias the members, which the compiler would
+  // otherwise reload per cell (a dilute fall builds its list every few
+  // steps, and this loop is a twentieth of its step).
+  const int nx = nx_, ny = ny_, nz = nz_;
+  const bool one_tile = one_tile_;
   // In a grid of one tile every cell below c has a lower number; with
   // several, a cell below c in a later tile has a higher one.
-  const bool one_tile = nx_ <= kTileColumns && ny_ <= kTileColumns;
   for (int dz = from_c && one_tile ? 0 : -1; dz <= 1; ++dz) {
     const int z = at.z + dz;
-    if (z < 0 || z >= nz_) continue;
+    if (z < 0 || z >= nz) continue;
     for (int dy = -1; dy <= 1; ++dy) {
-      const int y = (at.y + dy + ny_) % ny_;
+      const int y = (at.y + dy + ny) % ny;
       for (int dx = -1; dx <= 1; ++dx) {
-        const int x = (at.x + dx + nx_) % nx_;
-        const std::uint32_t cell = index(x, y, z);
+        const int x = (at.x + dx + nx) % nx;
+        const std::uint32_t cell =
+            one_tile ? static_cast<std::uint32_t>((static_cast<std::size_t>(z) * ny + y) * nx + x)
+                     : index(x, y, z);
         if (!from_c || cell >= c) out.push_back(cell);
       }
     }

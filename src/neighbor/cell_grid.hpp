@@ -61,15 +61,30 @@ class CellGrid {
   };
   [[nodiscard]] Coords shape() const { return {nx_, ny_, nz_}; }
   [[nodiscard]] std::uint32_t index(int cx, int cy, int cz) const {
+    // One tile: the arithmetic, as fast as before there were tiles (the list
+    // builds of a dilute fall are a fifth of its step).
+    if (one_tile_)
+      return static_cast<std::uint32_t>((static_cast<std::size_t>(cz) * ny_ + cy) * nx_ + cx);
     const std::size_t column = static_cast<std::size_t>(cy) * nx_ + cx;
     return column_base_[column] + static_cast<std::uint32_t>(cz) * layer_stride_[column];
   }
-  [[nodiscard]] Coords coords(std::uint32_t c) const;
+  [[nodiscard]] Coords coords(std::uint32_t c) const {
+    if (one_tile_) {  // layer by layer: two divisions (the list build of a dilute fall calls this
+                      // per sphere)
+      const auto layer = static_cast<std::uint32_t>(nx_ * ny_);
+      const std::uint32_t z = c / layer, rest = c - z * layer;
+      const auto nx = static_cast<std::uint32_t>(nx_);
+      return {static_cast<int>(rest % nx), static_cast<int>(rest / nx), static_cast<int>(z)};
+    }
+    return tiled_coords(c);
+  }
 
  private:
   void number_columns();
+  [[nodiscard]] Coords tiled_coords(std::uint32_t c) const;
 
   int nx_ = 1, ny_ = 1, nz_ = 1;
+  bool one_tile_ = true;  // nx_ and ny_ at most kTileColumns
   double z0_ = 0.0, hx_ = 1.0, hy_ = 1.0, hz_ = 1.0;
   // Per column (cy * nx + cx): the number of its bottom cell and the step
   // from one layer to the next (its tile's width times height).
