@@ -117,9 +117,7 @@ void CellGrid::stencil(std::uint32_t c, std::vector<std::uint32_t>& out, bool fr
       const int y = (at.y + dy + ny) % ny;
       for (int dx = -1; dx <= 1; ++dx) {
         const int x = (at.x + dx + nx) % nx;
-        const std::uint32_t cell =
-            one_tile ? static_cast<std::uint32_t>((static_cast<std::size_t>(z) * ny + y) * nx + x)
-                     : index(x, y, z);
+        const std::uint32_t cell = one_tile ? layer_by_layer(x, y, z, nx, ny) : index(x, y, z);
         if (!from_c || cell >= c) out.push_back(cell);
       }
     }

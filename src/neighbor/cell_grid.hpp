@@ -7,11 +7,11 @@
 // inside a tile the cells go layer by layer (z slowest, then y, then x). The
 // particles are sorted by this number, so a tile's particles lie together
 // in memory. Why: a plain layer-by-layer numbering puts a particle's partners
-// in the layers above and below a whole layer of the box away; in a bed a
-// thousand particles wide (the 1,012,500-sphere benchmark) that is megabytes,
-// and each particle's data is fetched from memory three times per step. A
-// tile is about the paper's box (4,500 spheres), small enough that its three
-// layers stay in the core's cache. A grid of one tile (every box up to 16
+// in the layers above and below a whole layer of the box away; in the
+// 1,012,500-sphere benchmark's bed (246 x 246 x 15 cells) that is some 70,000
+// spheres, megabytes of each array, beyond the 1 MB L2. In a tile it is one
+// layer of the tile, about 300 spheres. A tile of 16 x 16 columns holds about
+// as many spheres as the paper's box (4,500). A grid of one tile (every box up to 16
 // cells wide, the paper's included) is numbered plainly layer by layer, as
 // before there were tiles, so its results have not changed.
 #pragma once
@@ -61,16 +61,16 @@ class CellGrid {
   };
   [[nodiscard]] Coords shape() const { return {nx_, ny_, nz_}; }
   [[nodiscard]] std::uint32_t index(int cx, int cy, int cz) const {
-    // One tile: the arithmetic, as fast as before there were tiles (the list
-    // builds of a dilute fall are a fifth of its step).
-    if (one_tile_)
-      return static_cast<std::uint32_t>((static_cast<std::size_t>(cz) * ny_ + cy) * nx_ + cx);
+    // One tile: arithmetic, as before there were tiles (the list builds of
+    // a dilute fall, every few steps, are about a seventh of its time).
+    if (one_tile_) return layer_by_layer(cx, cy, cz, nx_, ny_);
     const std::size_t column = static_cast<std::size_t>(cy) * nx_ + cx;
     return column_base_[column] + static_cast<std::uint32_t>(cz) * layer_stride_[column];
   }
   [[nodiscard]] Coords coords(std::uint32_t c) const {
-    if (one_tile_) {  // layer by layer: two divisions (the list build of a dilute fall calls this
-                      // per sphere)
+    // One tile: two divisions (the list build of a dilute fall decodes
+    // about one cell per sphere).
+    if (one_tile_) {
       const auto layer = static_cast<std::uint32_t>(nx_ * ny_);
       const std::uint32_t z = c / layer, rest = c - z * layer;
       const auto nx = static_cast<std::uint32_t>(nx_);
@@ -80,6 +80,10 @@ class CellGrid {
   }
 
  private:
+  // The number of cell (x, y, z) in a grid of one tile: layer by layer.
+  static std::uint32_t layer_by_layer(int x, int y, int z, int nx, int ny) {
+    return static_cast<std::uint32_t>((static_cast<std::size_t>(z) * ny + y) * nx + x);
+  }
   void number_columns();
   [[nodiscard]] Coords tiled_coords(std::uint32_t c) const;
 
