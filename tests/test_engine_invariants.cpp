@@ -216,6 +216,23 @@ TEST(EngineInvariants, FusedStepsStopAtAnOverlapAboveTheLimit) {
   EXPECT_TRUE(a.particles().velocity == b.particles().velocity);
 }
 
+TEST(EngineInvariants, AnOverlapWithTheFloorAboveTheLimitStopsTheStretch) {
+  // The floor's overlaps count in the health check too. One sphere of the
+  // bottom layer is pressed 20% of its radius into the floor; the others
+  // (two blocks of rows) are clear of it and of each other.
+  ForceSettings f = paper_forces(5e-8);
+  f.laws.gravity = false;
+  const double spacing = 52e-6;
+  Particles p = random_gas(8, 8, 8, spacing, 24e-6, 25.9e-6, 0.0, 3);
+  const std::size_t pressed = 5;  // in the bottom layer
+  p.position[pressed].z = 0.8 * p.radius[pressed];
+  Simulation sim(std::move(p), periodic_box(8 * spacing, 8 * spacing, true), f, {});
+  const std::uint64_t done = sim.advance(100, 0.1);
+  EXPECT_LT(done, 100u);
+  // 0.2 less what the sphere rose in the steps done: a few nm at most.
+  EXPECT_NEAR(sim.last_stats().max_overlap_ratio, 0.2, 1e-3);
+}
+
 TEST(EngineInvariants, WritingOutputDoesNotChangeTheTrajectory) {
   ForceSettings f = paper_forces(5e-8);
   f.laws.gravity = false;

@@ -70,6 +70,28 @@ double overlap_bound_after(double max_overlap_ratio, double dt, double drift_spe
   return max_overlap_ratio + 2.0 * dt * std::sqrt(drift_speed2) / min_radius + kMargin;
 }
 
+// The smallest gap to the floor, z - R, of particles [first, last) (+inf
+// for none). A vectorised pass: most blocks and chunks are far from the
+// floor, and this tells so without a branch per sphere (the per-sphere loops
+// below took 13% of the peers' dilute fall on a Zen 3, one branch each).
+double lowest_floor_gap(const Vec3* x, const double* radius, std::size_t first, std::size_t last) {
+  double lowest = std::numeric_limits<double>::infinity();
+#pragma omp simd reduction(min : lowest)
+  for (std::size_t i = first; i < last; ++i) {
+    const double gap = x[i].z - radius[i];
+    lowest = lowest < gap ? lowest : gap;
+  }
+  return lowest;
+}
+
+// Whether any of the flags [first, last) is set.
+bool any_flag(const std::uint8_t* flags, std::size_t first, std::size_t last) {
+  unsigned set = 0;
+#pragma omp simd reduction(| : set)
+  for (std::size_t i = first; i < last; ++i) set |= flags[i];
+  return set != 0;
+}
+
 // A pair's terms on its partner j, added to j's sums (a Pipeline::Sum): in
 // the pair phase for a partner of this thread's run, after it for one of
 // another's (a SeamTerm).
@@ -400,8 +422,8 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
 
       // The floor's overlaps, for the health check that decides below
       // whether this step may begin the next (its forces come in the
-      // closing pass).
-      if (domain.floor) {
+      // closing pass); only in a block with a sphere below its radius.
+      if (domain.floor && lowest_floor_gap(x, radius, first, last) < 0.0) {
         for (std::size_t i = first; i < last; ++i) {
           const double gap = x[i].z - radius[i];
           if (gap < 0.0) max_overlap_ratio = std::max(max_overlap_ratio, -gap / radius[i]);
@@ -472,15 +494,23 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
         const std::size_t chunk_end = std::min(last, chunk + FloorChunk::kSize);
         // Which spheres meet the floor, then their terms one after another
         // (a branch per sphere mispredicted in the bottom rows, where about
-        // half of them do).
+        // half of them do). A chunk far from the floor, with no sphere in
+        // its reach and none that touched it last step, has none.
         std::uint32_t on_floor[FloorChunk::kSize];
         std::uint32_t count = 0;
-        for (std::size_t j = chunk; j < chunk_end; ++j) {
-          const std::size_t q = j - chunk;
-          const bool on = floor_on && (x[j].z - radius[j] < floor_reach || floor_touching[j]);
-          floor_terms.on[q] = on;
-          on_floor[count] = static_cast<std::uint32_t>(q);
-          count += on;
+        const bool near_floor =
+            floor_on && (lowest_floor_gap(x, radius, chunk, chunk_end) < floor_reach ||
+                         any_flag(floor_touching, chunk, chunk_end));
+        if (near_floor) {
+          for (std::size_t j = chunk; j < chunk_end; ++j) {
+            const std::size_t q = j - chunk;
+            const bool on = x[j].z - radius[j] < floor_reach || floor_touching[j];
+            floor_terms.on[q] = on;
+            on_floor[count] = static_cast<std::uint32_t>(q);
+            count += on;
+          }
+        } else {
+          std::fill_n(floor_terms.on, chunk_end - chunk, std::uint64_t{0});
         }
         for (std::uint32_t c = 0; c < count; ++c) {
           const std::size_t q = on_floor[c], j = chunk + q;
