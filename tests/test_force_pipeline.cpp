@@ -343,9 +343,9 @@ TEST(ApartPairs, SplitBlockGivesTheFullKernelsTermsAndHistories) {
   contact.reserve_for(entries + kKernelPad);
   apart.reserve_for(entries + kKernelPad);
   const EntryArrays split_entries = entry_arrays(list_split);
-  ASSERT_EQ(find_in_range<false>(split_entries, 0, entries, contact), pairs);
-  std::uint32_t apart_count = 0;
-  const std::uint32_t contact_count = split_off_apart(split_entries, contact, pairs, apart, apart_count);
+  const SplitCounts split = find_and_split(split_entries, 0, entries, contact, apart);
+  ASSERT_EQ(split.pairs, pairs);
+  const std::uint32_t contact_count = split.contact, apart_count = split.apart;
   ASSERT_EQ(contact_count + apart_count, pairs);
   KernelCounts contact_counts;
   kernel_and_terms(contact, contact_count, contact_counts);
@@ -374,6 +374,77 @@ TEST(ApartPairs, SplitBlockGivesTheFullKernelsTermsAndHistories) {
   EXPECT_EQ(contact_counts.sliding, full_counts.sliding);
   EXPECT_EQ(contact_counts.clamped, full_counts.clamped);
   EXPECT_EQ(contact_counts.max_overlap_ratio, full_counts.max_overlap_ratio);
+}
+
+TEST(ApartPairs, FourWideSplitSplitsWhatTheScalarLoopSplits) {
+  // The gas of the test above (touching, apart within the cut-off, out of
+  // range; flags and histories from "last step"), in blocks of every length
+  // modulo four so that the scalar tail of the four-wide form runs too.
+  // Without AVX2 there is one form and the test checks nothing new.
+  const double spacing = 52e-6, reach = 6e-6;
+  Domain domain;
+  domain.lx = domain.ly = 6 * spacing;
+  Particles p = testing::random_gas(6, 6, 5, spacing, 20e-6, 27e-6, 0.3, 29);
+  VerletList list(reach, 8e-6);
+  list.rebuild(p, domain, false);
+  std::mt19937_64 rng(5);
+  std::uniform_real_distribution<double> u(-1e-9, 1e-9);
+  for (std::size_t k = 0; k < list.pair_count(); ++k) {
+    list.touching[k] = static_cast<std::uint8_t>(k % 4 == 1);
+    list.shear[k] = list.touching[k] ? Vec3{u(rng), u(rng), u(rng)} : Vec3{};
+  }
+  const std::uint32_t entries = static_cast<std::uint32_t>(list.pair_count());
+  ASSERT_GT(entries, 200u);
+  auto entry_arrays = [&](VerletList& l) {
+    return EntryArrays{list.rows(),    list.partners(), p.position.data(), p.velocity.data(),
+                       p.omega.data(), p.radius.data(), domain.lx,         domain.ly,
+                       reach,          l.shear.data(),  l.touching.data()};
+  };
+
+  SplitCounts seen;
+  std::size_t considered = 0;
+  for (std::uint32_t length : {1u, 2u, 3u, 4u, 5u, 7u, 64u, 130u, entries}) {
+    for (std::uint32_t base = 0; base + length <= entries; base += std::max(length, entries / 3)) {
+      VerletList list_scalar = list, list_wide = list;
+      PackedPairs pk_scalar, pk_wide;
+      ApartPairs apart_scalar, apart_wide;
+      for (PackedPairs* pk : {&pk_scalar, &pk_wide}) pk->reserve_for(length + kKernelPad);
+      for (ApartPairs* a : {&apart_scalar, &apart_wide}) a->reserve_for(length + kKernelPad);
+      SplitCounts scalar;
+      find_and_split_scalar(entry_arrays(list_scalar), base, base + length,
+                            SplitOutputs(pk_scalar, apart_scalar), scalar);
+      pack_motion_of(entry_arrays(list_scalar), pk_scalar, scalar.contact);
+      const SplitCounts wide =
+          find_and_split(entry_arrays(list_wide), base, base + length, pk_wide, apart_wide);
+      ASSERT_EQ(wide.pairs, scalar.pairs) << "block " << base << " + " << length;
+      ASSERT_EQ(wide.contact, scalar.contact) << "block " << base << " + " << length;
+      ASSERT_EQ(wide.apart, scalar.apart) << "block " << base << " + " << length;
+      expect_same_packing(pk_scalar, pk_wide, scalar.contact);
+      for (std::uint32_t a = 0; a < scalar.pairs; ++a) {
+        ASSERT_EQ(apart_wide.entry[a], apart_scalar.entry[a]) << "pair " << a;
+        ASSERT_EQ(apart_wide.source[a], apart_scalar.source[a]) << "pair " << a;
+      }
+      const std::span<const double> of_scalar[] = {
+          apart_scalar.dx, apart_scalar.dy, apart_scalar.dz, apart_scalar.ri, apart_scalar.rj};
+      const std::span<const double> of_wide[] = {apart_wide.dx, apart_wide.dy, apart_wide.dz,
+                                                 apart_wide.ri, apart_wide.rj};
+      for (std::size_t f = 0; f < std::size(of_scalar); ++f) {
+        for (std::uint32_t q = 0; q < scalar.apart; ++q) {
+          ASSERT_EQ(std::bit_cast<std::uint64_t>(of_wide[f][q]),
+                    std::bit_cast<std::uint64_t>(of_scalar[f][q]))
+              << "apart pair " << q << ", array " << f;
+        }
+      }
+      EXPECT_EQ(list_wide.touching, list_scalar.touching);
+      EXPECT_EQ(list_wide.shear, list_scalar.shear);
+      seen.pairs += scalar.pairs, seen.contact += scalar.contact, seen.apart += scalar.apart;
+      considered += length;
+    }
+  }
+  // Both kinds, and entries out of range.
+  EXPECT_GT(seen.contact, 20u);
+  EXPECT_GT(seen.apart, 20u);
+  EXPECT_LT(seen.pairs, considered);
 }
 
 // Random particles of the closing pass, near the box's faces (the wrap

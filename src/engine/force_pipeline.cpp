@@ -366,9 +366,9 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
       // Find the pairs in range and pack them for the kernel. Where most
       // entries were in range last step (a bed at a thin skin), in one pass
       // that packs every entry; otherwise (a dilute fall) a second pass
-      // packs only the pairs found. Both give the same packed arrays. In
-      // that second pass with vdW, the pairs apart without history are
-      // split off for a kernel of their own (apart_pairs.hpp).
+      // packs only the pairs found. Both give the same packed arrays. With
+      // vdW, that first pass also splits off the pairs apart without
+      // history, for a kernel of their own (apart_pairs.hpp).
       const std::uint32_t base = list.row_begin(first);
       const std::uint32_t entries_end = list.row_begin(last);
       PackedPairs& pk = pipe_.packed[static_cast<std::size_t>(thread)];
@@ -380,8 +380,8 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
         contact_pairs = pairs = find_and_pack<true>(entries, base, entries_end, pk);
       } else if (split) {
         apart.reserve_for(entries_end - base + kKernelPad);
-        pairs = find_in_range<false>(entries, base, entries_end, pk);
-        contact_pairs = split_off_apart(entries, pk, pairs, apart, apart_pairs);
+        const SplitCounts found = find_and_split(entries, base, entries_end, pk, apart);
+        pairs = found.pairs, contact_pairs = found.contact, apart_pairs = found.apart;
       } else {
         contact_pairs = pairs = find_and_pack<false>(entries, base, entries_end, pk);
       }
