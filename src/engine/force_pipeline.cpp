@@ -31,6 +31,7 @@
 //      decides whether it begins the next (overlap_bound_after).
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 
@@ -84,11 +85,16 @@ double lowest_floor_gap(const Vec3* x, const double* radius, std::size_t first, 
   return lowest;
 }
 
-// Whether any of the flags [first, last) is set.
+// Whether any of the flags [first, last) is set: eight at a time.
 bool any_flag(const std::uint8_t* flags, std::size_t first, std::size_t last) {
-  unsigned set = 0;
-#pragma omp simd reduction(| : set)
-  for (std::size_t i = first; i < last; ++i) set |= flags[i];
+  std::uint64_t set = 0;
+  std::size_t i = first;
+  for (; i + 8 <= last; i += 8) {
+    std::uint64_t eight;
+    std::memcpy(&eight, flags + i, sizeof eight);
+    set |= eight;
+  }
+  for (; i < last; ++i) set |= flags[i];
   return set != 0;
 }
 
