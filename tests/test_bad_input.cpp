@@ -2,7 +2,6 @@
 // message naming the file, the line where known and the key, exit status 2,
 // and no output that looks like a finished run.
 #include <gtest/gtest.h>
-
 #include <sys/wait.h>
 
 #include <array>
@@ -11,6 +10,8 @@
 #include <filesystem>
 #include <fstream>
 #include <string>
+
+#include "file_fixtures.hpp"
 
 namespace {
 
@@ -36,9 +37,8 @@ Outcome run_finepack(const std::string& args) {
 class BadInput : public ::testing::Test {
  protected:
   void SetUp() override {
-    dir_ = fs::temp_directory_path() / ("finepack_bad_" + std::string(
-        ::testing::UnitTest::GetInstance()->current_test_info()->name()));
-    fs::remove_all(dir_);
+    dir_ = finepack::testing::fresh_dir(
+        std::string("bad_") + ::testing::UnitTest::GetInstance()->current_test_info()->name());
     fs::create_directories(dir_);
   }
   // Writes the case, runs it, checks status 2 and that no summary appeared;

@@ -4,12 +4,12 @@
 
 #include <filesystem>
 #include <fstream>
-
 #include <nlohmann/json.hpp>
 
-#include "config/load_case.hpp"
-#include "insertion/particle_csv.hpp"
 #include "config/config_error.hpp"
+#include "config/load_case.hpp"
+#include "file_fixtures.hpp"
+#include "insertion/particle_csv.hpp"
 #include "run/health_check.hpp"
 #include "run/run_case.hpp"
 
@@ -18,11 +18,7 @@ namespace {
 
 namespace fs = std::filesystem;
 
-fs::path fresh_dir(const std::string& name) {
-  const fs::path d = fs::temp_directory_path() / ("finepack_test_" + name);
-  fs::remove_all(d);
-  return d;
-}
+using testing::fresh_dir;
 
 TEST(EnginePacking, SmallCohesivePackingSettlesOnTheFloor) {
   const CaseConfig c = load_case("", {{"insertion.cells", "[5, 5, 6]"},

@@ -9,6 +9,7 @@
 #include <string>
 
 #include "core/random.hpp"
+#include "file_fixtures.hpp"
 #include "insertion/particle_csv.hpp"
 
 namespace finepack {
@@ -82,8 +83,7 @@ TEST(InsertionParticleCsv, FileRoundTripAndTagOrder) {
   p.permute(order);
   EXPECT_EQ(format_particle_csv(p), before);
 
-  const auto file =
-      std::filesystem::temp_directory_path() / "finepack_test_insertion_round_trip.csv";
+  const auto file = testing::fresh_dir("insertion_round_trip.csv");
   write_particle_csv(file, p);
   const Particles q = read_particle_csv(file, kDensity);
   std::filesystem::remove(file);

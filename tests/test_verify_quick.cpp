@@ -2,13 +2,13 @@
 // run in-process: every check of every test family must pass. One test per
 // family, so that ctest runs them side by side and names the one that fails.
 #include <gtest/gtest.h>
-#include <unistd.h>
 
 #include <cmath>
 #include <filesystem>
 #include <string>
 
 #include "engine/time_step.hpp"
+#include "file_fixtures.hpp"
 #include "laws/hamaker.hpp"
 #include "verify/report.hpp"
 #include "verify/suite.hpp"
@@ -17,18 +17,13 @@
 namespace finepack {
 namespace {
 
-std::filesystem::path scratch_dir(const std::string& family) {
-  return std::filesystem::temp_directory_path() /
-         ("finepack_verify_" + family + "_" + std::to_string(::getpid()));
-}
-
 class VerifyQuick : public ::testing::TestWithParam<std::string> {};
 
 TEST_P(VerifyQuick, AllChecksPass) {
   verify::SuiteOptions options;
   options.quick = true;
   options.only = {GetParam()};
-  options.out_dir = scratch_dir(GetParam());
+  options.out_dir = testing::fresh_dir("verify_" + GetParam());
   options.echo = false;
   const verify::SuiteResult result = verify::run_suite(options);
   ASSERT_EQ(result.families.size(), 1u) << "no family named " << GetParam();
