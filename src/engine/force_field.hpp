@@ -129,6 +129,10 @@ class ForceField {
     double min_radius = 0.0;  // m, the smallest sphere's radius (with the kick factors)
     // Per thread, per block of its run, last step: pack in one pass.
     std::vector<std::vector<std::uint8_t>> mostly_in_range;
+    // Per chunk of the closing pass (FloorChunk::kSize rows), the lowest
+    // gap to the floor, z - R (m), as the pair phase found it: the closing
+    // pass reads it instead of another pass over the chunk's spheres.
+    std::vector<double> chunk_floor_gap;
     // Per particle, dt/2 over mass and over moment of inertia, for the
     // kicks: computed when the list is rebuilt (particles re-order only
     // then) instead of two divisions per kick. Same values, same results.

@@ -58,6 +58,10 @@ constexpr std::size_t kBlockRows = 256;
 
 constexpr double kUnknownBound = std::numeric_limits<double>::infinity();
 
+// The pair phase's blocks and the threads' runs start on chunk boundaries,
+// so the chunks' floor gaps found per block are those of the closing pass.
+static_assert(kBlockRows % FloorChunk::kSize == 0 && RowShares::kGrain % FloorChunk::kSize == 0);
+
 // An upper bound on the next step's largest overlap ratio (overlap over the
 // smaller radius, or over the radius at the floor), from this step's and
 // the drift between them: a pair's overlap grows by at most the two
@@ -252,6 +256,7 @@ void ForceField::size_pipeline(std::size_t particles) {
   pipe_.seam.resize(threads);
   pipe_.seam_roll.resize(threads);
   pipe_.mostly_in_range.resize(threads);
+  pipe_.chunk_floor_gap.resize((particles + FloorChunk::kSize - 1) / FloorChunk::kSize);
   pipe_.sums.resize(particles);
 }
 
@@ -260,6 +265,7 @@ void ForceField::release_stepping_scratch() {
   std::vector<ApartPairs>().swap(pipe_.apart);
   std::vector<SeamBuffer>().swap(pipe_.seam);
   std::vector<std::vector<Vec3>>().swap(pipe_.seam_roll);
+  std::vector<double>().swap(pipe_.chunk_floor_gap);
   HotArray<Pipeline::Sum>().swap(pipe_.sums);
   HotArray<double>().swap(pipe_.kick_v);  // recomputed, the same, when a step needs them
   HotArray<double>().swap(pipe_.kick_w);
@@ -316,6 +322,7 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
   // pass adds the rest, stores the totals in the particles' force and torque
   // where a stretch ends, and zeroes the sums again.
   Pipeline::Sum* const sums = pipe_.sums.data();
+  double* const chunk_floor_gap = pipe_.chunk_floor_gap.data();
 
   const EntryArrays entries{row_of, partner, x, v, w, radius, lx, ly, reach, shear, touching};
   const int planned_threads = omp_get_max_threads();
@@ -428,11 +435,22 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
 
       // The floor's overlaps, for the health check that decides below
       // whether this step may begin the next (its forces come in the
-      // closing pass); only in a block with a sphere below its radius.
-      if (domain.floor && lowest_floor_gap(x, radius, first, last) < 0.0) {
-        for (std::size_t i = first; i < last; ++i) {
-          const double gap = x[i].z - radius[i];
-          if (gap < 0.0) max_overlap_ratio = std::max(max_overlap_ratio, -gap / radius[i]);
+      // closing pass); only in a block with a sphere below its radius. The
+      // chunks' lowest gaps are kept for the closing pass: no sphere moves
+      // before it reaches them.
+      if (domain.floor) {
+        double block_gap = std::numeric_limits<double>::infinity();
+        for (std::size_t chunk = first; chunk < last; chunk += FloorChunk::kSize) {
+          const double gap =
+              lowest_floor_gap(x, radius, chunk, std::min(last, chunk + FloorChunk::kSize));
+          chunk_floor_gap[chunk / FloorChunk::kSize] = gap;
+          block_gap = std::min(block_gap, gap);
+        }
+        if (block_gap < 0.0) {
+          for (std::size_t i = first; i < last; ++i) {
+            const double gap = x[i].z - radius[i];
+            if (gap < 0.0) max_overlap_ratio = std::max(max_overlap_ratio, -gap / radius[i]);
+          }
         }
       }
     }
@@ -505,7 +523,7 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
         std::uint32_t on_floor[FloorChunk::kSize];
         std::uint32_t count = 0;
         const bool near_floor =
-            floor_on && (lowest_floor_gap(x, radius, chunk, chunk_end) < floor_reach ||
+            floor_on && (chunk_floor_gap[chunk / FloorChunk::kSize] < floor_reach ||
                          any_flag(floor_touching, chunk, chunk_end));
         if (near_floor) {
           for (std::size_t j = chunk; j < chunk_end; ++j) {
