@@ -447,9 +447,10 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
           block_gap = std::min(block_gap, gap);
         }
         if (block_gap < 0.0) {
+          // No branch: a sphere clear of the floor gives a ratio <= 0, and
+          // the running max starts at 0.
           for (std::size_t i = first; i < last; ++i) {
-            const double gap = x[i].z - radius[i];
-            if (gap < 0.0) max_overlap_ratio = std::max(max_overlap_ratio, -gap / radius[i]);
+            max_overlap_ratio = std::max(max_overlap_ratio, -(x[i].z - radius[i]) / radius[i]);
           }
         }
       }
@@ -528,7 +529,8 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
         if (near_floor) {
           for (std::size_t j = chunk; j < chunk_end; ++j) {
             const std::size_t q = j - chunk;
-            const bool on = x[j].z - radius[j] < floor_reach || floor_touching[j];
+            const bool on =
+                (x[j].z - radius[j] < floor_reach) | (floor_touching[j] != 0);  // no branch
             floor_terms.on[q] = on;
             on_floor[count] = static_cast<std::uint32_t>(q);
             count += on;
