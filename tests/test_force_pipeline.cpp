@@ -293,37 +293,55 @@ TEST(PairFinder, FourWideWriteBackStoresWhatTheScalarLoopStores) {
   EXPECT_EQ(touching_scalar[pk.entry[1]], 1);
 }
 
-TEST(ApartPairs, SplitBlockGivesTheFullKernelsTermsAndHistories) {
-  // A gas whose lattice neighbours are touching, apart within the vdW
-  // cut-off, or out of range, some with contact flags and histories from
-  // "last step" (those must stay with the full kernel, which forgets their
-  // history when they are apart). The same block through the full kernel
-  // and through the split (apart_pairs.hpp) must give each pair the same
-  // terms record (==: zeros' signs may differ, which no sum can see), the
-  // same histories and flags, and the same counts.
-  const double spacing = 52e-6, reach = 6e-6;
+// A gas whose lattice neighbours are touching, apart within the vdW
+// cut-off, or out of range, every fourth list entry (from `first_flagged`)
+// with a contact flag and a history from "last step".
+struct GasWithHistories {
+  static constexpr double kSpacing = 52e-6, kReach = 6e-6;
   Domain domain;
-  domain.lx = domain.ly = 6 * spacing;
-  Particles p = testing::random_gas(6, 6, 5, spacing, 20e-6, 27e-6, 0.3, 23);
-  VerletList list(reach, 8e-6);
-  list.rebuild(p, domain, false);
-  std::mt19937_64 rng(4);
-  std::uniform_real_distribution<double> u(-1e-9, 1e-9);
-  for (std::size_t k = 0; k < list.pair_count(); ++k) {
-    list.touching[k] = static_cast<std::uint8_t>(k % 4 == 0);
-    list.shear[k] = list.touching[k] ? Vec3{u(rng), u(rng), u(rng)} : Vec3{};
+  Particles p;
+  VerletList list{kReach, 8e-6};
+  std::uint32_t entries = 0;
+
+  GasWithHistories(std::uint64_t gas_seed, std::uint64_t history_seed, std::size_t first_flagged)
+      : p(testing::random_gas(6, 6, 5, kSpacing, 20e-6, 27e-6, 0.3, gas_seed)) {
+    domain.lx = domain.ly = 6 * kSpacing;
+    list.rebuild(p, domain, false);
+    std::mt19937_64 rng(history_seed);
+    std::uniform_real_distribution<double> u(-1e-9, 1e-9);
+    for (std::size_t k = 0; k < list.pair_count(); ++k) {
+      list.touching[k] = static_cast<std::uint8_t>(k % 4 == first_flagged);
+      list.shear[k] = list.touching[k] ? Vec3{u(rng), u(rng), u(rng)} : Vec3{};
+    }
+    entries = static_cast<std::uint32_t>(list.pair_count());
   }
-  const std::uint32_t entries = static_cast<std::uint32_t>(list.pair_count());
+
+  // The finder's view of the gas, with the histories and flags of `l` (a
+  // copy of `list`).
+  EntryArrays entry_arrays(VerletList& l) const {
+    return EntryArrays{list.rows(),    list.partners(), p.position.data(), p.velocity.data(),
+                       p.omega.data(), p.radius.data(), domain.lx,         domain.ly,
+                       kReach,         l.shear.data(),  l.touching.data()};
+  }
+};
+
+TEST(ApartPairs, SplitBlockGivesTheFullKernelsTermsAndHistories) {
+  // The pairs with flags and histories must stay with the full kernel,
+  // which forgets their history when they are apart. The same block
+  // through the full kernel and through the split (apart_pairs.hpp) must
+  // give each pair the same terms record (==: zeros' signs may differ,
+  // which no sum can see), the same histories and flags, and the same counts.
+  const GasWithHistories gas(23, 4, 0);
+  const VerletList& list = gas.list;
+  const std::uint32_t entries = gas.entries;
   ForceSettings f = testing::paper_forces(5e-8);
   const MaterialParams& m = f.material;
-  const KernelConstants c{m.contact_modulus(), m.damping, m.slip_ratio(), m.friction, true, f.dt,
-                          reach, m.min_separation, m.hamaker / 6.0 * 64.0};
+  const KernelConstants c{
+      m.contact_modulus(),      m.damping,        m.slip_ratio(),        m.friction, true, f.dt,
+      GasWithHistories::kReach, m.min_separation, m.hamaker / 6.0 * 64.0};
 
   VerletList list_full = list, list_split = list;
-  auto entry_arrays = [&](VerletList& l) {
-    return EntryArrays{list.rows(), list.partners(), p.position.data(), p.velocity.data(), p.omega.data(),
-                       p.radius.data(), domain.lx, domain.ly, reach, l.shear.data(), l.touching.data()};
-  };
+  auto entry_arrays = [&](VerletList& l) { return gas.entry_arrays(l); };
   auto kernel_and_terms = [&](PackedPairs& pk, std::uint32_t pairs, KernelCounts& counts) {
     const std::size_t padded = pk.pad(pairs);
     if (contact_kernel<true, false>(pk, padded, c, counts) > 0) contact_kernel<true, true>(pk, padded, c, counts);
@@ -377,29 +395,14 @@ TEST(ApartPairs, SplitBlockGivesTheFullKernelsTermsAndHistories) {
 }
 
 TEST(ApartPairs, FourWideSplitSplitsWhatTheScalarLoopSplits) {
-  // The gas of the test above (touching, apart within the cut-off, out of
-  // range; flags and histories from "last step"), in blocks of every length
-  // modulo four so that the scalar tail of the four-wide form runs too.
-  // Without AVX2 there is one form and the test checks nothing new.
-  const double spacing = 52e-6, reach = 6e-6;
-  Domain domain;
-  domain.lx = domain.ly = 6 * spacing;
-  Particles p = testing::random_gas(6, 6, 5, spacing, 20e-6, 27e-6, 0.3, 29);
-  VerletList list(reach, 8e-6);
-  list.rebuild(p, domain, false);
-  std::mt19937_64 rng(5);
-  std::uniform_real_distribution<double> u(-1e-9, 1e-9);
-  for (std::size_t k = 0; k < list.pair_count(); ++k) {
-    list.touching[k] = static_cast<std::uint8_t>(k % 4 == 1);
-    list.shear[k] = list.touching[k] ? Vec3{u(rng), u(rng), u(rng)} : Vec3{};
-  }
-  const std::uint32_t entries = static_cast<std::uint32_t>(list.pair_count());
+  // The gas of the test above, in blocks of every length modulo four so
+  // that the scalar tail of the four-wide form runs too. Without AVX2 there
+  // is one form and the test checks nothing new.
+  const GasWithHistories gas(29, 5, 1);
+  const VerletList& list = gas.list;
+  const std::uint32_t entries = gas.entries;
   ASSERT_GT(entries, 200u);
-  auto entry_arrays = [&](VerletList& l) {
-    return EntryArrays{list.rows(),    list.partners(), p.position.data(), p.velocity.data(),
-                       p.omega.data(), p.radius.data(), domain.lx,         domain.ly,
-                       reach,          l.shear.data(),  l.touching.data()};
-  };
+  auto entry_arrays = [&](VerletList& l) { return gas.entry_arrays(l); };
 
   SplitCounts seen;
   std::size_t considered = 0;
