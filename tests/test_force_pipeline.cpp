@@ -345,8 +345,8 @@ TEST(ApartPairs, SplitBlockGivesTheFullKernelsTermsAndHistories) {
   auto kernel_and_terms = [&](PackedPairs& pk, std::uint32_t pairs, KernelCounts& counts) {
     const std::size_t padded = pk.pad(pairs);
     if (contact_kernel<true, false>(pk, padded, c, counts) > 0) contact_kernel<true, true>(pk, padded, c, counts);
-    pair_terms(pk.fx.data(), pk.fy.data(), pk.fz.data(), pk.ax.data(), pk.ay.data(), pk.az.data(), pk.fn.data(),
-               padded, pk.terms.data());
+    pair_terms(pk.fx.data(), pk.fy.data(), pk.fz.data(), pk.ax.data(), pk.ay.data(), pk.az.data(),
+               pk.fn.data(), pk.ri.data(), pk.rj.data(), padded, pk.terms.data());
   };
 
   PackedPairs full;
@@ -382,8 +382,12 @@ TEST(ApartPairs, SplitBlockGivesTheFullKernelsTermsAndHistories) {
   for (std::uint32_t a = 0; a < pairs; ++a) {
     ASSERT_EQ(apart.entry[a], full.entry[a]) << "pair " << a;
     const std::uint32_t s = apart.source[a];
-    const double* got = (s & ApartPairs::kApart) ? &apart.terms[8 * (s & ~ApartPairs::kApart)] : &contact.terms[8 * s];
-    for (int z = 0; z < 8; ++z) EXPECT_EQ(got[z], full.terms[8 * a + z]) << "pair " << a << ", term " << z;
+    const double* got = (s & ApartPairs::kApart)
+                            ? &apart.terms[kTermDoubles * (s & ~ApartPairs::kApart)]
+                            : &contact.terms[kTermDoubles * s];
+    for (std::size_t z = 0; z < kTermDoubles; ++z) {
+      EXPECT_EQ(got[z], full.terms[kTermDoubles * a + z]) << "pair " << a << ", term " << z;
+    }
   }
   EXPECT_EQ(list_split.shear, list_full.shear);
   EXPECT_EQ(list_split.touching, list_full.touching);

@@ -38,7 +38,8 @@ struct ApartPairs {
   // In, per apart pair: separation x_i - x_j (minimum image) and radii.
   std::span<double> dx, dy, dz, ri, rj;
   // Out, per apart pair: its terms record as pair_terms() writes it
-  // (pair_terms.hpp): the force on i, then zeros (no torque arm, |Fn| = 0).
+  // (pair_terms.hpp): the force on i, then zeros (no torque arm, |Fn| = 0),
+  // and the same on j.
   std::span<double> terms;
   // Per pair of the block in entry order, both kinds: its list entry and
   // where its record is (kApart set: this array; else the full kernel's).
@@ -293,10 +294,13 @@ inline std::size_t apart_kernel(ApartPairs& b, std::size_t count, const KernelCo
     const double overlap = touch - r;
     const bool in_vdw = overlap > -c.reach;
     const double f_normal = 0.0 - (in_vdw ? hamaker_force(overlap, ri, rj, touch, c) : 0.0);
-    terms[8 * q + 0] = f_normal * (dx[q] * inv_r);
-    terms[8 * q + 1] = f_normal * (dy[q] * inv_r);
-    terms[8 * q + 2] = f_normal * (dz[q] * inv_r);
-    for (int z = 3; z < 8; ++z) terms[8 * q + z] = 0.0;
+    double* const record = terms + kTermDoubles * q;
+    record[0] = f_normal * (dx[q] * inv_r);
+    record[1] = f_normal * (dy[q] * inv_r);
+    record[2] = f_normal * (dz[q] * inv_r);
+    for (int z = 3; z < 8; ++z) record[z] = 0.0;
+    for (int z = 0; z < 3; ++z) record[8 + z] = -record[z];  // on j
+    for (int z = 11; z < 16; ++z) record[z] = 0.0;
     vdw_pairs += in_vdw ? 1 : 0;
   }
   return vdw_pairs;

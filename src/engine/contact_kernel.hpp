@@ -17,15 +17,14 @@
 #include <span>
 #include <vector>
 
+#include "engine/pair_terms.hpp"
+
 namespace finepack {
 
 // Inputs and outputs of one block of pairs, structure of arrays.
 // Pairs are padded to a multiple of this (a whole number of SIMD vectors,
 // up to 8 doubles).
 inline constexpr std::size_t kKernelPad = 8;
-
-// Doubles per pair in a terms record (pair_terms.hpp).
-inline constexpr std::size_t kTermDoubles = 8;
 
 // The buffer of a block's pair arrays: `arrays` (each `capacity` doubles),
 // then the terms records (kTermDoubles per pair), end to end in `storage`
@@ -63,7 +62,7 @@ struct PackedPairs {
   // any lane was capped, a third slower in vectors with pairs out of
   // contact; in arrays of its own it cost all pairs 1 ns more).
   std::span<double> nx, ny, nz, xi_max, f_normal, r, inv_all, r_eff, slack, inv_len, cap_scale;
-  // After the kernel, per pair 8 doubles: its outputs as pair_terms()
+  // After the kernel, per pair kTermDoubles: its outputs as pair_terms()
   // records (pair_terms.hpp), for the sums.
   std::span<double> terms;
   // 1 for touching, else 0; 8 bytes wide like the doubles, so the loop

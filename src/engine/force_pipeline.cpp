@@ -132,7 +132,7 @@ struct TermsInOrder {
   const std::uint32_t* entry;
   const double* terms;
   std::uint32_t entry_of(std::uint32_t a) const { return entry[a]; }
-  const double* record(std::uint32_t a) const { return terms + 8 * a; }
+  const double* record(std::uint32_t a) const { return terms + kTermDoubles * a; }
 };
 
 // ... or the pairs that may touch from contact_kernel and the apart ones
@@ -145,23 +145,26 @@ struct TermsOfTwoKinds {
   std::uint32_t entry_of(std::uint32_t a) const { return entry[a]; }
   const double* record(std::uint32_t a) const {
     const std::uint32_t s = source[a];
-    return ((s & ApartPairs::kApart) ? apart_terms : contact_terms) + 8 * (s & ~ApartPairs::kApart);
+    return ((s & ApartPairs::kApart) ? apart_terms : contact_terms) +
+           kTermDoubles * (s & ~ApartPairs::kApart);
   }
 };
 
 // The pairs' terms into the sums, in falling entry order. A row's own pairs
 // come together, while its sums are still zero (its other terms come from
-// the rows before it, later in the sweep): they are summed in registers. On
-// i: F, R_i arm, |Fn|; on j: -F, R_j arm, |Fn|. Each pair's terms and each
-// particle's sums are two vectors of four doubles (pair_terms.hpp), added
-// lane by lane (times -1 and 1 are exact): 3% faster than seven scalar
-// additions each, and the running sums are stored after every pair instead
-// of at each row's end (a branch that mispredicts): 2% more.
+// the rows before it, later in the sweep): they are summed in registers.
+// Each pair's terms on i and on j and each particle's sums are two vectors
+// of four doubles (pair_terms.hpp), added lane by lane: 3% faster than
+// seven scalar additions each, and the running sums are stored after every
+// pair instead of at each row's end (a branch that mispredicts): 2% more.
 template <class Sum, class Terms>
-void add_pair_sums(const Terms& in, std::uint32_t pairs, const SumTargets<Sum>& to) {
+void add_pair_sums(const Terms& terms_in, std::uint32_t pairs, const SumTargets<Sum>& to) {
   static_assert(sizeof(Sum) == 8 * sizeof(double), "a Sum is two vectors of four doubles");
+  // Local copies: the stores to the sums may alias anything, and would
+  // make the compiler reload these after each of them.
+  const Terms in = terms_in;
   const std::uint32_t *const row_of = to.row_of, *const partner = to.partner;
-  const double* const radius = to.radius;
+  const std::size_t run_end = to.run_end;
   Sum* const sums = to.sums;
   std::uint32_t owner = UINT32_MAX;
   Lanes4 own_a{}, own_b{};
@@ -169,25 +172,22 @@ void add_pair_sums(const Terms& in, std::uint32_t pairs, const SumTargets<Sum>& 
     const std::uint32_t k = in.entry_of(a), i = row_of[k], j = partner[k];
     const long long same_row = -static_cast<long long>(i == owner);  // a new row starts from zero
     owner = i;
-    own_a = reinterpret_cast<Lanes4>(reinterpret_cast<LaneIndex4>(own_a) & same_row);
-    own_b = reinterpret_cast<Lanes4>(reinterpret_cast<LaneIndex4>(own_b) & same_row);
-    const double ri = radius[i];
     const double* const record = in.record(a);
-    const Lanes4 term_a = load_lanes(record), term_b = load_lanes(record + 4);
-    own_a += term_a * Lanes4{1.0, 1.0, 1.0, ri};
-    own_b += term_b * Lanes4{ri, ri, 1.0, 1.0};
+    own_a = reinterpret_cast<Lanes4>(reinterpret_cast<LaneIndex4>(own_a) & same_row) +
+            load_lanes(record);
+    own_b = reinterpret_cast<Lanes4>(reinterpret_cast<LaneIndex4>(own_b) & same_row) +
+            load_lanes(record + 4);
     double* const sum_i = &sums[i].force.x;
     store_lanes(sum_i, own_a);
     store_lanes(sum_i + 4, own_b);
-    const double rj = radius[j];
-    const Lanes4 on_j_a = term_a * Lanes4{-1.0, -1.0, -1.0, rj};
-    const Lanes4 on_j_b = term_b * Lanes4{rj, rj, 1.0, 1.0};
-    if (j < to.run_end) {
+    const Lanes4 on_j_a = load_lanes(record + 8), on_j_b = load_lanes(record + 12);
+    if (j < run_end) {
       double* const sum_j = &sums[j].force.x;
       store_lanes(sum_j, load_lanes(sum_j) + on_j_a);
       store_lanes(sum_j + 4, load_lanes(sum_j + 4) + on_j_b);
     } else {  // a later thread's particle: its thread adds this after the pair phase
-      to.seam.append(j, {term_a[0], term_a[1], term_a[2]}, {on_j_a[3], on_j_b[0], on_j_b[1]}, term_b[2]);
+      to.seam.append(j, {record[0], record[1], record[2]}, {on_j_a[3], on_j_b[0], on_j_b[1]},
+                     on_j_b[2]);
     }
   }
 }
@@ -423,8 +423,8 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
       if constexpr (kRelativeRoll) {
         add_pair_sums_relative(pk, pairs, targets, RelativeRolling{m, dt, w, inertia}, seam_roll);
       } else {
-        pair_terms(pk.fx.data(), pk.fy.data(), pk.fz.data(), pk.ax.data(), pk.ay.data(), pk.az.data(),
-                   pk.fn.data(), padded, pk.terms.data());
+        pair_terms(pk.fx.data(), pk.fy.data(), pk.fz.data(), pk.ax.data(), pk.ay.data(),
+                   pk.az.data(), pk.fn.data(), pk.ri.data(), pk.rj.data(), padded, pk.terms.data());
         if (split) {
           add_pair_sums(TermsOfTwoKinds{apart.entry.data(), apart.source.data(), pk.terms.data(), apart.terms.data()},
                         pairs, targets);

@@ -1,8 +1,8 @@
-// A pair's terms on its two particles as two vectors of four doubles, for
-// the stepping path's sums (force_pipeline.cpp): the kernel's outputs,
-// one array per quantity, turned into one 64-byte record per pair, so that
-// adding them to a particle's sums (a record of the same shape) is two
-// vector loads, multiplies, adds and stores instead of seven of each.
+// A pair's terms on each of its two particles as two vectors of four
+// doubles, for the stepping path's sums (force_pipeline.cpp): the kernel's
+// outputs, one array per quantity, turned into two 64-byte records per
+// pair, so that adding one to a particle's sums (a record of the same
+// shape) is two vector loads, adds and stores instead of seven of each.
 //
 // GCC's vector extensions: plain C++ for the compiler, lowered to AVX2 on
 // this machine and to pairs of SSE2 operations on a portable build. Every
@@ -14,6 +14,9 @@
 #include <cstring>
 
 namespace finepack {
+
+// Doubles per pair in a terms record: the terms on i, then those on j.
+inline constexpr std::size_t kTermDoubles = 16;
 
 using Lanes4 = double __attribute__((vector_size(32)));
 using LaneIndex4 = long long __attribute__((vector_size(32)));
@@ -38,20 +41,35 @@ inline void transpose_lanes(Lanes4 a, Lanes4 b, Lanes4 c, Lanes4 d, Lanes4 out[4
   out[3] = __builtin_shuffle(ab_odd, cd_odd, LaneIndex4{2, 3, 6, 7});
 }
 
-// Per pair q, terms[8q ..] = (Fx, Fy, Fz, arm_x) and (arm_y, arm_z, |Fn|, 0):
-// the force on i, the torque arm and |Fn| (PackedPairs' outputs). `count`
-// is a multiple of 4 (the kernel's padding).
+// Per pair q, two records of two vectors each, in the order of a
+// particle's sums: terms[16q ..] on i, (Fx, Fy, Fz, R_i arm_x) and
+// (R_i arm_y, R_i arm_z, |Fn|, 0); terms[16q + 8 ..] on j, (-Fx, -Fy, -Fz,
+// R_j arm_x) and (R_j arm_y, R_j arm_z, |Fn|, 0). Multiplied here, four
+// pairs at a time, rather than per pair in the sums' scalar loop, where
+// each radius had to be spread into a vector first (a third of that loop's
+// instructions). The products and negations are those the sums made, so
+// the bits are the same. `count` is a multiple of 4 (the kernel's padding).
 inline void pair_terms(const double* fx, const double* fy, const double* fz, const double* ax,
-                       const double* ay, const double* az, const double* fn, std::size_t count,
-                       double* terms) {
+                       const double* ay, const double* az, const double* fn, const double* ri,
+                       const double* rj, std::size_t count, double* terms) {
   const Lanes4 zero{};
   for (std::size_t q = 0; q < count; q += 4) {
-    Lanes4 first[4], second[4];
-    transpose_lanes(load_lanes(fx + q), load_lanes(fy + q), load_lanes(fz + q), load_lanes(ax + q), first);
-    transpose_lanes(load_lanes(ay + q), load_lanes(az + q), load_lanes(fn + q), zero, second);
+    const Lanes4 force_x = load_lanes(fx + q), force_y = load_lanes(fy + q),
+                 force_z = load_lanes(fz + q);
+    const Lanes4 arm_x = load_lanes(ax + q), arm_y = load_lanes(ay + q), arm_z = load_lanes(az + q);
+    const Lanes4 normal = load_lanes(fn + q), radius_i = load_lanes(ri + q),
+                 radius_j = load_lanes(rj + q);
+    Lanes4 on_i_first[4], on_i_second[4], on_j_first[4], on_j_second[4];
+    transpose_lanes(force_x, force_y, force_z, radius_i * arm_x, on_i_first);
+    transpose_lanes(radius_i * arm_y, radius_i * arm_z, normal, zero, on_i_second);
+    transpose_lanes(-force_x, -force_y, -force_z, radius_j * arm_x, on_j_first);
+    transpose_lanes(radius_j * arm_y, radius_j * arm_z, normal, zero, on_j_second);
     for (std::size_t p = 0; p < 4; ++p) {
-      store_lanes(terms + 8 * (q + p), first[p]);
-      store_lanes(terms + 8 * (q + p) + 4, second[p]);
+      double* const record = terms + kTermDoubles * (q + p);
+      store_lanes(record, on_i_first[p]);
+      store_lanes(record + 4, on_i_second[p]);
+      store_lanes(record + 8, on_j_first[p]);
+      store_lanes(record + 12, on_j_second[p]);
     }
   }
 }
