@@ -201,6 +201,21 @@ void expect_same_packing(const PackedPairs& a, const PackedPairs& b, std::uint32
   }
 }
 
+#if defined(__AVX2__)
+TEST(PairFinder, FourFlagsBecomeTheirLaneMask) {
+  // Every pattern of four 0-or-1 flags, at every offset in a buffer of
+  // others set, so a carry or a neighbour's byte would show.
+  for (unsigned mask = 0; mask < 16; ++mask) {
+    for (std::size_t at = 0; at < 4; ++at) {
+      std::uint8_t flags[12];
+      std::fill(std::begin(flags), std::end(flags), std::uint8_t{1});
+      for (unsigned q = 0; q < 4; ++q) flags[at + q] = static_cast<std::uint8_t>((mask >> q) & 1u);
+      EXPECT_EQ(avx2::flag_lanes(flags + at), mask) << "mask " << mask << " at " << at;
+    }
+  }
+}
+#endif
+
 TEST(PairFinder, FourWideFormPacksWhatTheScalarLoopPacks) {
   // A hot gas in a periodic box (pairs across both seams), some entries out
   // of range, some in, some touched last step but out of range now (their

@@ -24,7 +24,6 @@
 #include <bit>
 #include <cmath>
 #include <cstdint>
-#include <cstring>
 #include <iterator>
 #include <span>
 #include <vector>
@@ -205,9 +204,7 @@ inline SplitCounts find_and_split(const EntryArrays& e, std::uint32_t base, std:
         _mm256_movemask_pd(_mm256_cmp_pd(r2, _mm256_mul_pd(cut, cut), _CMP_LT_OQ)));
     const unsigned clear = static_cast<unsigned>(_mm256_movemask_pd(
         _mm256_cmp_pd(r2, _mm256_mul_pd(_mm256_mul_pd(touch, touch), margin), _CMP_GE_OQ)));
-    std::uint32_t touched;
-    std::memcpy(&touched, touching + k, sizeof touched);  // four flags of 0 or 1
-    const unsigned touched_lanes = (touched | touched >> 7 | touched >> 14 | touched >> 21) & 0xFu;
+    const unsigned touched_lanes = flag_lanes(touching + k);
     const unsigned apart_lanes = in & clear & ~touched_lanes, contact_lanes = in & ~apart_lanes;
 
     const __m256i to_contact = table.index[contact_lanes], to_apart = table.index[apart_lanes];

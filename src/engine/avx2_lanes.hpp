@@ -10,6 +10,7 @@
 #include <immintrin.h>
 
 #include <cstdint>
+#include <cstring>
 
 #include "core/vec3.hpp"
 
@@ -67,6 +68,16 @@ inline void raise_to_max_lane(double& into, __m256d v) {
   alignas(32) double lanes[4];
   _mm256_store_pd(lanes, v);
   for (const double lane : lanes) into = into > lane ? into : lane;
+}
+
+// Four flags of 0 or 1 (list entries k .. k + 3) as a mask of lanes, bit q
+// for flag q. The multiply moves byte q's bit (bit 8q) to bit 28 + q; its
+// other products land on distinct bits below 28 or past bit 31, so nothing
+// carries (two instructions, against nine for shifts and ors).
+inline unsigned flag_lanes(const std::uint8_t* four_flags) {
+  std::uint32_t flags;
+  std::memcpy(&flags, four_flags, sizeof flags);
+  return (flags * 0x10204080u) >> 28;
 }
 
 }  // namespace finepack::avx2

@@ -223,9 +223,7 @@ std::uint32_t find_in_range(const EntryArrays& e, std::uint32_t base, std::uint3
     const __m128i entries = _mm_add_epi32(_mm_set1_epi32(static_cast<int>(k)), _mm_setr_epi32(0, 1, 2, 3));
     _mm_storeu_si128(reinterpret_cast<__m128i*>(out.entry + pairs), _mm_shuffle_epi8(entries, table.entry_bytes[in]));
     // Touched last step, out of range now: forget the history (rare).
-    std::uint32_t touched;
-    std::memcpy(&touched, touching + k, sizeof touched);  // four flags of 0 or 1
-    const std::uint32_t touched_lanes = (touched | touched >> 7 | touched >> 14 | touched >> 21) & 0xFu;
+    const std::uint32_t touched_lanes = flag_lanes(touching + k);
     const std::uint32_t forget = touched_lanes & ~static_cast<std::uint32_t>(in);
     if (forget != 0) {
       for (std::uint32_t q = 0; q < 4; ++q) {
