@@ -183,6 +183,11 @@ inline SplitCounts find_and_split(const EntryArrays& e, std::uint32_t base, std:
   const std::uint32_t* const partner = e.partner;
   Vec3* const shear = e.shear;
   std::uint8_t* const touching = e.touching;
+  // Local copies: the stores below may alias anything read through e, and
+  // GCC reloaded these for every four entries.
+  const Vec3* const x = e.x;
+  const double* const radius = e.radius;
+  const ImageLanes image_x(e.lx), image_y(e.ly);
   const __m256d reach = _mm256_set1_pd(e.reach), margin = _mm256_set1_pd(kApartMargin);
   const __m128i apart_flag = _mm_set1_epi32(static_cast<int>(ApartPairs::kApart));
   SplitCounts counts;
@@ -191,11 +196,11 @@ inline SplitCounts find_and_split(const EntryArrays& e, std::uint32_t base, std:
     const std::uint32_t i0 = row_of[k], i1 = row_of[k + 1], i2 = row_of[k + 2], i3 = row_of[k + 3];
     const std::uint32_t j0 = partner[k], j1 = partner[k + 1], j2 = partner[k + 2],
                         j3 = partner[k + 3];
-    const Lanes3 xi = gather(e.x, i0, i1, i2, i3), xj = gather(e.x, j0, j1, j2, j3);
-    const __m256d dx = nearest_image_select(_mm256_sub_pd(xi.x, xj.x), e.lx);
-    const __m256d dy = nearest_image_select(_mm256_sub_pd(xi.y, xj.y), e.ly);
+    const Lanes3 xi = gather(x, i0, i1, i2, i3), xj = gather(x, j0, j1, j2, j3);
+    const __m256d dx = nearest_image_select(_mm256_sub_pd(xi.x, xj.x), image_x);
+    const __m256d dy = nearest_image_select(_mm256_sub_pd(xi.y, xj.y), image_y);
     const __m256d dz = _mm256_sub_pd(xi.z, xj.z);
-    const __m256d ri = gather(e.radius, i0, i1, i2, i3), rj = gather(e.radius, j0, j1, j2, j3);
+    const __m256d ri = gather(radius, i0, i1, i2, i3), rj = gather(radius, j0, j1, j2, j3);
     const __m256d touch = _mm256_add_pd(ri, rj);
     const __m256d cut = _mm256_add_pd(touch, reach);
     const __m256d r2 = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)),

@@ -35,10 +35,18 @@ inline __m256d gather(const double* base, std::uint32_t a, std::uint32_t b, std:
   return _mm256_set_pd(base[d], base[c], base[b], base[a]);
 }
 
-inline __m256d nearest_image_select(__m256d d, double l) {
-  const __m256d h = _mm256_set1_pd(0.5 * l), minus_h = _mm256_set1_pd(-(0.5 * l)), len = _mm256_set1_pd(l);
-  d = _mm256_blendv_pd(d, _mm256_sub_pd(d, len), _mm256_cmp_pd(d, h, _CMP_GT_OQ));
-  d = _mm256_blendv_pd(d, _mm256_add_pd(d, len), _mm256_cmp_pd(d, minus_h, _CMP_LT_OQ));
+// A periodic length l and the bounds +-l/2 in every lane, made once per
+// loop: made per call from a length in memory, they cost a reload and three
+// broadcasts per axis and four entries (the loops' stores may alias it).
+struct ImageLanes {
+  __m256d half, minus_half, length;
+  explicit ImageLanes(double l)
+      : half(_mm256_set1_pd(0.5 * l)), minus_half(_mm256_set1_pd(-(0.5 * l))), length(_mm256_set1_pd(l)) {}
+};
+
+inline __m256d nearest_image_select(__m256d d, const ImageLanes& l) {
+  d = _mm256_blendv_pd(d, _mm256_sub_pd(d, l.length), _mm256_cmp_pd(d, l.half, _CMP_GT_OQ));
+  d = _mm256_blendv_pd(d, _mm256_add_pd(d, l.length), _mm256_cmp_pd(d, l.minus_half, _CMP_LT_OQ));
   return d;
 }
 

@@ -188,8 +188,8 @@ template <class Sum>
       x.y = wrap(x.y, ly, out_y);
     }
     const Lanes3 ref = load_consecutive(c.built_at + j);
-    const __m256d dx = nearest_image_select(_mm256_sub_pd(x.x, ref.x), c.domain.lx);
-    const __m256d dy = nearest_image_select(_mm256_sub_pd(x.y, ref.y), c.domain.ly);
+    const __m256d dx = nearest_image_select(_mm256_sub_pd(x.x, ref.x), ImageLanes(c.domain.lx));
+    const __m256d dy = nearest_image_select(_mm256_sub_pd(x.y, ref.y), ImageLanes(c.domain.ly));
     const __m256d dz = _mm256_sub_pd(x.z, ref.z);
     const __m256d d2 = add(add(mul(dx, dx), mul(dy, dy)), mul(dz, dz));
     moved = _mm256_movemask_pd(_mm256_cmp_pd(d2, _mm256_set1_pd(c.move_limit2), _CMP_GT_OQ)) != 0;

@@ -185,17 +185,22 @@ std::uint32_t find_in_range(const EntryArrays& e, std::uint32_t base, std::uint3
   const std::uint32_t* const partner = e.partner;
   Vec3* const shear = e.shear;
   std::uint8_t* const touching = e.touching;
+  // Local copies: the stores below may alias anything read through e, and
+  // GCC reloaded these for every four entries.
+  const Vec3 *const x = e.x, *const v = e.v, *const w = e.w;
+  const double* const radius = e.radius;
+  const ImageLanes image_x(e.lx), image_y(e.ly);
   const __m256d reach = _mm256_set1_pd(e.reach);
   std::uint32_t pairs = 0;
   std::uint32_t k = base;
   for (; k + 4 <= end; k += 4) {
     const std::uint32_t i0 = row_of[k], i1 = row_of[k + 1], i2 = row_of[k + 2], i3 = row_of[k + 3];
     const std::uint32_t j0 = partner[k], j1 = partner[k + 1], j2 = partner[k + 2], j3 = partner[k + 3];
-    const Lanes3 xi = gather(e.x, i0, i1, i2, i3), xj = gather(e.x, j0, j1, j2, j3);
-    const __m256d dx = nearest_image_select(_mm256_sub_pd(xi.x, xj.x), e.lx);
-    const __m256d dy = nearest_image_select(_mm256_sub_pd(xi.y, xj.y), e.ly);
+    const Lanes3 xi = gather(x, i0, i1, i2, i3), xj = gather(x, j0, j1, j2, j3);
+    const __m256d dx = nearest_image_select(_mm256_sub_pd(xi.x, xj.x), image_x);
+    const __m256d dy = nearest_image_select(_mm256_sub_pd(xi.y, xj.y), image_y);
     const __m256d dz = _mm256_sub_pd(xi.z, xj.z);
-    const __m256d ri = gather(e.radius, i0, i1, i2, i3), rj = gather(e.radius, j0, j1, j2, j3);
+    const __m256d ri = gather(radius, i0, i1, i2, i3), rj = gather(radius, j0, j1, j2, j3);
     const __m256d cut = _mm256_add_pd(_mm256_add_pd(ri, rj), reach);
     const __m256d r2 = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)),
                                      _mm256_mul_pd(dz, dz));
@@ -207,11 +212,11 @@ std::uint32_t find_in_range(const EntryArrays& e, std::uint32_t base, std::uint3
     if constexpr (kPackAll) {
       store_compacted(out.ri + pairs, ri, index);
       store_compacted(out.rj + pairs, rj, index);
-      const Lanes3 vi = gather(e.v, i0, i1, i2, i3), vj = gather(e.v, j0, j1, j2, j3);
+      const Lanes3 vi = gather(v, i0, i1, i2, i3), vj = gather(v, j0, j1, j2, j3);
       store_compacted(out.dvx + pairs, _mm256_sub_pd(vi.x, vj.x), index);
       store_compacted(out.dvy + pairs, _mm256_sub_pd(vi.y, vj.y), index);
       store_compacted(out.dvz + pairs, _mm256_sub_pd(vi.z, vj.z), index);
-      const Lanes3 wi = gather(e.w, i0, i1, i2, i3), wj = gather(e.w, j0, j1, j2, j3);
+      const Lanes3 wi = gather(w, i0, i1, i2, i3), wj = gather(w, j0, j1, j2, j3);
       store_compacted(out.cwx + pairs, _mm256_add_pd(_mm256_mul_pd(ri, wi.x), _mm256_mul_pd(rj, wj.x)), index);
       store_compacted(out.cwy + pairs, _mm256_add_pd(_mm256_mul_pd(ri, wi.y), _mm256_mul_pd(rj, wj.y)), index);
       store_compacted(out.cwz + pairs, _mm256_add_pd(_mm256_mul_pd(ri, wi.z), _mm256_mul_pd(rj, wj.z)), index);
