@@ -58,6 +58,9 @@ constexpr std::size_t kBlockRows = 256;
 
 constexpr double kUnknownBound = std::numeric_limits<double>::infinity();
 
+// The floor's terms of a chunk where no sphere meets the floor.
+constexpr FloorChunk kNoFloorTerms{};
+
 // The pair phase's blocks and the threads' runs start on chunk boundaries,
 // so the chunks' floor gaps found per block are those of the closing pass.
 static_assert(kBlockRows % FloorChunk::kSize == 0 && RowShares::kGrain % FloorChunk::kSize == 0);
@@ -535,9 +538,10 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
             on_floor[count] = static_cast<std::uint32_t>(q);
             count += on;
           }
-        } else {
-          std::fill_n(floor_terms.on, chunk_end - chunk, std::uint64_t{0});
         }
+        // A chunk far from the floor reads a chunk of zeros instead (zeroing
+        // its mask per chunk was a memset call: 1% of a dilute fall).
+        const FloorChunk& chunk_floor = near_floor ? floor_terms : kNoFloorTerms;
         for (std::uint32_t c = 0; c < count; ++c) {
           const std::size_t q = on_floor[c], j = chunk + q;
           const contact::FloorTerms fl = contact::floor_interaction(
@@ -555,10 +559,10 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
         std::size_t j = chunk;
 #if defined(__AVX2__)
         for (; j + 4 <= chunk_end; j += 4) {
-          moved = avx2::close_four(closing, floor_terms, j - chunk, j, drift_speed2_four) || moved;
+          moved = avx2::close_four(closing, chunk_floor, j - chunk, j, drift_speed2_four) || moved;
         }
 #endif
-        for (; j < chunk_end; ++j) moved = close_one(closing, floor_terms, j - chunk, j, drift_speed2_own) || moved;
+        for (; j < chunk_end; ++j) moved = close_one(closing, chunk_floor, j - chunk, j, drift_speed2_own) || moved;
       }
 #if defined(__AVX2__)
       avx2::raise_to_max_lane(drift_speed2_own, drift_speed2_four);
