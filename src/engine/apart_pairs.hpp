@@ -122,9 +122,7 @@ inline void find_and_split_scalar(const EntryArrays& e, std::uint32_t base, std:
   const EntryArrays local = e;
   for (std::uint32_t k = base; k < end; ++k) {
     const std::uint32_t i = local.row_of[k], j = local.partner[k];
-    const double dx = nearest_image_select(local.x[i].x - local.x[j].x, local.lx);
-    const double dy = nearest_image_select(local.x[i].y - local.x[j].y, local.ly);
-    const double dz = local.x[i].z - local.x[j].z;
+    const auto [dx, dy, dz] = entry_separation(local, i, j);
     const double ri = local.radius[i], rj = local.radius[j];
     const double touch = ri + rj;
     const double cut = touch + local.reach;

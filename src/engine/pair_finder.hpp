@@ -45,6 +45,13 @@ struct EntryArrays {
   std::uint8_t* touching;
 };
 
+// x_i - x_j for entry row i and partner j, to the nearest image across the
+// periodic sides.
+inline Vec3 entry_separation(const EntryArrays& e, std::uint32_t i, std::uint32_t j) {
+  return {nearest_image_select(e.x[i].x - e.x[j].x, e.lx),
+          nearest_image_select(e.x[i].y - e.x[j].y, e.ly), e.x[i].z - e.x[j].z};
+}
+
 // PackedPairs' input arrays as raw pointers, for the loops that fill them:
 // a local of this type is held in registers, while through the views every
 // byte store to the list's flags (which may alias anything) would make the
@@ -85,18 +92,15 @@ std::uint32_t find_in_range_scalar(const EntryArrays& e, std::uint32_t base, std
   // data pointer and every field of `e`.
   const PackedInputs out(pk);
   const EntryArrays local = e;
-  const Vec3* const x = e.x;
   const double* const radius = e.radius;
   const std::uint32_t* const row_of = e.row_of;
   const std::uint32_t* const partner = e.partner;
   Vec3* const shear = e.shear;
   std::uint8_t* const touching = e.touching;
-  const double lx = e.lx, ly = e.ly, reach = e.reach;
+  const double reach = e.reach;
   for (std::uint32_t k = base; k < end; ++k) {  // one loop: no row ends to mispredict
     const std::uint32_t i = row_of[k], j = partner[k];
-    const double dx = nearest_image_select(x[i].x - x[j].x, lx);
-    const double dy = nearest_image_select(x[i].y - x[j].y, ly);
-    const double dz = x[i].z - x[j].z;
+    const auto [dx, dy, dz] = entry_separation(local, i, j);
     const double cut = radius[i] + radius[j] + reach;
     const bool in_range = dx * dx + dy * dy + dz * dz < cut * cut;
     out.entry[pairs] = k;
