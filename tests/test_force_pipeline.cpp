@@ -435,7 +435,7 @@ TEST(ApartPairs, FourWideSplitSplitsWhatTheScalarLoopSplits) {
       SplitCounts scalar;
       find_and_split_scalar(entry_arrays(list_scalar), base, base + length,
                             SplitOutputs(pk_scalar, apart_scalar), scalar);
-      pack_motion_of(entry_arrays(list_scalar), pk_scalar, scalar.contact);
+      pack_motion_of_scalar(entry_arrays(list_scalar), pk_scalar, 0, scalar.contact);
       const SplitCounts wide =
           find_and_split(entry_arrays(list_wide), base, base + length, pk_wide, apart_wide);
       ASSERT_EQ(wide.pairs, scalar.pairs) << "block " << base << " + " << length;

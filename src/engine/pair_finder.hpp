@@ -118,11 +118,12 @@ std::uint32_t find_in_range_scalar(const EntryArrays& e, std::uint32_t base, std
   return pairs;
 }
 
-// pack_motion for the `pairs` pairs that a first pass left in pk.
-inline void pack_motion_of(const EntryArrays& e, PackedPairs& pk, std::uint32_t pairs) {
+// pack_motion for pairs [from, pairs) of those that a first pass left in pk.
+inline void pack_motion_of_scalar(const EntryArrays& e, PackedPairs& pk, std::uint32_t from,
+                                  std::uint32_t pairs) {
   const PackedInputs out(pk);
   const EntryArrays local = e;
-  for (std::uint32_t a = 0; a < pairs; ++a) {
+  for (std::uint32_t a = from; a < pairs; ++a) {
     const std::uint32_t k = out.entry[a];
     pack_motion(out, local, a, k, local.row_of[k], local.partner[k]);
   }
@@ -247,6 +248,40 @@ std::uint32_t find_in_range(const EntryArrays& e, std::uint32_t base, std::uint3
   return find_in_range_scalar<kPackAll>(e, k, end, pk, pairs);
 }
 
+// pack_motion_of_scalar, four pairs at a time: the packed slots are
+// consecutive, so each array gets one store of four lanes (the scalar loop
+// took 4% of the peers' fall with vdW, whose contact pairs are packed so).
+inline void pack_motion_of(const EntryArrays& e, PackedPairs& pk, std::uint32_t pairs) {
+  const PackedInputs out(pk);
+  const std::uint32_t* const row_of = e.row_of;
+  const std::uint32_t* const partner = e.partner;
+  const Vec3 *const v = e.v, *const w = e.w, *const shear = e.shear;
+  const double* const radius = e.radius;
+  std::uint32_t a = 0;
+  for (; a + 4 <= pairs; a += 4) {
+    const std::uint32_t k0 = out.entry[a], k1 = out.entry[a + 1], k2 = out.entry[a + 2],
+                        k3 = out.entry[a + 3];
+    const std::uint32_t i0 = row_of[k0], i1 = row_of[k1], i2 = row_of[k2], i3 = row_of[k3];
+    const std::uint32_t j0 = partner[k0], j1 = partner[k1], j2 = partner[k2], j3 = partner[k3];
+    const __m256d ri = gather(radius, i0, i1, i2, i3), rj = gather(radius, j0, j1, j2, j3);
+    _mm256_storeu_pd(out.ri + a, ri);
+    _mm256_storeu_pd(out.rj + a, rj);
+    const Lanes3 vi = gather(v, i0, i1, i2, i3), vj = gather(v, j0, j1, j2, j3);
+    _mm256_storeu_pd(out.dvx + a, _mm256_sub_pd(vi.x, vj.x));
+    _mm256_storeu_pd(out.dvy + a, _mm256_sub_pd(vi.y, vj.y));
+    _mm256_storeu_pd(out.dvz + a, _mm256_sub_pd(vi.z, vj.z));
+    const Lanes3 wi = gather(w, i0, i1, i2, i3), wj = gather(w, j0, j1, j2, j3);
+    _mm256_storeu_pd(out.cwx + a, _mm256_add_pd(_mm256_mul_pd(ri, wi.x), _mm256_mul_pd(rj, wj.x)));
+    _mm256_storeu_pd(out.cwy + a, _mm256_add_pd(_mm256_mul_pd(ri, wi.y), _mm256_mul_pd(rj, wj.y)));
+    _mm256_storeu_pd(out.cwz + a, _mm256_add_pd(_mm256_mul_pd(ri, wi.z), _mm256_mul_pd(rj, wj.z)));
+    const Lanes3 history = gather(shear, k0, k1, k2, k3);
+    _mm256_storeu_pd(out.sx + a, history.x);
+    _mm256_storeu_pd(out.sy + a, history.y);
+    _mm256_storeu_pd(out.sz + a, history.z);
+  }
+  pack_motion_of_scalar(e, pk, a, pairs);
+}
+
 // write_back_history_scalar, four pairs at a time where their entries are
 // consecutive (most groups in a settled bed): their histories are 96
 // contiguous bytes, three stores instead of eight, and their four flags
@@ -272,6 +307,15 @@ inline void write_back_history(const PackedPairs& pk, std::uint32_t pairs, Vec3*
 
 }  // namespace avx2
 #endif
+
+// pack_motion_of_scalar over all `pairs`, the four-wide form where it exists.
+inline void pack_motion_of(const EntryArrays& e, PackedPairs& pk, std::uint32_t pairs) {
+#if defined(__AVX2__)
+  avx2::pack_motion_of(e, pk, pairs);
+#else
+  pack_motion_of_scalar(e, pk, 0, pairs);
+#endif
+}
 
 // The four-wide form where it exists.
 inline void write_back_history(const PackedPairs& pk, std::uint32_t pairs, Vec3* shear, std::uint8_t* touching) {
