@@ -11,6 +11,7 @@
 #include "boundary/domain.hpp"
 #include "core/hot_array.hpp"
 #include "engine/apart_pairs.hpp"
+#include "engine/closing_pass.hpp"
 #include "engine/contact_kernel.hpp"
 #include "engine/pair_phase_handoff.hpp"
 #include "engine/row_shares.hpp"
@@ -129,6 +130,10 @@ class ForceField {
     double min_radius = 0.0;  // m, the smallest sphere's radius (with the kick factors)
     // Per thread, per block of its run, last step: pack in one pass.
     std::vector<std::vector<std::uint8_t>> mostly_in_range;
+    // Per thread, the closing pass's floor terms of the chunk at hand:
+    // 4 kB, zeroed when made rather than on every step's entry to the
+    // pass (a memset per step and thread).
+    std::vector<FloorChunk> floor_chunk;
     // Per chunk of the closing pass (FloorChunk::kSize rows), the lowest
     // gap to the floor, z - R (m), as the pair phase found it: the closing
     // pass reads it instead of another pass over the chunk's spheres.

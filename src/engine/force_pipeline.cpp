@@ -259,6 +259,7 @@ void ForceField::size_pipeline(std::size_t particles) {
   pipe_.seam.resize(threads);
   pipe_.seam_roll.resize(threads);
   pipe_.mostly_in_range.resize(threads);
+  pipe_.floor_chunk.resize(threads);
   pipe_.chunk_floor_gap.resize((particles + FloorChunk::kSize - 1) / FloorChunk::kSize);
   pipe_.sums.resize(particles);
 }
@@ -269,6 +270,7 @@ void ForceField::release_stepping_scratch() {
   std::vector<SeamBuffer>().swap(pipe_.seam);
   std::vector<std::vector<Vec3>>().swap(pipe_.seam_roll);
   std::vector<double>().swap(pipe_.chunk_floor_gap);
+  std::vector<FloorChunk>().swap(pipe_.floor_chunk);
   HotArray<Pipeline::Sum>().swap(pipe_.sums);
   HotArray<double>().swap(pipe_.kick_v);  // recomputed, the same, when a step needs them
   HotArray<double>().swap(pipe_.kick_w);
@@ -517,7 +519,7 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
       const ClosingPass<Pipeline::Sum> closing{sums, mass, radius, inertia, kick_v, kick_w, built_at,
                                                position_out, velocity_out, omega_out, force_out, torque_out,
                                                g, mu_r, dt, move_limit2, domain_copy, rolling_abs, begin_next};
-      FloorChunk floor_terms;
+      FloorChunk& floor_terms = pipe_.floor_chunk[static_cast<std::size_t>(thread)];
       for (std::size_t chunk = first; chunk < last; chunk += FloorChunk::kSize) {
         const std::size_t chunk_end = std::min(last, chunk + FloorChunk::kSize);
         // Which spheres meet the floor, then their terms one after another
