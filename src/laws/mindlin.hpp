@@ -38,7 +38,8 @@ inline Vec3 advance_displacement(const Vec3& xi, const Vec3& n, const Vec3& v_t,
 inline Vec3 mindlin_force(double mu, double fn, const Vec3& xi, double xi_max) {
   const double len = norm(xi);
   if (len == 0.0 || xi_max <= 0.0) return Vec3{};
-  const double s = 1.0 - std::fmin(len, xi_max) / xi_max;  // in [0, 1]
+  // A select, not std::fmin (a library call here): both are >= 0 and finite.
+  const double s = 1.0 - (len < xi_max ? len : xi_max) / xi_max;  // in [0, 1]
   const double mobilised = 1.0 - s * std::sqrt(s);          // s^{3/2} without pow
   return xi * (-mu * fn * mobilised / len);
 }
