@@ -15,6 +15,7 @@
 // packs their separations, a second packs the motion of those found.
 #pragma once
 
+#include <array>
 #include <bit>
 #include <cstdint>
 #include <cstring>
@@ -178,6 +179,32 @@ inline void store_compacted(double* to, __m256d lanes, __m256i index) {
   _mm256_storeu_pd(to, _mm256_castps_pd(_mm256_permutevar8x32_ps(_mm256_castpd_ps(lanes), index)));
 }
 
+// pack_motion for four pairs (rows i, partners j, radii ri and rj, the
+// entries' histories from `history()`): each packed array's four lanes go
+// through `store`, compacted in the finder's one pass, in order in the
+// second pass. The histories are loaded last: loaded before the motion,
+// the settled bed's finder spilled more (1.2% more instructions).
+template <class History, class Store>
+inline void store_motion(const PackedInputs& out, const Vec3* v, const Vec3* w,
+                         const std::array<std::uint32_t, 4>& i,
+                         const std::array<std::uint32_t, 4>& j, __m256d ri, __m256d rj,
+                         History history, Store store) {
+  store(out.ri, ri);
+  store(out.rj, rj);
+  const Lanes3 vi = gather(v, i[0], i[1], i[2], i[3]), vj = gather(v, j[0], j[1], j[2], j[3]);
+  store(out.dvx, _mm256_sub_pd(vi.x, vj.x));
+  store(out.dvy, _mm256_sub_pd(vi.y, vj.y));
+  store(out.dvz, _mm256_sub_pd(vi.z, vj.z));
+  const Lanes3 wi = gather(w, i[0], i[1], i[2], i[3]), wj = gather(w, j[0], j[1], j[2], j[3]);
+  store(out.cwx, _mm256_add_pd(_mm256_mul_pd(ri, wi.x), _mm256_mul_pd(rj, wj.x)));
+  store(out.cwy, _mm256_add_pd(_mm256_mul_pd(ri, wi.y), _mm256_mul_pd(rj, wj.y)));
+  store(out.cwz, _mm256_add_pd(_mm256_mul_pd(ri, wi.z), _mm256_mul_pd(rj, wj.z)));
+  const Lanes3 s = history();
+  store(out.sx, s.x);
+  store(out.sy, s.y);
+  store(out.sz, s.z);
+}
+
 // find_in_range_scalar, four entries at a time; the last entries of the
 // block that do not fill four go through the scalar loop. Each packed array
 // gets one store of four lanes per four entries, starting at the next
@@ -215,20 +242,11 @@ std::uint32_t find_in_range(const EntryArrays& e, std::uint32_t base, std::uint3
     store_compacted(out.dy + pairs, dy, index);
     store_compacted(out.dz + pairs, dz, index);
     if constexpr (kPackAll) {
-      store_compacted(out.ri + pairs, ri, index);
-      store_compacted(out.rj + pairs, rj, index);
-      const Lanes3 vi = gather(v, i0, i1, i2, i3), vj = gather(v, j0, j1, j2, j3);
-      store_compacted(out.dvx + pairs, _mm256_sub_pd(vi.x, vj.x), index);
-      store_compacted(out.dvy + pairs, _mm256_sub_pd(vi.y, vj.y), index);
-      store_compacted(out.dvz + pairs, _mm256_sub_pd(vi.z, vj.z), index);
-      const Lanes3 wi = gather(w, i0, i1, i2, i3), wj = gather(w, j0, j1, j2, j3);
-      store_compacted(out.cwx + pairs, _mm256_add_pd(_mm256_mul_pd(ri, wi.x), _mm256_mul_pd(rj, wj.x)), index);
-      store_compacted(out.cwy + pairs, _mm256_add_pd(_mm256_mul_pd(ri, wi.y), _mm256_mul_pd(rj, wj.y)), index);
-      store_compacted(out.cwz + pairs, _mm256_add_pd(_mm256_mul_pd(ri, wi.z), _mm256_mul_pd(rj, wj.z)), index);
-      const Lanes3 s = load_consecutive(shear + k);  // entries k .. k + 3: 96 contiguous bytes
-      store_compacted(out.sx + pairs, s.x, index);
-      store_compacted(out.sy + pairs, s.y, index);
-      store_compacted(out.sz + pairs, s.z, index);
+      // The entries' histories: k .. k + 3, 96 contiguous bytes.
+      store_motion(
+          out, v, w, {i0, i1, i2, i3}, {j0, j1, j2, j3}, ri, rj,
+          [&] { return load_consecutive(shear + k); },
+          [&](double* to, __m256d lanes) { store_compacted(to + pairs, lanes, index); });
     }
     const __m128i entries = _mm_add_epi32(_mm_set1_epi32(static_cast<int>(k)), _mm_setr_epi32(0, 1, 2, 3));
     _mm_storeu_si128(reinterpret_cast<__m128i*>(out.entry + pairs), _mm_shuffle_epi8(entries, table.entry_bytes[in]));
@@ -264,20 +282,10 @@ inline void pack_motion_of(const EntryArrays& e, PackedPairs& pk, std::uint32_t 
     const std::uint32_t i0 = row_of[k0], i1 = row_of[k1], i2 = row_of[k2], i3 = row_of[k3];
     const std::uint32_t j0 = partner[k0], j1 = partner[k1], j2 = partner[k2], j3 = partner[k3];
     const __m256d ri = gather(radius, i0, i1, i2, i3), rj = gather(radius, j0, j1, j2, j3);
-    _mm256_storeu_pd(out.ri + a, ri);
-    _mm256_storeu_pd(out.rj + a, rj);
-    const Lanes3 vi = gather(v, i0, i1, i2, i3), vj = gather(v, j0, j1, j2, j3);
-    _mm256_storeu_pd(out.dvx + a, _mm256_sub_pd(vi.x, vj.x));
-    _mm256_storeu_pd(out.dvy + a, _mm256_sub_pd(vi.y, vj.y));
-    _mm256_storeu_pd(out.dvz + a, _mm256_sub_pd(vi.z, vj.z));
-    const Lanes3 wi = gather(w, i0, i1, i2, i3), wj = gather(w, j0, j1, j2, j3);
-    _mm256_storeu_pd(out.cwx + a, _mm256_add_pd(_mm256_mul_pd(ri, wi.x), _mm256_mul_pd(rj, wj.x)));
-    _mm256_storeu_pd(out.cwy + a, _mm256_add_pd(_mm256_mul_pd(ri, wi.y), _mm256_mul_pd(rj, wj.y)));
-    _mm256_storeu_pd(out.cwz + a, _mm256_add_pd(_mm256_mul_pd(ri, wi.z), _mm256_mul_pd(rj, wj.z)));
-    const Lanes3 history = gather(shear, k0, k1, k2, k3);
-    _mm256_storeu_pd(out.sx + a, history.x);
-    _mm256_storeu_pd(out.sy + a, history.y);
-    _mm256_storeu_pd(out.sz + a, history.z);
+    store_motion(
+        out, v, w, {i0, i1, i2, i3}, {j0, j1, j2, j3}, ri, rj,
+        [&] { return gather(shear, k0, k1, k2, k3); },
+        [&](double* to, __m256d lanes) { _mm256_storeu_pd(to + a, lanes); });
   }
   pack_motion_of_scalar(e, pk, a, pairs);
 }
