@@ -14,6 +14,7 @@
 #
 # Usage: bench/peer_bench.sh [ROUNDS] [--no-peers]   (default 5 rounds)
 #   PEERS_DIR  the peers' folder (default: ../shared/peers beside the repo)
+#   FINEPACK_BIN  the finepack binary to time (default: build/finepack)
 # Also runs finepack's full model (vdW on) on both states for target 3, the
 # same with a Hamaker constant too weak to change the trajectory (the law's
 # own cost), and finepack with the peers' fixed skin (a numerical setting,
@@ -24,8 +25,7 @@ rounds=${1:-5}
 with_peers=true
 [ "${2:-}" = "--no-peers" ] && with_peers=false
 peers=${PEERS_DIR:-"$here/../shared/peers"}
-built="$here/build/finepack"
-[ -x "$built" ] || "$here/scripts/setup.sh" "$here/build"
+source "$here/bench/finepack_binary.sh"
 work=$(mktemp -d)
 trap 'rm -rf "$work"' EXIT
 # Each timing runs its own fresh copy of the binary: on this VM one file of

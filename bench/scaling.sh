@@ -9,6 +9,7 @@
 #
 # Usage: bench/scaling.sh [TILES...]        (default: 1 2 4 8 15)
 #   PEERS_DIR  the peers' folder (default: ../shared/peers beside the repo)
+#   FINEPACK_BIN  the finepack binary to time (default: build/finepack)
 #   ROUNDS     how many times to run every case (default 1). Each round runs
 #              every size and thread count once, so a round's sizes are timed
 #              minutes apart, not a whole study apart: on a VM whose speed
@@ -21,8 +22,7 @@
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 peers=${PEERS_DIR:-"$here/../shared/peers"}
-built="$here/build/finepack"
-[ -x "$built" ] || "$here/scripts/setup.sh" "$here/build"
+source "$here/bench/finepack_binary.sh"
 tiles=("$@")
 [ ${#tiles[@]} -gt 0 ] || tiles=(1 2 4 8 15)
 work=$(mktemp -d)

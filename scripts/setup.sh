@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Installs finepack's build dependencies from Debian 12 and builds it.
-# Usage: scripts/setup.sh [BUILD_DIR]   (default: build)
+# Usage: scripts/setup.sh [BUILD_DIR [CMAKE_OPTION...]]   (default: build)
+#   CMAKE_OPTION: passed to the configure step, e.g. -DFINEPACK_PGO=generate
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-"$here/build"}
+shift $(($# > 0 ? 1 : 0))
 
 packages=(build-essential cmake libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libfmt-dev
           libgtest-dev libgmock-dev libbenchmark-dev python3-numpy python3-matplotlib)
@@ -19,5 +21,5 @@ if [ ${#missing[@]} -gt 0 ]; then
   DEBIAN_FRONTEND=noninteractive $sudo_cmd apt-get install -y -qq "${missing[@]}"
 fi
 
-cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release
+cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release "$@"
 cmake --build "$build" -j"$(nproc)"
