@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs finepack's build dependencies from Debian 12 and builds it.
 # Usage: scripts/setup.sh [BUILD_DIR [CMAKE_OPTION...]]   (default: build)
-#   CMAKE_OPTION: passed to the configure step, e.g. -DFINEPACK_PGO=generate
+#   CMAKE_OPTION: passed to the configure step, e.g. -DFINEPACK_NATIVE=OFF
 set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 build=${1:-"$here/build"}
