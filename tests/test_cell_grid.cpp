@@ -2,11 +2,13 @@
 // number and back; each tile's cells are one run of numbers, layer by layer
 // inside it; a grid of one tile keeps the plain layer-by-layer numbering
 // (so the paper's boxes keep their results); and the stencil is the 3x3x3
-// block of cells around a cell, whatever tile each of them is in.
+// block of cells around a cell, whatever tile each of them is in, and its
+// runs (stencil_runs) hold the same particles.
 #include <gtest/gtest.h>
 
 #include <algorithm>
 #include <cstdint>
+#include <random>
 #include <set>
 #include <vector>
 
@@ -118,6 +120,44 @@ void expect_stencils_are_the_blocks_around_cells(int columns, int layers) {
 TEST(CellGrid, StencilIsTheBlockAroundACellAcrossTiles) {
   expect_stencils_are_the_blocks_around_cells(5, 4);   // one tile (its own decoding)
   expect_stencils_are_the_blocks_around_cells(35, 4);  // three tiles a side, the last 3 wide
+}
+
+// stencil_runs against stencil: the same particles, each once, for every
+// cell of grids of one tile (rows that wrap across the box at its sides)
+// and of several (rows that cross a tile's edge), filled at random so that
+// most cells hold a few particles and some none.
+void expect_runs_hold_the_stencils_particles(int columns, int layers) {
+  SCOPED_TRACE(testing::Message() << columns << " columns");
+  Domain domain;
+  domain.lx = domain.ly = (columns + 0.5) * kCell;
+  std::mt19937_64 rng(7);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<Vec3> positions;
+  for (int k = 0; k < 2 * columns * columns * layers; ++k) {
+    positions.push_back({domain.lx * unit(rng), domain.ly * unit(rng), (layers - 0.5) * kCell * unit(rng)});
+  }
+  CellGrid grid;
+  grid.build(positions, domain, kCell);
+  ASSERT_EQ(grid.shape().z, layers);
+  std::vector<std::uint32_t> cells, scratch;
+  std::vector<CellGrid::Run> runs;
+  const std::uint32_t* const order = grid.cell_order().data();
+  for (const bool from_c : {false, true}) {
+    for (std::uint32_t c = 0; c < grid.cell_count(); ++c) {
+      grid.stencil(c, cells, from_c);
+      std::multiset<std::uint32_t> expected;
+      for (const std::uint32_t cell : cells) expected.insert(grid.begin(cell), grid.end(cell));
+      grid.stencil_runs(c, runs, from_c, scratch);
+      std::multiset<std::uint32_t> found;
+      for (const CellGrid::Run& run : runs) found.insert(order + run.begin, order + run.end);
+      ASSERT_EQ(found, expected) << "cell " << c << (from_c ? ", from c" : "");
+    }
+  }
+}
+
+TEST(CellGrid, StencilRunsHoldTheStencilsParticles) {
+  expect_runs_hold_the_stencils_particles(5, 4);   // one tile
+  expect_runs_hold_the_stencils_particles(35, 3);  // three tiles a side, the last 3 wide
 }
 
 }  // namespace

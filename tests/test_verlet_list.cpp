@@ -3,13 +3,16 @@
 // image in x and y), in increasing order, whether or not the rebuild sorts
 // the particles by cell (a sorted rebuild searches half the cell stencil),
 // with many cells across the box, with fewer than three (the stencil wraps
-// onto itself) and with more than one tile of cells (CellGrid numbers cells
-// tile by tile, and a cell below may then have a higher number).
+// onto itself), with more than one tile of cells (CellGrid numbers cells
+// tile by tile, and a cell below may then have a higher number), and on
+// several threads.
 #include <gtest/gtest.h>
 
 #include <cstdint>
 #include <random>
 #include <vector>
+
+#include <omp.h>
 
 #include "boundary/domain.hpp"
 #include "neighbor/verlet_list.hpp"
@@ -43,8 +46,12 @@ std::vector<std::vector<std::uint32_t>> brute_force_rows(const Particles& p, con
   return rows;
 }
 
-void expect_rows_match_brute_force(double box, bool sort, std::uint64_t seed, std::size_t n = 600) {
-  SCOPED_TRACE(testing::Message() << "box " << box << (sort ? ", sorted" : ", unsorted"));
+void expect_rows_match_brute_force(double box, bool sort, std::uint64_t seed, std::size_t n = 600,
+                                   int threads = 1) {
+  SCOPED_TRACE(testing::Message() << "box " << box << (sort ? ", sorted" : ", unsorted") << ", "
+                                  << threads << " threads");
+  const int saved_threads = omp_get_max_threads();
+  omp_set_num_threads(threads);
   Domain domain;
   domain.lx = domain.ly = box;
   domain.floor = true;
@@ -52,6 +59,7 @@ void expect_rows_match_brute_force(double box, bool sort, std::uint64_t seed, st
   Particles p = random_spheres(n, domain, 4e-4, seed);
   VerletList list(reach, skin);
   list.rebuild(p, domain, sort);  // may re-order p: compare after it
+  omp_set_num_threads(saved_threads);
   const auto expected = brute_force_rows(p, domain, reach + skin);
   std::size_t entries = 0;
   for (std::size_t i = 0; i < p.size(); ++i) {
@@ -70,6 +78,15 @@ TEST(VerletList, RowsMatchBruteForceSortedOrNot) {
     expect_rows_match_brute_force(1.4e-4, sort, 2);  // 2 cells across: the stencil wraps
     // 21 cells across: tiles of 16 and 5 columns in x and y
     expect_rows_match_brute_force(1.4e-3, sort, 3, 4000);
+  }
+}
+
+// Each thread finds the rows of a run of its own and copies them into place
+// (VerletList::build_rows): the same rows for any thread count.
+TEST(VerletList, RowsMatchBruteForceOnSeveralThreads) {
+  for (const int threads : {2, 3}) {
+    expect_rows_match_brute_force(6e-4, true, 4, 600, threads);
+    expect_rows_match_brute_force(6e-4, false, 5, 601, threads);
   }
 }
 

@@ -32,6 +32,16 @@ struct Domain {
     return d;
   }
 
+  // nearest_image for separations of positions inside the box (|d| < L)
+  // with two selects and no branch: equal, bit for bit, to nearest_image on
+  // such separations. The hot loops over pairs use it.
+  static double nearest_image_in_box(double d, double l) {
+    const double h = 0.5 * l;
+    d = d > h ? d - l : d;
+    d = d < -h ? d + l : d;
+    return d;
+  }
+
   // Maps a position back into [0, lx) x [0, ly).
   void wrap(Vec3& p) const {
     if (p.x < 0.0 || p.x >= lx) p.x -= lx * std::floor(p.x / lx);

@@ -20,20 +20,12 @@
 #include <cstdint>
 #include <cstring>
 
+#include "boundary/domain.hpp"
 #include "core/vec3.hpp"
 #include "engine/avx2_lanes.hpp"
 #include "engine/contact_kernel.hpp"
 
 namespace finepack {
-
-// Minimum image for positions inside the box (|d| < L) with two selects:
-// equal, bit for bit, to Domain::minimum_image on such separations.
-inline double nearest_image_select(double d, double l) {
-  const double h = 0.5 * l;
-  d = d > h ? d - l : d;
-  d = d < -h ? d + l : d;
-  return d;
-}
 
 // What the finder reads and writes besides the packed arrays.
 struct EntryArrays {
@@ -49,8 +41,8 @@ struct EntryArrays {
 // x_i - x_j for entry row i and partner j, to the nearest image across the
 // periodic sides.
 inline Vec3 entry_separation(const EntryArrays& e, std::uint32_t i, std::uint32_t j) {
-  return {nearest_image_select(e.x[i].x - e.x[j].x, e.lx),
-          nearest_image_select(e.x[i].y - e.x[j].y, e.ly), e.x[i].z - e.x[j].z};
+  return {Domain::nearest_image_in_box(e.x[i].x - e.x[j].x, e.lx),
+          Domain::nearest_image_in_box(e.x[i].y - e.x[j].y, e.ly), e.x[i].z - e.x[j].z};
 }
 
 // PackedPairs' input arrays as raw pointers, for the loops that fill them:

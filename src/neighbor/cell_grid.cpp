@@ -132,6 +132,49 @@ void CellGrid::stencil(std::uint32_t c, std::vector<std::uint32_t>& out, bool fr
   }
 }
 
+void CellGrid::stencil_runs(std::uint32_t c, std::vector<Run>& out, bool from_c,
+                            std::vector<std::uint32_t>& cells) const {
+  out.clear();
+  const Coords at = coords(c);
+  // Cell numbers as signed offsets from c: a row below c has lower numbers.
+  const auto run_of = [&](std::int64_t first, std::int64_t last) {
+    out.push_back({cell_start_[static_cast<std::size_t>(first)], cell_start_[static_cast<std::size_t>(last) + 1]});
+  };
+  if (one_tile_ && at.x >= 1 && at.x + 1 < nx_ && at.y >= 1 && at.y + 1 < ny_) {
+    // No row of the block wraps: each is cells base - 1 .. base + 1, base
+    // = c + dz * layer + dy * row (layer by layer, as layer_by_layer()).
+    const std::int64_t row = nx_, layer = static_cast<std::int64_t>(nx_) * ny_, at_c = c;
+    const bool above = at.z + 1 < nz_, below = at.z >= 1;
+    if (from_c) {  // the cells numbered c and up: c and c + 1, the row above, the layer above
+      run_of(at_c, at_c + 1);
+      run_of(at_c + row - 1, at_c + row + 1);
+    } else {
+      for (int dz = below ? -1 : 0; dz <= 0; ++dz) {
+        for (int dy = -1; dy <= 1; ++dy) {
+          const std::int64_t base = at_c + dz * layer + dy * row;
+          run_of(base - 1, base + 1);
+        }
+      }
+    }
+    if (above) {
+      for (int dy = -1; dy <= 1; ++dy) {
+        const std::int64_t base = at_c + layer + dy * row;
+        run_of(base - 1, base + 1);
+      }
+    }
+    return;
+  }
+  stencil(c, cells, from_c);
+  for (const std::uint32_t cell : cells) {
+    const std::uint32_t begin = cell_start_[cell], end = cell_start_[cell + 1];
+    if (!out.empty() && out.back().end == begin) {
+      out.back().end = end;
+    } else {
+      out.push_back({begin, end});
+    }
+  }
+}
+
 bool CellGrid::in_particle_order() const {
   for (std::size_t k = 0; k < sorted_.size(); ++k) {
     if (sorted_[k] != k) return false;

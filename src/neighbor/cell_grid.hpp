@@ -47,6 +47,17 @@ class CellGrid {
   // The distinct cells of the 3x3x3 block around cell c (periodic in x, y),
   // in no particular order; with from_c only those with index >= c.
   void stencil(std::uint32_t c, std::vector<std::uint32_t>& out, bool from_c = false) const;
+  // Positions [begin, end) of cell_order(): the particles of cells numbered
+  // one after another.
+  struct Run {
+    std::uint32_t begin, end;
+  };
+  // The particles of stencil(c, from_c)'s cells as runs of cell_order().
+  // The three cells of a row of the block are numbered one after another,
+  // so they make one run, unless the row wraps across the box or a tile's
+  // edge; such cells take stencil()'s way, with `cells` as its scratch.
+  void stencil_runs(std::uint32_t c, std::vector<Run>& out, bool from_c,
+                    std::vector<std::uint32_t>& cells) const;
   // Whether particle indices already follow the cells (cell_order() is the
   // identity, as after a sorting rebuild): then a cell's particles all come
   // after those of every lower cell.

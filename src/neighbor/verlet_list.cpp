@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <stdexcept>
 
+#include <omp.h>
+
 #include <fmt/format.h>
 
 #include "neighbor/cell_grid.hpp"
@@ -15,6 +17,59 @@ double max_radius(const Particles& p) {
   for (double ri : p.radius) r = std::max(r, ri);
   return r;
 }
+
+// The search for a row's partners: candidates from the cells of the block
+// around its cell, tested without a branch per candidate (a list build
+// of the peers' dilute fall, 4,500 spheres every 200 steps or so, was a
+// tenth of its instructions and two fifths of its mispredicted branches
+// as two passes, counting then filling, with a branch per candidate).
+struct RowSearch {
+  const CellGrid& grid;
+  const Vec3* x;
+  const double* radius;
+  double lx, ly, reach, skin;
+  bool forward_only;  // particles in cell order: the half stencil (cells >= i's)
+
+  // Partners j > i of rows [first, last), each row's in increasing order,
+  // appended to `found`; row i's count into counts[i].
+  void rows(std::size_t first, std::size_t last, std::vector<std::uint32_t>& found,
+            std::uint32_t* counts) const {
+    std::vector<std::uint32_t> cells;  // the stencil's scratch
+    std::vector<CellGrid::Run> runs;
+    std::size_t candidates = 0;
+    std::uint32_t stencil_of = UINT32_MAX;  // particles come sorted by cell: reuse
+    const std::uint32_t* const order = grid.cell_order().data();
+    std::size_t used = 0;
+    found.resize(std::max<std::size_t>(found.size(), 64));
+    for (std::size_t i = first; i < last; ++i) {
+      if (grid.cell_of(i) != stencil_of) {
+        stencil_of = grid.cell_of(i);
+        grid.stencil_runs(stencil_of, runs, forward_only, cells);
+        candidates = 0;
+        for (const CellGrid::Run& run : runs) candidates += run.end - run.begin;
+      }
+      if (found.size() < used + candidates) found.resize(std::max(2 * found.size(), used + candidates));
+      std::uint32_t* const out = found.data() + used;
+      const Vec3 xi = x[i];
+      const double ri = radius[i];
+      std::uint32_t count = 0;
+      for (const CellGrid::Run& run : runs) {
+        for (std::uint32_t s = run.begin; s < run.end; ++s) {
+          const std::uint32_t j = order[s];
+          const Vec3 d{Domain::nearest_image_in_box(xi.x - x[j].x, lx),
+                       Domain::nearest_image_in_box(xi.y - x[j].y, ly), xi.z - x[j].z};
+          const double cut = ri + radius[j] + reach + skin;
+          out[count] = j;  // kept only if it counts
+          count += static_cast<std::uint32_t>((j > i) & (norm2(d) < cut * cut));
+        }
+      }
+      std::sort(out, out + count);
+      counts[i] = count;
+      used += count;
+    }
+    found.resize(used);
+  }
+};
 
 }  // namespace
 
@@ -40,51 +95,29 @@ void VerletList::build_rows(const Particles& particles, const Domain& domain) {
   // found, not held through the steps between rebuilds.
   CellGrid grid;
   grid.build(particles.position, domain, range);
+  const RowSearch search{grid, particles.position.data(), particles.radius.data(), domain.lx, domain.ly,
+                         reach_, skin_, grid.in_particle_order()};
 
-  // Rows hold partners j > i only. With the particles in cell order, no
-  // cell below i's holds one: half the stencil is enough.
-  const bool forward_only = grid.in_particle_order();
-  std::vector<std::uint32_t> count(n, 0);
-  // Two passes (count, fill) so each row is written by one thread only.
-  for (int pass = 0; pass < 2; ++pass) {
+  // One search per row: each thread finds the partners of a contiguous run
+  // of rows into a buffer of its own, then copies them into place once the
+  // rows' starts are known. The old rows' index goes first (index_rows makes
+  // it anew), so the buffers take no more memory than it held.
+  row_of_ = {};
+  row_start_.assign(n + 1, 0);
+  std::vector<std::vector<std::uint32_t>> found(static_cast<std::size_t>(omp_get_max_threads()));
 #pragma omp parallel
+  {
+    const auto thread = static_cast<std::size_t>(omp_get_thread_num());
+    const auto threads = static_cast<std::size_t>(omp_get_num_threads());
+    const std::size_t first = n * thread / threads, last = n * (thread + 1) / threads;
+    search.rows(first, last, found[thread], row_start_.data() + 1);
+#pragma omp barrier
+#pragma omp single
     {
-      std::vector<std::uint32_t> cells;
-      std::uint32_t stencil_of = UINT32_MAX;  // particles come sorted by cell: reuse
-#pragma omp for schedule(static)
-      for (std::size_t i = 0; i < n; ++i) {
-        const Vec3& xi = particles.position[i];
-        const double ri = particles.radius[i];
-        if (grid.cell_of(i) != stencil_of) {
-          stencil_of = grid.cell_of(i);
-          grid.stencil(stencil_of, cells, forward_only);
-        }
-        std::uint32_t found = 0;
-        std::uint32_t* out = pass == 1 ? partner_.data() + row_start_[i] : nullptr;
-        for (std::uint32_t c : cells) {
-          for (const std::uint32_t* it = grid.begin(c); it != grid.end(c); ++it) {
-            const std::uint32_t j = *it;
-            if (j <= i) continue;
-            const double cut = ri + particles.radius[j] + reach_ + skin_;
-            const Vec3 d = domain.minimum_image(xi - particles.position[j]);
-            if (norm2(d) < cut * cut) {
-              if (out) out[found] = j;
-              ++found;
-            }
-          }
-        }
-        if (pass == 0) {
-          count[i] = found;
-        } else {
-          std::sort(out, out + found);
-        }
-      }
-    }
-    if (pass == 0) {
-      row_start_.assign(n + 1, 0);
-      for (std::size_t i = 0; i < n; ++i) row_start_[i + 1] = row_start_[i] + count[i];
+      for (std::size_t i = 0; i < n; ++i) row_start_[i + 1] += row_start_[i];
       partner_.resize(row_start_[n]);
     }
+    std::copy(found[thread].begin(), found[thread].end(), partner_.begin() + row_start_[first]);
   }
 }
 
