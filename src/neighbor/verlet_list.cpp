@@ -1,6 +1,7 @@
 #include "neighbor/verlet_list.hpp"
 
 #include <algorithm>
+#include <memory>
 #include <stdexcept>
 
 #include <omp.h>
@@ -18,6 +19,34 @@ double max_radius(const Particles& p) {
   return r;
 }
 
+// The partners one thread has found, before they go into place: room
+// taken once from an estimate and not written until used, so that room
+// left over costs no resident memory (a vector grown by doubling took the
+// 1,012,500-sphere bed on 2 threads from 392 to 405 B per sphere).
+class FoundPartners {
+ public:
+  explicit FoundPartners(std::size_t room)
+      : room_(room), data_(std::make_unique_for_overwrite<std::uint32_t[]>(room)) {}
+  // Where `more` partners go, past those kept.
+  std::uint32_t* room_for(std::size_t more) {
+    if (used_ + more > room_) {
+      const std::size_t room = std::max(used_ + more, room_ + room_ / 2);
+      auto data = std::make_unique_for_overwrite<std::uint32_t[]>(room);
+      std::copy(data_.get(), data_.get() + used_, data.get());
+      data_ = std::move(data);
+      room_ = room;
+    }
+    return data_.get() + used_;
+  }
+  void keep(std::size_t count) { used_ += count; }
+  [[nodiscard]] const std::uint32_t* begin() const { return data_.get(); }
+  [[nodiscard]] const std::uint32_t* end() const { return data_.get() + used_; }
+
+ private:
+  std::size_t room_, used_ = 0;
+  std::unique_ptr<std::uint32_t[]> data_;
+};
+
 // The search for a row's partners: candidates from the cells of the block
 // around its cell, tested without a branch per candidate (a list build
 // of the peers' dilute fall, 4,500 spheres every 200 steps or so, was a
@@ -32,15 +61,12 @@ struct RowSearch {
 
   // Partners j > i of rows [first, last), each row's in increasing order,
   // appended to `found`; row i's count into counts[i].
-  void rows(std::size_t first, std::size_t last, std::vector<std::uint32_t>& found,
-            std::uint32_t* counts) const {
+  void rows(std::size_t first, std::size_t last, FoundPartners& found, std::uint32_t* counts) const {
     std::vector<std::uint32_t> cells;  // the stencil's scratch
     std::vector<CellGrid::Run> runs;
     std::size_t candidates = 0;
     std::uint32_t stencil_of = UINT32_MAX;  // particles come sorted by cell: reuse
     const std::uint32_t* const order = grid.cell_order().data();
-    std::size_t used = 0;
-    found.resize(std::max<std::size_t>(found.size(), 64));
     for (std::size_t i = first; i < last; ++i) {
       if (grid.cell_of(i) != stencil_of) {
         stencil_of = grid.cell_of(i);
@@ -48,8 +74,7 @@ struct RowSearch {
         candidates = 0;
         for (const CellGrid::Run& run : runs) candidates += run.end - run.begin;
       }
-      if (found.size() < used + candidates) found.resize(std::max(2 * found.size(), used + candidates));
-      std::uint32_t* const out = found.data() + used;
+      std::uint32_t* const out = found.room_for(candidates);
       const Vec3 xi = x[i];
       const double ri = radius[i];
       std::uint32_t count = 0;
@@ -65,9 +90,8 @@ struct RowSearch {
       }
       std::sort(out, out + count);
       counts[i] = count;
-      used += count;
+      found.keep(count);
     }
-    found.resize(used);
   }
 };
 
@@ -101,23 +125,28 @@ void VerletList::build_rows(const Particles& particles, const Domain& domain) {
   // One search per row: each thread finds the partners of a contiguous run
   // of rows into a buffer of its own, then copies them into place once the
   // rows' starts are known. The old rows' index goes first (index_rows makes
-  // it anew), so the buffers take no more memory than it held.
+  // it anew), so the buffers take no more memory than it held. Their room
+  // is the old list's share and a quarter (a list changes little from one
+  // build to the next).
+  const std::size_t old_entries = partner_.size();
   row_of_ = {};
   row_start_.assign(n + 1, 0);
-  std::vector<std::vector<std::uint32_t>> found(static_cast<std::size_t>(omp_get_max_threads()));
 #pragma omp parallel
   {
     const auto thread = static_cast<std::size_t>(omp_get_thread_num());
     const auto threads = static_cast<std::size_t>(omp_get_num_threads());
     const std::size_t first = n * thread / threads, last = n * (thread + 1) / threads;
-    search.rows(first, last, found[thread], row_start_.data() + 1);
+    const std::size_t rows = last - first;
+    const std::size_t share = n > 0 ? old_entries * rows / n : 0;
+    FoundPartners found(256 + (old_entries > 0 ? share + share / 4 : 4 * rows));
+    search.rows(first, last, found, row_start_.data() + 1);
 #pragma omp barrier
 #pragma omp single
     {
       for (std::size_t i = 0; i < n; ++i) row_start_[i + 1] += row_start_[i];
       partner_.resize(row_start_[n]);
     }
-    std::copy(found[thread].begin(), found[thread].end(), partner_.begin() + row_start_[first]);
+    std::copy(found.begin(), found.end(), partner_.begin() + row_start_[first]);
   }
 }
 
