@@ -3,7 +3,8 @@
 // inside it; a grid of one tile keeps the plain layer-by-layer numbering
 // (so the paper's boxes keep their results); and the stencil is the 3x3x3
 // block of cells around a cell, whatever tile each of them is in, and its
-// runs (stencil_runs) hold the same particles.
+// runs (stencil_runs) hold the same particles; a grid that follows its
+// particles into cell order is the grid built anew.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -152,6 +153,32 @@ void expect_runs_hold_the_stencils_particles(int columns, int layers) {
       for (const CellGrid::Run& run : runs) found.insert(order + run.begin, order + run.end);
       ASSERT_EQ(found, expected) << "cell " << c << (from_c ? ", from c" : "");
     }
+  }
+}
+
+// follow_cell_order against a grid built anew from the particles put in
+// cell order.
+TEST(CellGrid, FollowingTheCellOrderIsBuildingAnew) {
+  Domain domain;
+  domain.lx = domain.ly = 7.5 * kCell;
+  std::mt19937_64 rng(11);
+  std::uniform_real_distribution<double> unit(0.0, 1.0);
+  std::vector<Vec3> positions;
+  for (int k = 0; k < 600; ++k) positions.push_back({domain.lx * unit(rng), domain.ly * unit(rng), 4 * kCell * unit(rng)});
+  CellGrid followed;
+  followed.build(positions, domain, kCell);
+  ASSERT_FALSE(followed.in_particle_order());  // else the test shows nothing
+  std::vector<Vec3> sorted;
+  for (const std::uint32_t k : followed.cell_order()) sorted.push_back(positions[k]);
+  followed.follow_cell_order();
+  CellGrid built;
+  built.build(sorted, domain, kCell);
+  EXPECT_TRUE(followed.in_particle_order());
+  EXPECT_EQ(followed.cell_order(), built.cell_order());
+  ASSERT_EQ(followed.cell_count(), built.cell_count());
+  for (std::size_t k = 0; k < sorted.size(); ++k) ASSERT_EQ(followed.cell_of(k), built.cell_of(k)) << "particle " << k;
+  for (std::uint32_t c = 0; c < built.cell_count(); ++c) {
+    ASSERT_EQ(followed.begin(c) - followed.cell_order().data(), built.begin(c) - built.cell_order().data()) << "cell " << c;
   }
 }
 

@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <numeric>
 #include <stdexcept>
 
 namespace finepack {
@@ -173,6 +174,13 @@ void CellGrid::stencil_runs(std::uint32_t c, std::vector<Run>& out, bool from_c,
       out.push_back({begin, end});
     }
   }
+}
+
+void CellGrid::follow_cell_order() {
+  std::vector<std::uint32_t> cell_of(cell_of_.size());
+  for (std::size_t k = 0; k < sorted_.size(); ++k) cell_of[k] = cell_of_[sorted_[k]];
+  cell_of_.swap(cell_of);
+  std::iota(sorted_.begin(), sorted_.end(), 0u);  // a stable sort of sorted cells
 }
 
 bool CellGrid::in_particle_order() const {

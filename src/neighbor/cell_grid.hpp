@@ -62,6 +62,10 @@ class CellGrid {
   // identity, as after a sorting rebuild): then a cell's particles all come
   // after those of every lower cell.
   [[nodiscard]] bool in_particle_order() const;
+  // After the particles were put in cell_order() (Particles::permute with
+  // it): the grid a build from their new positions would give, without
+  // binning them again.
+  void follow_cell_order();
   // Particle indices ordered by cell (stable): a locality-preserving order.
   [[nodiscard]] const std::vector<std::uint32_t>& cell_order() const { return sorted_; }
 

@@ -105,20 +105,8 @@ std::int64_t VerletList::find(std::uint32_t i, std::uint32_t j) const {
   return it - partner_.begin();
 }
 
-void VerletList::build_rows(const Particles& particles, const Domain& domain) {
+void VerletList::build_rows(const Particles& particles, const Domain& domain, const CellGrid& grid) {
   const std::size_t n = particles.size();
-  const double r_max = max_radius(particles);
-  const double range = 2.0 * r_max + reach_ + skin_;
-  if (domain.lx < 2.0 * range || domain.ly < 2.0 * range) {
-    throw std::invalid_argument(fmt::format(
-        "periodic box {:.4g} x {:.4g} m is smaller than twice the interaction range {:.4g} m; "
-        "use a wider box (more lattice cells in x and y)",
-        domain.lx, domain.ly, range));
-  }
-  // A local: its 12 B or so per sphere are needed only while the rows are
-  // found, not held through the steps between rebuilds.
-  CellGrid grid;
-  grid.build(particles.position, domain, range);
   const RowSearch search{grid, particles.position.data(), particles.radius.data(), domain.lx, domain.ly,
                          reach_, skin_, grid.in_particle_order()};
 
@@ -191,9 +179,20 @@ RebuildStats VerletList::rebuild(Particles& particles, const Domain& domain, boo
   floor_shear.resize(n);
   floor_touching.resize(n, 0);
 
+  const double range = 2.0 * max_radius(particles) + reach_ + skin_;
+  if (domain.lx < 2.0 * range || domain.ly < 2.0 * range) {
+    throw std::invalid_argument(fmt::format(
+        "periodic box {:.4g} x {:.4g} m is smaller than twice the interaction range {:.4g} m; "
+        "use a wider box (more lattice cells in x and y)",
+        domain.lx, domain.ly, range));
+  }
+  // One grid serves the sort and the search for partners: once the
+  // particles take its cell order, it follows them. A local: its 12 B or so
+  // per sphere are needed only while the rows are found, not held through
+  // the steps between rebuilds.
+  CellGrid grid;
+  grid.build(particles.position, domain, range);
   if (sort) {
-    CellGrid grid;
-    grid.build(particles.position, domain, 2.0 * max_radius(particles) + reach_ + skin_);
     const std::vector<std::uint32_t>& order = grid.cell_order();
     particles.permute(order);
     HotArray<Vec3> fs(n);
@@ -204,9 +203,10 @@ RebuildStats VerletList::rebuild(Particles& particles, const Domain& domain, boo
     }
     floor_shear.swap(fs);
     floor_touching.swap(ft);
+    grid.follow_cell_order();
   }
 
-  build_rows(particles, domain);
+  build_rows(particles, domain, grid);
   index_rows();
   shear.assign(partner_.size(), Vec3{});
   touching.assign(partner_.size(), 0);

@@ -12,6 +12,7 @@
 #include "boundary/domain.hpp"
 #include "core/hot_array.hpp"
 #include "core/vec3.hpp"
+#include "neighbor/cell_grid.hpp"
 #include "state/particles.hpp"
 
 namespace finepack {
@@ -94,7 +95,9 @@ class VerletList {
   [[nodiscard]] std::size_t builds() const { return builds_; }
 
  private:
-  void build_rows(const Particles& particles, const Domain& domain);
+  // The rows from a grid of the particles' present positions, its cells
+  // at least the interaction range and the skin wide.
+  void build_rows(const Particles& particles, const Domain& domain, const CellGrid& grid);
   void index_rows();
 
   double reach_;
