@@ -55,6 +55,8 @@ class VerletList {
 
   // Re-orders the particles by cell for locality (when `sort` is true),
   // rebuilds the list and carries every contact's history over by tag.
+  // The positions must lie in the box in x and y (Domain::wrap), as the
+  // engine keeps them: separations take the minimum image by one shift.
   RebuildStats rebuild(Particles& particles, const Domain& domain, bool sort);
 
 
