@@ -105,8 +105,8 @@ void CellGrid::stencil(std::uint32_t c, std::vector<std::uint32_t>& out, bool fr
   out.clear();
   const Coords at = coords(c);
   // Locals: each push_back may alias the members, which the compiler would
-  // otherwise reload per cell (a dilute fall builds its list every few
-  // steps, and this loop is a twentieth of its step).
+  // otherwise reload per cell (the list build calls this, through
+  // stencil_runs, for the cells of the box's edge columns).
   const int nx = nx_, ny = ny_, nz = nz_;
   const bool one_tile = one_tile_;
   // In a grid of one tile every cell below c has a lower number; with
@@ -125,8 +125,8 @@ void CellGrid::stencil(std::uint32_t c, std::vector<std::uint32_t>& out, bool fr
   }
   // With fewer than three cells along a periodic axis the block wraps onto
   // itself; each cell must be visited once. (With three or more the 27 are
-  // distinct, and sorting them, a fifth of a dilute fall's list build, is
-  // not needed: their order does not matter.)
+  // distinct, and sorting them, once a fifth of a dilute fall's list
+  // build, is not needed: their order does not matter.)
   if (nx_ < 3 || ny_ < 3) {
     std::sort(out.begin(), out.end());
     out.erase(std::unique(out.begin(), out.end()), out.end());

@@ -76,8 +76,8 @@ class CellGrid {
   };
   [[nodiscard]] Coords shape() const { return {nx_, ny_, nz_}; }
   [[nodiscard]] std::uint32_t index(int cx, int cy, int cz) const {
-    // One tile: arithmetic, as before there were tiles (the list builds of
-    // a dilute fall, every few steps, are about a seventh of its time).
+    // One tile: arithmetic, as before there were tiles (a dilute fall
+    // rebuilds its list every few hundred steps, each a pass over the cells).
     if (one_tile_) return layer_by_layer(cx, cy, cz, nx_, ny_);
     const std::size_t column = static_cast<std::size_t>(cy) * nx_ + cx;
     return column_base_[column] + static_cast<std::uint32_t>(cz) * layer_stride_[column];

@@ -12,10 +12,11 @@
 #include "boundary/domain.hpp"
 #include "core/hot_array.hpp"
 #include "core/vec3.hpp"
-#include "neighbor/cell_grid.hpp"
 #include "state/particles.hpp"
 
 namespace finepack {
+
+class CellGrid;
 
 // Everything the list holds, for checkpoints: restoring it gives a run that
 // continues bit for bit.
