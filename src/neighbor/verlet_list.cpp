@@ -115,26 +115,35 @@ void VerletList::build_rows(const Particles& particles, const Domain& domain, co
   // rows' starts are known. The old rows' index goes first (index_rows makes
   // it anew), so the buffers take no more memory than it held. Their room
   // is the old list's share and a quarter (a list changes little from one
-  // build to the next).
+  // build to the next), taken here rather than by each thread: memory a
+  // worker thread takes comes from an arena of its own, which the later
+  // allocations of the list (its index, its histories) cannot reuse once
+  // freed (the 1,012,500-sphere bed on 2 threads peaked at 394-403 B per
+  // sphere that way, against 389 B on 1 thread).
   const std::size_t old_entries = partner_.size();
   row_of_ = {};
   row_start_.assign(n + 1, 0);
-#pragma omp parallel
+  const auto planned = static_cast<std::size_t>(omp_get_max_threads());
+  std::vector<FoundPartners> found;
+  found.reserve(planned);
+  for (std::size_t t = 0; t < planned; ++t) {
+    const std::size_t rows = n * (t + 1) / planned - n * t / planned;
+    const std::size_t share = n > 0 ? old_entries * rows / n : 0;
+    found.emplace_back(256 + (old_entries > 0 ? share + share / 4 : 4 * rows));
+  }
+#pragma omp parallel num_threads(static_cast<int>(planned))
   {
     const auto thread = static_cast<std::size_t>(omp_get_thread_num());
     const auto threads = static_cast<std::size_t>(omp_get_num_threads());
     const std::size_t first = n * thread / threads, last = n * (thread + 1) / threads;
-    const std::size_t rows = last - first;
-    const std::size_t share = n > 0 ? old_entries * rows / n : 0;
-    FoundPartners found(256 + (old_entries > 0 ? share + share / 4 : 4 * rows));
-    search.rows(first, last, found, row_start_.data() + 1);
+    search.rows(first, last, found[thread], row_start_.data() + 1);
 #pragma omp barrier
 #pragma omp single
     {
       for (std::size_t i = 0; i < n; ++i) row_start_[i + 1] += row_start_[i];
       partner_.resize(row_start_[n]);
     }
-    std::copy(found.begin(), found.end(), partner_.begin() + row_start_[first]);
+    std::copy(found[thread].begin(), found[thread].end(), partner_.begin() + row_start_[first]);
   }
 }
 
