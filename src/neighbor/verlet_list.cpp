@@ -123,11 +123,12 @@ void VerletList::build_rows(const Particles& particles, const Domain& domain, co
   const std::size_t old_entries = partner_.size();
   row_of_ = {};
   row_start_.assign(n + 1, 0);
+  const auto run_begin = [n](std::size_t thread, std::size_t threads) { return n * thread / threads; };
   const auto planned = static_cast<std::size_t>(omp_get_max_threads());
   std::vector<FoundPartners> found;
   found.reserve(planned);
   for (std::size_t t = 0; t < planned; ++t) {
-    const std::size_t rows = n * (t + 1) / planned - n * t / planned;
+    const std::size_t rows = run_begin(t + 1, planned) - run_begin(t, planned);
     const std::size_t share = n > 0 ? old_entries * rows / n : 0;
     found.emplace_back(256 + (old_entries > 0 ? share + share / 4 : 4 * rows));
   }
@@ -135,8 +136,8 @@ void VerletList::build_rows(const Particles& particles, const Domain& domain, co
   {
     const auto thread = static_cast<std::size_t>(omp_get_thread_num());
     const auto threads = static_cast<std::size_t>(omp_get_num_threads());
-    const std::size_t first = n * thread / threads, last = n * (thread + 1) / threads;
-    search.rows(first, last, found[thread], row_start_.data() + 1);
+    const std::size_t first = run_begin(thread, threads);
+    search.rows(first, run_begin(thread + 1, threads), found[thread], row_start_.data() + 1);
 #pragma omp barrier
 #pragma omp single
     {
