@@ -9,3 +9,11 @@ target_link_libraries(finepack_micro PRIVATE finepack_core benchmark::benchmark)
 find_package(Threads REQUIRED)
 add_executable(finepack_core_handoff core_handoff.cpp)
 target_link_libraries(finepack_core_handoff PRIVATE Threads::Threads)
+
+# The clock and the AVX2 square root, division, multiply and add rates that
+# bound the contact kernel (docs/PERFORMANCE.md, "The limit of this
+# machine"). build/bench/finepack_machine_limits
+add_executable(finepack_machine_limits machine_limits.cpp)
+if(FINEPACK_NATIVE)
+  target_compile_options(finepack_machine_limits PRIVATE -march=native)
+endif()
