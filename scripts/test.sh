@@ -11,7 +11,7 @@ ctest --test-dir "$build" --output-on-failure -j2 --timeout 900
 # The benchmarks are commands, not tests, but they must keep building (a
 # change of the engine's array types once broke them unnoticed).
 cmake -S "$here" -B "$build" -DFINEPACK_BENCH=ON >/dev/null
-cmake --build "$build" -j"$(nproc)" --target finepack_micro finepack_core_handoff
+cmake --build "$build" -j"$(nproc)" --target finepack_micro finepack_core_handoff finepack_machine_limits
 
 if [ "${1:-}" != "--no-sanitize" ]; then
   asan="$here/build-asan"
