@@ -10,9 +10,9 @@ find_package(Threads REQUIRED)
 add_executable(finepack_core_handoff core_handoff.cpp)
 target_link_libraries(finepack_core_handoff PRIVATE Threads::Threads)
 
-# The clock and the AVX2 square root, division, multiply and add rates that
-# bound the contact kernel (docs/PERFORMANCE.md, "The limit of this
-# machine"). build/bench/finepack_machine_limits
+# The clock, the AVX2 square root, division, multiply and add rates that
+# bound the contact kernel, and one thread's memory rate (docs/PERFORMANCE.md,
+# "The limit of this machine"). build/bench/finepack_machine_limits
 add_executable(finepack_machine_limits machine_limits.cpp)
 if(FINEPACK_NATIVE)
   target_compile_options(finepack_machine_limits PRIVATE -march=native)
