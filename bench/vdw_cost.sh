@@ -12,6 +12,11 @@
 # own ratios of particle-steps per second (vdW off / vdW on: above 1 when
 # vdW costs more per particle-step).
 #
+# Prints a line per run: round, vdw (false/true), particle_steps_per_s
+# (particles x steps over the stepping loop's time, 1/s), steps, wall_time_s
+# (the stepping loop's time, s) and porosity (dimensionless), from the run's
+# summary.json (docs/OUTPUTS.md); then the two medians.
+#
 # Usage: bench/vdw_cost.sh [ROUNDS] [THREADS]   (default 3 rounds, 2 threads)
 #   FINEPACK_BIN  the finepack binary to time (default: build/finepack)
 # Takes about 1.5 min a round on 2 threads on the project's 2-core machine.
@@ -53,5 +58,5 @@ per_step = [rate[(k, 'false')] / rate[(k, 'true')] for k in rounds]
 whole = [wall[(k, 'true')] / wall[(k, 'false')] for k in rounds]
 print(f'vdW cost per particle-step (vdW off / vdW on rate), {len(rounds)} round(s) on $threads thread(s): '
       f'median {statistics.median(per_step):.3f} (rounds {\", \".join(f\"{x:.3f}\" for x in per_step)})')
-print(f'whole run wall time, vdW on / vdW off: median {statistics.median(whole):.3f}')
+print(f'whole run (stepping loop) time, vdW on / vdW off: median {statistics.median(whole):.3f}')
 "
