@@ -64,7 +64,7 @@ void BM_ContactKernel(benchmark::State& state) {
     b.cwx[q] = 0.0, b.cwy[q] = 2.5e-6 * (q % 2), b.cwz[q] = 0.0;
     b.sx[q] = 0.0, b.sy[q] = 1e-9 * (q % 4), b.sz[q] = 1e-9;
   }
-  const KernelConstants c{1.1e7, 1e-6, 0.23, 0.3, true, 1e-7, 0.0, 2e-9, 0.0};
+  const ContactConstants c{1.1e7, 1e-6, 0.23, 0.3, true, 1e-7, 0.0, 2e-9, 0.0};
   KernelCounts counts;
   for (auto _ : state) {
     benchmark::DoNotOptimize(contact_kernel<false, false>(b, n, c, counts));

@@ -1,5 +1,5 @@
 #!/usr/bin/python3
-"""Checks a paper study against the trends of MODEL.md section 9 and writes
+"""Checks a paper study against the trends of docs/PHYSICS.md section 9 and writes
 the verdicts, with the numbers behind them, as markdown.
 
 Usage: study_report.py STUDY_DIR [OUT.md]
@@ -76,7 +76,7 @@ def fmt(v, d=3):
 def main(study, out_path):
     cases = {r["case"]: r for r in read_csv(os.path.join(study, "study.csv"))}
     num = lambda c, k: float(cases[c][k]) if cases.get(c) and cases[c][k] not in ("", "null") else float("nan")
-    lines = ["| trend (MODEL.md section 9) | verdict | numbers |", "|---|---|---|"]
+    lines = ["| trend (docs/PHYSICS.md section 9) | verdict | numbers |", "|---|---|---|"]
 
     def add(trend, ok, numbers):
         lines.append(f"| {trend} | {'holds' if ok else 'does not hold'} | {numbers} |")

@@ -1,4 +1,4 @@
-// Coordination of polydisperse packings (MODEL.md section 8): each pair has
+// Coordination of polydisperse packings (docs/PHYSICS.md section 8): each pair has
 // its own threshold 1.01 (d_i + d_j) / 2, and the cell-grid search finds the
 // same neighbours as the brute-force O(N^2) count.
 #include <gtest/gtest.h>

@@ -1,5 +1,5 @@
 // Force distributions P(z_c), P(z_v) per contact and per particle
-// (MODEL.md section 8), and the density histograms behind them.
+// (docs/PHYSICS.md section 8), and the density histograms behind them.
 #include <gtest/gtest.h>
 
 #include <cmath>

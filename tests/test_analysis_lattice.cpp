@@ -1,5 +1,5 @@
 // Coordination, porosity and RDF on crystals whose answers are known in
-// closed form (MODEL.md section 8).
+// closed form (docs/PHYSICS.md section 8).
 #include <gtest/gtest.h>
 
 #include <cmath>

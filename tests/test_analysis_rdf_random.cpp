@@ -1,4 +1,4 @@
-// Normalisation of the RDF (MODEL.md section 8): an ideal gas has g = 1 at
+// Normalisation of the RDF (docs/PHYSICS.md section 8): an ideal gas has g = 1 at
 // every r, in a slab bounded in z only if the finite-height correction is
 // right; and the choice of the length unit.
 #include <gtest/gtest.h>

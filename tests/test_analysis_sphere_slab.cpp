@@ -1,4 +1,4 @@
-// The exact sphere-in-slab volume behind the bulk porosity (MODEL.md
+// The exact sphere-in-slab volume behind the bulk porosity (docs/PHYSICS.md
 // section 8), against closed forms and an independent numerical integration.
 #include <gtest/gtest.h>
 

@@ -58,6 +58,41 @@ TEST(Checkpoint, ResumedRunIsBitIdenticalForAnotherThreadCount) {
   EXPECT_EQ(slurp(whole / "particles.pvd"), slurp(cut / "particles.pvd"));
 }
 
+TEST(Checkpoint, ResumingAFinishedRunLeavesItUntouched) {
+  const fs::path dir = fresh("finished");
+  run_case(small_case(), quiet(dir, 1));
+  const std::string particles = slurp(dir / "particles.csv");
+  const std::string summary = slurp(dir / "summary.json");
+  const std::string energy = slurp(dir / "energy.csv");
+  const auto summary_time = fs::last_write_time(dir / "summary.json");
+  const RunResult r = resume_run(dir, quiet(dir, 2));
+  omp_set_num_threads(2);
+  EXPECT_TRUE(r.already_finished);
+  EXPECT_EQ(r.summary.value("steps", 0), nlohmann::json::parse(summary).value("steps", 0));
+  EXPECT_EQ(particles, slurp(dir / "particles.csv"));
+  EXPECT_EQ(summary, slurp(dir / "summary.json"));
+  EXPECT_EQ(energy, slurp(dir / "energy.csv"));
+  EXPECT_EQ(summary_time, fs::last_write_time(dir / "summary.json"));
+}
+
+TEST(Checkpoint, SettledRunIsFinishedToo) {
+  // A run that came to rest stops before end_time: its last checkpoint is
+  // not at end_time, and resuming it must not step it further.
+  const fs::path dir = fresh("settled");
+  CaseConfig c = small_case();
+  c.run.end_time = 1.0;
+  c.run.settle_check_interval = 0.001;
+  c.run.settle_min_time = 0.002;
+  c.run.settle_ke_fraction = 1e3;  // at rest at the first checks after settle_min_time
+  run_case(c, quiet(dir, 1));
+  const std::string particles = slurp(dir / "particles.csv");
+  const std::string summary = slurp(dir / "summary.json");
+  ASSERT_TRUE(nlohmann::json::parse(summary).value("settled", false));
+  EXPECT_TRUE(resume_run(dir, quiet(dir, 1)).already_finished);
+  EXPECT_EQ(particles, slurp(dir / "particles.csv"));
+  EXPECT_EQ(summary, slurp(dir / "summary.json"));
+}
+
 TEST(Checkpoint, CorruptedNewestFallsBackToThePrevious) {
   const CaseConfig c = small_case();
   const fs::path whole = fresh("whole2");

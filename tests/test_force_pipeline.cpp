@@ -1,8 +1,8 @@
 // The stepping force path (ForceField::compute_and_kick: packed pairs, a
 // branch-free vectorised kernel, fused closing half kick) against the
-// per-pair reference (ForceField::compute followed by half_kick), on a hot
-// dense gas over a floor with many contacts, sliding and stored history, for
-// each combination of the laws that changes the kernel.
+// per-pair reference (ForceField::compute followed by half_kick), bit for
+// bit, on a hot dense gas over a floor with many contacts, sliding and
+// stored history, for each combination of the laws that changes the kernel.
 #include <gtest/gtest.h>
 
 #include <algorithm>
@@ -11,6 +11,7 @@
 #include <random>
 #include <span>
 #include <string>
+#include <utility>
 
 #include "engine/apart_pairs.hpp"
 #include "engine/closing_pass.hpp"
@@ -32,17 +33,16 @@ struct Variant {
   bool damping;
 };
 
-double largest(std::span<const Vec3> a) {
-  double m = 0.0;
-  for (const Vec3& x : a) m = std::max(m, norm(x));
-  return m;
-}
-
-// Largest difference between two vector series, over the largest magnitude.
-double relative_gap(std::span<const Vec3> a, std::span<const Vec3> b) {
-  double gap = 0.0;
-  for (std::size_t i = 0; i < a.size(); ++i) gap = std::max(gap, norm(a[i] - b[i]));
-  return gap / std::max(largest(a), 1e-300);
+// The first index at which two vector series differ in any bit (the size
+// where they do not).
+std::size_t first_difference(std::span<const Vec3> a, std::span<const Vec3> b) {
+  if (a.size() != b.size()) return 0;
+  for (std::size_t i = 0; i < a.size(); ++i) {
+    for (const auto& [x, y] : {std::pair{a[i].x, b[i].x}, std::pair{a[i].y, b[i].y}, std::pair{a[i].z, b[i].z}}) {
+      if (std::bit_cast<std::uint64_t>(x) != std::bit_cast<std::uint64_t>(y)) return i;
+    }
+  }
+  return a.size();
 }
 
 class PipelineAgreesWithReference : public ::testing::TestWithParam<Variant> {};
@@ -98,20 +98,20 @@ TEST_P(PipelineAgreesWithReference, ForcesKickAndHistory) {
   EXPECT_EQ(got.vdw_pairs, ref.vdw_pairs);
   EXPECT_EQ(got.clamped, ref.clamped);
   EXPECT_EQ(got.sliding, ref.sliding);
-  EXPECT_NEAR(got.max_overlap_ratio, ref.max_overlap_ratio, 1e-12 * ref.max_overlap_ratio);
+  EXPECT_EQ(got.max_overlap_ratio, ref.max_overlap_ratio);
   EXPECT_EQ(list_b.touching, list_a.touching);
+  EXPECT_EQ(list_b.floor_touching, list_a.floor_touching);
 
-  // Same formulas with other roundings (merged divisions, the tilt series,
-  // another summation order): they agree to a few ulps of the largest term
-  // times the cancellation in a particle's sum of forces. 1e-10 is six orders
-  // above that and far below any difference in a law, which would be O(1).
-  constexpr double kTol = 1e-10;
-  EXPECT_LT(relative_gap(a.force, b.force), kTol);
-  EXPECT_LT(relative_gap(a.torque, b.torque), kTol);
-  EXPECT_LT(relative_gap(a.velocity, b.velocity), kTol);
-  EXPECT_LT(relative_gap(a.omega, b.omega), kTol);
-  EXPECT_LT(relative_gap(list_a.shear, list_b.shear), kTol);
-  EXPECT_LT(relative_gap(list_a.floor_shear, list_b.floor_shear), kTol);
+  // Both paths call the same law functions in the same order for each pair
+  // and add the terms to each particle in the same order (falling list
+  // entries, then gravity, the floor and rolling friction): the same bits.
+  const std::size_t n = a.size();
+  EXPECT_EQ(first_difference(a.force, b.force), n);
+  EXPECT_EQ(first_difference(a.torque, b.torque), n);
+  EXPECT_EQ(first_difference(a.velocity, b.velocity), n);
+  EXPECT_EQ(first_difference(a.omega, b.omega), n);
+  EXPECT_EQ(first_difference(list_a.shear, list_b.shear), list_a.shear.size());
+  EXPECT_EQ(first_difference(list_a.floor_shear, list_b.floor_shear), n);
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -125,8 +125,8 @@ INSTANTIATE_TEST_SUITE_P(
     [](const ::testing::TestParamInfo<Variant>& info) { return info.param.name; });
 
 // The kernel as the pipeline calls it on one block: the series pass, then
-// the exact pass if any pair's tilt reached kTiltSeries.
-void run_block(PackedPairs& pk, std::size_t pairs, const KernelConstants& c) {
+// the exact pass if any pair's tilt reached laws::kTiltSeries.
+void run_block(PackedPairs& pk, std::size_t pairs, const ContactConstants& c) {
   const std::size_t padded = pk.pad(pairs);
   KernelCounts counts;
   if (contact_kernel<true, false>(pk, padded, c, counts) > 0) contact_kernel<true, true>(pk, padded, c, counts);
@@ -156,15 +156,14 @@ TEST(ContactKernel, APairsResultDoesNotDependOnTheOtherPairsOfItsBlock) {
   // (which makes the kernel run its exact pass).
   ForceSettings f = testing::paper_forces(5e-8);
   const MaterialParams& m = f.material;
-  const KernelConstants c{m.contact_modulus(), m.damping, m.slip_ratio(), m.friction, true, f.dt,
-                          4e-7, m.min_separation, m.hamaker / 6.0 * 64.0};
+  const ContactConstants c = contact_constants(m, f.laws, f.dt, 4e-7);
   constexpr std::size_t kGentle = 15;
   std::mt19937_64 rng(5);
   PackedPairs alone, beside_steep;
   alone.reserve_for(kGentle + kKernelPad);
   beside_steep.reserve_for(kGentle + 1 + kKernelPad);
   put_pair(beside_steep, 0, 0.3, rng);  // steep: the exact pass runs
-  std::uniform_real_distribution<double> tilt(0.2 * kTiltSeries, 0.95 * kTiltSeries);
+  std::uniform_real_distribution<double> tilt(0.2 * laws::kTiltSeries, 0.95 * laws::kTiltSeries);
   for (std::size_t a = 0; a < kGentle; ++a) {
     std::mt19937_64 pair_rng(100 + a);
     const double c_gentle = tilt(rng);
@@ -351,9 +350,7 @@ TEST(ApartPairs, SplitBlockGivesTheFullKernelsTermsAndHistories) {
   const std::uint32_t entries = gas.entries;
   ForceSettings f = testing::paper_forces(5e-8);
   const MaterialParams& m = f.material;
-  const KernelConstants c{
-      m.contact_modulus(),      m.damping,        m.slip_ratio(),        m.friction, true, f.dt,
-      GasWithHistories::kReach, m.min_separation, m.hamaker / 6.0 * 64.0};
+  const ContactConstants c = contact_constants(m, f.laws, f.dt, GasWithHistories::kReach);
 
   VerletList list_full = list, list_split = list;
   auto entry_arrays = [&](VerletList& l) { return gas.entry_arrays(l); };

@@ -1,4 +1,4 @@
-// The paper's lattice insertion (MODEL.md section 7): site count, box, no
+// The paper's lattice insertion (docs/PHYSICS.md section 7): site count, box, no
 // overlaps even at the largest jitter, seeded reproducibility.
 #include <gtest/gtest.h>
 
@@ -51,7 +51,7 @@ TEST(InsertionLattice, PaperLatticeHasCountBoxAndSiteOrder) {
   EXPECT_EQ(x[15], (Vec3{0.5 * a, 1.5 * a, 0.5 * a}));
   EXPECT_EQ(x[225], (Vec3{0.5 * a, 0.5 * a, 1.5 * a}));
   EXPECT_EQ(x[4499], (Vec3{14.5 * a, 14.5 * a, 19.5 * a}));
-  // Mass from the density (MODEL.md section 1).
+  // Mass from the density (docs/PHYSICS.md section 1).
   const double rr = r.particles.radius[0];
   EXPECT_DOUBLE_EQ(r.particles.mass[0], 4.0 / 3.0 * std::numbers::pi * rr * rr * rr * kDensity);
 }

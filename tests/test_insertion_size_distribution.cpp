@@ -1,4 +1,4 @@
-// Size distributions (MODEL.md section 7): exact bimodal counts, the moments
+// Size distributions (docs/PHYSICS.md section 7): exact bimodal counts, the moments
 // and shape of the continuous families, tabulated tables on number and
 // volume basis, and the validation messages.
 #include <gtest/gtest.h>

@@ -1,4 +1,4 @@
-// Each contact law against its closed form (MODEL.md sections 2-5).
+// Each contact law against its closed form (docs/PHYSICS.md sections 2-5).
 #include <gtest/gtest.h>
 
 #include <cmath>

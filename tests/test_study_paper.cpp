@@ -1,4 +1,4 @@
-// The paper's 36 cases (MODEL.md section 7) as the study defines them.
+// The paper's 36 cases (docs/PHYSICS.md section 7) as the study defines them.
 #include <algorithm>
 #include <map>
 #include <set>

@@ -10,7 +10,7 @@ from .figure_io import save
 _STEMS = {"monosized": "fig07_rdf_monosized", "bimodal": "fig08_rdf_bimodal",
           "gaussian": "fig09_rdf_gaussian"}
 _UNITS = {"monosized": "r / d", "bimodal": "r / smallest radius", "gaussian": "r / smallest radius"}
-# Where the paper discusses peaks (MODEL.md section 9), in RDF units.
+# Where the paper discusses peaks (docs/PHYSICS.md section 9), in RDF units.
 _MARKS = {"monosized": [np.sqrt(3.0), 2.0], "bimodal": [2.0, 3.0, 4.0], "gaussian": []}
 
 

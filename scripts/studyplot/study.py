@@ -138,7 +138,7 @@ def families(cases):
     return out
 
 
-# The x axis of each family's trend figure (MODEL.md section 9).
+# The x axis of each family's trend figure (docs/PHYSICS.md section 9).
 X_KEYS = {
     "monosized": ("particles.diameter", "diameter d (\u00b5m)"),
     "bimodal": ("particles.ratio", "number fraction of small spheres n1 / (n1 + n2)"),

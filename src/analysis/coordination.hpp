@@ -1,4 +1,4 @@
-// Coordination number of a packing (MODEL.md section 8): for each particle,
+// Coordination number of a packing (docs/PHYSICS.md section 8): for each particle,
 // the number of other particles whose centre lies closer than
 // contact_factor * (d_i + d_j) / 2, with contact_factor = 1.01 in the paper.
 // The small allowance counts near-contacts that cohesion holds at a gap. The
@@ -13,7 +13,7 @@
 
 namespace finepack {
 
-inline constexpr double kCoordinationFactor = 1.01;  // MODEL.md section 8
+inline constexpr double kCoordinationFactor = 1.01;  // docs/PHYSICS.md section 8
 
 // Neighbour count per storage slot. O(N) through a cell grid; polydisperse
 // sizes use each pair's own threshold.

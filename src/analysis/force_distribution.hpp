@@ -1,4 +1,4 @@
-// Force distributions of a packing (MODEL.md section 8): the contact force
+// Force distributions of a packing (docs/PHYSICS.md section 8): the contact force
 // z_c = |F_n + F_t| / (m g) and the van der Waals force z_v = |F_vdw| / (m g),
 // each over the weight of the particle it acts on, as probability densities.
 // The paper does not say whether it counts per contact or per particle

@@ -1,5 +1,5 @@
 // Probability-density histograms of dimensionless samples, for the force
-// distributions P(z_c) and P(z_v) (MODEL.md section 8).
+// distributions P(z_c) and P(z_v) (docs/PHYSICS.md section 8).
 #pragma once
 
 #include <cstddef>

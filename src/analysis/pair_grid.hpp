@@ -1,6 +1,6 @@
 // A cell grid over particle centres for the pair searches of the analysis
-// (coordination, RDF; MODEL.md section 8). Periodic in x and y, open in z,
-// as the packing box is (MODEL.md section 7). Cells are at least `cutoff`
+// (coordination, RDF; docs/PHYSICS.md section 8). Periodic in x and y, open in z,
+// as the packing box is (docs/PHYSICS.md section 7). Cells are at least `cutoff`
 // wide, so every pair closer than the cutoff lies in the same or in adjacent
 // cells: building is O(N) and a search visits O(N) pairs at fixed density.
 //

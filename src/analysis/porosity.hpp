@@ -1,4 +1,4 @@
-// Porosity of a packing (MODEL.md section 8).
+// Porosity of a packing (docs/PHYSICS.md section 8).
 //
 // Box porosity, the paper's measure: void over the volume of the box that
 // just covers the packing, area lx * ly times the height of the highest
@@ -26,7 +26,7 @@ struct Porosity {
   bool bulk_valid = false;  // false when the slab is empty (packing too thin for the margin)
 };
 
-inline constexpr double kBulkMarginDiameters = 3.0;  // [choice], MODEL.md section 8
+inline constexpr double kBulkMarginDiameters = 3.0;  // [choice], docs/PHYSICS.md section 8
 
 // Both porosities; the slab is [base + margin, h_top - margin] with
 // margin = margin_diameters * (mean diameter).

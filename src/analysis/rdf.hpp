@@ -1,4 +1,4 @@
-// Radial distribution function of a packing (MODEL.md section 8):
+// Radial distribution function of a packing (docs/PHYSICS.md section 8):
 //   g(r) = dN(r) / (4 pi r^2 dr rho_N),
 // distances in units of a length chosen by the caller: the diameter of a
 // monosized packing, the smallest radius of a bimodal or Gaussian one (so the
@@ -39,7 +39,7 @@ struct Rdf {
 };
 
 // The diameter when all radii agree to 1e-12 relative, else the smallest
-// radius (MODEL.md section 8). Throws std::invalid_argument when empty.
+// radius (docs/PHYSICS.md section 8). Throws std::invalid_argument when empty.
 [[nodiscard]] double rdf_length_unit(const Particles& particles);
 
 // g(r) on bins of width bin_width_units * length_unit up to

@@ -1,5 +1,5 @@
 // Exact volume of the part of a sphere that lies in a horizontal slab, for
-// the bulk porosity (MODEL.md section 8). Slicing the sphere of radius R at
+// the bulk porosity (docs/PHYSICS.md section 8). Slicing the sphere of radius R at
 // height t above its centre gives a disc of area pi (R^2 - t^2), so the part
 // between t = u and t = v (clipped to [-R, R]) has the volume
 //   V = pi [R^2 t - t^3 / 3]_u^v,

@@ -6,6 +6,7 @@
 
 #include "app/commands.hpp"
 #include "engine/case_setup.hpp"
+#include "laws/hamaker.hpp"
 
 namespace finepack {
 namespace {
@@ -28,9 +29,8 @@ void print_sizes(const PreparedCase& prep, const CaseConfig& c) {
   for (const auto& [label, r] : radii) {
     if (!shown.insert(r).second) continue;
     const double m = 4.0 / 3.0 * std::numbers::pi * r * r * r * c.material.density;
-    const double h2 = c.material.min_separation * c.material.min_separation;
-    const double pair = c.material.hamaker * (0.5 * r) / (6.0 * h2);
-    const double wall = c.material.hamaker * r / (6.0 * h2);
+    const double pair = laws::hamaker_force_near_contact(c.material.hamaker, 0.5 * r, c.material.min_separation);
+    const double wall = laws::hamaker_force_near_contact(c.material.hamaker, r, c.material.min_separation);
     const double weight = m * g;
     fmt::print("  {:>10} = {:8.3f} um  mass {:.4e} kg  weight {:.4e} N  Bo {:.4g} / {:.4g}\n", label, 2e6 * r, m,
                weight, weight > 0 ? pair / weight : INFINITY, weight > 0 ? wall / weight : INFINITY);

@@ -1,5 +1,5 @@
 // The simulation box: periodic in x and y with lengths lx, ly and the origin
-// at 0; open in z above an optional flat floor at z = 0 (MODEL.md section 7).
+// at 0; open in z above an optional flat floor at z = 0 (docs/PHYSICS.md section 7).
 #pragma once
 
 #include <cmath>

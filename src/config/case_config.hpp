@@ -1,4 +1,4 @@
-// Everything a case file can set (MODEL.md sections 6-8). The defaults are
+// Everything a case file can set (docs/PHYSICS.md sections 6-8). The defaults are
 // the paper's monosized 50 um case; docs/CONFIG.md lists every key, made from
 // the parameter table in param_table.cpp.
 #pragma once

@@ -166,7 +166,7 @@ std::vector<ParamSpec> make_table() {
   std::vector<ParamSpec> t;
   t.push_back(text("name", "case name, used in summaries and plots", [](C& c) -> std::string& { return c.name; }));
 
-  // Material, MODEL.md section 6.
+  // Material, docs/PHYSICS.md section 6.
   t.push_back(number("material.youngs_modulus", "Pa", "Young's modulus Y", [](C& c) -> double& { return c.material.youngs_modulus; }, Bound::kPositive));
   t.push_back(number("material.poisson_ratio", "-", "Poisson's ratio sigma, in (-1, 0.5)", [](C& c) -> double& { return c.material.poisson_ratio; }, Bound::kPoisson));
   t.push_back(number("material.density", "kg/m^3", "particle density rho", [](C& c) -> double& { return c.material.density; }, Bound::kPositive));
@@ -177,7 +177,7 @@ std::vector<ParamSpec> make_table() {
   t.push_back(number("material.min_separation", "m", "minimum separation h_min of the vdW force", [](C& c) -> double& { return c.material.min_separation; }, Bound::kPositive));
   t.push_back(number_or_auto("material.vdw_cutoff", "m", "vdW cut-off gap h_cut; \"auto\": where the force falls below 1e-3 of the smallest weight", [](C& c) -> std::optional<double>& { return c.vdw_cutoff; }));
 
-  // Laws, MODEL.md sections 2-5.
+  // Laws, docs/PHYSICS.md sections 2-5.
   t.push_back(boolean("forces.normal", "Hertz normal contact force (eq. 5)", [](C& c) -> bool& { return c.laws.normal; }));
   t.push_back(boolean("forces.damping", "viscous part of the normal force", [](C& c) -> bool& { return c.laws.damping; }));
   t.push_back(boolean("forces.tangential", "Mindlin-Deresiewicz friction (eqs. 6-9)", [](C& c) -> bool& { return c.laws.tangential; }));
@@ -194,7 +194,7 @@ std::vector<ParamSpec> make_table() {
   t.push_back(boolean("forces.vdw_floor", "Hamaker force between spheres and the floor", [](C& c) -> bool& { return c.laws.vdw_floor; }));
   t.push_back(boolean("forces.gravity", "gravity along -z", [](C& c) -> bool& { return c.laws.gravity; }));
 
-  // Sizes, MODEL.md section 7.
+  // Sizes, docs/PHYSICS.md section 7.
   t.push_back(text("particles.distribution", "size distribution family", [](C& c) -> std::string& { return c.particles.distribution; },
                    {"monosized", "bimodal", "gaussian", "lognormal", "table"}));
   t.push_back(number("particles.diameter", "m", "monosized: diameter", [](C& c) -> double& { return c.particles.diameter; }, Bound::kPositive));
@@ -211,7 +211,7 @@ std::vector<ParamSpec> make_table() {
   t.push_back(numbers("particles.table_cumulative", "-", "table: cumulative fraction at each diameter, 0..1", [](C& c) -> std::vector<double>& { return c.particles.table_cumulative; }, Bound::kNonNegative));
   t.push_back(text("particles.table_basis", "table: \"number\" or \"volume\" cumulative", [](C& c) -> std::string& { return c.particles.table_basis; }, {"number", "volume"}));
 
-  // Insertion, MODEL.md section 7.
+  // Insertion, docs/PHYSICS.md section 7.
   t.push_back(text("insertion.method", "\"lattice\" (the paper) or \"list\" (explicit particles)", [](C& c) -> std::string& { return c.insertion.method; }, {"lattice", "list"}));
   t.push_back(cells("insertion.cells", "lattice cells [nx, ny, nz]; the particle count is their product", [](C& c) -> std::array<int, 3>& { return c.insertion.cells; }));
   t.push_back(number("insertion.cell_factor", "-", "lattice cell length over the largest diameter (> 1)", [](C& c) -> double& { return c.insertion.cell_factor; }, Bound::kPositive));

@@ -1,4 +1,4 @@
-// Counter-based random numbers (STYLE.md "Habits"; MODEL.md section 7).
+// Counter-based random numbers (STYLE.md "Habits"; docs/PHYSICS.md section 7).
 //
 // Every random number is a pure function of (seed, stream, counter): the
 // Philox-4x32-10 block cipher of Salmon et al., "Parallel random numbers: as

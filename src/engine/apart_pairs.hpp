@@ -10,9 +10,8 @@
 //
 // Here they are split off in the finder's first pass and get a kernel of
 // their own, with the full kernel's arithmetic for what they need, so the
-// same bits: the normal from the same merged division (the history's
-// length factor is 1 for them, an exact product) and the same Hamaker
-// expression (hamaker_force). The full kernel's terms for such a pair
+// same bits: the normal from the same reciprocals (laws/pair_frame.hpp, with
+// no history) and the same Hamaker law. The full kernel's terms for such a pair
 // differ from these only in zeros' signs (its tangential force is +-0), and
 // adding +-0 to a particle's sums, which start at +0, changes no bit.
 //
@@ -274,7 +273,7 @@ inline SplitCounts find_and_split(const EntryArrays& e, std::uint32_t base, std:
 // pad()) into their terms records; returns how many are inside the cut-off
 // (the kernel's vdw_pairs). The arithmetic of contact_kernel for a pair that
 // does not touch and has no history, step for step.
-inline std::size_t apart_kernel(ApartPairs& b, std::size_t count, const KernelConstants& c) {
+inline std::size_t apart_kernel(ApartPairs& b, std::size_t count, const ContactConstants& c) {
   const double* __restrict dx = b.dx.data();
   const double* __restrict dy = b.dy.data();
   const double* __restrict dz = b.dz.data();
@@ -287,13 +286,11 @@ inline std::size_t apart_kernel(ApartPairs& b, std::size_t count, const KernelCo
     const double ri = rad_i[q], rj = rad_j[q];
     const double touch = ri + rj;
     const double r = std::sqrt(dx[q] * dx[q] + dy[q] * dy[q] + dz[q] * dz[q]);
-    // contact_kernel's merged division with |xi_old|^2 taken as 1 (no
-    // history): 1 / (r (R_i + R_j)), times R_i + R_j.
-    const double inv_all = 1.0 / (r * touch);
-    const double inv_r = touch * inv_all;
+    const double inv_r = laws::pair_reciprocals(r, touch, 0.0).inv_r;  // no history
     const double overlap = touch - r;
-    const bool in_vdw = overlap > -c.reach;
-    const double f_normal = 0.0 - (in_vdw ? hamaker_force(overlap, ri, rj, touch, c) : 0.0);
+    const bool in_vdw = laws::in_vdw_range(-overlap, c.reach);
+    const double f_normal =
+        0.0 - (in_vdw ? laws::hamaker_sphere_sphere(c.hamaker, ri, rj, laws::vdw_gap(-overlap, c.h_min)) : 0.0);
     double* const record = terms + kTermDoubles * q;
     record[0] = f_normal * (dx[q] * inv_r);
     record[1] = f_normal * (dy[q] * inv_r);

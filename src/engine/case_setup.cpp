@@ -11,6 +11,7 @@
 #include "config/config_error.hpp"
 #include "insertion/lattice.hpp"
 #include "insertion/particle_csv.hpp"
+#include "laws/hamaker.hpp"
 
 namespace finepack {
 namespace {
@@ -117,8 +118,8 @@ PreparedCase prepare_case(const CaseConfig& c) {
     // Reference force: the smallest weight, or without gravity the smallest
     // contact adhesion.
     const double reference = g > 0.0 ? m_min * g
-                                     : c.material.hamaker * 0.5 * out.r_min /
-                                           (6.0 * c.material.min_separation * c.material.min_separation);
+                                     : laws::hamaker_force_near_contact(c.material.hamaker, 0.5 * out.r_min,
+                                                                        c.material.min_separation);
     f.material.vdw_cutoff = c.vdw_cutoff ? *c.vdw_cutoff
                                          : auto_vdw_cutoff(c.material, out.r_max,
                                                            c.domain.floor && c.laws.vdw_floor, reference);

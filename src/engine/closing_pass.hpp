@@ -1,6 +1,6 @@
 // The last stage of the stepping force evaluation (force_pipeline.cpp), per
 // particle: gravity and the floor's terms added to the pairs' sums, rolling
-// friction (MODEL.md section 5), the closing half kick and, inside a stretch
+// friction (docs/PHYSICS.md section 5), the closing half kick and, inside a stretch
 // of fused steps, the next step's opening half kick, drift and the list's
 // displacement check (the arithmetic of kick_drift_one).
 //
@@ -144,15 +144,10 @@ template <class Sum>
     // torque is zero, added as rolling_torque's Vec3{} is, without its
     // square root and divisions.
     t = {add(t.x, zero), add(t.y, zero), add(t.z, zero)};
-  } else if (c.rolling) {  // laws::rolling_torque, its two early returns as a select
-    const __m256d inertia = _mm256_loadu_pd(c.inertia + j);
-    const __m256d w_len = _mm256_sqrt_pd(add(add(mul(w.x, w.x), mul(w.y, w.y)), mul(w.z, w.z)));
-    const __m256d active = _mm256_and_pd(pressed, _mm256_cmp_pd(w_len, zero, _CMP_NEQ_UQ));
-    const __m256d cap = _mm256_div_pd(mul(inertia, w_len), _mm256_set1_pd(c.dt));
-    const __m256d limited = select(_mm256_cmp_pd(magnitude, cap, _CMP_LT_OQ), magnitude, cap);
-    const __m256d scale = _mm256_div_pd(_mm256_xor_pd(limited, _mm256_set1_pd(-0.0)), w_len);
-    t = {add(t.x, select(active, mul(w.x, scale), zero)), add(t.y, select(active, mul(w.y, scale), zero)),
-         add(t.z, select(active, mul(w.z, scale), zero))};
+  } else if (c.rolling) {
+    Lanes3 roll;
+    laws::rolling_torque(w.x, w.y, w.z, magnitude, _mm256_loadu_pd(c.inertia + j), c.dt, roll.x, roll.y, roll.z);
+    t = {add(t.x, roll.x), add(t.y, roll.y), add(t.z, roll.z)};
   }
   if (!c.begin_next) {
     store_consecutive(c.force + j, f);

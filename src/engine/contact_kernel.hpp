@@ -1,13 +1,14 @@
-// The branch-free sphere-sphere kernel of the stepping path: MODEL.md
-// sections 2-4 (Hertz with damping and the clamp, Mindlin-Deresiewicz with
-// the history rotated into the tangent plane, Hamaker) for a packed block of
-// pairs in range, one pair per SIMD lane.
+// The branch-free sphere-sphere kernel of the stepping path: the laws of
+// src/laws (Hertz with damping and the clamp, Mindlin-Deresiewicz with the
+// history turned into the tangent plane, Hamaker; docs/PHYSICS.md sections
+// 2-4) for a packed block of pairs in range, one pair per SIMD lane.
 //
 // Everything a pair needs is copied first into contiguous arrays
 // (PackedPairs), so every load is unit-stride and the loops vectorise
-// without gathers; ifs are selects, and divisions are merged (one for 1/r
-// and 1/(R_i + R_j), one for 1/|xi| and 1/xi_max). The per-pair reference is
-// ForceField::compute; the two agree to rounding (tests/test_force_pipeline.cpp).
+// without gathers; the laws are branch-free inline functions, so each loop
+// vectorises through them. The per-pair reference, ForceField::compute,
+// calls the same functions in the same order: each pair's terms are the same
+// bits on both paths (tests/test_force_pipeline.cpp).
 #pragma once
 
 #include <cmath>
@@ -17,7 +18,12 @@
 #include <span>
 #include <vector>
 
+#include "engine/contact_terms.hpp"
 #include "engine/pair_terms.hpp"
+#include "laws/hamaker.hpp"
+#include "laws/hertz.hpp"
+#include "laws/mindlin.hpp"
+#include "laws/pair_frame.hpp"
 
 namespace finepack {
 
@@ -61,7 +67,7 @@ struct PackedPairs {
   // made the scaled displacement a masked store behind a branch on whether
   // any lane was capped, a third slower in vectors with pairs out of
   // contact; in arrays of its own it cost all pairs 1 ns more).
-  std::span<double> nx, ny, nz, xi_max, f_normal, r, inv_all, r_eff, slack, inv_len, cap_scale;
+  std::span<double> nx, ny, nz, xi_max, f_normal, r, inv_old2, r_eff, slack, inv_len, cap_scale;
   // After the kernel, per pair kTermDoubles: its outputs as pair_terms()
   // records (pair_terms.hpp), for the sums.
   std::span<double> terms;
@@ -85,7 +91,7 @@ struct PackedPairs {
     capacity_ = block_capacity(pairs);
     std::span<double>* const arrays[] = {&dx, &dy, &dz, &ri, &rj, &dvx, &dvy, &dvz, &cwx, &cwy, &cwz, &sx, &sy,
                                          &sz, &fx, &fy, &fz, &ax, &ay, &az, &fn, &ex, &ey, &ez, &nx, &ny,
-                                         &nz, &xi_max, &f_normal, &r, &inv_all, &r_eff, &slack, &inv_len,
+                                         &nz, &xi_max, &f_normal, &r, &inv_old2, &r_eff, &slack, &inv_len,
                                          &cap_scale};
     lay_out_block_arrays(storage_, arrays, terms, capacity_);
     touching_storage_.assign(capacity_, 0);
@@ -115,44 +121,17 @@ struct PackedPairs {
   std::vector<std::uint32_t> entry_storage_;
 };
 
-struct KernelConstants {
-  double modulus;      // E, or 0 with the normal law off
-  double gamma;        // damping time, or 0 with damping off
-  double slip;         // xi_max / xi_n
-  double mu;           // sliding friction, or 0 with the tangential law off
-  bool tangential;     // keep a tangential history
-  double dt;           // s
-  double reach;        // vdW cut-off beyond touching
-  double h_min;        // m
-  double hamaker_64_6; // 64 H / 6
-};
-
 struct KernelCounts {
   std::size_t contacts = 0, vdw_pairs = 0, clamped = 0, sliding = 0;
   double max_overlap_ratio = 0.0;
 };
-
-// Hamaker's sphere-sphere force, eq. 10 (MODEL.md section 4): its
-// magnitude (attractive) at the gap max(-overlap, h_min), touch = R_i + R_j.
-// Shared by contact_kernel and apart_kernel (apart_pairs.hpp), whose
-// results must agree bit for bit.
-inline double hamaker_force(double overlap, double ri, double rj, double touch, const KernelConstants& c) {
-  const double h = -overlap > c.h_min ? -overlap : c.h_min;
-  const double a = h * h + 2.0 * touch * h;
-  const double bb = a + 4.0 * ri * rj;
-  const double rr = ri * rj;
-  return c.hamaker_64_6 * rr * rr * rr * (h + touch) / (a * a * bb * bb);
-}
-
-// Largest c (see the kernel) for which the rotation uses its series.
-inline constexpr double kTiltSeries = 1e-4;
 
 // Returns the number of pairs whose tilt reached kTiltSeries (always 0 with
 // kExactTilt); the caller then runs the block again with kExactTilt, which
 // gives those pairs the exact form and the others the same series, and keeps
 // only that run's outputs and counts.
 template <bool kVdw, bool kExactTilt>
-inline std::size_t contact_kernel(PackedPairs& b, std::size_t count, const KernelConstants& c,
+inline std::size_t contact_kernel(PackedPairs& b, std::size_t count, const ContactConstants& c,
                                   KernelCounts& counts) {
   const double* __restrict dx = b.dx.data();
   const double* __restrict dy = b.dy.data();
@@ -185,7 +164,7 @@ inline std::size_t contact_kernel(PackedPairs& b, std::size_t count, const Kerne
   double* __restrict xi_max_of = b.xi_max.data();
   double* __restrict f_normal_of = b.f_normal.data();
   double* __restrict r_of = b.r.data();
-  double* __restrict inv_all_of = b.inv_all.data();
+  double* __restrict inv_old2_of = b.inv_old2.data();
   double* __restrict r_eff_of = b.r_eff.data();
   double* __restrict slack_of = b.slack.data();
   double* __restrict inv_len_of = b.inv_len.data();
@@ -205,24 +184,19 @@ inline std::size_t contact_kernel(PackedPairs& b, std::size_t count, const Kerne
   // passed between the loops), so the arithmetic, in the same order,
   // gives the same results bit for bit.
 #pragma omp simd reduction(+ : contacts) reduction(max : max_ratio)
-  for (std::size_t q = 0; q < count; ++q) {  // the normal and the separation
+  for (std::size_t q = 0; q < count; ++q) {  // the frame: normal, separation, R*
     const double ri = rad_i[q], rj = rad_j[q];
     const double touch = ri + rj;
     const double r = std::sqrt(dx[q] * dx[q] + dy[q] * dy[q] + dz[q] * dz[q]);
     const double sx = shx[q], sy = shy[q], sz = shz[q];
-    const double old2 = sx * sx + sy * sy + sz * sz;
-    const double old2_safe = old2 > 0.0 ? old2 : 1.0;
-    // One division for 1/r, 1/(R_i + R_j) and 1/|xi_old|^2.
-    const double inv_all = 1.0 / (r * touch * old2_safe);
-    const double inv_r_touch = old2_safe * inv_all;
-    const double inv_r = touch * inv_r_touch;
-    n_x[q] = dx[q] * inv_r, n_y[q] = dy[q] * inv_r, n_z[q] = dz[q] * inv_r;
+    const laws::PairReciprocals inv = laws::pair_reciprocals(r, touch, sx * sx + sy * sy + sz * sz);
+    n_x[q] = dx[q] * inv.inv_r, n_y[q] = dy[q] * inv.inv_r, n_z[q] = dz[q] * inv.inv_r;
     const double overlap = touch - r;
-    const bool is_touching = overlap > 0.0;
+    const bool is_touching = laws::touching(overlap);
     const double ov = is_touching ? overlap : 0.0;
-    r_eff_of[q] = ri * rj * r * inv_r_touch;  // R_i R_j / (R_i + R_j)
+    r_eff_of[q] = laws::effective_radius(ri, rj, r, inv.inv_r_touch);
     r_of[q] = r;
-    inv_all_of[q] = inv_all;
+    inv_old2_of[q] = inv.inv_old2;
     touching_out[q] = is_touching ? 1 : 0;
     contacts += is_touching ? 1 : 0;
     const double ratio = ov / (ri < rj ? ri : rj);  // std::min would take addresses
@@ -230,15 +204,15 @@ inline std::size_t contact_kernel(PackedPairs& b, std::size_t count, const Kerne
   }
 
 #pragma omp simd reduction(+ : vdw_pairs, clamped, steep)
-  for (std::size_t q = 0; q < count; ++q) {  // the normal force; the history turned
+  for (std::size_t q = 0; q < count; ++q) {  // the normal force; the history turned and advanced
     const double ri = rad_i[q], rj = rad_j[q];
     const double touch = ri + rj;
-    const double r = r_of[q], inv_all = inv_all_of[q];
+    const double r = r_of[q];
     const double nx = n_x[q], ny = n_y[q], nz = n_z[q];
     const double sx = shx[q], sy = shy[q], sz = shz[q];
     const double old2 = sx * sx + sy * sy + sz * sz;
     const double overlap = touch - r;
-    const bool is_touching = overlap > 0.0;
+    const bool is_touching = laws::touching(overlap);
     const double ov = is_touching ? overlap : 0.0;
 
     // Contact-point velocity of i relative to j: v_ij - (R_i w_i + R_j w_j) x n.
@@ -247,33 +221,21 @@ inline std::size_t contact_kernel(PackedPairs& b, std::size_t count, const Kerne
     const double uz = dvz[q] - (cwx[q] * ny - cwy[q] * nx);
     const double vn = ux * nx + uy * ny + uz * nz;
 
-    // Hertz with damping, clamped at zero (MODEL.md section 2).
-    const double sqrt_r_xi = std::sqrt(r_eff_of[q] * ov);
-    const double fn_raw = modulus * sqrt_r_xi * ((2.0 / 3.0) * ov - gamma * vn);
-    const double fn = fn_raw > 0.0 ? fn_raw : 0.0;
+    const double fn_raw = laws::hertz_force(modulus, r_eff_of[q], ov, vn, gamma);
+    const double fn = laws::clamp_repulsive(fn_raw);
 
-    // Mindlin-Deresiewicz (MODEL.md section 3): rotate the history into the
-    // tangent plane keeping its length, add v_t dt (the cap at xi_max comes in
-    // the next loop).
+    // Mindlin-Deresiewicz, stages 1 and 2 (laws/mindlin.hpp); the cap comes
+    // in the next loop. The series-only pass counts the contacts that need
+    // the exact form; the caller then runs the block again with it.
     const double sn = sx * nx + sy * ny + sz * nz;
     const double tx = sx - sn * nx, ty = sy - sn * ny, tz = sz - sn * nz;
-    // Length kept: |xi_old| / |t| = (1 - c)^(-1/2) with c = (xi_old . n)^2 / |xi_old|^2,
-    // the squared sine of the angle n turned through since the last step
-    // (c ~ (v_t dt / R)^2: about 1e-11 in a packing, 1e-7 in a 0.1 m/s
-    // impact). Below kTiltSeries the series to c^3 is exact to rounding
-    // (error 35/128 c^4 < 3e-17); a block with a steeper tilt is run again
-    // with the exact form for those pairs. Which form a pair gets depends on
-    // its own c only, never on the other pairs of its block, so results do
-    // not depend on how rows are cut into blocks or between threads.
-    const double c_tilt = sn * sn * r * touch * inv_all;  // sn^2 / |xi_old|^2
-    const double series = 1.0 + c_tilt * (0.5 + c_tilt * (0.375 + c_tilt * 0.3125));
+    const double c_tilt = sn * sn * inv_old2_of[q];
     double keep;
     if constexpr (kExactTilt) {
-      const double exact = c_tilt < 1.0 ? 1.0 / std::sqrt(c_tilt < 1.0 ? 1.0 - c_tilt : 1.0) : 0.0;
-      keep = old2 > 0.0 ? (c_tilt < kTiltSeries ? series : exact) : 0.0;
+      keep = laws::keep_length(c_tilt, old2);
     } else {
-      keep = old2 > 0.0 ? series : 0.0;
-      steep += c_tilt >= kTiltSeries ? 1 : 0;
+      keep = old2 > 0.0 ? laws::keep_length_series(c_tilt) : 0.0;
+      steep += c_tilt >= laws::kTiltSeries ? 1 : 0;
     }
     ex_out[q] = tx * keep + (ux - vn * nx) * dt;
     ey_out[q] = ty * keep + (uy - vn * ny) * dt;
@@ -282,9 +244,9 @@ inline std::size_t contact_kernel(PackedPairs& b, std::size_t count, const Kerne
     fn_out[q] = fn;
 
     double f_normal = fn;
-    if constexpr (kVdw) {  // Hamaker, eq. 10, attractive (MODEL.md section 4)
-      const bool in_vdw = overlap > -c.reach;
-      f_normal -= in_vdw ? hamaker_force(overlap, ri, rj, touch, c) : 0.0;
+    if constexpr (kVdw) {
+      const bool in_vdw = laws::in_vdw_range(-overlap, c.reach);
+      f_normal -= in_vdw ? laws::hamaker_sphere_sphere(c.hamaker, ri, rj, laws::vdw_gap(-overlap, c.h_min)) : 0.0;
       vdw_pairs += in_vdw ? 1 : 0;
     }
     f_normal_of[q] = f_normal;
@@ -292,31 +254,24 @@ inline std::size_t contact_kernel(PackedPairs& b, std::size_t count, const Kerne
   }
 
 #pragma omp simd reduction(+ : sliding)
-  for (std::size_t q = 0; q < count; ++q) {  // the cap at xi_max (MODEL.md section 3)
+  for (std::size_t q = 0; q < count; ++q) {  // Mindlin stage 3: the cap at xi_max
     const double ex = ex_out[q], ey = ey_out[q], ez = ez_out[q];
     const double xi_max = xi_max_of[q];
     const bool keep_history = (touching_out[q] != 0) & tangential;
     const double len2 = ex * ex + ey * ey + ez * ez;
-    const double len = std::sqrt(len2);
-    // One division for 1/|xi| and 1/xi_max: inv = 1 / (|xi| xi_max).
-    const double len_xi_max = len * xi_max;
-    const double inv_div = 1.0 / (len_xi_max > 0.0 ? len_xi_max : 1.0);
-    const double inv = len_xi_max > 0.0 ? inv_div : 0.0;
-    const bool capped = len2 > xi_max * xi_max;
-    cap_scale_of[q] = capped ? xi_max * xi_max * inv : 1.0;  // xi_max / |xi|
-    slack_of[q] = capped ? 0.0 : 1.0 - len2 * inv;           // 1 - |xi| / xi_max
-    inv_len_of[q] = capped ? len * inv : xi_max * inv;  // 1 / |xi| after the cap
-    sliding += (keep_history & (len2 >= xi_max * xi_max * (1.0 - 1e-12))) ? 1 : 0;
+    const laws::HistoryCap cap = laws::cap_history(len2, xi_max);
+    cap_scale_of[q] = cap.scale;
+    slack_of[q] = cap.slack;
+    inv_len_of[q] = cap.inv_len;
+    sliding += (keep_history & laws::sliding(len2, xi_max)) ? 1 : 0;
   }
 
 #pragma omp simd
-  for (std::size_t q = 0; q < count; ++q) {  // the tangential force; the pair's outputs
+  for (std::size_t q = 0; q < count; ++q) {  // Mindlin stage 4, eq. 6; the pair's outputs
     const double cap_scale = cap_scale_of[q];
     const double ex = ex_out[q] * cap_scale, ey = ey_out[q] * cap_scale, ez = ez_out[q] * cap_scale;
     const double nx = n_x[q], ny = n_y[q], nz = n_z[q];
-    const double s = slack_of[q];
-    const double mobilised = 1.0 - s * std::sqrt(s);  // eq. 6 without pow
-    const double ft_scale = -mu * fn_out[q] * mobilised * inv_len_of[q];
+    const double ft_scale = laws::mindlin_factor(mu, fn_out[q], {cap_scale, slack_of[q], inv_len_of[q]});
     const double ftx = ex * ft_scale, fty = ey * ft_scale, ftz = ez * ft_scale;
     const bool keep_history = (touching_out[q] != 0) & tangential;
     ex_out[q] = keep_history ? ex : 0.0;
@@ -327,7 +282,7 @@ inline std::size_t contact_kernel(PackedPairs& b, std::size_t count, const Kerne
     fx[q] = f_normal * nx + ftx;
     fy[q] = f_normal * ny + fty;
     fz[q] = f_normal * nz + ftz;
-    ax[q] = fty * nz - ftz * ny;  // ft x n = (-n) x ft, MODEL.md eq. 12
+    ax[q] = fty * nz - ftz * ny;  // ft x n = (-n) x ft, docs/PHYSICS.md eq. 12
     ay[q] = ftz * nx - ftx * nz;
     az[q] = ftx * ny - fty * nx;
   }

@@ -1,10 +1,11 @@
-// Per-contact pieces shared by the two force evaluations (the per-pair
-// reference in force_field.cpp and the blocked stepping kernel in
-// force_pipeline.cpp): one touching contact, the relative-rolling torque and
-// the whole sphere-floor interaction.
+// One contact at a time: the laws of src/laws composed for one sphere pair
+// and for a sphere and the floor. The per-pair reference (force_field.cpp)
+// uses both, the stepping path the floor's; the stepping kernel
+// (contact_kernel.hpp) runs the pair's composition over a block of pairs,
+// stage by stage in loops of its own, in the same order: each pair's terms
+// are the same bits on both paths.
 #pragma once
 
-#include <algorithm>
 #include <cstdint>
 
 #include "core/vec3.hpp"
@@ -12,52 +13,99 @@
 #include "laws/hertz.hpp"
 #include "laws/material.hpp"
 #include "laws/mindlin.hpp"
+#include "laws/pair_frame.hpp"
+#include "laws/rolling.hpp"
 
-namespace finepack::contact {
+namespace finepack {
 
-struct ContactResult {
-  double fn = 0.0;  // |Fn|, N
-  Vec3 ft;          // tangential force on i, N
-  bool clamped = false;
-  bool sliding = false;
+// The contact laws' constants, a switched-off law as a zero factor, so that
+// no path branches on the switches.
+struct ContactConstants {
+  double modulus;     // E, or 0 with the normal law off
+  double gamma;       // damping time, or 0 with damping off
+  double slip;        // xi_max / xi_n
+  double mu;          // sliding friction, or 0 with the tangential law off
+  bool tangential;    // keep a tangential history
+  double dt;          // s, the time over which the history advances
+  double reach;       // m, the vdW cut-off beyond touching (0 without vdW)
+  double h_min;       // m
+  double hamaker;     // H, J
 };
 
-// Normal and tangential contact force on i for one touching pair; the floor
-// is the same call with an infinite partner (r_eff = R_i, no partner spin).
-// v_contact: velocity of i's contact point relative to j's; shear: history.
-inline ContactResult contact_force(const MaterialParams& m, const LawSwitches& laws, double modulus,
-                                   double overlap, double r_eff, const Vec3& n,
-                                   const Vec3& v_contact, Vec3& shear, double history_dt) {
-  ContactResult out;
-  if (laws.normal) {
-    const laws::NormalForce nf = laws::hertz_normal(modulus, r_eff, overlap, dot(v_contact, n),
-                                                    laws.damping ? m.damping : 0.0);
-    out.fn = nf.magnitude;
-    out.clamped = nf.clamped;
-  }
-  if (laws.tangential) {
-    const Vec3 v_t = v_contact - dot(v_contact, n) * n;
-    const double xi_max = m.slip_ratio() * overlap;
-    shear = laws::advance_displacement(shear, n, v_t, history_dt, xi_max);
-    out.ft = laws::mindlin_force(m.friction, out.fn, shear, xi_max);
-    out.sliding = norm2(shear) >= xi_max * xi_max * (1.0 - 1e-12);
-  }
-  return out;
+inline ContactConstants contact_constants(const MaterialParams& m, const LawSwitches& laws, double history_dt,
+                                          double reach) {
+  return {laws.normal ? m.contact_modulus() : 0.0,
+          laws.damping ? m.damping : 0.0,
+          m.slip_ratio(),
+          laws.tangential ? m.friction : 0.0,
+          laws.tangential,
+          history_dt,
+          reach,
+          m.min_separation,
+          m.hamaker};
 }
 
-// Relative-rolling option: torque on i from one contact, scaled so that the
-// pair's relative spin is not reversed within one step.
-inline void relative_rolling(const MaterialParams& m, double fn, double dt, const Vec3& w_rel,
-                             double ri, double ii, double rj, double ij, Vec3& on_i, Vec3& on_j) {
-  const double w = norm(w_rel);
-  if (w == 0.0 || fn <= 0.0) return;
-  const double ti = m.rolling_friction * ri * fn;
-  const double tj = m.rolling_friction * rj * fn;
-  const double spin_change = dt * (ti / ii + (ij > 0.0 ? tj / ij : 0.0));
-  const double scale = spin_change > w ? w / spin_change : 1.0;
-  const Vec3 u = w_rel / w;
-  on_i = u * (-ti * scale);
-  on_j = u * (tj * scale);
+namespace contact {
+
+// A sphere pair in range (touching or inside the vdW cut-off).
+struct PairTerms {
+  Vec3 n;              // unit normal, from j to i
+  double overlap;      // m, R_i + R_j - r (negative: apart)
+  double fn;           // |Fn|, N (0 apart)
+  double f_vdw;        // N, the Hamaker attraction's magnitude (0 out of its range)
+  Vec3 ft;             // N, tangential force on i
+  Vec3 force;          // N, the whole force on i (on j: -force)
+  Vec3 arm;            // torque on i is R_i arm, on j R_j arm
+  Vec3 history;        // the new tangential displacement (0 apart)
+  bool touching, in_vdw, clamped, sliding;
+};
+
+// d: x_i - x_j (minimum image); dv: v_i - v_j; cw: R_i w_i + R_j w_j;
+// history: the stored tangential displacement. vdw: the Hamaker law acts.
+inline PairTerms pair_terms(const ContactConstants& c, bool vdw, const Vec3& d, double ri, double rj, const Vec3& dv,
+                            const Vec3& cw, const Vec3& history) {
+  PairTerms out{};
+  // The frame.
+  const double touch = ri + rj;
+  const double r = norm(d);
+  const double old2 = norm2(history);
+  const laws::PairReciprocals inv = laws::pair_reciprocals(r, touch, old2);
+  const Vec3 n = d * inv.inv_r;
+  out.n = n;
+  out.overlap = touch - r;
+  out.touching = laws::touching(out.overlap);
+  const double ov = out.touching ? out.overlap : 0.0;
+  const double r_eff = laws::effective_radius(ri, rj, r, inv.inv_r_touch);
+
+  // Hertz, and Mindlin's stages 1-2: the contact point's velocity of i
+  // relative to j is v_ij - (R_i w_i + R_j w_j) x n.
+  const Vec3 u = dv - cross(cw, n);
+  const double vn = dot(u, n);
+  const double fn_raw = laws::hertz_force(c.modulus, r_eff, ov, vn, c.gamma);
+  out.fn = laws::clamp_repulsive(fn_raw);
+  out.clamped = out.touching && fn_raw < 0.0;
+  const double sn = dot(history, n);
+  const Vec3 turned = (history - sn * n) * laws::keep_length(sn * sn * inv.inv_old2, old2);
+  const Vec3 advanced = turned + (u - vn * n) * c.dt;
+  const double xi_max = c.slip * ov;
+  double f_normal = out.fn;
+  if (vdw) {
+    out.in_vdw = laws::in_vdw_range(-out.overlap, c.reach);
+    out.f_vdw = out.in_vdw ? laws::hamaker_sphere_sphere(c.hamaker, ri, rj, laws::vdw_gap(-out.overlap, c.h_min)) : 0.0;
+    f_normal -= out.f_vdw;
+  }
+
+  // Mindlin's stages 3-4.
+  const bool keep_history = out.touching && c.tangential;
+  const double len2 = norm2(advanced);
+  const laws::HistoryCap cap = laws::cap_history(len2, xi_max);
+  out.sliding = keep_history && laws::sliding(len2, xi_max);
+  const Vec3 capped = advanced * cap.scale;
+  out.ft = capped * laws::mindlin_factor(c.mu, out.fn, cap);
+  out.history = keep_history ? capped : Vec3{};
+  out.force = f_normal * n + out.ft;
+  out.arm = cross(out.ft, n);  // ft x n = (-n) x ft, docs/PHYSICS.md eq. 12
+  return out;
 }
 
 // Everything the floor (a partner of infinite radius and mass at z = 0) does
@@ -72,47 +120,61 @@ struct FloorTerms {
 };
 
 struct FloorInput {
-  const MaterialParams& m;
-  const LawSwitches& laws;
-  double modulus, reach, dt, history_dt;
+  ContactConstants c;
+  bool vdw;           // the floor's Hamaker attraction acts
   bool relative_roll;
+  double mu_r, dt;    // rolling friction, the step (relative mode)
 };
 
-inline FloorTerms floor_interaction(const FloorInput& in, const Vec3& x, const Vec3& v,
-                                    const Vec3& w, double r, double inertia, Vec3& shear,
-                                    std::uint8_t& touching) {
+// The pair's composition with an infinite partner: n = up, R* = R, no
+// partner spin; the history (which stays in the floor's plane) is turned
+// and advanced as a pair's.
+inline FloorTerms floor_interaction(const FloorInput& in, const Vec3& x, const Vec3& v, const Vec3& w, double r,
+                                    double inertia, Vec3& history, std::uint8_t& touching) {
+  const ContactConstants& c = in.c;
   FloorTerms out;
   const double gap = x.z - r;
   const Vec3 up{0.0, 0.0, 1.0};
   out.overlap = -gap;
-  if (gap < 0.0) {
-    const Vec3 v_contact = v - r * cross(w, up);
-    const ContactResult c =
-        contact_force(in.m, in.laws, in.modulus, -gap, r, up, v_contact, shear, in.history_dt);
+  if (laws::touching(out.overlap)) {
+    const Vec3 u = v - r * cross(w, up);
+    const double vn = dot(u, up);
+    const double fn_raw = laws::hertz_force(c.modulus, r, out.overlap, vn, c.gamma);
+    const double fn = laws::clamp_repulsive(fn_raw);
+    Vec3 ft{};
+    if (c.tangential) {
+      const double old2 = norm2(history);
+      const Vec3 turned = laws::rotate_into_plane(history, up, old2 > 0.0 ? 1.0 / old2 : 1.0);
+      const Vec3 advanced = turned + (u - vn * up) * c.dt;
+      const double xi_max = c.slip * out.overlap;
+      const double len2 = norm2(advanced);
+      const laws::HistoryCap cap = laws::cap_history(len2, xi_max);
+      out.sliding = laws::sliding(len2, xi_max);
+      history = advanced * cap.scale;
+      ft = history * laws::mindlin_factor(c.mu, fn, cap);
+    }
     touching = 1;
     out.touching = true;
-    out.normal_force = c.fn * up;
-    out.tangential_force = c.ft;
-    out.force = out.normal_force + c.ft;
-    out.torque = r * cross(-up, c.ft);
-    out.fn = c.fn;
-    out.clamped = c.clamped;
-    out.sliding = c.sliding;
-    if (in.relative_roll) {  // the floor does not spin: w_rel = w_i
-      Vec3 on_i{}, unused{};
-      relative_rolling(in.m, c.fn, in.dt, w, r, inertia, 0.0, 0.0, on_i, unused);
-      out.torque += on_i;
+    out.normal_force = fn * up;
+    out.tangential_force = ft;
+    out.force = out.normal_force + ft;
+    out.torque = r * cross(ft, up);
+    out.fn = fn;
+    out.clamped = fn_raw < 0.0;
+    if (in.relative_roll) {  // the floor does not spin: w_rel = w
+      out.torque -= r * laws::relative_rolling_per_radius(in.mu_r, fn, in.dt, w, r, inertia, 0.0, 0.0);
     }
   } else if (touching) {
     touching = 0;
-    shear = Vec3{};
+    history = Vec3{};
   }
-  if (in.laws.vdw && in.laws.vdw_floor && gap < in.reach) {
-    out.vdw_force = up * -laws::hamaker_sphere_plane(in.m.hamaker, r, std::max(gap, in.m.min_separation));
+  if (in.vdw && laws::in_vdw_range(gap, c.reach)) {
+    out.vdw_force = up * -laws::hamaker_sphere_plane(c.hamaker, r, laws::vdw_gap(gap, c.h_min));
     out.force += out.vdw_force;
     out.in_vdw_range = true;
   }
   return out;
 }
 
-}  // namespace finepack::contact
+}  // namespace contact
+}  // namespace finepack

@@ -4,13 +4,9 @@
 #include <cmath>
 
 #include "engine/contact_terms.hpp"
-#include "laws/hamaker.hpp"
 #include "laws/rolling.hpp"
 
 namespace finepack {
-using contact::ContactResult;
-using contact::contact_force;
-using contact::relative_rolling;
 
 double ForceField::reach() const {
   return s_.laws.vdw ? s_.material.vdw_cutoff : 0.0;
@@ -22,151 +18,128 @@ ForceStats ForceField::compute(Particles& particles, const Domain& domain, Verle
   return compute_impl<false>(particles, domain, list, history_dt, nullptr);
 }
 
+// One serial pass, in the stepping path's order (force_pipeline.cpp), so
+// that the two give the same bits: the pairs in falling entry order, each
+// pair's terms added to both particles' sums; then per particle gravity, the
+// floor, the sums and rolling friction, in that order. The records of the
+// outputs' evaluation go in rising order instead (rows, then each row's
+// floor), the order of contacts.csv.
 template <bool kRecord>
 ForceStats ForceField::compute_impl(Particles& p, const Domain& domain, VerletList& list,
                                     double history_dt, const PairVisitor* visit) {
   const std::size_t n = p.size();
-  // Serial, one row after another: each pair's terms on i go to i's running
-  // sum, those on j straight into j's arrays (j's row comes later, so they
-  // arrive before it). No scratch per list entry: the reference runs at the
-  // start and at output time, and must not raise the run's memory peak.
-  // Which of the pipeline's orders the sums take does not matter here: the
-  // two agree to rounding (tests/test_force_pipeline.cpp).
-  std::vector<double> normal_sum(kRecord ? 0 : n);  // per particle, sum of |Fn| of its contacts
-  if constexpr (!kRecord) {
-    std::fill(p.force.begin(), p.force.end(), Vec3{});
-    std::fill(p.torque.begin(), p.torque.end(), Vec3{});
-  }
-  const bool relative_roll = s_.laws.rolling && s_.laws.rolling_mode == RollingMode::kRelative;
-
   const MaterialParams& m = s_.material;
   const LawSwitches& laws = s_.laws;
-  const double modulus = m.contact_modulus();
   const double reach = this->reach();
-  const double h_min = m.min_separation;
+  const bool relative_roll = laws.rolling && laws.rolling_mode == RollingMode::kRelative;
   const double g = laws.gravity ? s_.gravity : 0.0;
   const double dt = s_.dt;
-  const contact::FloorInput floor_in{m, laws, modulus, reach, dt, history_dt, relative_roll};
+  const ContactConstants c = contact_constants(m, laws, history_dt, reach);
+  const contact::FloorInput floor_in{c, laws.vdw && laws.vdw_floor, relative_roll, m.rolling_friction, dt};
+  // Spheres lower than this interact with the floor (and those that touched it).
+  const double floor_reach = laws.vdw && laws.vdw_floor ? reach : 0.0;
 
-  std::size_t contacts = 0, floor_contacts = 0, vdw_pairs = 0, clamped = 0, sliding = 0;
-  double max_overlap_ratio = 0.0;  // a max is order-independent: deterministic
+  struct Sum {
+    Vec3 force, torque;  // N, N m
+    double fn = 0.0;     // sum of |Fn|, N
+  };
+  std::vector<Sum> sums(kRecord ? 0 : n);
+  ForceStats stats;
 
-  // Pass 1: each row i sums its own side and adds j's side to j.
-  for (std::size_t i = 0; i < n; ++i) {
-    const Vec3 xi = p.position[i];
-    const Vec3 vi = p.velocity[i];
-    const Vec3 wi = p.omega[i];
-    const double ri = p.radius[i];
-    Vec3 f_i{0.0, 0.0, -p.mass[i] * g};
-    Vec3 t_i{};
-    double fn_i = 0.0;
-
-    for (std::uint32_t k = list.row_begin(i); k < list.row_end(i); ++k) {
-      const std::uint32_t j = list.partner(k);
-      const double rj = p.radius[j];
-      const double touch = ri + rj;
-      const Vec3 d = domain.minimum_image(xi - p.position[j]);
-      const double r2 = norm2(d);
-      const double reach_ij = touch + reach;
-      if (r2 >= reach_ij * reach_ij) {
-        if constexpr (!kRecord) {
-          list.touching[k] = 0;
-          list.shear[k] = Vec3{};
-        }
-        continue;
-      }
-      const double r = std::sqrt(r2);
-      const Vec3 nrm = d / r;
-      const double overlap = touch - r;
-      Vec3 f_contact{}, f_vdw{}, arm{};
-      ContactResult c;
-      if (overlap > 0.0) {
-        const Vec3 wj = p.omega[j];
-        // v_ij + w_i x (-R_i n) - w_j x (R_j n), MODEL.md section 3.
-        const Vec3 v_contact = vi - p.velocity[j] - ri * cross(wi, nrm) - rj * cross(wj, nrm);
-        Vec3 history = list.shear[k];
-        c = contact_force(m, laws, modulus, overlap, ri * rj / touch, nrm, v_contact, history, history_dt);
-        if constexpr (!kRecord) {
-          list.shear[k] = history;
-          list.touching[k] = 1;
-        }
-        max_overlap_ratio = std::max(max_overlap_ratio, overlap / std::min(ri, rj));
-        f_contact = c.fn * nrm + c.ft;
-        arm = cross(-nrm, c.ft);  // torque on i is R_i arm, on j R_j arm (eq. 12)
-        ++contacts;
-        clamped += c.clamped;
-        sliding += c.sliding;
-        if (relative_roll) {
-          Vec3 on_i{}, on_j{};
-          relative_rolling(m, c.fn, dt, wi - wj, ri, p.inertia[i], rj, p.inertia[j], on_i, on_j);
-          t_i += on_i;
-          if constexpr (!kRecord) p.torque[j] += on_j;
-        }
-      } else if constexpr (!kRecord) {
+  auto pair = [&](std::size_t i, std::uint32_t k) {
+    const std::uint32_t j = list.partner(k);
+    const double ri = p.radius[i], rj = p.radius[j];
+    const Vec3 d = domain.minimum_image(p.position[i] - p.position[j]);
+    const double cut = ri + rj + reach;
+    if (!(norm2(d) < cut * cut)) {  // out of range: forget the history
+      if constexpr (!kRecord) {
         list.touching[k] = 0;
         list.shear[k] = Vec3{};
       }
-      if (laws.vdw && overlap > -reach) {
-        const double h = std::max(-overlap, h_min);
-        f_vdw = nrm * -laws::hamaker_sphere_sphere(m.hamaker, ri, rj, h);
-        ++vdw_pairs;
-      }
-      const Vec3 f = f_contact + f_vdw;
-      f_i += f;
-      t_i += ri * arm;
-      fn_i += c.fn;
-      if constexpr (kRecord) {
-        (*visit)({static_cast<std::uint32_t>(i), j, overlap, c.fn * nrm, c.ft, f_vdw});
-      } else {
-        p.force[j] -= f;
-        p.torque[j] += rj * arm;
-        normal_sum[j] += c.fn;
+      return;
+    }
+    const contact::PairTerms t = contact::pair_terms(c, laws.vdw, d, ri, rj, p.velocity[i] - p.velocity[j],
+                                                     ri * p.omega[i] + rj * p.omega[j], list.shear[k]);
+    if (t.touching) {
+      ++stats.contacts;
+      stats.clamped += t.clamped;
+      stats.sliding += t.sliding;
+      stats.max_overlap_ratio = std::max(stats.max_overlap_ratio, t.overlap / std::min(ri, rj));
+    }
+    stats.vdw_pairs += t.in_vdw;
+    if constexpr (kRecord) {
+      (*visit)({static_cast<std::uint32_t>(i), j, t.overlap, t.fn * t.n, t.ft, t.n * -t.f_vdw});
+    } else {
+      list.shear[k] = t.history;
+      list.touching[k] = t.touching ? 1 : 0;
+      sums[i].force += t.force;
+      sums[i].torque += ri * t.arm;
+      sums[i].fn += t.fn;
+      sums[j].force -= t.force;
+      sums[j].torque += rj * t.arm;
+      sums[j].fn += t.fn;
+      if (relative_roll) {
+        const Vec3 q = laws::relative_rolling_per_radius(m.rolling_friction, t.fn, dt, p.omega[i] - p.omega[j],
+                                                         ri, p.inertia[i], rj, p.inertia[j]);
+        sums[i].torque -= ri * q;
+        sums[j].torque += rj * q;
       }
     }
+  };
 
-    if (domain.floor) {
-      Vec3 floor_history = list.floor_shear[i];
-      std::uint8_t floor_touching = list.floor_touching[i];
-      const contact::FloorTerms fl = contact::floor_interaction(floor_in, xi, vi, wi, ri, p.inertia[i],
-                                                                floor_history, floor_touching);
-      if constexpr (!kRecord) {
-        list.floor_shear[i] = floor_history;
-        list.floor_touching[i] = floor_touching;
-      }
-      f_i += fl.force;
-      t_i += fl.torque;
-      fn_i += fl.fn;
-      if (fl.touching) {
-        ++floor_contacts;
-        clamped += fl.clamped;
-        sliding += fl.sliding;
-        max_overlap_ratio = std::max(max_overlap_ratio, fl.overlap / ri);
-      }
-      if (fl.in_vdw_range) ++vdw_pairs;
-      if constexpr (kRecord) {
-        if (fl.touching || norm2(fl.vdw_force) > 0.0) {
-          (*visit)({static_cast<std::uint32_t>(i), PairRecord::kFloor, fl.overlap, fl.normal_force,
-                    fl.tangential_force, fl.vdw_force});
-        }
+  // The floor's terms on sphere i, if it is near the floor (inside its vdW
+  // range, or touching it now or last step; the closing pass's test).
+  auto floor = [&](std::size_t i, Vec3& history, std::uint8_t& touching, contact::FloorTerms& fl) {
+    if (!domain.floor) return false;
+    if (!(p.position[i].z - p.radius[i] < floor_reach) && touching == 0) return false;
+    fl = contact::floor_interaction(floor_in, p.position[i], p.velocity[i], p.omega[i], p.radius[i],
+                                    p.inertia[i], history, touching);
+    if (fl.touching) {
+      ++stats.floor_contacts;
+      stats.clamped += fl.clamped;
+      stats.sliding += fl.sliding;
+      stats.max_overlap_ratio = std::max(stats.max_overlap_ratio, fl.overlap / p.radius[i]);
+    }
+    stats.vdw_pairs += fl.in_vdw_range;
+    return true;
+  };
+
+  if constexpr (kRecord) {
+    for (std::size_t i = 0; i < n; ++i) {
+      for (std::uint32_t k = list.row_begin(i); k < list.row_end(i); ++k) pair(i, k);
+      Vec3 history = list.floor_shear[i];
+      std::uint8_t touching = list.floor_touching[i];
+      contact::FloorTerms fl;
+      if (floor(i, history, touching, fl) && (fl.touching || norm2(fl.vdw_force) > 0.0)) {
+        (*visit)({static_cast<std::uint32_t>(i), PairRecord::kFloor, fl.overlap, fl.normal_force,
+                  fl.tangential_force, fl.vdw_force});
       }
     }
-    if constexpr (!kRecord) {
-      p.force[i] += f_i;
-      p.torque[i] += t_i;
-      normal_sum[i] += fn_i;
-    }
+    return stats;
   }
-  if constexpr (kRecord) return {contacts, floor_contacts, vdw_pairs, clamped, sliding, max_overlap_ratio};
 
-  // Pass 2: rolling friction acts on the total (MODEL.md section 5).
-  if (laws.rolling && !relative_roll) {
-    for (std::size_t j = 0; j < n; ++j) {
-      p.torque[j] += laws::rolling_torque(p.omega[j], m.rolling_friction * p.radius[j] * normal_sum[j],
-                                          p.inertia[j], dt);
-    }
+  for (std::size_t i = n; i-- > 0;) {
+    for (std::uint32_t k = list.row_end(i); k-- > list.row_begin(i);) pair(i, k);
   }
-
-  return {contacts, floor_contacts, vdw_pairs, clamped, sliding, max_overlap_ratio};
+  const bool rolling_abs = laws.rolling && !relative_roll;
+  for (std::size_t i = 0; i < n; ++i) {
+    Vec3 f{0.0, 0.0, -p.mass[i] * g};
+    Vec3 t{};
+    double fn = 0.0;
+    if (contact::FloorTerms fl; floor(i, list.floor_shear[i], list.floor_touching[i], fl)) {
+      f += fl.force;
+      t = fl.torque;
+      fn = fl.fn;
+    }
+    f += sums[i].force;
+    t += sums[i].torque;
+    fn += sums[i].fn;
+    // Rolling friction acts on the total (docs/PHYSICS.md section 5).
+    if (rolling_abs) t += laws::rolling_torque(p.omega[i], m.rolling_friction * p.radius[i] * fn, p.inertia[i], dt);
+    p.force[i] = f;
+    p.torque[i] = t;
+  }
+  return stats;
 }
 
 }  // namespace finepack

@@ -1,4 +1,4 @@
-// Evaluates every force and torque of MODEL.md sections 1-5 on all particles:
+// Evaluates every force and torque of docs/PHYSICS.md sections 1-5 on all particles:
 // sphere-sphere pairs from the Verlet list, the floor, gravity and rolling
 // friction. Deterministic: each particle's sums run in a fixed order.
 #pragma once
@@ -34,7 +34,7 @@ struct ForceStats {
   std::size_t contacts = 0;        // touching sphere-sphere pairs
   std::size_t floor_contacts = 0;  // spheres touching the floor
   std::size_t vdw_pairs = 0;       // pairs (and floor gaps) inside the vdW cut-off
-  std::size_t clamped = 0;         // contacts whose damping was clamped (MODEL.md 2)
+  std::size_t clamped = 0;         // contacts whose damping was clamped (docs/PHYSICS.md 2)
   std::size_t sliding = 0;         // contacts at the Coulomb limit
   double max_overlap_ratio = 0.0;  // largest overlap over the smaller radius
 };

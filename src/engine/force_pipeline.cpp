@@ -197,8 +197,7 @@ void add_pair_sums(const Terms& terms_in, std::uint32_t pairs, const SumTargets<
 
 // What the relative-rolling option reads per pair.
 struct RelativeRolling {
-  const MaterialParams& m;
-  double dt;
+  double mu_r, dt;
   const Vec3* w;
   const double* inertia;
 };
@@ -227,10 +226,8 @@ void add_pair_sums_relative(const PackedPairs& pk, std::uint32_t pairs, const Su
     const Vec3 force{pk.fx[a], pk.fy[a], pk.fz[a]};
     const Vec3 arm{pk.ax[a], pk.ay[a], pk.az[a]};
     const double fn = pk.fn[a];
-    Vec3 on_i{}, on_j{};
-    contact::relative_rolling(rr.m, fn, rr.dt, rr.w[i] - rr.w[j], radius[i], rr.inertia[i], radius[j],
-                              rr.inertia[j], on_i, on_j);
-    const Vec3 roll_q = on_j / radius[j];
+    const Vec3 roll_q = laws::relative_rolling_per_radius(rr.mu_r, fn, rr.dt, rr.w[i] - rr.w[j], radius[i],
+                                                          rr.inertia[i], radius[j], rr.inertia[j]);
     f_own += force;
     t_own += radius[i] * arm;
     t_own -= radius[i] * roll_q;
@@ -298,18 +295,9 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
   const double dt = s_.dt;
   const double reach = this->reach();
   const double g = laws.gravity ? s_.gravity : 0.0;
-  // Switched-off laws become zero factors, so the kernel has no branches.
-  const KernelConstants kc_in{laws.normal ? m.contact_modulus() : 0.0,
-                              laws.damping ? m.damping : 0.0,
-                              m.slip_ratio(),
-                              laws.tangential ? m.friction : 0.0,
-                              laws.tangential,
-                              dt,
-                              reach,
-                              m.min_separation,
-                              m.hamaker / 6.0 * 64.0};
+  const ContactConstants constants = contact_constants(m, laws, dt, reach);
   const double mu_r = m.rolling_friction;
-  const contact::FloorInput floor_in{m, laws, m.contact_modulus(), reach, dt, dt, kRelativeRoll};
+  const contact::FloorInput floor_in{constants, laws.vdw && laws.vdw_floor, kRelativeRoll, mu_r, dt};
 
   const std::uint32_t* const partner = list.partners();
   const std::uint32_t* const row_of = list.rows();
@@ -407,16 +395,16 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
       // Pad to whole vectors with pairs far apart, so the kernel never runs
       // its scalar remainder (several times the cost per pair).
       const std::size_t padded = pk.pad(contact_pairs);
-      KernelCounts kc;
-      if (contact_kernel<kVdw, false>(pk, padded, kc_in, kc) > 0) {
-        contact_kernel<kVdw, true>(pk, padded, kc_in, kc);
+      KernelCounts counts;
+      if (contact_kernel<kVdw, false>(pk, padded, constants, counts) > 0) {
+        contact_kernel<kVdw, true>(pk, padded, constants, counts);
       }
-      if (split) vdw_pairs += apart_kernel(apart, apart.pad(apart_pairs), kc_in);
-      contacts += kc.contacts;
-      vdw_pairs += kc.vdw_pairs;
-      clamped += kc.clamped;
-      sliding += kc.sliding;
-      max_overlap_ratio = std::max(max_overlap_ratio, kc.max_overlap_ratio);
+      if (split) vdw_pairs += apart_kernel(apart, apart.pad(apart_pairs), constants);
+      contacts += counts.contacts;
+      vdw_pairs += counts.vdw_pairs;
+      clamped += counts.clamped;
+      sliding += counts.sliding;
+      max_overlap_ratio = std::max(max_overlap_ratio, counts.max_overlap_ratio);
 
       // The new histories back to their entries (before the sums: its byte
       // stores may alias anything, and would make the loop below reload).
@@ -426,7 +414,7 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
       if (run_end < n) seam.reserve_more(pairs);
       const SumTargets<Pipeline::Sum> targets{row_of, partner, radius, run_end, sums, seam};
       if constexpr (kRelativeRoll) {
-        add_pair_sums_relative(pk, pairs, targets, RelativeRolling{m, dt, w, inertia}, seam_roll);
+        add_pair_sums_relative(pk, pairs, targets, RelativeRolling{mu_r, dt, w, inertia}, seam_roll);
       } else {
         pair_terms(pk.fx.data(), pk.fy.data(), pk.fz.data(), pk.ax.data(), pk.ay.data(),
                    pk.az.data(), pk.fn.data(), pk.ri.data(), pk.rj.data(), padded, pk.terms.data());
@@ -489,7 +477,7 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
 
     // Gravity and the floor (only for spheres that touch it, touched it last
     // step or are in its vdW range) added to the pairs' sums, rolling
-    // friction (MODEL.md section 5), the closing half kick; then, if asked,
+    // friction (docs/PHYSICS.md section 5), the closing half kick; then, if asked,
     // the next step's opening half kick and drift, while the particle is at
     // hand: one sweep over the particles, in chunks whose floor terms come
     // first, then the rest four particles at a time (closing_pass.hpp).

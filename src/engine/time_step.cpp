@@ -42,7 +42,7 @@ TimeStepReport safe_time_step(const MaterialParams& m, const LawSwitches& laws,
   if (laws.vdw) {
     const double r_eff = in.floor ? in.r_min : 0.5 * in.r_min;
     const double m_eff = in.floor ? m_small : 0.5 * m_small;
-    const double well = m.hamaker * r_eff / (6.0 * m.min_separation);
+    const double well = laws::hamaker_well_near_contact(m.hamaker, r_eff, m.min_separation);
     capture_speed = std::sqrt(2.0 * well / m_eff);
   }
   r.impact_speed = std::max(in.impact_speed + capture_speed, 1e-3);
@@ -61,7 +61,7 @@ TimeStepReport safe_time_step(const MaterialParams& m, const LawSwitches& laws,
     // Stiffness of the attraction at h_min, dF/dh ~ H R / (3 h^3), for the
     // smallest pair.
     const double r_eff = 0.5 * in.r_min;
-    const double k = m.hamaker * r_eff / (3.0 * std::pow(m.min_separation, 3));
+    const double k = laws::hamaker_stiffness_near_contact(m.hamaker, r_eff, m.min_separation);
     r.vdw_period = 2.0 * std::numbers::pi * std::sqrt(0.5 * m_small / k);
   }
 

@@ -1,7 +1,7 @@
-// The safe time step (MODEL.md section 7): the smallest of a fraction of the
+// The safe time step (docs/PHYSICS.md section 7): the smallest of a fraction of the
 // Rayleigh time, of the Hertz collision time of the most unequal collision at
 // the largest expected impact speed, and of the vdW oscillation period near
-// h_min. Also the automatic vdW cut-off (MODEL.md section 4).
+// h_min. Also the automatic vdW cut-off (docs/PHYSICS.md section 4).
 #pragma once
 
 #include <string>

@@ -1,4 +1,4 @@
-// The paper's initial state (MODEL.md section 7): spheres on an
+// The paper's initial state (docs/PHYSICS.md section 7): spheres on an
 // nx x ny x nz simple-cubic lattice whose cell is slightly larger than the
 // largest diameter, so nothing overlaps, in a box periodic in x and y above a
 // floor at z = 0. Sizes are assigned to sites at random and a small seeded

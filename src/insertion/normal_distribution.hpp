@@ -1,5 +1,5 @@
 // The standard normal distribution and its truncation to an interval: the
-// Gaussian (MODEL.md section 7) and lognormal size distributions are sampled
+// Gaussian (docs/PHYSICS.md section 7) and lognormal size distributions are sampled
 // by inverting this cumulative distribution.
 #pragma once
 

@@ -1,6 +1,6 @@
 // Finds spheres that overlap each other or the floor, for checking an initial
 // state read from a file (a DEM run started from overlaps explodes: the Hertz
-// force of MODEL.md section 2 at a large overlap is huge).
+// force of docs/PHYSICS.md section 2 at a large overlap is huge).
 //
 // Cost O(N log N): spheres are binned into cells no smaller than the largest
 // diameter, the bins sorted, and only spheres of neighbouring cells compared.

@@ -5,7 +5,7 @@
 //   0,2.5e-05,1e-04,1e-04,3e-05,0,0,-0.1,0,0,0
 //
 // in SI units: radius and position in m, velocity in m/s, angular velocity in
-// rad/s. An alternative to the lattice of MODEL.md section 7 for starting from
+// rad/s. An alternative to the lattice of docs/PHYSICS.md section 7 for starting from
 // any state, including the final state of an earlier run (the writer keeps
 // every double exactly, so a state round-trips bit for bit).
 #pragma once

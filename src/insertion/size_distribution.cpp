@@ -235,7 +235,7 @@ std::string describe(const SizeDistribution& dist) {
 }
 
 BimodalCounts bimodal_counts(const Bimodal& b, std::size_t count) {
-  // The paper's bimodal cases fix the number ratio exactly (MODEL.md
+  // The paper's bimodal cases fix the number ratio exactly (docs/PHYSICS.md
   // section 7); silently rounding would change the case, so refuse instead.
   const double parts = b.n1 + b.n2;
   const double exact = static_cast<double>(count) * b.n1 / parts;

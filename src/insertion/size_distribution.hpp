@@ -1,4 +1,4 @@
-// Particle size distributions (MODEL.md section 7): one plain parameter
+// Particle size distributions (docs/PHYSICS.md section 7): one plain parameter
 // struct per family, gathered in a closed std::variant. All diameters in
 // metres.
 //
@@ -21,7 +21,7 @@ struct Monosized {
   double diameter = 0.0;  // m
 };
 
-// Two sizes d1 < d2 in the exact number ratio n1 : n2 (MODEL.md section 7,
+// Two sizes d1 < d2 in the exact number ratio n1 : n2 (docs/PHYSICS.md section 7,
 // e.g. 50:100 um at 8:2). The ratio parts may be any positive numbers; only
 // their proportion matters.
 struct Bimodal {
@@ -32,7 +32,7 @@ struct Bimodal {
 };
 
 // Normal distribution of the diameter, number basis, truncated to
-// [d_min, d_max] (MODEL.md section 7: pdf exp(-(d - mean)^2 / (2 S^2)) /
+// [d_min, d_max] (docs/PHYSICS.md section 7: pdf exp(-(d - mean)^2 / (2 S^2)) /
 // (sqrt(2 pi) S), renormalised on the range). The range must contain the mean.
 struct Gaussian {
   double mean = 0.0;       // m, dbar

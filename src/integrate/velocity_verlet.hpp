@@ -1,4 +1,4 @@
-// Velocity Verlet (MODEL.md section 1), split into its two half kicks and the
+// Velocity Verlet (docs/PHYSICS.md section 1), split into its two half kicks and the
 // drift so the force evaluation sits between them.
 #pragma once
 

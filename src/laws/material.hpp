@@ -1,4 +1,4 @@
-// Parameters of the contact and adhesion laws (MODEL.md sections 2-6), as
+// Parameters of the contact and adhesion laws (docs/PHYSICS.md sections 2-6), as
 // plain structs that the law functions take by value or const reference.
 #pragma once
 

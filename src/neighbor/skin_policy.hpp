@@ -1,5 +1,5 @@
 // The Verlet skin, chosen afresh at each list rebuild from how far the
-// fastest particle moves per step (MODEL.md leaves the skin to the code:
+// fastest particle moves per step (docs/PHYSICS.md leaves the skin to the code:
 // any skin gives the same forces; it sets only how often the list is
 // rebuilt and how many entries each step scans).
 //

@@ -1,4 +1,4 @@
-// Half Verlet list with per-contact history, MODEL.md section 3.
+// Half Verlet list with per-contact history, docs/PHYSICS.md section 3.
 //
 // Row i (CSR) holds the partners j > i within R_i + R_j + reach + skin at the
 // last build, sorted ascending. Beside each entry, column-wise, the contact

@@ -101,7 +101,7 @@ class TraceLog {
   std::ofstream out_;
 };
 
-// MODEL.md section 7 [choice]: at rest once the kinetic energy is below a
+// docs/PHYSICS.md section 7 [choice]: at rest once the kinetic energy is below a
 // small fraction of the potential energy released, at two checks in a row.
 class RestCriterion {
  public:
@@ -424,6 +424,22 @@ RunResult run_case(const CaseConfig& config, const RunOptions& options) {
   return run_impl(config, options, nullptr);
 }
 
+namespace {
+
+// The summary of the run in `dir` if it finished at the checkpoint's step
+// (summary.json is written last, after the final checkpoint, so a summary
+// whose step count matches the checkpoint's belongs to a finished run).
+std::optional<nlohmann::json> finished_summary(const fs::path& dir, std::uint64_t checkpoint_steps) {
+  std::ifstream in(dir / "summary.json");
+  if (!in) return std::nullopt;
+  nlohmann::json s = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
+  if (!s.is_object() || !s.contains("steps") || !s["steps"].is_number_unsigned()) return std::nullopt;
+  if (s["steps"].get<std::uint64_t>() != checkpoint_steps) return std::nullopt;
+  return s;
+}
+
+}  // namespace
+
 RunResult resume_run(const fs::path& dir, const RunOptions& options) {
   std::string note;
   Checkpoint c;
@@ -433,6 +449,13 @@ RunResult resume_run(const fs::path& dir, const RunOptions& options) {
     throw ConfigError(fmt::format("cannot resume from '{}': {}", dir.string(), e.what()));
   }
   if (!note.empty() && !options.quiet) fmt::print(stderr, "finepack: warning: {}\n", note);
+  if (std::optional<nlohmann::json> done = finished_summary(dir, c.state.steps)) {
+    if (!options.quiet) {
+      fmt::print(stderr, "finepack: the run in {} finished at step {}; nothing to resume, its outputs are kept\n",
+                 dir.string(), c.state.steps);
+    }
+    return {std::move(*done), dir, true};
+  }
   const CaseConfig config = config_from_json(c.config_json, (dir / kCheckpointFile).string());
   fs::remove(dir / "summary.json");
   RunOptions o = options;

@@ -33,6 +33,7 @@ class RunInterrupted : public std::runtime_error {
 struct RunResult {
   nlohmann::json summary;  // what summary.json holds
   std::filesystem::path out_dir;
+  bool already_finished = false;  // resume_run found a finished run and left it as it was
 };
 
 RunResult run_case(const CaseConfig& config, const RunOptions& options);
@@ -40,6 +41,8 @@ RunResult run_case(const CaseConfig& config, const RunOptions& options);
 // Continues the run in `dir` from its newest good checkpoint (the previous
 // one when the newest is truncated or corrupted), appending to its outputs.
 // The result is bit-identical to an uninterrupted run, for any thread count.
+// A run that already finished is left untouched: its summary is returned
+// with `already_finished` set.
 RunResult resume_run(const std::filesystem::path& dir, const RunOptions& options);
 
 // An evaluation of a state's interacting pairs that can be repeated, each

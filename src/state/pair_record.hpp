@@ -8,6 +8,7 @@
 #include <limits>
 
 #include "core/vec3.hpp"
+#include "laws/hertz.hpp"
 
 namespace finepack {
 
@@ -21,7 +22,7 @@ struct PairRecord {
   Vec3 tangential_force;     // N, Mindlin-Deresiewicz, on i
   Vec3 vdw_force;            // N, Hamaker, on i
 
-  [[nodiscard]] bool in_contact() const { return overlap > 0.0; }
+  [[nodiscard]] bool in_contact() const { return laws::touching(overlap); }
   [[nodiscard]] bool with_floor() const { return j == kFloor; }
 };
 

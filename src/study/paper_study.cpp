@@ -73,7 +73,7 @@ Study paper_study(PaperScale scale) {
       study.cases.push_back(std::move(c));
     }
   }
-  // Means in the middle of each range (MODEL.md section 7).
+  // Means in the middle of each range (docs/PHYSICS.md section 7).
   for (int d_max : kLargeDiameters) {
     const int mean = (kSmallDiameter + d_max) / 2;
     for (int dev : kDeviations) {

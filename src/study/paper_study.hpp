@@ -1,4 +1,4 @@
-// The paper's 36 cases (MODEL.md section 7) as data: 6 monosized, 15
+// The paper's 36 cases (docs/PHYSICS.md section 7) as data: 6 monosized, 15
 // bimodal, 15 Gaussian, each the built-in default case plus overrides.
 #pragma once
 

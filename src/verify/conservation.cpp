@@ -51,7 +51,7 @@ struct Totals {
 // Kinetic energy plus the potential of every pair of the neighbour list
 // (which holds every pair within reach): Hertz in contact, and the vdW
 // potential shifted to zero at the cut-off and continued linearly below h_min
-// where the force is held constant (MODEL.md section 4).
+// where the force is held constant (docs/PHYSICS.md section 4).
 Totals totals(const Simulation& sim) {
   const Particles& p = sim.particles();
   const MaterialParams& m = sim.force_settings().material;
@@ -150,7 +150,7 @@ pair within reach.
 Energy: kinetic (translation and rotation) + the Hertz energy
 (4/15) E sqrt(R) xi^(5/2) of every contact + in the second run the vdW
 potential of every pair inside the cut-off, W(max(h, h_min)) - W(h_cut),
-continued linearly below h_min where the force is constant (MODEL.md
+continued linearly below h_min where the force is constant (docs/PHYSICS.md
 section 4). The second run is slow (3 mm/s) so that the adhesion is a good
 part of the energy (the potential reaches 8% of it). Momentum: the sum of
 m v, against the scale sum m |v|.

@@ -157,7 +157,7 @@ ObliqueRebound ode_oblique_floor(const MaterialParams& mat, bool damping, double
       mat.friction * (2.0 - mat.poisson_ratio) / (2.0 * (1.0 - mat.poisson_ratio));
   const double gamma = damping ? mat.damping : 0.0;
   // y = (xi_n, u_n, v_t, omega, xi_t): overlap, approach rate, centre
-  // tangential velocity, spin, tangential displacement (MODEL.md eq. 7).
+  // tangential velocity, spin, tangential displacement (docs/PHYSICS.md eq. 7).
   using Y = std::array<double, 5>;
   double impulse_n = 0.0, impulse_t = 0.0;
   auto forces = [&](const Y& y, double& fn, double& ft) {
@@ -175,7 +175,7 @@ ObliqueRebound ode_oblique_floor(const MaterialParams& mat, bool damping, double
   auto deriv = [&](const Y& y) {
     double fn, ft;
     forces(y, fn, ft);
-    // Torque of Ft at the contact point -R n (MODEL.md eq. 12) about the
+    // Torque of Ft at the contact point -R n (docs/PHYSICS.md eq. 12) about the
     // spin axis n x t: -R Ft.
     return Y{y[1], -fn / mass, ft / mass, -r * ft / inertia, y[2] - r * y[3]};
   };
@@ -193,7 +193,7 @@ ObliqueRebound ode_oblique_floor(const MaterialParams& mat, bool damping, double
     const Y k4 = deriv(t);
     const Y before = y;
     for (int i = 0; i < 5; ++i) y[i] += dt / 6.0 * (k1[i] + 2.0 * k2[i] + 2.0 * k3[i] + k4[i]);
-    // Sliding: |xi_t| stops growing at xi_max (MODEL.md section 3).
+    // Sliding: |xi_t| stops growing at xi_max (docs/PHYSICS.md section 3).
     const double xi_max = slip_ratio * std::max(y[0], 0.0);
     y[4] = std::clamp(y[4], -xi_max, xi_max);
     impulse_n += -mass * (y[1] - before[1]);

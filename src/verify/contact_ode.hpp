@@ -4,7 +4,7 @@
 //
 //   m* xi'' = -max(0, (2/3) E sqrt(R) xi^1.5 + gamma E sqrt(R xi) xi') + F_vdw(gap)
 //
-// (MODEL.md sections 2 and 4; xi > 0 in contact, xi' > 0 approaching), and on
+// (docs/PHYSICS.md sections 2 and 4; xi > 0 in contact, xi' > 0 approaching), and on
 // the oblique impact of a sphere on the floor with the Mindlin-Deresiewicz
 // law (section 3). Each returns the step it used, so callers can halve it and
 // report the reference's own error.
@@ -16,11 +16,11 @@
 namespace finepack::verify {
 
 // The normal interaction of two spheres (r2 > 0) or a sphere and the floor
-// (r2 = 0), as MODEL.md states it.
+// (r2 = 0), as docs/PHYSICS.md states it.
 struct NormalModel {
   double modulus = 0.0;  // E = Y/(1 - sigma^2)
   double gamma = 0.0;    // damping time, s (0: elastic)
-  bool clamp = true;     // the contact force never pulls (MODEL.md section 2)
+  bool clamp = true;     // the contact force never pulls (docs/PHYSICS.md section 2)
   double r1 = 0.0, r2 = 0.0, density = 0.0;
   double hamaker = 0.0;  // 0: no vdW
   double h_min = 0.0, h_cut = 0.0;
@@ -55,7 +55,7 @@ double capture_step(const NormalModel& m, double v);
 // h (h_min <= h <= h0), by quadrature of the energy, m* h'^2 / 2 = W(h0) - W(h).
 double vdw_time_to_gap(const NormalModel& m, double h0, double h);
 // ... and to touch (gap 0): the quadrature to h_min, then a constant force
-// F(h_min) over the last h_min (MODEL.md section 4, h = max(h, h_min)).
+// F(h_min) over the last h_min (docs/PHYSICS.md section 4, h = max(h, h_min)).
 double vdw_time_to_contact(const NormalModel& m, double h0);
 
 // Oblique impact of a sphere (radius r, no spin) on the floor at normal

@@ -61,7 +61,7 @@ one sphere falls on the floor, with the viscous part of eq. 5, friction,
 gravity and vdW switched off: the collision is Hertz's elastic impact
 (Johnson, *Contact Mechanics*, 1985, section 11.4; the benchmark tests 1 and 2
 of Chung & Ooi, *Granular Matter* 13, 643, 2011, here with the paper's
-material). MODEL.md eq. 5 is Hertz's law F = (4/3) E* sqrt(R) xi^1.5 with
+material). docs/PHYSICS.md eq. 5 is Hertz's law F = (4/3) E* sqrt(R) xi^1.5 with
 E* = E/2 (two bodies of the same material, the floor included), so for
 reduced mass m* and radius R at approach speed v:
 

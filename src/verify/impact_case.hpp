@@ -40,7 +40,7 @@ struct ImpactResult {
 };
 ImpactResult measure_impact(const TracedRun& run, const Impact& imp);
 
-// The paper's material (MODEL.md section 6), which every case uses.
+// The paper's material (docs/PHYSICS.md section 6), which every case uses.
 MaterialParams paper_material();
 
 }  // namespace finepack::verify

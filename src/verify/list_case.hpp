@@ -28,7 +28,7 @@ struct Sphere {
 class ListCase {
  public:
   // A periodic box lx x ly (m), with or without the floor. Every case starts
-  // from the paper's defaults (MODEL.md section 6) with the run-control keys
+  // from the paper's defaults (docs/PHYSICS.md section 6) with the run-control keys
   // a short deterministic run needs: no early stop, no snapshots, a trace
   // every step, one thread.
   ListCase(std::string name, double lx, double ly, bool floor);

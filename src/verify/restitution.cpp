@@ -89,7 +89,7 @@ Head-on collisions of two 50 um spheres (and of one on the floor) with the
 paper's damping gamma = 1e-6 s, at speeds from 1e-4 to 1 m/s (four decades;
 the quick suite takes three speeds), each a particle-list case at the
 engine's own time step. The coefficient of restitution e (separation speed
-over approach speed) of MODEL.md eq. 5 with its clamp has no closed form. The
+over approach speed) of docs/PHYSICS.md eq. 5 with its clamp has no closed form. The
 reference is an independent integration of the two-body equation
 
     m* xi'' = -max(0, (2/3) E sqrt(R) xi^1.5 + gamma E sqrt(R) sqrt(xi) xi'),   xi(0) = 0, xi'(0) = v

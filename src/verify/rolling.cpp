@@ -1,6 +1,6 @@
 // Test 4: a sphere launched along the floor without spin slides, then rolls;
 // with rolling friction it decelerates at the rate the torque law gives and
-// stops without its spin chattering through zero (MODEL.md section 5).
+// stops without its spin chattering through zero (docs/PHYSICS.md section 5).
 #include <fmt/format.h>
 
 #include <algorithm>
@@ -163,7 +163,7 @@ void run_scenario(const Context& ctx, const Scenario& s, CheckTable& table) {
   const double dt = make_simulation(scenario_case(s, 1.0)).dt();
   const Expected ex = expected(s, dt);
   // Past the stop, long enough for the contact's tangential oscillation to
-  // ring down (it has no damping of its own, MODEL.md section 3).
+  // ring down (it has no damping of its own, docs/PHYSICS.md section 3).
   const double end = s.rolling ? (s.spinning ? 2.0 : 1.3) * ex.t_stop : 4.0 * ex.t_roll;
   ListCase lc = scenario_case(s, end);
   // The no-chatter case traces every step; the others about 20 000 samples.
@@ -206,7 +206,7 @@ each a particle-list case at the engine's time step, traced.
 
 *Closed forms.* Under a constant normal load N the friction mu N opposes the
 slip of the contact point, u = v - R w, while the rolling torque mu_r R N
-opposes w (MODEL.md eqs. 11-12):
+opposes w (docs/PHYSICS.md eqs. 11-12):
 
     m dv/dt = -mu N,   I dw/dt = (mu - mu_r) R N   =>   du/dt = -(N/m)(3.5 mu - 2.5 mu_r)     (I = 0.4 m R^2)
 
@@ -226,7 +226,7 @@ v_roll^2/(2|a|). N = m g, or with sphere-floor adhesion N = m g + F(h_min),
 contact force that the rolling torque uses balances both.
 
 *No chatter.* Once the sphere stops, a constant torque mu_r R N would reverse
-w by dw = mu_r R N dt / I at every step; MODEL.md section 5 caps it at
+w by dw = mu_r R N dt / I at every step; docs/PHYSICS.md section 5 caps it at
 I |w| / dt. The `stop` case (launched rolling at 0.2 mm/s, traced at every
 step) checks the fraction of steps after the stop at which w changes sign
 (chatter: nearly all), the largest |w| in the last quarter of the run against
@@ -237,7 +237,7 @@ zero.
 particle list refuses overlaps) and settles into its static overlap within
 0.2 ms, a damped normal oscillation whose vertical impulse averages to N t.
 When sticking begins, the contact's tangential spring, which has no damping
-of its own (MODEL.md section 3), rings with about 2% of the rolling speed (v
+of its own (docs/PHYSICS.md section 3), rings with about 2% of the rolling speed (v
 and R w in antiphase), and after the stop it rings down slowly: the few sign
 changes of w (0.7% of the steps) are this oscillation, not chatter. The
 measurements average over it (a straight-line fit of v over the middle 80%

@@ -5,7 +5,7 @@
 
 namespace finepack::verify::theory {
 
-// Reduced radius and mass of a collision (MODEL.md section 1: the floor is a
+// Reduced radius and mass of a collision (docs/PHYSICS.md section 1: the floor is a
 // partner of infinite radius and mass).
 struct Collision {
   double r_eff = 0.0;  // m
@@ -16,7 +16,7 @@ Collision sphere_sphere(double r1, double r2, double density);
 Collision sphere_floor(double r, double density);
 
 // Hertz impact (Johnson 1985, ch. 11; Chung & Ooi 2011, tests 1-2). The
-// model's law Fn = (2/3) E sqrt(R) xi^1.5 (MODEL.md eq. 5) is Hertz's
+// model's law Fn = (2/3) E sqrt(R) xi^1.5 (docs/PHYSICS.md eq. 5) is Hertz's
 // (4/3) E* sqrt(R) xi^1.5 with E* = E/2 for two bodies of the same material.
 //   xi_max = (15 m* v^2 / (16 E* sqrt(R)))^(2/5)
 //   t_c    = 2 (xi_max / v) int_0^1 dx / sqrt(1 - x^(5/2)) = (4/5) B(2/5, 1/2) xi_max / v
@@ -39,7 +39,7 @@ double restitution_series(double modulus, double gamma, const Collision& c, doub
 double restitution_c1();
 
 // Hamaker (1937) interaction energies, W < 0, for a surface gap h > 0; their
-// derivatives are MODEL.md eq. 10 and the sphere-plane force of section 4.
+// derivatives are docs/PHYSICS.md eq. 10 and the sphere-plane force of section 4.
 double hamaker_energy_spheres(double hamaker, double r1, double r2, double h);
 double hamaker_energy_plane(double hamaker, double r, double h);
 // The attractive force magnitudes dW/dh (>= 0), differentiated from the energies above.

@@ -1,4 +1,4 @@
-// Test 5: van der Waals (MODEL.md section 4). A pair released at rest a small
+// Test 5: van der Waals (docs/PHYSICS.md section 4). A pair released at rest a small
 // gap apart closes it in the time the Hamaker law gives; a pair approaching
 // below a capture speed sticks, above it rebounds, and the capture speed and
 // the energy balance match an independent integration of the model.
@@ -194,7 +194,7 @@ h_cut = 100 nm so that the references use the same one.
 *Closing a gap.* Released at rest at gaps h0 = 10 and 40 nm, the pair is
 pulled together by eq. 10 (the floor by the sphere-plane law). Energy
 conservation of the relative motion, m* h'^2 / 2 = W(h0) - W(h), with
-Hamaker's (1937) interaction energies W (their derivatives are MODEL.md eq. 10
+Hamaker's (1937) interaction energies W (their derivatives are docs/PHYSICS.md eq. 10
 and the sphere-plane force of section 4; `src/verify/theory.cpp` writes them
 out independently of `src/laws`), gives the time to reach a gap h >= h_min,
 
@@ -202,7 +202,7 @@ out independently of `src/laws`), gives the time to reach a gap h >= h_min,
 
 evaluated by Gauss-Legendre quadrature after h' = h0 - s^2 removes the
 square-root singularity at the release point. Below h_min the force is held
-at F(h_min) (MODEL.md section 4), so the last h_min takes
+at F(h_min) (docs/PHYSICS.md section 4), so the last h_min takes
 2 h_min / (v1 + sqrt(v1^2 + 2 a h_min)) with a = F(h_min)/m* and v1 the speed
 at h_min. The engine's time to touch is the gap's first zero crossing in the
 trace of the run (`finepack run` driver, engine time step). Tolerance 1e-3:
