@@ -15,7 +15,7 @@
 # Usage: bench/peer_bench.sh [ROUNDS] [--no-peers]   (default 5 rounds)
 #   PEERS_DIR  the peers' folder (default: ../shared/peers beside the repo)
 #   FINEPACK_BIN  the finepack binary to time (default: build/finepack)
-# Also runs finepack's full model (vdW on) on both states for target 3, the
+# Also runs finepack's full model (vdW on) on both states (its cost against vdW off), the
 # same with a Hamaker constant too weak to change the trajectory (the law's
 # own cost), and finepack with the peers' fixed skin (a numerical setting,
 # not physics).
@@ -59,7 +59,7 @@ finepack_run() {
 # up to a fifth and each at its own times, two threads against one thread
 # timed before or after measures the neighbours as much as finepack; two
 # threads against these two runs, which meet the same neighbours, measures
-# what the second thread adds (target 4).
+# what the second thread adds.
 side_by_side_run() {
   local round=$1 c
   for c in 0 1; do

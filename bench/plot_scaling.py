@@ -33,7 +33,7 @@ for threads in sorted({r["threads"] for r in rows}):
         if "stepping_bytes_per_particle" in sel[0]:
             ax2.plot(n, [float(r["stepping_bytes_per_particle"]) for r in sel], "s-",
                      label="end of the stepping loop")
-ax2.axhline(400, color="k", ls="--", lw=0.8, label="issue 6 target")
+ax2.axhline(400, color="k", ls="--", lw=0.8, label="target: 400 B")
 for ax in (ax1, ax2):
     ax.set_xscale("log")
     ax.set_xlabel("particles")

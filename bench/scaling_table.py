@@ -1,11 +1,11 @@
 #!/usr/bin/env python3
 """Summarise bench/scaling.csv: medians per size and thread count, and the
 growth of the cost per particle-step from the smallest bed to the largest
-(issue 6, target 5), as the median of the rounds' own ratios.
+(the target: at most 1.5x), as the median of the rounds' own ratios.
 
 Usage: scaling_table.py scaling.csv
-Lines starting with # are notes. Session 12's file calls the round "run";
-a file with neither column counts as one round.
+Lines starting with # are notes. A file may call the round "run"; one
+with neither column counts as one round.
 """
 import csv
 import statistics
@@ -33,7 +33,7 @@ for (n, t) in sorted(rate):
 sizes = sorted({n for n, _ in rate})
 if len(sizes) > 1:
     small, large = sizes[0], sizes[-1]
-    print(f"\ncost growth per particle-step, {small} -> {large} spheres (target 5: at most 1.5x):")
+    print(f"\ncost growth per particle-step, {small} -> {large} spheres (target: at most 1.5x):")
     for t in sorted({t for _, t in rate}):
         per_round = [rate[(small, t)][k] / rate[(large, t)][k] for k in rounds
                      if k in rate[(small, t)] and k in rate[(large, t)]]

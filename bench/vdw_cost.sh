@@ -2,7 +2,7 @@
 # What the van der Waals law costs over the paper's default case end to end
 # (4,500 spheres of 50 um poured from the lattice until they are at rest or
 # 0.1 s have passed: `finepack run` with no config), against the same case
-# with vdW off (issue 6's target 3: at most 1.3x). The peer benchmark
+# with vdW off (the target: at most 1.3x). The peer benchmark
 # (bench/peer_bench.sh) measures the same on the first 2 ms of the fall and
 # on a settled bed; this measures it over a whole run, where the two runs
 # also take different numbers of steps to come to rest.

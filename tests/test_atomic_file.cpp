@@ -1,4 +1,4 @@
-// The file writer every output goes through (src/io/atomic_file.hpp): what is
+// The file writer every output goes through (src/files/atomic_file.hpp): what is
 // streamed arrives whole and in order, even past its buffer; a writer that
 // never commits leaves the old file and no temporary; a file that cannot be
 // created is named in the error.
@@ -11,7 +11,7 @@
 #include <string>
 
 #include "file_fixtures.hpp"
-#include "io/atomic_file.hpp"
+#include "files/atomic_file.hpp"
 
 namespace finepack {
 namespace {

@@ -11,7 +11,7 @@
 
 #include "config/load_case.hpp"
 #include "file_fixtures.hpp"
-#include "io/checkpoint.hpp"
+#include "run/checkpoint.hpp"
 #include "run/run_case.hpp"
 
 namespace finepack {

@@ -7,7 +7,7 @@
 #include "config/config_error.hpp"
 #include "config/load_case.hpp"
 #include "config/param_table.hpp"
-#include "engine/case_setup.hpp"
+#include "setup/case_setup.hpp"
 
 namespace finepack {
 namespace {

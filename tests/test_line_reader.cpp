@@ -1,4 +1,4 @@
-// The line reader the particle list goes through (src/io/line_reader.hpp): a
+// The line reader the particle list goes through (src/files/line_reader.hpp): a
 // file read in pieces gives the lines the whole text gives, wherever the
 // pieces end (inside a line, on a newline, inside a CRLF), with or without a
 // final newline; a missing file is reported.
@@ -10,7 +10,7 @@
 #include <vector>
 
 #include "file_fixtures.hpp"
-#include "io/line_reader.hpp"
+#include "files/line_reader.hpp"
 
 namespace finepack {
 namespace {

@@ -6,7 +6,7 @@
 #include <gtest/gtest.h>
 
 #include "config/config_error.hpp"
-#include "engine/case_setup.hpp"
+#include "setup/case_setup.hpp"
 #include "study/paper_study.hpp"
 
 namespace finepack {

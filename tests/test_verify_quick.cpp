@@ -7,7 +7,7 @@
 #include <filesystem>
 #include <string>
 
-#include "engine/time_step.hpp"
+#include "setup/time_step.hpp"
 #include "file_fixtures.hpp"
 #include "laws/hamaker.hpp"
 #include "verify/report.hpp"

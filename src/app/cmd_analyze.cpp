@@ -7,7 +7,7 @@
 #include "app/commands.hpp"
 #include "config/config_error.hpp"
 #include "insertion/particle_csv.hpp"
-#include "io/atomic_file.hpp"
+#include "files/atomic_file.hpp"
 #include "run/run_case.hpp"
 
 namespace finepack {

@@ -5,7 +5,7 @@
 #include <fmt/format.h>
 
 #include "app/commands.hpp"
-#include "engine/case_setup.hpp"
+#include "setup/case_setup.hpp"
 #include "laws/hamaker.hpp"
 
 namespace finepack {

@@ -1,4 +1,4 @@
-// `finepack verify`: the physics checked against theory (issue 3). Runs the
+// `finepack verify`: the physics checked against theory. Runs the
 // verification suite of src/verify through the same engine and config path
 // as any case, prints measured against expected values with their tolerance
 // and PASS/FAIL, writes the plots and, with --markdown, the report

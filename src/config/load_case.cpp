@@ -6,7 +6,7 @@
 
 #include "config/config_error.hpp"
 #include "config/param_table.hpp"
-#include "io/whole_file.hpp"
+#include "files/whole_file.hpp"
 
 namespace finepack {
 namespace {

@@ -6,10 +6,10 @@
 // other, and those lines were then the first or last rows of the next
 // array: rows of the other thread's run. Thread 0, sweeping down to row 0
 // of one array, pulled the last rows of the array before it out of the
-// other core's cache, and one line between the cores costs about 200 ns
-// here (bench/core_handoff.cpp). On pages of their own, the settled bed's
-// floor block took its one-thread time again on two threads
-// (docs/PERFORMANCE.md, "Two threads on the settled bed").
+// other core's cache, and each such line crosses between the cores, a long
+// wait (bench/core_handoff.cpp measures it). On pages of their own, the
+// arrays' neighbours are guard pages (docs/PERFORMANCE.md, "Two threads on
+// the settled bed").
 //
 // The cost is at most three pages per array (a guard page before it, the
 // rest of its last page and one after), nothing per element. A start on a

@@ -40,7 +40,7 @@ template <class Sum>
 struct ClosingPass {
   // Read, then zeroed for the next step's pair phase (which adds partners'
   // terms to rows without pairs of their own): the lines are at hand here,
-  // where a separate clearing pass cost 4% of a dilute fall.
+  // and a separate clearing pass would read them all again.
   Sum* sums;
   const double *mass, *radius, *inertia, *kick_v, *kick_w;  // kick: dt/2 over mass, over inertia
   const Vec3* built_at;  // positions at the last list build
@@ -103,9 +103,8 @@ inline __m256d select(__m256d mask, __m256d yes, __m256d no) { return _mm256_ble
 
 // close_one for particles j .. j + 3 (slots q .. q + 3); returns "moved".
 // `drift_speed2` holds a running max per lane. Always inlined: called out of
-// line (GCC's choice), it reloaded the settings and the running max from
-// memory per call, and the settled bed on 2 threads ran 2% slower than
-// without the max; inlined, 1-2% faster than before it (quick bench).
+// line (GCC's choice), it reloads the settings and the running max from
+// memory per call.
 template <class Sum>
 [[gnu::always_inline]] inline bool close_four(const ClosingPass<Sum>& c, const FloorChunk& fl, std::size_t q, std::size_t j,
                        __m256d& drift_speed2) {

@@ -38,9 +38,8 @@ inline constexpr std::size_t kKernelPad = 8;
 // block_capacity(pairs): each array 96 B longer than a whole number of 4 kB
 // pages, so that at the same pair the arrays fall 96 B apart modulo 4 kB.
 // Arrays a multiple of 4 kB apart make the core take a load of one for a
-// load of another's pending store (4K aliasing) and wait: the kernel alone
-// took 13.1 ns per pair at 512 pairs against 8.7 ns at 520 (separately
-// allocated arrays 4112 B apart).
+// load of another's pending store (4K aliasing) and wait, which slows the
+// kernel by half at block sizes of whole pages.
 inline std::size_t block_capacity(std::size_t pairs) {
   return (pairs + 499) / 512 * 512 + 12;  // the least 512 m + 12 >= pairs
 }
@@ -64,16 +63,16 @@ struct PackedPairs {
   // force with vdW, r, the merged reciprocal, R_eff, 1 - |xi| / xi_max,
   // 1 / |xi| after the cap and the cap's factor on the displacement (applied
   // in the last loop: written back over its input in the cap's loop, GCC
-  // made the scaled displacement a masked store behind a branch on whether
-  // any lane was capped, a third slower in vectors with pairs out of
-  // contact; in arrays of its own it cost all pairs 1 ns more).
+  // makes the scaled displacement a masked store behind a branch on whether
+  // any lane was capped, which mispredicts in vectors with pairs out of
+  // contact).
   std::span<double> nx, ny, nz, xi_max, f_normal, r, inv_old2, r_eff, slack, inv_len, cap_scale;
   // After the kernel, per pair kTermDoubles: its outputs as pair_terms()
   // records (pair_terms.hpp), for the sums.
   std::span<double> terms;
   // 1 for touching, else 0; 8 bytes wide like the doubles, so the loop
-  // vectorises 4 pairs at a time (a byte output made GCC take 32 pairs per
-  // iteration, spilling most of its registers to the stack: 4% of a step).
+  // vectorises 4 pairs at a time (a byte output makes GCC take 32 pairs per
+  // iteration, spilling most of its registers to the stack).
   std::span<std::uint64_t> touching;
   // The list entry each packed pair came from (its row and partner are the
   // list's: not packed, one output stream fewer for find_and_pack, whose
@@ -178,8 +177,8 @@ inline std::size_t contact_kernel(PackedPairs& b, std::size_t count, const Conta
   // Four loops over the block, each short enough for the core to overlap
   // the long chains (square root, division, square root ...) of several
   // iterations. As one loop of some 250 instructions per 4 pairs, one
-  // iteration filled the reorder window and the chains of successive pairs
-  // ran one after another: the split made the settled bed 10% faster. What
+  // iteration fills the reorder window and the chains of successive pairs
+  // run one after another. What
   // passes from one loop to the next is stored as doubles (PackedPairs' arrays
   // passed between the loops), so the arithmetic, in the same order,
   // gives the same results bit for bit.

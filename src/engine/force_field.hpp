@@ -112,7 +112,7 @@ class ForceField {
     std::vector<std::vector<Vec3>> seam_roll;
     // Per particle, the sums of its pairs' terms: one record, so that adding
     // a pair's terms to its partner touches one or two cache lines, not
-    // three (3% of a step on 1 thread, 5% on 2, against three arrays).
+    // three (one per array).
     // 64 bytes on a cache line: two vectors of pair_terms.hpp, in the
     // order of a pair's terms record.
     struct alignas(64) Sum {

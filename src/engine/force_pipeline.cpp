@@ -50,10 +50,9 @@
 namespace finepack {
 namespace {
 
-// Measured on the peers' settled bed against 256 rows, when threads still
-// took whole blocks: 128 rows -3% on 1 thread, the same on 2; 512 rows +1%
-// on 1 thread, -8% on 2 (coarser shares). Fewer rows cost more per row (6.7e6 and 7.4e6 particle-steps/s
-// at 32 and 64 rows against 8.0e6 at 128, before the kernel padding).
+// Rows per block: fewer make the kernel's loops short and its fixed costs
+// per block large; more make a block's packed arrays outgrow the core's
+// caches (docs/PERFORMANCE.md, "Design choices").
 constexpr std::size_t kBlockRows = 256;
 
 constexpr double kUnknownBound = std::numeric_limits<double>::infinity();
@@ -81,7 +80,7 @@ double overlap_bound_after(double max_overlap_ratio, double dt, double drift_spe
 // The smallest gap to the floor, z - R, of particles [first, last) (+inf
 // for none). A vectorised pass: most blocks and chunks are far from the
 // floor, and this tells so without a branch per sphere (the per-sphere loops
-// below took 13% of the peers' dilute fall on a Zen 3, one branch each).
+// below take one branch each, which mispredicts near the floor).
 double lowest_floor_gap(const Vec3* x, const double* radius, std::size_t first, std::size_t last) {
   double lowest = std::numeric_limits<double>::infinity();
 #pragma omp simd reduction(min : lowest)
@@ -157,9 +156,10 @@ struct TermsOfTwoKinds {
 // come together, while its sums are still zero (its other terms come from
 // the rows before it, later in the sweep): they are summed in registers.
 // Each pair's terms on i and on j and each particle's sums are two vectors
-// of four doubles (pair_terms.hpp), added lane by lane: 3% faster than
-// seven scalar additions each, and the running sums are stored after every
-// pair instead of at each row's end (a branch that mispredicts): 2% more.
+// of four doubles (pair_terms.hpp), added lane by lane: two vector
+// additions instead of seven scalar ones. The running sums are stored after
+// every pair instead of at each row's end, which would be a branch that
+// mispredicts.
 template <class Sum, class Terms>
 void add_pair_sums(const Terms& terms_in, std::uint32_t pairs, const SumTargets<Sum>& to) {
   static_assert(sizeof(Sum) == 8 * sizeof(double), "a Sum is two vectors of four doubles");
@@ -529,8 +529,8 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
             count += on;
           }
         }
-        // A chunk far from the floor reads a chunk of zeros instead (zeroing
-        // its mask per chunk was a memset call: 1% of a dilute fall).
+        // A chunk far from the floor reads a chunk of zeros instead of
+        // zeroing its mask (a memset call per chunk).
         const FloorChunk& chunk_floor = near_floor ? floor_terms : kNoFloorTerms;
         for (std::uint32_t c = 0; c < count; ++c) {
           const std::size_t q = on_floor[c], j = chunk + q;

@@ -175,7 +175,7 @@ inline void store_compacted(double* to, __m256d lanes, __m256i index) {
 // entries' histories from `history()`): each packed array's four lanes go
 // through `store`, compacted in the finder's one pass, in order in the
 // second pass. The histories are loaded last: loaded before the motion,
-// the settled bed's finder spilled more (1.2% more instructions).
+// they hold registers that the motion needs, and the finder spills.
 template <class History, class Store>
 inline void store_motion(const PackedInputs& out, const Vec3* v, const Vec3* w,
                          const std::array<std::uint32_t, 4>& i,
@@ -259,8 +259,8 @@ std::uint32_t find_in_range(const EntryArrays& e, std::uint32_t base, std::uint3
 }
 
 // pack_motion_of_scalar, four pairs at a time: the packed slots are
-// consecutive, so each array gets one store of four lanes (the scalar loop
-// took 4% of the peers' fall with vdW, whose contact pairs are packed so).
+// consecutive, so each array gets one store of four lanes instead of four
+// (a dilute fall with vdW packs its contact pairs so).
 inline void pack_motion_of(const EntryArrays& e, PackedPairs& pk, std::uint32_t pairs) {
   const PackedInputs out(pk);
   const std::uint32_t* const row_of = e.row_of;

@@ -5,12 +5,10 @@
 // Written with non-temporal (streaming) stores, a whole 64-byte term per
 // cache line. With ordinary stores each line the reader had cached must
 // first be taken back from the other core before the writer's store can
-// complete, and the writer's next stores wait behind it: on the peers'
-// settled bed at 2 threads the first block of thread 0's run took 0.59 s
-// of 20,000 steps against 0.31 s for the same rows on 1 thread. Streaming
-// stores need no such round trip (the reader then reads the terms from
-// memory, in order, which the prefetcher follows): +1.6% on 2 threads in
-// alternating quick runs, +4% together with one cut for both phases.
+// complete, and the writer's next stores wait behind it: the rows where two
+// threads' runs meet then take about twice their time on one thread.
+// Streaming stores need no such round trip (the reader then reads the terms
+// from memory, in order, which the prefetcher follows).
 #pragma once
 
 #include <cstddef>

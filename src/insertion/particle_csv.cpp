@@ -11,8 +11,8 @@
 #include <vector>
 
 #include "insertion/overlap_check.hpp"
-#include "io/atomic_file.hpp"
-#include "io/line_reader.hpp"
+#include "files/atomic_file.hpp"
+#include "files/line_reader.hpp"
 
 namespace finepack {
 namespace {

@@ -8,11 +8,10 @@
 // entries it scans (a: scan cost per unit of skin) plus R 2u / s for its
 // rebuild (R: one rebuild). The sum is least at s = sqrt(2 R u / a), that
 // is s = sqrt(kCostRatio d u) with kCostRatio = 2 R / (a d). kCostRatio is
-// measured, not derived: the peers' dilute fall (bench/peer_bench.sh, u
-// about 3e-5 d per step) runs fastest with a fixed skin of 0.015 d (0.01 d:
-// -2%, 0.02 d: -3%, 0.03 d: -9%), which gives kCostRatio = 0.015^2 / 3e-5
-// ~ 8. In a settled bed u is tiny and the lower clamp decides (0.005 d: +1%
-// over 0.01 d, +2.5% over 0.02 d). The result is clamped to
+// calibrated, not derived: the peers' dilute fall (bench/peer_bench.sh, u
+// about 3e-5 d per step) runs fastest with a fixed skin of 0.015 d, which
+// gives kCostRatio = 0.015^2 / 3e-5 ~ 8. In a settled bed u is tiny and
+// the lower clamp decides. The result is clamped to
 // [min_skin, max_skin]. It depends only on the state, never on timings, so
 // runs stay reproducible for any thread count.
 #pragma once

@@ -5,7 +5,7 @@
 
 #include "config/config_error.hpp"
 #include "config/param_table.hpp"
-#include "io/whole_file.hpp"
+#include "files/whole_file.hpp"
 #include "study/override_text.hpp"
 #include "study/paper_study.hpp"
 

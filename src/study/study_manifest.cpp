@@ -2,7 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "io/atomic_file.hpp"
+#include "files/atomic_file.hpp"
 
 namespace finepack {
 

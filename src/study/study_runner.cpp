@@ -12,12 +12,12 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "io/json_file.hpp"
+#include "files/json_file.hpp"
 
 #include "config/config_error.hpp"
 #include "config/param_table.hpp"
-#include "engine/case_setup.hpp"
-#include "io/checkpoint.hpp"
+#include "setup/case_setup.hpp"
+#include "run/checkpoint.hpp"
 #include "run/run_case.hpp"
 #include "study/study_manifest.hpp"
 #include "study/study_progress.hpp"

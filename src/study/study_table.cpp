@@ -6,9 +6,9 @@
 #include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
-#include "io/json_file.hpp"
+#include "files/json_file.hpp"
 
-#include "io/atomic_file.hpp"
+#include "files/atomic_file.hpp"
 
 namespace finepack {
 namespace {

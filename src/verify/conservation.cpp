@@ -8,7 +8,7 @@
 #include <cmath>
 
 #include "config/load_case.hpp"
-#include "engine/case_setup.hpp"
+#include "setup/case_setup.hpp"
 #include "verify/csv_out.hpp"
 #include "verify/family.hpp"
 #include "verify/theory.hpp"

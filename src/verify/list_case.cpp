@@ -6,7 +6,7 @@
 #include <fstream>
 
 #include "config/load_case.hpp"
-#include "engine/case_setup.hpp"
+#include "setup/case_setup.hpp"
 #include "run/run_case.hpp"
 
 namespace finepack::verify {

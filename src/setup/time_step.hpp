@@ -27,7 +27,7 @@ struct TimeStepReport {
   std::string explanation;      // several lines for `finepack info`
 };
 
-// Fractions applied: dt <= 0.2 T_Rayleigh, t_Hertz / 50, T_vdW / 50.
+// Fractions applied: dt <= 0.2 T_Rayleigh, t_Hertz / 50, T_vdW / 20.
 TimeStepReport safe_time_step(const MaterialParams& m, const LawSwitches& laws,
                               const TimeStepInputs& in);
 

@@ -1,4 +1,4 @@
-#include "io/checkpoint.hpp"
+#include "run/checkpoint.hpp"
 
 #include <array>
 #include <cstring>
@@ -6,8 +6,8 @@
 
 #include <fmt/format.h>
 
-#include "io/atomic_file.hpp"
-#include "io/whole_file.hpp"
+#include "files/atomic_file.hpp"
+#include "files/whole_file.hpp"
 
 namespace finepack {
 namespace {

@@ -8,7 +8,7 @@
 #include "config/case_config.hpp"
 #include "engine/force_field.hpp"
 #include "engine/simulation.hpp"
-#include "engine/time_step.hpp"
+#include "setup/time_step.hpp"
 #include "insertion/size_distribution.hpp"
 #include "state/particles.hpp"
 

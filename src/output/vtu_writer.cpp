@@ -1,4 +1,4 @@
-#include "io/vtu_writer.hpp"
+#include "output/vtu_writer.hpp"
 
 #include <fstream>
 #include <span>
@@ -7,7 +7,7 @@
 #include <fmt/format.h>
 #include <fmt/os.h>
 
-#include "io/atomic_file.hpp"
+#include "files/atomic_file.hpp"
 
 namespace finepack {
 namespace {

@@ -5,7 +5,7 @@
 #include <filesystem>
 #include <vector>
 
-#include "io/atomic_file.hpp"
+#include "files/atomic_file.hpp"
 
 #include "analysis/coordination.hpp"
 #include "analysis/force_distribution.hpp"

@@ -1,4 +1,4 @@
-#include "engine/time_step.hpp"
+#include "setup/time_step.hpp"
 
 #include <algorithm>
 #include <cmath>

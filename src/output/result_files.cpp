@@ -1,8 +1,8 @@
-#include "io/result_files.hpp"
+#include "output/result_files.hpp"
 
 #include <fmt/format.h>
 
-#include "io/atomic_file.hpp"
+#include "files/atomic_file.hpp"
 
 namespace finepack {
 

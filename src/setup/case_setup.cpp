@@ -1,4 +1,4 @@
-#include "engine/case_setup.hpp"
+#include "setup/case_setup.hpp"
 
 #include <algorithm>
 #include <cmath>
