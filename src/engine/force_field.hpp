@@ -96,6 +96,7 @@ class ForceField {
   ForceStats pipeline(Particles& particles, const Domain& domain, VerletList& list, NextStep next,
                       StepEnd* end);
   void size_pipeline(std::size_t particles);
+  void refresh_kick_factors(const Particles& particles, const VerletList& list);
 
   ForceSettings s_;
   // Scratch of the stepping path.
@@ -110,18 +111,7 @@ class ForceField {
     // are 64 B, not 88 (at 1,000,000 spheres on 2 threads the seam holds
     // about 1e5 of them).
     std::vector<std::vector<Vec3>> seam_roll;
-    // Per particle, the sums of its pairs' terms: one record, so that adding
-    // a pair's terms to its partner touches one or two cache lines, not
-    // three (one per array).
-    // 64 bytes on a cache line: two vectors of pair_terms.hpp, in the
-    // order of a pair's terms record.
-    struct alignas(64) Sum {
-      Vec3 force;   // N
-      Vec3 torque;  // N m
-      double fn;    // sum of |Fn|, N
-      double unused = 0.0;
-    };
-    HotArray<Sum> sums;
+    HotArray<TermSums> sums;  // per particle
     RowShares shares;          // the threads' runs of rows, one cut for both phases
     PairPhaseHandoff handoff;  // which threads have finished their pairs this step
     // A bound on this step's largest overlap ratio from the last step, which

@@ -104,7 +104,7 @@ bool any_flag(const std::uint8_t* flags, std::size_t first, std::size_t last) {
   return set != 0;
 }
 
-// A pair's terms on its partner j, added to j's sums (a Pipeline::Sum): in
+// A pair's terms on its partner j, added to j's sums (a TermSums): in
 // the pair phase for a partner of this thread's run, after it for one of
 // another's (a SeamTerm).
 template <bool kRelativeRoll, class Sum>
@@ -246,6 +246,221 @@ void add_pair_sums_relative(const PackedPairs& pk, std::uint32_t pairs, const Su
   }
 }
 
+
+// What every thread of a step reads, set once per step.
+struct StepInputs {
+  const EntryArrays& entries;
+  VerletList& list;
+  const ContactConstants& constants;
+  const contact::FloorInput& floor_in;
+  const RowShares& shares;
+  const std::uint32_t *row_of, *partner;
+  const Vec3 *x, *v, *w;
+  const double *radius, *inertia;
+  TermSums* sums;
+  double* chunk_floor_gap;  // per chunk of FloorChunk::kSize rows
+  std::size_t n;
+  double mu_r, dt;
+  double floor_reach;  // spheres lower than this interact with the floor
+  bool floor;
+};
+
+// One thread's scratch of the stepping path (ForceField::Pipeline, per thread).
+struct ThreadScratch {
+  PackedPairs& packed;
+  ApartPairs& apart;
+  SeamBuffer& seam;
+  std::vector<Vec3>& seam_roll;
+  std::vector<std::uint8_t>& mostly_in_range;  // per block of the run, last step
+  FloorChunk& floor_chunk;
+};
+
+// The floor's overlaps of rows [first, last), for the health check that
+// decides whether this step may begin the next (its forces come in the
+// closing pass); only in a block with a sphere below its radius. The
+// chunks' lowest gaps are kept for the closing pass: no sphere moves
+// before it reaches them.
+inline void floor_overlaps(const StepInputs& in, std::size_t first, std::size_t last, double& max_overlap_ratio) {
+  double block_gap = std::numeric_limits<double>::infinity();
+  for (std::size_t chunk = first; chunk < last; chunk += FloorChunk::kSize) {
+    const double gap = lowest_floor_gap(in.x, in.radius, chunk, std::min(last, chunk + FloorChunk::kSize));
+    in.chunk_floor_gap[chunk / FloorChunk::kSize] = gap;
+    block_gap = std::min(block_gap, gap);
+  }
+  if (laws::touching(-block_gap)) {
+    // No branch: a sphere clear of the floor gives a ratio <= 0, and
+    // the running max starts at 0.
+    for (std::size_t i = first; i < last; ++i) {
+      max_overlap_ratio = std::max(max_overlap_ratio, -(in.x[i].z - in.radius[i]) / in.radius[i]);
+    }
+  }
+}
+
+
+// The pair phase of one thread's run of rows [run_begin, run_end): per block,
+// the last first, find the pairs in range and pack them, run the kernel,
+// write the histories back and add each pair's terms to the sums (or to the
+// seam buffer for a later thread's particle); then the floor's overlaps,
+// for the health check. Counts go to `counts`.
+template <bool kVdw, bool kRelativeRoll>
+void pair_phase(const StepInputs& in, ThreadScratch& own, std::size_t run_begin, std::size_t run_end,
+                ForceStats& counts) {
+  VerletList& list = in.list;
+  const std::size_t blocks = (run_end - run_begin + kBlockRows - 1) / kBlockRows;
+  if (own.mostly_in_range.size() < blocks) own.mostly_in_range.resize(blocks, 1);
+  for (std::size_t b = blocks; b-- > 0;) {  // the last block first: see the top of the file
+    const std::size_t first = run_begin + b * kBlockRows;
+    const std::size_t last = std::min(run_end, first + kBlockRows);
+    // Find the pairs in range and pack them for the kernel. Where most
+    // entries were in range last step (a bed at a thin skin), in one pass
+    // that packs every entry; otherwise (a dilute fall) a second pass
+    // packs only the pairs found. Both give the same packed arrays. With
+    // vdW, that first pass also splits off the pairs apart without
+    // history, for a kernel of their own (apart_pairs.hpp).
+    const std::uint32_t base = list.row_begin(first);
+    const std::uint32_t entries_end = list.row_begin(last);
+    PackedPairs& pk = own.packed;
+    ApartPairs& apart = own.apart;
+    pk.reserve_for(entries_end - base + kKernelPad);
+    const bool split = kVdw && !kRelativeRoll && !own.mostly_in_range[b];
+    std::uint32_t pairs = 0, contact_pairs = 0, apart_pairs = 0;
+    if (own.mostly_in_range[b]) {
+      contact_pairs = pairs = find_and_pack<true>(in.entries, base, entries_end, pk);
+    } else if (split) {
+      apart.reserve_for(entries_end - base + kKernelPad);
+      const SplitCounts found = find_and_split(in.entries, base, entries_end, pk, apart);
+      pairs = found.pairs, contact_pairs = found.contact, apart_pairs = found.apart;
+    } else {
+      contact_pairs = pairs = find_and_pack<false>(in.entries, base, entries_end, pk);
+    }
+    own.mostly_in_range[b] = pairs > 0.7 * (entries_end - base);
+    // Pad to whole vectors with pairs far apart, so the kernel never runs
+    // its scalar remainder (several times the cost per pair).
+    const std::size_t padded = pk.pad(contact_pairs);
+    KernelCounts block;
+    if (contact_kernel<kVdw, false>(pk, padded, in.constants, block) > 0) {
+      contact_kernel<kVdw, true>(pk, padded, in.constants, block);
+    }
+    if (split) counts.vdw_pairs += apart_kernel(apart, apart.pad(apart_pairs), in.constants);
+    counts.contacts += block.contacts;
+    counts.vdw_pairs += block.vdw_pairs;
+    counts.clamped += block.clamped;
+    counts.sliding += block.sliding;
+    counts.max_overlap_ratio = std::max(counts.max_overlap_ratio, block.max_overlap_ratio);
+
+    // The new histories back to their entries (before the sums: its byte
+    // stores may alias anything, and would make the loop below reload).
+    write_back_history(pk, contact_pairs, list.shear.data(), list.touching.data());
+    // Each pair's terms into the two particles' sums, in falling entry
+    // order (see the top of the file).
+    if (run_end < in.n) own.seam.reserve_more(pairs);
+    const SumTargets<TermSums> targets{in.row_of, in.partner, in.radius, run_end, in.sums, own.seam};
+    if constexpr (kRelativeRoll) {
+      add_pair_sums_relative(pk, pairs, targets, RelativeRolling{in.mu_r, in.dt, in.w, in.inertia}, own.seam_roll);
+    } else {
+      pair_terms(pk.fx.data(), pk.fy.data(), pk.fz.data(), pk.ax.data(), pk.ay.data(), pk.az.data(),
+                 pk.fn.data(), pk.ri.data(), pk.rj.data(), padded, pk.terms.data());
+      if (split) {
+        add_pair_sums(TermsOfTwoKinds{apart.entry.data(), apart.source.data(), pk.terms.data(), apart.terms.data()},
+                      pairs, targets);
+      } else {
+        add_pair_sums(TermsInOrder{pk.entry.data(), pk.terms.data()}, pairs, targets);
+      }
+    }
+    if (in.floor) floor_overlaps(in, first, last, counts.max_overlap_ratio);
+  }
+}
+
+// The terms that earlier threads left for particles of this thread's run
+// [first, last) (their pairs are done), where they belong in the sweep:
+// after the run's own terms, which have higher entries, the nearest
+// thread's first.
+template <bool kRelativeRoll>
+void add_seam_terms(const StepInputs& in, const std::vector<SeamBuffer>& seams,
+                    const std::vector<std::vector<Vec3>>& seam_rolls, int threads, std::size_t first,
+                    std::size_t last) {
+  for (int from = threads - 1; from >= 0; --from) {
+    // Thread `from` left terms only for partners past its own run.
+    if (last <= in.shares.begin(from + 1, threads)) continue;
+    const SeamBuffer& terms = seams[static_cast<std::size_t>(from)];
+    const std::vector<Vec3>& rolls = seam_rolls[static_cast<std::size_t>(from)];
+    for (std::size_t q = 0; q < terms.size(); ++q) {
+      const SeamTerm& s = terms[q];
+      if (s.partner < first || s.partner >= last) continue;  // another thread's
+      add_partner_terms<kRelativeRoll>(in.sums, s.partner, s.force, s.torque, kRelativeRoll ? rolls[q] : Vec3{},
+                                       s.fn);
+    }
+  }
+}
+
+// The closing phase of one thread's run [first, last): gravity and the
+// floor (only for spheres that touch it, touched it last step or are in its
+// vdW range) added to the pairs' sums, rolling friction
+// (docs/PHYSICS.md section 5), the closing half kick; then, if asked, the
+// next step's opening half kick and drift, while the particle is at hand:
+// one sweep over the particles, in chunks whose floor terms come first,
+// then the rest four particles at a time (closing_pass.hpp). Returns whether
+// a particle moved beyond the list's limit; raises `drift_speed2`.
+inline bool closing_phase(const StepInputs& in, const ClosingPass<TermSums>& closing, FloorChunk& floor_terms,
+                          std::uint8_t* floor_touching, Vec3* floor_shear, std::size_t first, std::size_t last,
+                          ForceStats& counts, double& drift_speed2) {
+  bool moved = false;
+  const Vec3 *const x = in.x, *const v = in.v, *const w = in.w;
+  const double *const radius = in.radius, *const inertia = in.inertia;
+  const double floor_reach = in.floor_reach;
+#if defined(__AVX2__)
+  __m256d drift_speed2_four = _mm256_setzero_pd();
+#endif
+  for (std::size_t chunk = first; chunk < last; chunk += FloorChunk::kSize) {
+    const std::size_t chunk_end = std::min(last, chunk + FloorChunk::kSize);
+    // Which spheres meet the floor, then their terms one after another
+    // (a branch per sphere mispredicts in the bottom rows, where about
+    // half of them do). A chunk far from the floor, with no sphere in
+    // its reach and none that touched it last step, has none.
+    std::uint32_t on_floor[FloorChunk::kSize];
+    std::uint32_t count = 0;
+    const bool near_floor = in.floor && (in.chunk_floor_gap[chunk / FloorChunk::kSize] < floor_reach ||
+                                         any_flag(floor_touching, chunk, chunk_end));
+    if (near_floor) {
+      for (std::size_t j = chunk; j < chunk_end; ++j) {
+        const std::size_t q = j - chunk;
+        const bool on = (x[j].z - radius[j] < floor_reach) | (floor_touching[j] != 0);  // no branch
+        floor_terms.on[q] = on;
+        on_floor[count] = static_cast<std::uint32_t>(q);
+        count += on;
+      }
+    }
+    // A chunk far from the floor reads a chunk of zeros instead of
+    // zeroing its mask (a memset call per chunk).
+    const FloorChunk& chunk_floor = near_floor ? floor_terms : kNoFloorTerms;
+    for (std::uint32_t c = 0; c < count; ++c) {
+      const std::size_t q = on_floor[c], j = chunk + q;
+      const contact::FloorTerms fl = contact::floor_interaction(in.floor_in, x[j], v[j], w[j], radius[j], inertia[j],
+                                                                floor_shear[j], floor_touching[j]);
+      floor_terms.fx[q] = fl.force.x, floor_terms.fy[q] = fl.force.y, floor_terms.fz[q] = fl.force.z;
+      floor_terms.tx[q] = fl.torque.x, floor_terms.ty[q] = fl.torque.y, floor_terms.tz[q] = fl.torque.z;
+      floor_terms.fn[q] = fl.fn;
+      if (fl.touching) {
+        ++counts.floor_contacts;
+        counts.clamped += fl.clamped;
+        counts.sliding += fl.sliding;
+      }
+      if (fl.in_vdw_range) ++counts.vdw_pairs;
+    }
+    std::size_t j = chunk;
+#if defined(__AVX2__)
+    for (; j + 4 <= chunk_end; j += 4) {
+      moved = avx2::close_four(closing, chunk_floor, j - chunk, j, drift_speed2_four) || moved;
+    }
+#endif
+    for (; j < chunk_end; ++j) moved = close_one(closing, chunk_floor, j - chunk, j, drift_speed2) || moved;
+  }
+#if defined(__AVX2__)
+  avx2::raise_to_max_lane(drift_speed2, drift_speed2_four);
+#endif
+  return moved;
+}
+
 }  // namespace
 
 void ForceField::size_pipeline(std::size_t particles) {
@@ -268,7 +483,7 @@ void ForceField::release_stepping_scratch() {
   std::vector<std::vector<Vec3>>().swap(pipe_.seam_roll);
   std::vector<double>().swap(pipe_.chunk_floor_gap);
   std::vector<FloorChunk>().swap(pipe_.floor_chunk);
-  HotArray<Pipeline::Sum>().swap(pipe_.sums);
+  HotArray<TermSums>().swap(pipe_.sums);
   HotArray<double>().swap(pipe_.kick_v);  // recomputed, the same, when a step needs them
   HotArray<double>().swap(pipe_.kick_w);
 }
@@ -289,6 +504,7 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
                                 StepEnd* end) {
   const std::size_t n = p.size();
   size_pipeline(n);
+  refresh_kick_factors(p, list);
 
   const MaterialParams& m = s_.material;
   const LawSwitches& laws = s_.laws;
@@ -298,26 +514,16 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
   const ContactConstants constants = contact_constants(m, laws, dt, reach);
   const double mu_r = m.rolling_friction;
   const contact::FloorInput floor_in{constants, laws.vdw && laws.vdw_floor, kRelativeRoll, mu_r, dt};
-
-  const std::uint32_t* const partner = list.partners();
-  const std::uint32_t* const row_of = list.rows();
-  const double lx = domain.lx, ly = domain.ly;
-  // Spheres lower than this interact with the floor.
-  const double floor_reach = laws.vdw && laws.vdw_floor ? reach : 0.0;
-  const Vec3* const x = p.position.data();
-  const Vec3* const v = p.velocity.data();
-  const Vec3* const w = p.omega.data();
-  const double* const radius = p.radius.data();
-  const double* const inertia = p.inertia.data();
-  Vec3* const shear = list.shear.data();
-  std::uint8_t* const touching = list.touching.data();
+  const EntryArrays entries{list.rows(), list.partners(), p.position.data(), p.velocity.data(), p.omega.data(),
+                            p.radius.data(), domain.lx, domain.ly, reach, list.shear.data(), list.touching.data()};
   // The pairs' sums per particle, zero at the start of a step; the closing
   // pass adds the rest, stores the totals in the particles' force and torque
   // where a stretch ends, and zeroes the sums again.
-  Pipeline::Sum* const sums = pipe_.sums.data();
-  double* const chunk_floor_gap = pipe_.chunk_floor_gap.data();
+  const StepInputs in{entries, list, constants, floor_in, pipe_.shares, list.rows(), list.partners(),
+                      p.position.data(), p.velocity.data(), p.omega.data(), p.radius.data(), p.inertia.data(),
+                      pipe_.sums.data(), pipe_.chunk_floor_gap.data(), n, mu_r, dt,
+                      laws.vdw && laws.vdw_floor ? reach : 0.0, domain.floor};
 
-  const EntryArrays entries{row_of, partner, x, v, w, radius, lx, ly, reach, shear, touching};
   const int planned_threads = omp_get_max_threads();
   ForceStats total;
   bool moved = false;
@@ -329,246 +535,61 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
   // that bound is within the limit no thread waits for a later one.
   const bool wait_for_all = next.begin && !(pipe_.overlap_bound <= next.overlap_limit);
   pipe_.overlap_bound = kUnknownBound;  // a bound holds for the one step after it
-  const Vec3* const built_at = list.built_at().data();
-  const double move_limit2 = list.move_limit2();
-  if (pipe_.kick_for_build != list.builds() || pipe_.kick_v.size() != n) {
-    pipe_.kick_v.resize(n);
-    pipe_.kick_w.resize(n);
-    pipe_.min_radius = std::numeric_limits<double>::infinity();
-    for (std::size_t i = 0; i < n; ++i) {
-      pipe_.kick_v[i] = 0.5 * dt / p.mass[i];
-      pipe_.kick_w[i] = 0.5 * dt / p.inertia[i];
-      pipe_.min_radius = std::min(pipe_.min_radius, p.radius[i]);
-    }
-    pipe_.kick_for_build = list.builds();
-  }
-  const double* const kick_v = pipe_.kick_v.data();
-  const double* const kick_w = pipe_.kick_w.data();
-  RowShares& shares = pipe_.shares;
-  shares.prepare(n, planned_threads);
-  PairPhaseHandoff& handoff = pipe_.handoff;
-  handoff.begin_step(planned_threads);
+  pipe_.shares.prepare(n, planned_threads);
+  pipe_.handoff.begin_step(planned_threads);
   double drift_speed2 = 0.0;  // the largest squared speed of this step's drift, m^2/s^2
 
 #pragma omp parallel reduction(|| : moved)
   {
     const int thread = omp_get_thread_num(), threads = omp_get_num_threads();
-    std::size_t contacts = 0, floor_contacts = 0, vdw_pairs = 0, clamped = 0, sliding = 0;
-    double max_overlap_ratio = 0.0;
+    const auto t = static_cast<std::size_t>(thread);
+    ForceStats counts;
     const double pairs_started = omp_get_wtime();
-    const std::size_t run_begin = shares.begin(thread, threads);
-    const std::size_t run_end = shares.begin(thread + 1, threads);
+    const std::size_t run_begin = pipe_.shares.begin(thread, threads);
+    const std::size_t run_end = pipe_.shares.begin(thread + 1, threads);
     // Per thread, as the packed arrays: a region has at most omp_get_max_threads().
-    std::vector<std::uint8_t>& mostly_in_range = pipe_.mostly_in_range[static_cast<std::size_t>(thread)];
-    SeamBuffer& seam = pipe_.seam[static_cast<std::size_t>(thread)];
-    std::vector<Vec3>& seam_roll = pipe_.seam_roll[static_cast<std::size_t>(thread)];
-    seam.clear();
-    seam_roll.clear();
-    const std::size_t blocks = (run_end - run_begin + kBlockRows - 1) / kBlockRows;
-    if (mostly_in_range.size() < blocks) mostly_in_range.resize(blocks, 1);
-    for (std::size_t b = blocks; b-- > 0;) {  // the last block first: see the top of the file
-      const std::size_t first = run_begin + b * kBlockRows;
-      const std::size_t last = std::min(run_end, first + kBlockRows);
-      // Find the pairs in range and pack them for the kernel. Where most
-      // entries were in range last step (a bed at a thin skin), in one pass
-      // that packs every entry; otherwise (a dilute fall) a second pass
-      // packs only the pairs found. Both give the same packed arrays. With
-      // vdW, that first pass also splits off the pairs apart without
-      // history, for a kernel of their own (apart_pairs.hpp).
-      const std::uint32_t base = list.row_begin(first);
-      const std::uint32_t entries_end = list.row_begin(last);
-      PackedPairs& pk = pipe_.packed[static_cast<std::size_t>(thread)];
-      ApartPairs& apart = pipe_.apart[static_cast<std::size_t>(thread)];
-      pk.reserve_for(entries_end - base + kKernelPad);
-      const bool split = kVdw && !kRelativeRoll && !mostly_in_range[b];
-      std::uint32_t pairs = 0, contact_pairs = 0, apart_pairs = 0;
-      if (mostly_in_range[b]) {
-        contact_pairs = pairs = find_and_pack<true>(entries, base, entries_end, pk);
-      } else if (split) {
-        apart.reserve_for(entries_end - base + kKernelPad);
-        const SplitCounts found = find_and_split(entries, base, entries_end, pk, apart);
-        pairs = found.pairs, contact_pairs = found.contact, apart_pairs = found.apart;
-      } else {
-        contact_pairs = pairs = find_and_pack<false>(entries, base, entries_end, pk);
-      }
-      mostly_in_range[b] = pairs > 0.7 * (entries_end - base);
-      // Pad to whole vectors with pairs far apart, so the kernel never runs
-      // its scalar remainder (several times the cost per pair).
-      const std::size_t padded = pk.pad(contact_pairs);
-      KernelCounts counts;
-      if (contact_kernel<kVdw, false>(pk, padded, constants, counts) > 0) {
-        contact_kernel<kVdw, true>(pk, padded, constants, counts);
-      }
-      if (split) vdw_pairs += apart_kernel(apart, apart.pad(apart_pairs), constants);
-      contacts += counts.contacts;
-      vdw_pairs += counts.vdw_pairs;
-      clamped += counts.clamped;
-      sliding += counts.sliding;
-      max_overlap_ratio = std::max(max_overlap_ratio, counts.max_overlap_ratio);
-
-      // The new histories back to their entries (before the sums: its byte
-      // stores may alias anything, and would make the loop below reload).
-      write_back_history(pk, contact_pairs, shear, touching);
-      // Each pair's terms into the two particles' sums, in falling entry
-      // order (see the top of the file).
-      if (run_end < n) seam.reserve_more(pairs);
-      const SumTargets<Pipeline::Sum> targets{row_of, partner, radius, run_end, sums, seam};
-      if constexpr (kRelativeRoll) {
-        add_pair_sums_relative(pk, pairs, targets, RelativeRolling{mu_r, dt, w, inertia}, seam_roll);
-      } else {
-        pair_terms(pk.fx.data(), pk.fy.data(), pk.fz.data(), pk.ax.data(), pk.ay.data(),
-                   pk.az.data(), pk.fn.data(), pk.ri.data(), pk.rj.data(), padded, pk.terms.data());
-        if (split) {
-          add_pair_sums(TermsOfTwoKinds{apart.entry.data(), apart.source.data(), pk.terms.data(), apart.terms.data()},
-                        pairs, targets);
-        } else {
-          add_pair_sums(TermsInOrder{pk.entry.data(), pk.terms.data()}, pairs, targets);
-        }
-      }
-
-      // The floor's overlaps, for the health check that decides below
-      // whether this step may begin the next (its forces come in the
-      // closing pass); only in a block with a sphere below its radius. The
-      // chunks' lowest gaps are kept for the closing pass: no sphere moves
-      // before it reaches them.
-      if (domain.floor) {
-        double block_gap = std::numeric_limits<double>::infinity();
-        for (std::size_t chunk = first; chunk < last; chunk += FloorChunk::kSize) {
-          const double gap =
-              lowest_floor_gap(x, radius, chunk, std::min(last, chunk + FloorChunk::kSize));
-          chunk_floor_gap[chunk / FloorChunk::kSize] = gap;
-          block_gap = std::min(block_gap, gap);
-        }
-        if (block_gap < 0.0) {
-          // No branch: a sphere clear of the floor gives a ratio <= 0, and
-          // the running max starts at 0.
-          for (std::size_t i = first; i < last; ++i) {
-            max_overlap_ratio = std::max(max_overlap_ratio, -(x[i].z - radius[i]) / radius[i]);
-          }
-        }
-      }
-    }
+    ThreadScratch own{pipe_.packed[t], pipe_.apart[t], pipe_.seam[t], pipe_.seam_roll[t],
+                      pipe_.mostly_in_range[t], pipe_.floor_chunk[t]};
+    own.seam.clear();
+    own.seam_roll.clear();
+    pair_phase<kVdw, kRelativeRoll>(in, own, run_begin, run_end, counts);
     SeamBuffer::publish();
     const double pairs_time = omp_get_wtime() - pairs_started;
 
 #pragma omp critical(finepack_force_stats)
-    total.max_overlap_ratio = std::max(total.max_overlap_ratio, max_overlap_ratio);
-    handoff.done(thread);
+    total.max_overlap_ratio = std::max(total.max_overlap_ratio, counts.max_overlap_ratio);
+    pipe_.handoff.done(thread);
     if (wait_for_all) {
 #pragma omp barrier
     } else {
-      handoff.wait_for_earlier(thread);  // the seam terms for this thread's particles
+      pipe_.handoff.wait_for_earlier(thread);  // the seam terms for this thread's particles
     }
     const bool begin_next = wait_for_all ? may_begin_next() : next.begin;
+
+    const double closing_started = omp_get_wtime();
+    add_seam_terms<kRelativeRoll>(in, pipe_.seam, pipe_.seam_roll, threads, run_begin, run_end);
     // Raw pointers and local copies: the byte stores to floor_touching may
     // alias anything, and would otherwise make the compiler reload every
     // vector's data pointer and every setting after each of them.
-    const double* const mass = p.mass.data();
-    Vec3* const velocity_out = p.velocity.data();
-    Vec3* const omega_out = p.omega.data();
-    Vec3* const position_out = p.position.data();
-    Vec3* const force_out = p.force.data();
-    Vec3* const torque_out = p.torque.data();
-    std::uint8_t* const floor_touching = list.floor_touching.data();
-    Vec3* const floor_shear = list.floor_shear.data();
-    const bool floor_on = domain.floor;
-    const bool rolling_abs = laws.rolling && !kRelativeRoll;
-    const Domain domain_copy = domain;
-
-    // Gravity and the floor (only for spheres that touch it, touched it last
-    // step or are in its vdW range) added to the pairs' sums, rolling
-    // friction (docs/PHYSICS.md section 5), the closing half kick; then, if asked,
-    // the next step's opening half kick and drift, while the particle is at
-    // hand: one sweep over the particles, in chunks whose floor terms come
-    // first, then the rest four particles at a time (closing_pass.hpp).
-    const double closing_started = omp_get_wtime();
+    const ClosingPass<TermSums> closing{pipe_.sums.data(), p.mass.data(), p.radius.data(), p.inertia.data(),
+                                             pipe_.kick_v.data(), pipe_.kick_w.data(), list.built_at().data(),
+                                             p.position.data(), p.velocity.data(), p.omega.data(), p.force.data(),
+                                             p.torque.data(), g, mu_r, dt, list.move_limit2(), domain,
+                                             laws.rolling && !kRelativeRoll, begin_next};
     double drift_speed2_own = 0.0;
-    {
-      const std::size_t first = run_begin, last = run_end;
-      // First the terms that earlier threads left for particles of this run
-      // (their pairs are done), where they belong to this sweep: after
-      // the particle's own run's terms, which have higher entries, and the
-      // nearest thread's first.
-      for (int from = threads - 1; from >= 0; --from) {
-        // Thread `from` left terms only for partners past its own run.
-        if (last <= shares.begin(from + 1, threads)) continue;
-        const SeamBuffer& terms = pipe_.seam[static_cast<std::size_t>(from)];
-        const std::vector<Vec3>& rolls = pipe_.seam_roll[static_cast<std::size_t>(from)];
-        for (std::size_t q = 0; q < terms.size(); ++q) {
-          const SeamTerm& s = terms[q];
-          if (s.partner < first || s.partner >= last) continue;  // another thread's
-          add_partner_terms<kRelativeRoll>(sums, s.partner, s.force, s.torque,
-                                           kRelativeRoll ? rolls[q] : Vec3{}, s.fn);
-        }
-      }
-#if defined(__AVX2__)
-      __m256d drift_speed2_four = _mm256_setzero_pd();
-#endif
-      const ClosingPass<Pipeline::Sum> closing{sums, mass, radius, inertia, kick_v, kick_w, built_at,
-                                               position_out, velocity_out, omega_out, force_out, torque_out,
-                                               g, mu_r, dt, move_limit2, domain_copy, rolling_abs, begin_next};
-      FloorChunk& floor_terms = pipe_.floor_chunk[static_cast<std::size_t>(thread)];
-      for (std::size_t chunk = first; chunk < last; chunk += FloorChunk::kSize) {
-        const std::size_t chunk_end = std::min(last, chunk + FloorChunk::kSize);
-        // Which spheres meet the floor, then their terms one after another
-        // (a branch per sphere mispredicted in the bottom rows, where about
-        // half of them do). A chunk far from the floor, with no sphere in
-        // its reach and none that touched it last step, has none.
-        std::uint32_t on_floor[FloorChunk::kSize];
-        std::uint32_t count = 0;
-        const bool near_floor =
-            floor_on && (chunk_floor_gap[chunk / FloorChunk::kSize] < floor_reach ||
-                         any_flag(floor_touching, chunk, chunk_end));
-        if (near_floor) {
-          for (std::size_t j = chunk; j < chunk_end; ++j) {
-            const std::size_t q = j - chunk;
-            const bool on =
-                (x[j].z - radius[j] < floor_reach) | (floor_touching[j] != 0);  // no branch
-            floor_terms.on[q] = on;
-            on_floor[count] = static_cast<std::uint32_t>(q);
-            count += on;
-          }
-        }
-        // A chunk far from the floor reads a chunk of zeros instead of
-        // zeroing its mask (a memset call per chunk).
-        const FloorChunk& chunk_floor = near_floor ? floor_terms : kNoFloorTerms;
-        for (std::uint32_t c = 0; c < count; ++c) {
-          const std::size_t q = on_floor[c], j = chunk + q;
-          const contact::FloorTerms fl = contact::floor_interaction(
-              floor_in, x[j], v[j], w[j], radius[j], inertia[j], floor_shear[j], floor_touching[j]);
-          floor_terms.fx[q] = fl.force.x, floor_terms.fy[q] = fl.force.y, floor_terms.fz[q] = fl.force.z;
-          floor_terms.tx[q] = fl.torque.x, floor_terms.ty[q] = fl.torque.y, floor_terms.tz[q] = fl.torque.z;
-          floor_terms.fn[q] = fl.fn;
-          if (fl.touching) {
-            ++floor_contacts;
-            clamped += fl.clamped;
-            sliding += fl.sliding;
-          }
-          if (fl.in_vdw_range) ++vdw_pairs;
-        }
-        std::size_t j = chunk;
-#if defined(__AVX2__)
-        for (; j + 4 <= chunk_end; j += 4) {
-          moved = avx2::close_four(closing, chunk_floor, j - chunk, j, drift_speed2_four) || moved;
-        }
-#endif
-        for (; j < chunk_end; ++j) moved = close_one(closing, chunk_floor, j - chunk, j, drift_speed2_own) || moved;
-      }
-#if defined(__AVX2__)
-      avx2::raise_to_max_lane(drift_speed2_own, drift_speed2_four);
-#endif
-    }
+    moved = closing_phase(in, closing, own.floor_chunk, list.floor_touching.data(), list.floor_shear.data(),
+                          run_begin, run_end, counts, drift_speed2_own) || moved;
     // Both phases in one: the same cut serves both.
-    shares.record(thread, pairs_time + (omp_get_wtime() - closing_started));
+    pipe_.shares.record(thread, pairs_time + (omp_get_wtime() - closing_started));
 
     // Integer sums and a max: the same whatever the order.
 #pragma omp critical(finepack_force_stats)
     {
-      total.contacts += contacts;
-      total.floor_contacts += floor_contacts;
-      total.vdw_pairs += vdw_pairs;
-      total.clamped += clamped;
-      total.sliding += sliding;
+      total.contacts += counts.contacts;
+      total.floor_contacts += counts.floor_contacts;
+      total.vdw_pairs += counts.vdw_pairs;
+      total.clamped += counts.clamped;
+      total.sliding += counts.sliding;
       drift_speed2 = std::max(drift_speed2, drift_speed2_own);
     }
   }
@@ -580,6 +601,23 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
   if (began_next) pipe_.overlap_bound = overlap_bound_after(total.max_overlap_ratio, dt, drift_speed2, pipe_.min_radius);
   if (end) *end = {began_next, moved};
   return total;
+}
+
+// Per particle, dt/2 over mass and over moment of inertia, and the
+// smallest radius: again after each list build (particles re-order only then).
+void ForceField::refresh_kick_factors(const Particles& p, const VerletList& list) {
+  const std::size_t n = p.size();
+  if (pipe_.kick_for_build == list.builds() && pipe_.kick_v.size() == n) return;
+  const double dt = s_.dt;
+  pipe_.kick_v.resize(n);
+  pipe_.kick_w.resize(n);
+  pipe_.min_radius = std::numeric_limits<double>::infinity();
+  for (std::size_t i = 0; i < n; ++i) {
+    pipe_.kick_v[i] = 0.5 * dt / p.mass[i];
+    pipe_.kick_w[i] = 0.5 * dt / p.inertia[i];
+    pipe_.min_radius = std::min(pipe_.min_radius, p.radius[i]);
+  }
+  pipe_.kick_for_build = list.builds();
 }
 
 }  // namespace finepack

@@ -13,10 +13,23 @@
 #include <cstddef>
 #include <cstring>
 
+#include "core/vec3.hpp"
+
 namespace finepack {
 
 // Doubles per pair in a terms record: the terms on i, then those on j.
 inline constexpr std::size_t kTermDoubles = 16;
+
+// Per particle, the sums of its pairs' terms: one record, so that adding a
+// pair's terms to its partner touches one or two cache lines, not three
+// (one per array). 64 bytes on a cache line: two vectors of four doubles,
+// in the order of a pair's terms record (pair_terms below).
+struct alignas(64) TermSums {
+  Vec3 force;   // N
+  Vec3 torque;  // N m
+  double fn;    // sum of |Fn|, N
+  double unused = 0.0;
+};
 
 using Lanes4 = double __attribute__((vector_size(32)));
 using LaneIndex4 = long long __attribute__((vector_size(32)));
