@@ -1,0 +1,73 @@
+#include <algorithm>
+#include <optional>
+#include <vector>
+
+#include "analysis/coordination.hpp"
+#include "analysis/force_distribution.hpp"
+#include "analysis/porosity.hpp"
+#include "analysis/rdf.hpp"
+#include "output/result_files.hpp"
+#include "run/run_case.hpp"
+
+namespace finepack {
+
+namespace fs = std::filesystem;
+
+nlohmann::json analyze_state(const Particles& p, const Domain& domain, const PairSource* pairs,
+                             const CaseConfig& config, const fs::path& out_dir) {
+  nlohmann::json s;
+  const std::vector<int> z = coordination_numbers(p, domain);
+  const CoordinationHistogram hist = coordination_histogram(z);
+  write_coordination_csv(out_dir / "coordination.csv", hist);
+  s["coordination_number"] = mean_coordination(z);
+
+  const Porosity por = porosity(p, domain, config.output.bulk_margin);
+  s["porosity"] = por.box;
+  s["porosity_bulk"] = por.bulk_valid ? nlohmann::json(por.bulk) : nlohmann::json(nullptr);
+  s["packing_height_m"] = por.h_top;
+  s["bulk_slab_m"] = {por.slab_lo, por.slab_hi};
+
+  const double unit = rdf_length_unit(p);
+  const double half_box = 0.499 * std::min(domain.lx, domain.ly) / unit;
+  const Rdf rdf = radial_distribution(p, domain, unit, std::min(config.output.rdf_max, half_box),
+                                      config.output.rdf_bin);
+  write_rdf_csv(out_dir / "rdf.csv", rdf);
+  s["rdf_length_unit_m"] = unit;
+
+  if (pairs) {
+    // Two passes over the pairs (each a force evaluation of the state): the
+    // first counts them and surveys the force samples, the second bins the
+    // samples and writes contacts.csv. No table of records or samples is
+    // held: at a million spheres it would set the run's memory peak.
+    const double g = config.laws.gravity ? config.domain.gravity : 0.0;
+    std::optional<ForceDistributionBuilder> forces;
+    if (g > 0.0) {
+      ForceHistogramOptions opt;
+      opt.bins = static_cast<std::size_t>(config.output.force_bins);
+      forces.emplace(p, g, opt);
+    }
+    std::size_t records = 0;
+    (*pairs)([&](const PairRecord& r) {
+      ++records;
+      if (forces) forces->survey(r);
+    });
+    if (records > 0) {
+      if (forces) forces->end_survey();
+      ContactsCsvWriter contacts(out_dir / "contacts.csv", p);
+      (*pairs)([&](const PairRecord& r) {
+        if (forces) forces->bin(r);
+        contacts.write(r);
+      });
+      contacts.commit();
+      if (forces) {
+        const ForceDistributions f = forces->finish();
+        write_forces_csv(out_dir / "forces.csv", f);
+        s["z_c_mean_per_contact"] = f.contact_zc.mean;
+        s["z_v_mean_per_contact"] = f.contact_zv.mean;
+      }
+    }
+  }
+  return s;
+}
+
+}  // namespace finepack

@@ -1,0 +1,60 @@
+#include "run/run_logs.hpp"
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+#include <fmt/format.h>
+
+#include "files/atomic_file.hpp"
+
+namespace finepack {
+
+namespace fs = std::filesystem;
+
+EnergyLog::EnergyLog(const fs::path& file, bool append) : out_(file, append ? std::ios::app : std::ios::trunc) {
+  if (!out_) throw std::runtime_error("cannot write " + file.string());
+  if (!append) out_ << "t_s,ke_translational_J,ke_rotational_J,pe_gravity_J,contacts,floor_contacts,max_speed_m_per_s\n";
+}
+
+void EnergyLog::write(double t, const Energy& e, const ForceStats& s) {
+  out_ << fmt::format("{},{},{},{},{},{},{}\n", t, e.kinetic_translational, e.kinetic_rotational,
+                      e.potential_gravity, s.contacts, s.floor_contacts, e.max_speed);
+  out_.flush();
+  if (!out_) throw std::runtime_error("cannot write energy.csv (disk full?)");
+}
+
+TraceLog::TraceLog(const fs::path& file, bool append) : out_(file, append ? std::ios::app : std::ios::trunc) {
+  if (!out_) throw std::runtime_error("cannot write " + file.string());
+  if (!append) {
+    out_ << "step,t_s,id,radius_m,x_m,y_m,z_m,vx_m_per_s,vy_m_per_s,vz_m_per_s,wx_rad_per_s,wy_rad_per_s,"
+            "wz_rad_per_s\n";
+  }
+}
+
+void TraceLog::write(std::uint64_t step, double t, const Particles& p) {
+  std::vector<std::size_t> slot(p.size());
+  for (std::size_t s = 0; s < p.size(); ++s) slot[p.tag[s]] = s;
+  for (std::size_t s : slot) {
+    out_ << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{}\n", step, t, p.user_id[s], p.radius[s],
+                        p.position[s].x, p.position[s].y, p.position[s].z, p.velocity[s].x, p.velocity[s].y,
+                        p.velocity[s].z, p.omega[s].x, p.omega[s].y, p.omega[s].z);
+  }
+}
+
+void truncate_log(const fs::path& file, double last, int column) {
+  std::ifstream in(file);
+  if (!in) return;
+  std::string line, kept;
+  std::getline(in, line);
+  kept = line + "\n";
+  while (std::getline(in, line)) {
+    std::size_t pos = 0;
+    for (int c = 0; c < column; ++c) pos = line.find(',', pos) + 1;
+    if (std::stod(line.substr(pos)) <= last * (1.0 + 1e-12)) kept += line + "\n";
+  }
+  in.close();
+  write_file_atomically(file, kept);
+}
+
+}  // namespace finepack

@@ -1,0 +1,40 @@
+// The CSV logs a run appends to as it goes: energy.csv at the energy
+// interval and trace.csv (every particle every k steps), and the cut of a
+// log back to a checkpoint's time when a run resumes. Units in each
+// column's name (docs/OUTPUTS.md).
+#pragma once
+
+#include <cstdint>
+#include <filesystem>
+#include <fstream>
+
+#include "engine/force_field.hpp"
+#include "engine/simulation.hpp"
+#include "state/particles.hpp"
+
+namespace finepack {
+
+class EnergyLog {
+ public:
+  EnergyLog(const std::filesystem::path& file, bool append);
+  void write(double t, const Energy& e, const ForceStats& s);
+
+ private:
+  std::ofstream out_;
+};
+
+class TraceLog {
+ public:
+  TraceLog(const std::filesystem::path& file, bool append);
+  // Every particle, in the order of their ids.
+  void write(std::uint64_t step, double t, const Particles& p);
+
+ private:
+  std::ofstream out_;
+};
+
+// Keeps the rows of a CSV log whose `column`-th (a step or time) is at most
+// `last`: a resumed run rewrites what came after its checkpoint.
+void truncate_log(const std::filesystem::path& file, double last, int column);
+
+}  // namespace finepack
