@@ -303,8 +303,12 @@ inline void floor_overlaps(const StepInputs& in, std::size_t first, std::size_t 
 // seam buffer for a later thread's particle); then the floor's overlaps,
 // for the health check. Counts go to `counts`.
 template <bool kVdw, bool kRelativeRoll>
-void pair_phase(const StepInputs& in, ThreadScratch& own, std::size_t run_begin, std::size_t run_end,
+void pair_phase(const StepInputs& inputs, ThreadScratch& own, std::size_t run_begin, std::size_t run_end,
                 ForceStats& counts) {
+  // Local copies, here and in the closing phase: the loops' stores may alias
+  // anything reached through a reference, and would make the compiler reload
+  // every pointer and setting after each of them.
+  const StepInputs in = inputs;
   VerletList& list = in.list;
   const std::size_t blocks = (run_end - run_begin + kBlockRows - 1) / kBlockRows;
   if (own.mostly_in_range.size() < blocks) own.mostly_in_range.resize(blocks, 1);
@@ -401,9 +405,12 @@ void add_seam_terms(const StepInputs& in, const std::vector<SeamBuffer>& seams,
 // one sweep over the particles, in chunks whose floor terms come first,
 // then the rest four particles at a time (closing_pass.hpp). Returns whether
 // a particle moved beyond the list's limit; raises `drift_speed2`.
-inline bool closing_phase(const StepInputs& in, const ClosingPass<TermSums>& closing, FloorChunk& floor_terms,
-                          std::uint8_t* floor_touching, Vec3* floor_shear, std::size_t first, std::size_t last,
-                          ForceStats& counts, double& drift_speed2) {
+inline bool closing_phase(const StepInputs& inputs, const ClosingPass<TermSums>& closing_pass,
+                          FloorChunk& floor_terms, std::uint8_t* floor_touching, Vec3* floor_shear,
+                          std::size_t first, std::size_t last, ForceStats& counts, double& drift_speed2) {
+  const StepInputs in = inputs;
+  const ClosingPass<TermSums> closing = closing_pass;
+  const contact::FloorInput floor_in = in.floor_in;
   bool moved = false;
   const Vec3 *const x = in.x, *const v = in.v, *const w = in.w;
   const double *const radius = in.radius, *const inertia = in.inertia;
@@ -435,7 +442,7 @@ inline bool closing_phase(const StepInputs& in, const ClosingPass<TermSums>& clo
     const FloorChunk& chunk_floor = near_floor ? floor_terms : kNoFloorTerms;
     for (std::uint32_t c = 0; c < count; ++c) {
       const std::size_t q = on_floor[c], j = chunk + q;
-      const contact::FloorTerms fl = contact::floor_interaction(in.floor_in, x[j], v[j], w[j], radius[j], inertia[j],
+      const contact::FloorTerms fl = contact::floor_interaction(floor_in, x[j], v[j], w[j], radius[j], inertia[j],
                                                                 floor_shear[j], floor_touching[j]);
       floor_terms.fx[q] = fl.force.x, floor_terms.fy[q] = fl.force.y, floor_terms.fz[q] = fl.force.z;
       floor_terms.tx[q] = fl.torque.x, floor_terms.ty[q] = fl.torque.y, floor_terms.tz[q] = fl.torque.z;
