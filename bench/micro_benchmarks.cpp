@@ -62,7 +62,7 @@ void BM_ContactKernel(benchmark::State& state) {
     b.ri[q] = b.rj[q] = 25e-6;
     b.dvx[q] = -1e-3, b.dvy[q] = 1e-4 * (q % 3), b.dvz[q] = 0.0;
     b.cwx[q] = 0.0, b.cwy[q] = 2.5e-6 * (q % 2), b.cwz[q] = 0.0;
-    b.sx[q] = 0.0, b.sy[q] = 1e-9 * (q % 4), b.sz[q] = 1e-9;
+    b.shear_x[q] = 0.0, b.shear_y[q] = 1e-9 * (q % 4), b.shear_z[q] = 1e-9;
   }
   const ContactConstants c{1.1e7, 1e-6, 0.23, 0.3, true, 1e-7, 0.0, 2e-9, 0.0};
   KernelCounts counts;

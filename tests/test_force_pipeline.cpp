@@ -147,7 +147,7 @@ void put_pair(PackedPairs& pk, std::size_t a, double c, std::mt19937_64& rng) {
   pk.cwx[a] = 1e-3 * u(rng), pk.cwy[a] = 1e-3 * u(rng), pk.cwz[a] = 1e-3 * u(rng);
   const double len = 1e-9;
   const Vec3 s = len * (std::sqrt(1.0 - c) * t + std::sqrt(c) * n);
-  pk.sx[a] = s.x, pk.sy[a] = s.y, pk.sz[a] = s.z;
+  pk.shear_x[a] = s.x, pk.shear_y[a] = s.y, pk.shear_z[a] = s.z;
 }
 
 TEST(ContactKernel, APairsResultDoesNotDependOnTheOtherPairsOfItsBlock) {
@@ -179,9 +179,9 @@ TEST(ContactKernel, APairsResultDoesNotDependOnTheOtherPairsOfItsBlock) {
     EXPECT_EQ(alone.fy[a], beside_steep.fy[b]) << "pair " << a;
     EXPECT_EQ(alone.fz[a], beside_steep.fz[b]) << "pair " << a;
     EXPECT_EQ(alone.ax[a], beside_steep.ax[b]) << "pair " << a;
-    EXPECT_EQ(alone.ex[a], beside_steep.ex[b]) << "pair " << a;
-    EXPECT_EQ(alone.ey[a], beside_steep.ey[b]) << "pair " << a;
-    EXPECT_EQ(alone.ez[a], beside_steep.ez[b]) << "pair " << a;
+    EXPECT_EQ(alone.new_shear_x[a], beside_steep.new_shear_x[b]) << "pair " << a;
+    EXPECT_EQ(alone.new_shear_y[a], beside_steep.new_shear_y[b]) << "pair " << a;
+    EXPECT_EQ(alone.new_shear_z[a], beside_steep.new_shear_z[b]) << "pair " << a;
   }
 }
 
@@ -190,9 +190,9 @@ void expect_same_packing(const PackedPairs& a, const PackedPairs& b, std::uint32
   for (std::uint32_t q = 0; q < pairs; ++q) {
     ASSERT_EQ(a.entry[q], b.entry[q]) << "pair " << q;
     const std::span<const double> in_a[] = {a.dx, a.dy, a.dz, a.ri, a.rj, a.dvx, a.dvy, a.dvz,
-                                            a.cwx, a.cwy, a.cwz, a.sx, a.sy, a.sz};
+                                            a.cwx, a.cwy, a.cwz, a.shear_x, a.shear_y, a.shear_z};
     const std::span<const double> in_b[] = {b.dx, b.dy, b.dz, b.ri, b.rj, b.dvx, b.dvy, b.dvz,
-                                            b.cwx, b.cwy, b.cwz, b.sx, b.sy, b.sz};
+                                            b.cwx, b.cwy, b.cwz, b.shear_x, b.shear_y, b.shear_z};
     for (std::size_t f = 0; f < std::size(in_a); ++f) {
       ASSERT_EQ(std::bit_cast<std::uint64_t>(in_a[f][q]), std::bit_cast<std::uint64_t>(in_b[f][q]))
           << "pair " << q << ", array " << f;
@@ -293,7 +293,7 @@ TEST(PairFinder, FourWideWriteBackStoresWhatTheScalarLoopStores) {
   for (std::uint32_t a = 0; a < kPairs; ++a) {
     k += (a % 9 == 5) ? 3 : 1;  // a gap now and then
     pk.entry[a] = k;
-    pk.ex[a] = u(rng), pk.ey[a] = u(rng), pk.ez[a] = u(rng);
+    pk.new_shear_x[a] = u(rng), pk.new_shear_y[a] = u(rng), pk.new_shear_z[a] = u(rng);
     pk.touching[a] = static_cast<std::uint64_t>(a % 3 != 0);
   }
   const std::size_t entries = k + 1;
@@ -303,7 +303,7 @@ TEST(PairFinder, FourWideWriteBackStoresWhatTheScalarLoopStores) {
   write_back_history(pk, kPairs, shear_wide.data(), touching_wide.data());
   EXPECT_EQ(shear_scalar, shear_wide);
   EXPECT_EQ(touching_scalar, touching_wide);
-  EXPECT_EQ(shear_scalar[pk.entry[kPairs - 1]], (Vec3{pk.ex[kPairs - 1], pk.ey[kPairs - 1], pk.ez[kPairs - 1]}));
+  EXPECT_EQ(shear_scalar[pk.entry[kPairs - 1]], (Vec3{pk.new_shear_x[kPairs - 1], pk.new_shear_y[kPairs - 1], pk.new_shear_z[kPairs - 1]}));
   EXPECT_EQ(touching_scalar[pk.entry[1]], 1);
 }
 

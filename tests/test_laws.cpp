@@ -64,10 +64,10 @@ TEST(MindlinLaw, SlipRatioMatchesEq9) {
 }
 
 TEST(MindlinLaw, SticksBelowXiMaxAndMatchesEq6) {
-  const double mu = 0.3, fn = 1e-6, xi_max = 1e-8;
+  const double mu = 0.3, fn = 1e-6, shear_max = 1e-8;
   for (double frac : {0.0, 0.1, 0.5, 0.9, 1.0}) {
-    const Vec3 xi{frac * xi_max, 0.0, 0.0};
-    const Vec3 ft = laws::mindlin_force(mu, fn, xi, xi_max);
+    const Vec3 xi{frac * shear_max, 0.0, 0.0};
+    const Vec3 ft = laws::mindlin_force(mu, fn, xi, shear_max);
     const double expected = frac == 0.0 ? 0.0 : mu * fn * (1.0 - std::pow(1.0 - frac, 1.5));
     EXPECT_NEAR(-ft.x, expected, 1e-15 * mu * fn) << frac;
     EXPECT_EQ(ft.y, 0.0);
@@ -75,21 +75,21 @@ TEST(MindlinLaw, SticksBelowXiMaxAndMatchesEq6) {
 }
 
 TEST(MindlinLaw, SlidesAtCoulombLimitBeyondXiMax) {
-  const double mu = 0.3, fn = 2e-6, xi_max = 1e-8;
+  const double mu = 0.3, fn = 2e-6, shear_max = 1e-8;
   const Vec3 n{0, 0, 1};
   Vec3 xi{};
-  // Drive the contact tangentially well past xi_max.
-  for (int s = 0; s < 100; ++s) xi = laws::advance_displacement(xi, n, {1e-3, 0, 0}, 1e-6, xi_max);
-  EXPECT_NEAR(norm(xi), xi_max, 1e-20);  // clamped: |xi| stops growing
-  const Vec3 ft = laws::mindlin_force(mu, fn, xi, xi_max);
+  // Drive the contact tangentially well past shear_max.
+  for (int s = 0; s < 100; ++s) xi = laws::advance_displacement(xi, n, {1e-3, 0, 0}, 1e-6, shear_max);
+  EXPECT_NEAR(norm(xi), shear_max, 1e-20);  // clamped: |xi| stops growing
+  const Vec3 ft = laws::mindlin_force(mu, fn, xi, shear_max);
   EXPECT_NEAR(norm(ft), mu * fn, 1e-15);
   EXPECT_LT(ft.x, 0.0);  // opposes the slip
 }
 
 TEST(MindlinLaw, InitialStiffnessIsThreeHalvesMuFnOverXiMax) {
-  const double mu = 0.3, fn = 1e-6, xi_max = 1e-8, small = 1e-14;
-  const Vec3 ft = laws::mindlin_force(mu, fn, {small, 0, 0}, xi_max);
-  EXPECT_NEAR(-ft.x / small, 1.5 * mu * fn / xi_max, 1e-5 * 1.5 * mu * fn / xi_max);
+  const double mu = 0.3, fn = 1e-6, shear_max = 1e-8, small = 1e-14;
+  const Vec3 ft = laws::mindlin_force(mu, fn, {small, 0, 0}, shear_max);
+  EXPECT_NEAR(-ft.x / small, 1.5 * mu * fn / shear_max, 1e-5 * 1.5 * mu * fn / shear_max);
 }
 
 TEST(MindlinLaw, RotationIntoTangentPlaneKeepsLength) {

@@ -193,7 +193,7 @@ inline SplitCounts find_and_split(const EntryArrays& e, std::uint32_t base, std:
     const std::uint32_t i0 = row_of[k], i1 = row_of[k + 1], i2 = row_of[k + 2], i3 = row_of[k + 3];
     const std::uint32_t j0 = partner[k], j1 = partner[k + 1], j2 = partner[k + 2],
                         j3 = partner[k + 3];
-    const Lanes3 xi = gather(x, i0, i1, i2, i3), xj = gather(x, j0, j1, j2, j3);
+    const Vec3Lanes xi = gather(x, i0, i1, i2, i3), xj = gather(x, j0, j1, j2, j3);
     const __m256d dx = nearest_image_select(_mm256_sub_pd(xi.x, xj.x), image_x);
     const __m256d dy = nearest_image_select(_mm256_sub_pd(xi.y, xj.y), image_y);
     const __m256d dz = _mm256_sub_pd(xi.z, xj.z);

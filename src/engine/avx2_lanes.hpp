@@ -17,11 +17,11 @@
 namespace finepack::avx2 {
 
 // The x, y and z of four particles' vectors, one lane per particle.
-struct Lanes3 {
+struct Vec3Lanes {
   __m256d x, y, z;
 };
 
-inline Lanes3 gather(const Vec3* base, std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) {
+inline Vec3Lanes gather(const Vec3* base, std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) {
   const double *pa = &base[a].x, *pb = &base[b].x, *pc = &base[c].x, *pd = &base[d].x;
   const __m256d xy_ac = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(pa)), _mm_loadu_pd(pc), 1);
   const __m256d xy_bd = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(pb)), _mm_loadu_pd(pd), 1);
@@ -51,7 +51,7 @@ inline __m256d nearest_image_select(__m256d d, const ImageLanes& l) {
 }
 
 // Four consecutive Vec3 (12 doubles) as their x, y and z lanes, and back.
-inline Lanes3 load_consecutive(const Vec3* from) {
+inline Vec3Lanes load_consecutive(const Vec3* from) {
   const double* p = &from->x;
   const __m256d a = _mm256_loadu_pd(p), b = _mm256_loadu_pd(p + 4), c = _mm256_loadu_pd(p + 8);
   const __m256d xy_xy = _mm256_blend_pd(a, b, 0b1100);   // x0 y0 x2 y2
@@ -61,7 +61,7 @@ inline Lanes3 load_consecutive(const Vec3* from) {
           _mm256_shuffle_pd(zx_zx, yz_yz, 0b1010)};
 }
 
-inline void store_consecutive(Vec3* to, const Lanes3& l) {
+inline void store_consecutive(Vec3* to, const Vec3Lanes& l) {
   double* p = &to->x;
   const __m256d xy_xy = _mm256_shuffle_pd(l.x, l.y, 0b0000);
   const __m256d yz_yz = _mm256_shuffle_pd(l.y, l.z, 0b1111);

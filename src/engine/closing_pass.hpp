@@ -126,16 +126,16 @@ template <class Sum>
   // f = {0, 0, -m g}, plus the floor's force where on; then the sums.
   const __m256d minus_mg = _mm256_mul_pd(_mm256_xor_pd(_mm256_loadu_pd(c.mass + j), _mm256_set1_pd(-0.0)),
                                          _mm256_set1_pd(c.g));
-  Lanes3 f{select(on, add(zero, _mm256_loadu_pd(fl.fx + q)), zero),
+  Vec3Lanes f{select(on, add(zero, _mm256_loadu_pd(fl.fx + q)), zero),
            select(on, add(zero, _mm256_loadu_pd(fl.fy + q)), zero),
            select(on, add(minus_mg, _mm256_loadu_pd(fl.fz + q)), minus_mg)};
-  Lanes3 t{select(on, _mm256_loadu_pd(fl.tx + q), zero), select(on, _mm256_loadu_pd(fl.ty + q), zero),
+  Vec3Lanes t{select(on, _mm256_loadu_pd(fl.tx + q), zero), select(on, _mm256_loadu_pd(fl.ty + q), zero),
            select(on, _mm256_loadu_pd(fl.tz + q), zero)};
   __m256d fn = select(on, _mm256_loadu_pd(fl.fn + q), zero);
   f = {add(f.x, s_a[0]), add(f.y, s_a[1]), add(f.z, s_a[2])};
   t = {add(t.x, s_a[3]), add(t.y, s_b[0]), add(t.z, s_b[1])};
   fn = add(fn, s_b[2]);
-  Lanes3 v = load_consecutive(c.velocity + j), w = load_consecutive(c.omega + j);
+  Vec3Lanes v = load_consecutive(c.velocity + j), w = load_consecutive(c.omega + j);
   const __m256d magnitude = mul(mul(_mm256_set1_pd(c.mu_r), _mm256_loadu_pd(c.radius + j)), fn);
   const __m256d pressed = _mm256_cmp_pd(magnitude, zero, _CMP_NLE_UQ);
   if (c.rolling && _mm256_movemask_pd(pressed) == 0) {
@@ -144,7 +144,7 @@ template <class Sum>
     // square root and divisions.
     t = {add(t.x, zero), add(t.y, zero), add(t.z, zero)};
   } else if (c.rolling) {
-    Lanes3 roll;
+    Vec3Lanes roll;
     laws::rolling_torque(w.x, w.y, w.z, magnitude, _mm256_loadu_pd(c.inertia + j), c.dt, roll.x, roll.y, roll.z);
     t = {add(t.x, roll.x), add(t.y, roll.y), add(t.z, roll.z)};
   }
@@ -162,8 +162,8 @@ template <class Sum>
     const __m256d speed2 = add(add(mul(v.x, v.x), mul(v.y, v.y)), mul(v.z, v.z));  // norm2's order
     drift_speed2 = _mm256_max_pd(drift_speed2, speed2);
     const __m256d dt = _mm256_set1_pd(c.dt);
-    const Lanes3 x0 = load_consecutive(c.position + j);
-    Lanes3 x{add(x0.x, mul(v.x, dt)), add(x0.y, mul(v.y, dt)), add(x0.z, mul(v.z, dt))};
+    const Vec3Lanes x0 = load_consecutive(c.position + j);
+    Vec3Lanes x{add(x0.x, mul(v.x, dt)), add(x0.y, mul(v.y, dt)), add(x0.z, mul(v.z, dt))};
     // kick_drift_one: Domain::wrap, then the minimum image, which for two
     // positions in the box is two selects.
     const __m256d lx = _mm256_set1_pd(c.domain.lx), ly = _mm256_set1_pd(c.domain.ly);
@@ -181,7 +181,7 @@ template <class Sum>
       x.x = wrap(x.x, lx, out_x);
       x.y = wrap(x.y, ly, out_y);
     }
-    const Lanes3 ref = load_consecutive(c.built_at + j);
+    const Vec3Lanes ref = load_consecutive(c.built_at + j);
     const __m256d dx = nearest_image_select(_mm256_sub_pd(x.x, ref.x), ImageLanes(c.domain.lx));
     const __m256d dy = nearest_image_select(_mm256_sub_pd(x.y, ref.y), ImageLanes(c.domain.ly));
     const __m256d dz = _mm256_sub_pd(x.z, ref.z);

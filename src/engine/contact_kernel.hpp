@@ -55,18 +55,18 @@ struct PackedPairs {
   // Views of one buffer (reserve_for), each `capacity` doubles long.
   // In: separation x_i - x_j (minimum image), radii, v_i - v_j,
   // R_i w_i + R_j w_j, and the stored tangential displacement.
-  std::span<double> dx, dy, dz, ri, rj, dvx, dvy, dvz, cwx, cwy, cwz, sx, sy, sz;
+  std::span<double> dx, dy, dz, ri, rj, dvx, dvy, dvz, cwx, cwy, cwz, shear_x, shear_y, shear_z;
   // Out: force on i, torque arm (torque on i is R_i arm, on j R_j arm), |Fn|,
   // new tangential displacement, touching flag.
-  std::span<double> fx, fy, fz, ax, ay, az, fn, ex, ey, ez;
-  // Passed between the kernel's loops: the unit normal, xi_max, the normal
-  // force with vdW, r, the merged reciprocal, R_eff, 1 - |xi| / xi_max,
+  std::span<double> fx, fy, fz, ax, ay, az, fn, new_shear_x, new_shear_y, new_shear_z;
+  // Passed between the kernel's loops: the unit normal, shear_max, the normal
+  // force with vdW, r, the merged reciprocal, R_eff, 1 - |xi| / shear_max,
   // 1 / |xi| after the cap and the cap's factor on the displacement (applied
   // in the last loop: written back over its input in the cap's loop, GCC
   // makes the scaled displacement a masked store behind a branch on whether
   // any lane was capped, which mispredicts in vectors with pairs out of
   // contact).
-  std::span<double> nx, ny, nz, xi_max, f_normal, r, inv_old2, r_eff, slack, inv_len, cap_scale;
+  std::span<double> nx, ny, nz, shear_max, f_normal, r, inv_old2, r_eff, slack, inv_len, cap_scale;
   // After the kernel, per pair kTermDoubles: its outputs as pair_terms()
   // records (pair_terms.hpp), for the sums.
   std::span<double> terms;
@@ -88,9 +88,8 @@ struct PackedPairs {
   void reserve_for(std::size_t pairs) {
     if (capacity_ >= pairs) return;
     capacity_ = block_capacity(pairs);
-    std::span<double>* const arrays[] = {&dx, &dy, &dz, &ri, &rj, &dvx, &dvy, &dvz, &cwx, &cwy, &cwz, &sx, &sy,
-                                         &sz, &fx, &fy, &fz, &ax, &ay, &az, &fn, &ex, &ey, &ez, &nx, &ny,
-                                         &nz, &xi_max, &f_normal, &r, &inv_old2, &r_eff, &slack, &inv_len,
+    std::span<double>* const arrays[] = {&dx, &dy, &dz, &ri, &rj, &dvx, &dvy, &dvz, &cwx, &cwy, &cwz, &shear_x, &shear_y, &shear_z, &fx, &fy, &fz, &ax, &ay, &az, &fn, &new_shear_x, &new_shear_y, &new_shear_z, &nx, &ny,
+                                         &nz, &shear_max, &f_normal, &r, &inv_old2, &r_eff, &slack, &inv_len,
                                          &cap_scale};
     lay_out_block_arrays(storage_, arrays, terms, capacity_);
     touching_storage_.assign(capacity_, 0);
@@ -108,7 +107,7 @@ struct PackedPairs {
     for (std::size_t a = pairs; a < padded; ++a) {
       dx[a] = 10.0, dy[a] = 0.0, dz[a] = 0.0;
       ri[a] = rj[a] = 1.0;
-      dvx[a] = dvy[a] = dvz[a] = cwx[a] = cwy[a] = cwz[a] = sx[a] = sy[a] = sz[a] = 0.0;
+      dvx[a] = dvy[a] = dvz[a] = cwx[a] = cwy[a] = cwz[a] = shear_x[a] = shear_y[a] = shear_z[a] = 0.0;
     }
     return padded;
   }
@@ -143,9 +142,9 @@ inline std::size_t contact_kernel(PackedPairs& b, std::size_t count, const Conta
   const double* __restrict cwx = b.cwx.data();
   const double* __restrict cwy = b.cwy.data();
   const double* __restrict cwz = b.cwz.data();
-  const double* __restrict shx = b.sx.data();
-  const double* __restrict shy = b.sy.data();
-  const double* __restrict shz = b.sz.data();
+  const double* __restrict shear_x_of = b.shear_x.data();
+  const double* __restrict shear_y_of = b.shear_y.data();
+  const double* __restrict shear_z_of = b.shear_z.data();
   double* __restrict fx = b.fx.data();
   double* __restrict fy = b.fy.data();
   double* __restrict fz = b.fz.data();
@@ -153,14 +152,14 @@ inline std::size_t contact_kernel(PackedPairs& b, std::size_t count, const Conta
   double* __restrict ay = b.ay.data();
   double* __restrict az = b.az.data();
   double* __restrict fn_out = b.fn.data();
-  double* __restrict ex_out = b.ex.data();
-  double* __restrict ey_out = b.ey.data();
-  double* __restrict ez_out = b.ez.data();
+  double* __restrict new_shear_x_of = b.new_shear_x.data();
+  double* __restrict new_shear_y_of = b.new_shear_y.data();
+  double* __restrict new_shear_z_of = b.new_shear_z.data();
   std::uint64_t* __restrict touching_out = b.touching.data();
   double* __restrict n_x = b.nx.data();
   double* __restrict n_y = b.ny.data();
   double* __restrict n_z = b.nz.data();
-  double* __restrict xi_max_of = b.xi_max.data();
+  double* __restrict shear_max_of = b.shear_max.data();
   double* __restrict f_normal_of = b.f_normal.data();
   double* __restrict r_of = b.r.data();
   double* __restrict inv_old2_of = b.inv_old2.data();
@@ -187,8 +186,8 @@ inline std::size_t contact_kernel(PackedPairs& b, std::size_t count, const Conta
     const double ri = rad_i[q], rj = rad_j[q];
     const double touch = ri + rj;
     const double r = std::sqrt(dx[q] * dx[q] + dy[q] * dy[q] + dz[q] * dz[q]);
-    const double sx = shx[q], sy = shy[q], sz = shz[q];
-    const laws::PairReciprocals inv = laws::pair_reciprocals(r, touch, sx * sx + sy * sy + sz * sz);
+    const double shear_x = shear_x_of[q], shear_y = shear_y_of[q], shear_z = shear_z_of[q];
+    const laws::PairReciprocals inv = laws::pair_reciprocals(r, touch, shear_x * shear_x + shear_y * shear_y + shear_z * shear_z);
     n_x[q] = dx[q] * inv.inv_r, n_y[q] = dy[q] * inv.inv_r, n_z[q] = dz[q] * inv.inv_r;
     const double overlap = touch - r;
     const bool is_touching = laws::touching(overlap);
@@ -208,8 +207,8 @@ inline std::size_t contact_kernel(PackedPairs& b, std::size_t count, const Conta
     const double touch = ri + rj;
     const double r = r_of[q];
     const double nx = n_x[q], ny = n_y[q], nz = n_z[q];
-    const double sx = shx[q], sy = shy[q], sz = shz[q];
-    const double old2 = sx * sx + sy * sy + sz * sz;
+    const double shear_x = shear_x_of[q], shear_y = shear_y_of[q], shear_z = shear_z_of[q];
+    const double old2 = shear_x * shear_x + shear_y * shear_y + shear_z * shear_z;
     const double overlap = touch - r;
     const bool is_touching = laws::touching(overlap);
     const double ov = is_touching ? overlap : 0.0;
@@ -226,8 +225,8 @@ inline std::size_t contact_kernel(PackedPairs& b, std::size_t count, const Conta
     // Mindlin-Deresiewicz, stages 1 and 2 (laws/mindlin.hpp); the cap comes
     // in the next loop. The series-only pass counts the contacts that need
     // the exact form; the caller then runs the block again with it.
-    const double sn = sx * nx + sy * ny + sz * nz;
-    const double tx = sx - sn * nx, ty = sy - sn * ny, tz = sz - sn * nz;
+    const double sn = shear_x * nx + shear_y * ny + shear_z * nz;
+    const double tx = shear_x - sn * nx, ty = shear_y - sn * ny, tz = shear_z - sn * nz;
     const double c_tilt = sn * sn * inv_old2_of[q];
     double keep;
     if constexpr (kExactTilt) {
@@ -236,10 +235,10 @@ inline std::size_t contact_kernel(PackedPairs& b, std::size_t count, const Conta
       keep = old2 > 0.0 ? laws::keep_length_series(c_tilt) : 0.0;
       steep += c_tilt >= laws::kTiltSeries ? 1 : 0;
     }
-    ex_out[q] = tx * keep + (ux - vn * nx) * dt;
-    ey_out[q] = ty * keep + (uy - vn * ny) * dt;
-    ez_out[q] = tz * keep + (uz - vn * nz) * dt;
-    xi_max_of[q] = slip * ov;
+    new_shear_x_of[q] = tx * keep + (ux - vn * nx) * dt;
+    new_shear_y_of[q] = ty * keep + (uy - vn * ny) * dt;
+    new_shear_z_of[q] = tz * keep + (uz - vn * nz) * dt;
+    shear_max_of[q] = slip * ov;
     fn_out[q] = fn;
 
     double f_normal = fn;
@@ -253,29 +252,29 @@ inline std::size_t contact_kernel(PackedPairs& b, std::size_t count, const Conta
   }
 
 #pragma omp simd reduction(+ : sliding)
-  for (std::size_t q = 0; q < count; ++q) {  // Mindlin stage 3: the cap at xi_max
-    const double ex = ex_out[q], ey = ey_out[q], ez = ez_out[q];
-    const double xi_max = xi_max_of[q];
-    const bool keep_history = (touching_out[q] != 0) & tangential;
-    const double len2 = ex * ex + ey * ey + ez * ez;
-    const laws::HistoryCap cap = laws::cap_history(len2, xi_max);
+  for (std::size_t q = 0; q < count; ++q) {  // Mindlin stage 3: the cap at shear_max
+    const double shear_x = new_shear_x_of[q], shear_y = new_shear_y_of[q], shear_z = new_shear_z_of[q];
+    const double shear_max = shear_max_of[q];
+    const bool keep_shear = (touching_out[q] != 0) & tangential;
+    const double len2 = shear_x * shear_x + shear_y * shear_y + shear_z * shear_z;
+    const laws::ShearCap cap = laws::cap_shear(len2, shear_max);
     cap_scale_of[q] = cap.scale;
     slack_of[q] = cap.slack;
     inv_len_of[q] = cap.inv_len;
-    sliding += (keep_history & laws::sliding(len2, xi_max)) ? 1 : 0;
+    sliding += (keep_shear & laws::sliding(len2, shear_max)) ? 1 : 0;
   }
 
 #pragma omp simd
   for (std::size_t q = 0; q < count; ++q) {  // Mindlin stage 4, eq. 6; the pair's outputs
     const double cap_scale = cap_scale_of[q];
-    const double ex = ex_out[q] * cap_scale, ey = ey_out[q] * cap_scale, ez = ez_out[q] * cap_scale;
+    const double shear_x = new_shear_x_of[q] * cap_scale, shear_y = new_shear_y_of[q] * cap_scale, shear_z = new_shear_z_of[q] * cap_scale;
     const double nx = n_x[q], ny = n_y[q], nz = n_z[q];
     const double ft_scale = laws::mindlin_factor(mu, fn_out[q], {cap_scale, slack_of[q], inv_len_of[q]});
-    const double ftx = ex * ft_scale, fty = ey * ft_scale, ftz = ez * ft_scale;
-    const bool keep_history = (touching_out[q] != 0) & tangential;
-    ex_out[q] = keep_history ? ex : 0.0;
-    ey_out[q] = keep_history ? ey : 0.0;
-    ez_out[q] = keep_history ? ez : 0.0;
+    const double ftx = shear_x * ft_scale, fty = shear_y * ft_scale, ftz = shear_z * ft_scale;
+    const bool keep_shear = (touching_out[q] != 0) & tangential;
+    new_shear_x_of[q] = keep_shear ? shear_x : 0.0;
+    new_shear_y_of[q] = keep_shear ? shear_y : 0.0;
+    new_shear_z_of[q] = keep_shear ? shear_z : 0.0;
 
     const double f_normal = f_normal_of[q];
     fx[q] = f_normal * nx + ftx;

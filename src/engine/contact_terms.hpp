@@ -23,10 +23,10 @@ namespace finepack {
 struct ContactConstants {
   double modulus;     // E, or 0 with the normal law off
   double gamma;       // damping time, or 0 with damping off
-  double slip;        // xi_max / xi_n
+  double slip;        // shear_max / xi_n
   double mu;          // sliding friction, or 0 with the tangential law off
-  bool tangential;    // keep a tangential history
-  double dt;          // s, the time over which the history advances
+  bool tangential;    // keep a tangential shear
+  double dt;          // s, the time over which the shear advances
   double reach;       // m, the vdW cut-off beyond touching (0 without vdW)
   double h_min;       // m
   double hamaker;     // H, J
@@ -56,19 +56,19 @@ struct PairTerms {
   Vec3 ft;             // N, tangential force on i
   Vec3 force;          // N, the whole force on i (on j: -force)
   Vec3 arm;            // torque on i is R_i arm, on j R_j arm
-  Vec3 history;        // the new tangential displacement (0 apart)
+  Vec3 shear;        // the new tangential displacement (0 apart)
   bool touching, in_vdw, clamped, sliding;
 };
 
 // d: x_i - x_j (minimum image); dv: v_i - v_j; cw: R_i w_i + R_j w_j;
-// history: the stored tangential displacement. vdw: the Hamaker law acts.
+// shear: the stored tangential displacement. vdw: the Hamaker law acts.
 inline PairTerms pair_terms(const ContactConstants& c, bool vdw, const Vec3& d, double ri, double rj, const Vec3& dv,
-                            const Vec3& cw, const Vec3& history) {
+                            const Vec3& cw, const Vec3& shear) {
   PairTerms out{};
   // The frame.
   const double touch = ri + rj;
   const double r = norm(d);
-  const double old2 = norm2(history);
+  const double old2 = norm2(shear);
   const laws::PairReciprocals inv = laws::pair_reciprocals(r, touch, old2);
   const Vec3 n = d * inv.inv_r;
   out.n = n;
@@ -84,10 +84,10 @@ inline PairTerms pair_terms(const ContactConstants& c, bool vdw, const Vec3& d, 
   const double fn_raw = laws::hertz_force(c.modulus, r_eff, ov, vn, c.gamma);
   out.fn = laws::clamp_repulsive(fn_raw);
   out.clamped = out.touching && fn_raw < 0.0;
-  const double sn = dot(history, n);
-  const Vec3 turned = (history - sn * n) * laws::keep_length(sn * sn * inv.inv_old2, old2);
+  const double sn = dot(shear, n);
+  const Vec3 turned = (shear - sn * n) * laws::keep_length(sn * sn * inv.inv_old2, old2);
   const Vec3 advanced = turned + (u - vn * n) * c.dt;
-  const double xi_max = c.slip * ov;
+  const double shear_max = c.slip * ov;
   double f_normal = out.fn;
   if (vdw) {
     out.in_vdw = laws::in_vdw_range(-out.overlap, c.reach);
@@ -96,13 +96,13 @@ inline PairTerms pair_terms(const ContactConstants& c, bool vdw, const Vec3& d, 
   }
 
   // Mindlin's stages 3-4.
-  const bool keep_history = out.touching && c.tangential;
+  const bool keep_shear = out.touching && c.tangential;
   const double len2 = norm2(advanced);
-  const laws::HistoryCap cap = laws::cap_history(len2, xi_max);
-  out.sliding = keep_history && laws::sliding(len2, xi_max);
+  const laws::ShearCap cap = laws::cap_shear(len2, shear_max);
+  out.sliding = keep_shear && laws::sliding(len2, shear_max);
   const Vec3 capped = advanced * cap.scale;
   out.ft = capped * laws::mindlin_factor(c.mu, out.fn, cap);
-  out.history = keep_history ? capped : Vec3{};
+  out.shear = keep_shear ? capped : Vec3{};
   out.force = f_normal * n + out.ft;
   out.arm = cross(out.ft, n);  // ft x n = (-n) x ft, docs/PHYSICS.md eq. 12
   return out;
@@ -127,10 +127,10 @@ struct FloorInput {
 };
 
 // The pair's composition with an infinite partner: n = up, R* = R, no
-// partner spin; the history (which stays in the floor's plane) is turned
+// partner spin; the shear (which stays in the floor's plane) is turned
 // and advanced as a pair's.
 inline FloorTerms floor_interaction(const FloorInput& in, const Vec3& x, const Vec3& v, const Vec3& w, double r,
-                                    double inertia, Vec3& history, std::uint8_t& touching) {
+                                    double inertia, Vec3& shear, std::uint8_t& touching) {
   const ContactConstants& c = in.c;
   FloorTerms out;
   const double gap = x.z - r;
@@ -143,15 +143,15 @@ inline FloorTerms floor_interaction(const FloorInput& in, const Vec3& x, const V
     const double fn = laws::clamp_repulsive(fn_raw);
     Vec3 ft{};
     if (c.tangential) {
-      const double old2 = norm2(history);
-      const Vec3 turned = laws::rotate_into_plane(history, up, old2 > 0.0 ? 1.0 / old2 : 1.0);
+      const double old2 = norm2(shear);
+      const Vec3 turned = laws::rotate_into_plane(shear, up, old2 > 0.0 ? 1.0 / old2 : 1.0);
       const Vec3 advanced = turned + (u - vn * up) * c.dt;
-      const double xi_max = c.slip * out.overlap;
+      const double shear_max = c.slip * out.overlap;
       const double len2 = norm2(advanced);
-      const laws::HistoryCap cap = laws::cap_history(len2, xi_max);
-      out.sliding = laws::sliding(len2, xi_max);
-      history = advanced * cap.scale;
-      ft = history * laws::mindlin_factor(c.mu, fn, cap);
+      const laws::ShearCap cap = laws::cap_shear(len2, shear_max);
+      out.sliding = laws::sliding(len2, shear_max);
+      shear = advanced * cap.scale;
+      ft = shear * laws::mindlin_factor(c.mu, fn, cap);
     }
     touching = 1;
     out.touching = true;
@@ -166,7 +166,7 @@ inline FloorTerms floor_interaction(const FloorInput& in, const Vec3& x, const V
     }
   } else if (touching) {
     touching = 0;
-    history = Vec3{};
+    shear = Vec3{};
   }
   if (in.vdw && laws::in_vdw_range(gap, c.reach)) {
     out.vdw_force = up * -laws::hamaker_sphere_plane(c.hamaker, r, laws::vdw_gap(gap, c.h_min));

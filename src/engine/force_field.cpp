@@ -51,7 +51,7 @@ ForceStats ForceField::compute_impl(Particles& p, const Domain& domain, VerletLi
     const double ri = p.radius[i], rj = p.radius[j];
     const Vec3 d = domain.minimum_image(p.position[i] - p.position[j]);
     const double cut = ri + rj + reach;
-    if (!(norm2(d) < cut * cut)) {  // out of range: forget the history
+    if (!(norm2(d) < cut * cut)) {  // out of range: forget the shear
       if constexpr (!kRecord) {
         list.touching[k] = 0;
         list.shear[k] = Vec3{};
@@ -70,7 +70,7 @@ ForceStats ForceField::compute_impl(Particles& p, const Domain& domain, VerletLi
     if constexpr (kRecord) {
       (*visit)({static_cast<std::uint32_t>(i), j, t.overlap, t.fn * t.n, t.ft, t.n * -t.f_vdw});
     } else {
-      list.shear[k] = t.history;
+      list.shear[k] = t.shear;
       list.touching[k] = t.touching ? 1 : 0;
       sums[i].force += t.force;
       sums[i].torque += ri * t.arm;
@@ -89,11 +89,11 @@ ForceStats ForceField::compute_impl(Particles& p, const Domain& domain, VerletLi
 
   // The floor's terms on sphere i, if it is near the floor (inside its vdW
   // range, or touching it now or last step; the closing pass's test).
-  auto floor = [&](std::size_t i, Vec3& history, std::uint8_t& touching, contact::FloorTerms& fl) {
+  auto floor = [&](std::size_t i, Vec3& shear, std::uint8_t& touching, contact::FloorTerms& fl) {
     if (!domain.floor) return false;
     if (!(p.position[i].z - p.radius[i] < floor_reach) && touching == 0) return false;
     fl = contact::floor_interaction(floor_in, p.position[i], p.velocity[i], p.omega[i], p.radius[i],
-                                    p.inertia[i], history, touching);
+                                    p.inertia[i], shear, touching);
     if (fl.touching) {
       ++stats.floor_contacts;
       stats.clamped += fl.clamped;
@@ -107,10 +107,10 @@ ForceStats ForceField::compute_impl(Particles& p, const Domain& domain, VerletLi
   if constexpr (kRecord) {
     for (std::size_t i = 0; i < n; ++i) {
       for (std::uint32_t k = list.row_begin(i); k < list.row_end(i); ++k) pair(i, k);
-      Vec3 history = list.floor_shear[i];
+      Vec3 shear = list.floor_shear[i];
       std::uint8_t touching = list.floor_touching[i];
       contact::FloorTerms fl;
-      if (floor(i, history, touching, fl) && (fl.touching || norm2(fl.vdw_force) > 0.0)) {
+      if (floor(i, shear, touching, fl) && (fl.touching || norm2(fl.vdw_force) > 0.0)) {
         (*visit)({static_cast<std::uint32_t>(i), PairRecord::kFloor, fl.overlap, fl.normal_force,
                   fl.tangential_force, fl.vdw_force});
       }

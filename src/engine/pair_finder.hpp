@@ -51,11 +51,11 @@ inline Vec3 entry_separation(const EntryArrays& e, std::uint32_t i, std::uint32_
 // compiler reload every data pointer.
 struct PackedInputs {
   std::uint32_t* entry;
-  double *dx, *dy, *dz, *ri, *rj, *dvx, *dvy, *dvz, *cwx, *cwy, *cwz, *sx, *sy, *sz;
+  double *dx, *dy, *dz, *ri, *rj, *dvx, *dvy, *dvz, *cwx, *cwy, *cwz, *shear_x, *shear_y, *shear_z;
   explicit PackedInputs(PackedPairs& pk)
       : entry(pk.entry.data()), dx(pk.dx.data()), dy(pk.dy.data()), dz(pk.dz.data()), ri(pk.ri.data()),
         rj(pk.rj.data()), dvx(pk.dvx.data()), dvy(pk.dvy.data()), dvz(pk.dvz.data()), cwx(pk.cwx.data()),
-        cwy(pk.cwy.data()), cwz(pk.cwz.data()), sx(pk.sx.data()), sy(pk.sy.data()), sz(pk.sz.data()) {}
+        cwy(pk.cwy.data()), cwz(pk.cwz.data()), shear_x(pk.shear_x.data()), shear_y(pk.shear_y.data()), shear_z(pk.shear_z.data()) {}
 };
 
 // What the kernel reads of a pair's motion and history, for entry k of
@@ -68,7 +68,7 @@ inline void pack_motion(const PackedInputs& out, const EntryArrays& e, std::uint
   out.cwx[a] = ri * e.w[i].x + rj * e.w[j].x;
   out.cwy[a] = ri * e.w[i].y + rj * e.w[j].y;
   out.cwz[a] = ri * e.w[i].z + rj * e.w[j].z;
-  out.sx[a] = e.shear[k].x, out.sy[a] = e.shear[k].y, out.sz[a] = e.shear[k].z;
+  out.shear_x[a] = e.shear[k].x, out.shear_y[a] = e.shear[k].y, out.shear_z[a] = e.shear[k].z;
 }
 
 // The pairs in range among entries [base, end) into `pk` from position
@@ -129,11 +129,11 @@ inline void write_back_history_scalar(const PackedPairs& pk, std::uint32_t from,
   // Local pointers: through pk's views, every byte store made the compiler
   // reload all four data pointers.
   const std::uint32_t* const entry_of = pk.entry.data();
-  const double *const ex = pk.ex.data(), *const ey = pk.ey.data(), *const ez = pk.ez.data();
+  const double *const new_x = pk.new_shear_x.data(), *const new_y = pk.new_shear_y.data(), *const new_z = pk.new_shear_z.data();
   const std::uint64_t* const touching_now = pk.touching.data();
   for (std::uint32_t a = from; a < pairs; ++a) {
     const std::uint32_t k = entry_of[a];
-    shear[k] = {ex[a], ey[a], ez[a]};
+    shear[k] = {new_x[a], new_y[a], new_z[a]};
     touching[k] = static_cast<std::uint8_t>(touching_now[a]);
   }
 }
@@ -183,18 +183,18 @@ inline void store_motion(const PackedInputs& out, const Vec3* v, const Vec3* w,
                          History history, Store store) {
   store(out.ri, ri);
   store(out.rj, rj);
-  const Lanes3 vi = gather(v, i[0], i[1], i[2], i[3]), vj = gather(v, j[0], j[1], j[2], j[3]);
+  const Vec3Lanes vi = gather(v, i[0], i[1], i[2], i[3]), vj = gather(v, j[0], j[1], j[2], j[3]);
   store(out.dvx, _mm256_sub_pd(vi.x, vj.x));
   store(out.dvy, _mm256_sub_pd(vi.y, vj.y));
   store(out.dvz, _mm256_sub_pd(vi.z, vj.z));
-  const Lanes3 wi = gather(w, i[0], i[1], i[2], i[3]), wj = gather(w, j[0], j[1], j[2], j[3]);
+  const Vec3Lanes wi = gather(w, i[0], i[1], i[2], i[3]), wj = gather(w, j[0], j[1], j[2], j[3]);
   store(out.cwx, _mm256_add_pd(_mm256_mul_pd(ri, wi.x), _mm256_mul_pd(rj, wj.x)));
   store(out.cwy, _mm256_add_pd(_mm256_mul_pd(ri, wi.y), _mm256_mul_pd(rj, wj.y)));
   store(out.cwz, _mm256_add_pd(_mm256_mul_pd(ri, wi.z), _mm256_mul_pd(rj, wj.z)));
-  const Lanes3 s = history();
-  store(out.sx, s.x);
-  store(out.sy, s.y);
-  store(out.sz, s.z);
+  const Vec3Lanes s = history();
+  store(out.shear_x, s.x);
+  store(out.shear_y, s.y);
+  store(out.shear_z, s.z);
 }
 
 // find_in_range_scalar, four entries at a time; the last entries of the
@@ -220,7 +220,7 @@ std::uint32_t find_in_range(const EntryArrays& e, std::uint32_t base, std::uint3
   for (; k + 4 <= end; k += 4) {
     const std::uint32_t i0 = row_of[k], i1 = row_of[k + 1], i2 = row_of[k + 2], i3 = row_of[k + 3];
     const std::uint32_t j0 = partner[k], j1 = partner[k + 1], j2 = partner[k + 2], j3 = partner[k + 3];
-    const Lanes3 xi = gather(x, i0, i1, i2, i3), xj = gather(x, j0, j1, j2, j3);
+    const Vec3Lanes xi = gather(x, i0, i1, i2, i3), xj = gather(x, j0, j1, j2, j3);
     const __m256d dx = nearest_image_select(_mm256_sub_pd(xi.x, xj.x), image_x);
     const __m256d dy = nearest_image_select(_mm256_sub_pd(xi.y, xj.y), image_y);
     const __m256d dz = _mm256_sub_pd(xi.z, xj.z);
@@ -288,13 +288,13 @@ inline void pack_motion_of(const EntryArrays& e, PackedPairs& pk, std::uint32_t 
 // one store instead of four.
 inline void write_back_history(const PackedPairs& pk, std::uint32_t pairs, Vec3* shear, std::uint8_t* touching) {
   const std::uint32_t* const entry_of = pk.entry.data();
-  const double *const ex = pk.ex.data(), *const ey = pk.ey.data(), *const ez = pk.ez.data();
+  const double *const new_x = pk.new_shear_x.data(), *const new_y = pk.new_shear_y.data(), *const new_z = pk.new_shear_z.data();
   const std::uint64_t* const touching_now = pk.touching.data();
   std::uint32_t a = 0;
   for (; a + 4 <= pairs; a += 4) {
     const std::uint32_t k = entry_of[a];
     if (entry_of[a + 3] == k + 3) {
-      store_consecutive(shear + k, {_mm256_loadu_pd(ex + a), _mm256_loadu_pd(ey + a), _mm256_loadu_pd(ez + a)});
+      store_consecutive(shear + k, {_mm256_loadu_pd(new_x + a), _mm256_loadu_pd(new_y + a), _mm256_loadu_pd(new_z + a)});
       const std::uint32_t flags = static_cast<std::uint32_t>(touching_now[a] | touching_now[a + 1] << 8 |
                                                              touching_now[a + 2] << 16 | touching_now[a + 3] << 24);
       std::memcpy(touching + k, &flags, sizeof flags);

@@ -21,7 +21,7 @@ struct MaterialParams {
   [[nodiscard]] double contact_modulus() const {
     return youngs_modulus / (1.0 - poisson_ratio * poisson_ratio);
   }
-  // xi_max / xi_n of eq. 9: mu (2 - sigma) / (2 (1 - sigma)).
+  // shear_max / xi_n of eq. 9: mu (2 - sigma) / (2 (1 - sigma)).
   [[nodiscard]] double slip_ratio() const {
     return friction * (2.0 - poisson_ratio) / (2.0 * (1.0 - poisson_ratio));
   }
