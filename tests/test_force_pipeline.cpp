@@ -13,6 +13,7 @@
 #include <string>
 #include <utility>
 
+#include "engine/apart_finder.hpp"
 #include "engine/apart_pairs.hpp"
 #include "engine/closing_pass.hpp"
 #include "engine/contact_kernel.hpp"

@@ -37,6 +37,7 @@
 
 #include <omp.h>
 
+#include "engine/apart_finder.hpp"
 #include "engine/apart_pairs.hpp"
 #include "engine/contact_kernel.hpp"
 #include "engine/closing_pass.hpp"
