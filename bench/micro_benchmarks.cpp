@@ -67,7 +67,7 @@ void BM_ContactKernel(benchmark::State& state) {
   const ContactConstants c{1.1e7, 1e-6, 0.23, 0.3, true, 1e-7, 0.0, 2e-9, 0.0};
   KernelCounts counts;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(contact_kernel<false, false>(b, n, c, counts));
+    benchmark::DoNotOptimize(contact_kernel<ContactParts{}, false>(b, n, c, counts));
     benchmark::ClobberMemory();
   }
   state.SetItemsProcessed(state.iterations() * static_cast<long long>(n));

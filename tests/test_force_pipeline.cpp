@@ -22,9 +22,12 @@
 #include "engine/seam_buffer.hpp"
 #include "engine_fixtures.hpp"
 #include "integrate/velocity_verlet.hpp"
+#include "laws/jkr.hpp"
 
 namespace finepack {
 namespace {
+
+constexpr ContactParts kHamaker{false, true, false};
 
 struct Variant {
   std::string name;
@@ -32,6 +35,7 @@ struct Variant {
   RollingMode rolling;
   bool tangential;
   bool damping;
+  bool jkr = false;
 };
 
 // The first index at which two vector series differ in any bit (the size
@@ -55,6 +59,11 @@ TEST_P(PipelineAgreesWithReference, ForcesKickAndHistory) {
   f.laws.rolling_mode = var.rolling;
   f.laws.tangential = var.tangential;
   f.laws.damping = var.damping;
+  if (var.jkr) {
+    f.laws.normal_model = NormalModel::kJkr;
+    f.material.jkr_reach = -laws::jkr_break_overlap(laws::jkr_modulus(f.material.contact_modulus()), 25.9e-6,
+                                                    f.material.work_of_adhesion);
+  }
   const double spacing = 52e-6;
   Domain domain;
   domain.lx = domain.ly = 6 * spacing;
@@ -93,6 +102,17 @@ TEST_P(PipelineAgreesWithReference, ForcesKickAndHistory) {
   if (var.vdw) {
     ASSERT_GT(ref.vdw_pairs, ref.contacts);
   }
+  if (var.jkr) {  // contacts held in tension, past touching: the hysteresis runs
+    std::size_t stretched = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      for (std::uint32_t k = list_a.row_begin(i); k < list_a.row_end(i); ++k) {
+        const std::uint32_t j = list_a.partner(k);
+        const double gap = norm(domain.minimum_image(a.position[i] - a.position[j])) - a.radius[i] - a.radius[j];
+        stretched += list_a.touching[k] && gap > 0.0;
+      }
+    }
+    ASSERT_GT(stretched, 0u);
+  }
 
   EXPECT_EQ(got.contacts, ref.contacts);
   EXPECT_EQ(got.floor_contacts, ref.floor_contacts);
@@ -122,7 +142,9 @@ INSTANTIATE_TEST_SUITE_P(
                       Variant{"relative_rolling", true, RollingMode::kRelative, true, true},
                       Variant{"relative_no_vdw", false, RollingMode::kRelative, true, true},
                       Variant{"no_tangential", true, RollingMode::kAbsolute, false, true},
-                      Variant{"no_damping", false, RollingMode::kAbsolute, true, false}),
+                      Variant{"no_damping", false, RollingMode::kAbsolute, true, false},
+                      Variant{"jkr", false, RollingMode::kAbsolute, true, true, true},
+                      Variant{"jkr_relative_rolling", false, RollingMode::kRelative, true, true, true}),
     [](const ::testing::TestParamInfo<Variant>& info) { return info.param.name; });
 
 // The kernel as the pipeline calls it on one block: the series pass, then
@@ -130,7 +152,7 @@ INSTANTIATE_TEST_SUITE_P(
 void run_block(PackedPairs& pk, std::size_t pairs, const ContactConstants& c) {
   const std::size_t padded = pk.pad(pairs);
   KernelCounts counts;
-  if (contact_kernel<true, false>(pk, padded, c, counts) > 0) contact_kernel<true, true>(pk, padded, c, counts);
+  if (contact_kernel<kHamaker, false>(pk, padded, c, counts) > 0) contact_kernel<kHamaker, true>(pk, padded, c, counts);
 }
 
 // A touching pair of 25 um spheres with history of tilt c (the squared
@@ -357,7 +379,7 @@ TEST(ApartPairs, SplitBlockGivesTheFullKernelsTermsAndHistories) {
   auto entry_arrays = [&](VerletList& l) { return gas.entry_arrays(l); };
   auto kernel_and_terms = [&](PackedPairs& pk, std::uint32_t pairs, KernelCounts& counts) {
     const std::size_t padded = pk.pad(pairs);
-    if (contact_kernel<true, false>(pk, padded, c, counts) > 0) contact_kernel<true, true>(pk, padded, c, counts);
+    if (contact_kernel<kHamaker, false>(pk, padded, c, counts) > 0) contact_kernel<kHamaker, true>(pk, padded, c, counts);
     pair_terms(pk.fx.data(), pk.fy.data(), pk.fz.data(), pk.ax.data(), pk.ay.data(), pk.az.data(),
                pk.fn.data(), pk.ri.data(), pk.rj.data(), padded, pk.terms.data());
   };

@@ -1,10 +1,13 @@
 // Each contact law against its closed form (docs/PHYSICS.md sections 2-5).
 #include <gtest/gtest.h>
 
+#include <algorithm>
 #include <cmath>
+#include <numbers>
 
 #include "laws/hamaker.hpp"
 #include "laws/hertz.hpp"
+#include "laws/jkr.hpp"
 #include "laws/material.hpp"
 #include "laws/mindlin.hpp"
 #include "laws/rolling.hpp"
@@ -155,6 +158,69 @@ TEST(RollingLaw, CapStopsSpinWithoutReversal) {
   EXPECT_NEAR(t.z, -inertia * 1e-3 / dt, 1e-30);
   const Vec3 w_next = w + t * (dt / inertia);
   EXPECT_NEAR(w_next.z, 0.0, 1e-18);
+}
+
+// JKR with the head-on reference case's numbers (docs/verification/lammps_jkr):
+// two 50 um spheres, E = 1e7 Pa, sigma = 0.3, w = 0.06 J/m^2.
+constexpr double kJkrE = 1e7 / (1.0 - 0.09) / 2.0;  // E* = E/2, E of eq. 5
+constexpr double kJkrR = 12.5e-6;                    // R*
+constexpr double kJkrW = 0.06;
+
+// The overlap of JKR's contact radius a: a^2/R* - sqrt(2 pi w a / E*).
+double jkr_overlap_of(double a) { return a * a / kJkrR - std::sqrt(2.0 * std::numbers::pi * kJkrW * a / kJkrE); }
+
+TEST(JkrLaw, ContactRadiusInvertsTheOverlapRelation) {
+  const double d_break = laws::jkr_break_overlap(kJkrE, kJkrR, kJkrW);
+  for (double delta : {d_break, 0.5 * d_break, -1e-9, 0.0, 1e-9, 1e-8, 2.2e-7, 1e-6, 5e-6}) {
+    const double a = laws::jkr_contact_radius(kJkrE, kJkrR, kJkrW, delta);
+    // Rounding of the cube root and square roots: a few ulps of a^2/R*.
+    EXPECT_NEAR(jkr_overlap_of(a), delta, 1e-12 * a * a / kJkrR) << delta;
+  }
+}
+
+TEST(JkrLaw, PullOffForceIsTheLargestPull) {
+  // The largest pull over the contact's range, found by scanning the law,
+  // is 3/2 pi w R*, and it is reached at the break overlap.
+  const double d_break = laws::jkr_break_overlap(kJkrE, kJkrR, kJkrW);
+  double least = 0.0;
+  for (int k = 0; k <= 20000; ++k) {
+    const double delta = d_break * (1.0 - k / 20000.0) + 3e-7 * (k / 20000.0);
+    least = std::min(least, laws::jkr_elastic_force(kJkrE, kJkrR, kJkrW,
+                                                     laws::jkr_contact_radius(kJkrE, kJkrR, kJkrW, delta)));
+  }
+  const double pull_off = laws::jkr_pull_off_force(kJkrR, kJkrW);
+  EXPECT_NEAR(pull_off, 3.534291735e-6, 1e-15);  // 1.5 pi 0.06 12.5e-6
+  EXPECT_NEAR(-least, pull_off, 1e-9 * pull_off);
+  const double at_break = laws::jkr_elastic_force(kJkrE, kJkrR, kJkrW,
+                                                  laws::jkr_contact_radius(kJkrE, kJkrR, kJkrW, d_break));
+  EXPECT_NEAR(-at_break, pull_off, 1e-9 * pull_off);
+  EXPECT_NEAR(d_break, -8.834842e-8, 1e-13);  // where LAMMPS' granular jkr breaks it
+}
+
+TEST(JkrLaw, ContactRadiusUnderLoadIsJkrs) {
+  // For a load P, the overlap where the law's force is P (bisection), and
+  // the radius there against JKR's closed form.
+  const double pull_off = laws::jkr_pull_off_force(kJkrR, kJkrW);
+  for (double load : {-0.9 * pull_off, -0.5 * pull_off, 0.0, pull_off, 10.0 * pull_off, 1e3 * pull_off}) {
+    double lo = laws::jkr_break_overlap(kJkrE, kJkrR, kJkrW), hi = 1e-4;
+    for (int it = 0; it < 200; ++it) {
+      const double mid = 0.5 * (lo + hi);
+      const double f = laws::jkr_elastic_force(kJkrE, kJkrR, kJkrW, laws::jkr_contact_radius(kJkrE, kJkrR, kJkrW, mid));
+      (f < load ? lo : hi) = mid;
+    }
+    const double a = laws::jkr_contact_radius(kJkrE, kJkrR, kJkrW, lo);
+    EXPECT_NEAR(a, laws::jkr_radius_under_load(kJkrE, kJkrR, kJkrW, load), 1e-9 * a) << load;
+  }
+}
+
+TEST(JkrLaw, WeakAdhesionIsHertz) {
+  const double modulus = 2.0 * kJkrE;
+  for (double delta : {1e-8, 1e-7, 1e-6}) {
+    const double a = laws::jkr_contact_radius(kJkrE, kJkrR, 1e-12, delta);
+    EXPECT_NEAR(a, std::sqrt(kJkrR * delta), 1e-4 * a) << delta;
+    const double hertz = laws::hertz_force(modulus, kJkrR, delta, 0.0, 0.0);
+    EXPECT_NEAR(laws::jkr_elastic_force(kJkrE, kJkrR, 1e-12, a), hertz, 1e-3 * hertz) << delta;
+  }
 }
 
 }  // namespace

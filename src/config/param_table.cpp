@@ -174,11 +174,19 @@ std::vector<ParamSpec> make_table() {
   t.push_back(number("material.rolling_friction", "-", "rolling friction mu_r (eq. 11)", [](C& c) -> double& { return c.material.rolling_friction; }, Bound::kNonNegative));
   t.push_back(number("material.damping", "s", "normal damping gamma (eq. 5)", [](C& c) -> double& { return c.material.damping; }, Bound::kNonNegative));
   t.push_back(number("material.hamaker", "J", "Hamaker constant H_a (eq. 10)", [](C& c) -> double& { return c.material.hamaker; }, Bound::kNonNegative));
+  t.push_back(number("material.work_of_adhesion", "J/m^2", "JKR: work of adhesion w (twice the surface energy)", [](C& c) -> double& { return c.material.work_of_adhesion; }, Bound::kPositive));
   t.push_back(number("material.min_separation", "m", "minimum separation h_min of the vdW force", [](C& c) -> double& { return c.material.min_separation; }, Bound::kPositive));
   t.push_back(number_or_auto("material.vdw_cutoff", "m", "vdW cut-off gap h_cut; \"auto\": where the force falls below 1e-3 of the smallest weight", [](C& c) -> std::optional<double>& { return c.vdw_cutoff; }));
 
   // Laws, docs/PHYSICS.md sections 2-5.
   t.push_back(boolean("forces.normal", "Hertz normal contact force (eq. 5)", [](C& c) -> bool& { return c.laws.normal; }));
+  t.push_back({"forces.normal_model", "", "\"hertz\" (the paper, eq. 5) or \"jkr\" (JKR adhesion, work of adhesion w)",
+               [](C& c, const toml::node& n) {
+                 const auto s = n.value<std::string>();
+                 if (!n.is_string() || (*s != "hertz" && *s != "jkr")) throw ConfigError("must be \"hertz\" or \"jkr\"");
+                 c.laws.normal_model = *s == "hertz" ? NormalModel::kHertz : NormalModel::kJkr;
+               },
+               [](const C& c) { return nlohmann::json(c.laws.normal_model == NormalModel::kHertz ? "hertz" : "jkr"); }});
   t.push_back(boolean("forces.damping", "viscous part of the normal force", [](C& c) -> bool& { return c.laws.damping; }));
   t.push_back(boolean("forces.tangential", "Mindlin-Deresiewicz friction (eqs. 6-9)", [](C& c) -> bool& { return c.laws.tangential; }));
   t.push_back(boolean("forces.rolling", "rolling friction torque (eq. 11)", [](C& c) -> bool& { return c.laws.rolling; }));

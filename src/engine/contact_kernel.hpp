@@ -100,7 +100,7 @@ struct PackedPairs {
 
   // Fills the slots from `pairs` up to the next multiple of kKernelPad with
   // unit spheres 10 m apart: finite through the kernel, not touching, not in
-  // any vdW range, so they add nothing to the counts. Returns the padded
+  // any vdW or JKR range, so they add nothing to the counts. Returns the padded
   // count; the caller reads back only the first `pairs` results.
   std::size_t pad(std::size_t pairs) {
     const std::size_t padded = (pairs + kKernelPad - 1) / kKernelPad * kKernelPad;
@@ -108,6 +108,7 @@ struct PackedPairs {
       dx[a] = 10.0, dy[a] = 0.0, dz[a] = 0.0;
       ri[a] = rj[a] = 1.0;
       dvx[a] = dvy[a] = dvz[a] = cwx[a] = cwy[a] = cwz[a] = shear_x[a] = shear_y[a] = shear_z[a] = 0.0;
+      entry[a] = 0;  // a valid entry, for the kernel's look at last step's contact flag
     }
     return padded;
   }
@@ -127,10 +128,13 @@ struct KernelCounts {
 // Returns the number of pairs whose tilt reached kTiltSeries (always 0 with
 // kExactTilt); the caller then runs the block again with kExactTilt, which
 // gives those pairs the exact form and the others the same series, and keeps
-// only that run's outputs and counts.
-template <bool kVdw, bool kExactTilt>
-inline std::size_t contact_kernel(PackedPairs& b, std::size_t count, const ContactConstants& c,
-                                  KernelCounts& counts) {
+// only that run's outputs and counts. With JKR, `touching_before` is the
+// list's contact flags of last step (by entry: the contact's hysteresis).
+template <ContactParts kParts, bool kExactTilt>
+inline std::size_t contact_kernel(PackedPairs& b, std::size_t count, const ContactConstants& constants,
+                                  KernelCounts& counts, const std::uint8_t* touching_before = nullptr) {
+  constexpr bool kJkr = kParts.jkr;
+  const ContactConstants c = constants;  // a local: no store in the loops can change it
   const double* __restrict dx = b.dx.data();
   const double* __restrict dy = b.dy.data();
   const double* __restrict dz = b.dz.data();
@@ -156,6 +160,7 @@ inline std::size_t contact_kernel(PackedPairs& b, std::size_t count, const Conta
   double* __restrict new_shear_y_of = b.new_shear_y.data();
   double* __restrict new_shear_z_of = b.new_shear_z.data();
   std::uint64_t* __restrict touching_out = b.touching.data();
+  const std::uint32_t* __restrict entry_of = b.entry.data();
   double* __restrict n_x = b.nx.data();
   double* __restrict n_y = b.ny.data();
   double* __restrict n_z = b.nz.data();
@@ -170,7 +175,7 @@ inline std::size_t contact_kernel(PackedPairs& b, std::size_t count, const Conta
 
   std::size_t contacts = 0, vdw_pairs = 0, clamped = 0, sliding = 0, steep = 0;
   double max_ratio = 0.0;
-  const double modulus = c.modulus, gamma = c.gamma, slip = c.slip, mu = c.mu, dt = c.dt;
+  const double slip = c.slip, mu = c.mu, dt = c.dt;
   const bool tangential = c.tangential;
 
   // Four loops over the block, each short enough for the core to overlap
@@ -190,9 +195,11 @@ inline std::size_t contact_kernel(PackedPairs& b, std::size_t count, const Conta
     const laws::PairReciprocals inv = laws::pair_reciprocals(r, touch, shear_x * shear_x + shear_y * shear_y + shear_z * shear_z);
     n_x[q] = dx[q] * inv.inv_r, n_y[q] = dy[q] * inv.inv_r, n_z[q] = dz[q] * inv.inv_r;
     const double overlap = touch - r;
-    const bool is_touching = laws::touching(overlap);
-    const double ov = is_touching ? overlap : 0.0;
-    r_eff_of[q] = laws::effective_radius(ri, rj, r, inv.inv_r_touch);
+    const double r_eff = laws::effective_radius(ri, rj, r, inv.inv_r_touch);
+    const bool was_touching = kJkr && touching_before[entry_of[q]] != 0;
+    const bool is_touching = contact::in_contact<kJkr>(c, overlap, r_eff, was_touching);
+    const double ov = laws::touching(overlap) ? overlap : 0.0;
+    r_eff_of[q] = r_eff;
     r_of[q] = r;
     inv_old2_of[q] = inv.inv_old2;
     touching_out[q] = is_touching ? 1 : 0;
@@ -210,8 +217,7 @@ inline std::size_t contact_kernel(PackedPairs& b, std::size_t count, const Conta
     const double shear_x = shear_x_of[q], shear_y = shear_y_of[q], shear_z = shear_z_of[q];
     const double old2 = shear_x * shear_x + shear_y * shear_y + shear_z * shear_z;
     const double overlap = touch - r;
-    const bool is_touching = laws::touching(overlap);
-    const double ov = is_touching ? overlap : 0.0;
+    const bool is_touching = kJkr ? touching_out[q] != 0 : laws::touching(overlap);
 
     // Contact-point velocity of i relative to j: v_ij - (R_i w_i + R_j w_j) x n.
     const double ux = dvx[q] - (cwy[q] * nz - cwz[q] * ny);
@@ -219,8 +225,7 @@ inline std::size_t contact_kernel(PackedPairs& b, std::size_t count, const Conta
     const double uz = dvz[q] - (cwx[q] * ny - cwy[q] * nx);
     const double vn = ux * nx + uy * ny + uz * nz;
 
-    const double fn_raw = laws::hertz_force(modulus, r_eff_of[q], ov, vn, gamma);
-    const double fn = laws::clamp_repulsive(fn_raw);
+    const contact::NormalTerms normal = contact::normal_terms<kJkr>(c, is_touching, overlap, r_eff_of[q], vn);
 
     // Mindlin-Deresiewicz, stages 1 and 2 (laws/mindlin.hpp); the cap comes
     // in the next loop. The series-only pass counts the contacts that need
@@ -238,17 +243,17 @@ inline std::size_t contact_kernel(PackedPairs& b, std::size_t count, const Conta
     new_shear_x_of[q] = tx * keep + (ux - vn * nx) * dt;
     new_shear_y_of[q] = ty * keep + (uy - vn * ny) * dt;
     new_shear_z_of[q] = tz * keep + (uz - vn * nz) * dt;
-    shear_max_of[q] = slip * ov;
-    fn_out[q] = fn;
+    shear_max_of[q] = slip * normal.slip_overlap;
+    fn_out[q] = normal.load;
 
-    double f_normal = fn;
-    if constexpr (kVdw) {
+    double f_normal = normal.force;
+    if constexpr (kParts.hamaker) {
       const bool in_vdw = laws::in_vdw_range(-overlap, c.reach);
       f_normal -= in_vdw ? laws::hamaker_sphere_sphere(c.hamaker, ri, rj, laws::vdw_gap(-overlap, c.h_min)) : 0.0;
       vdw_pairs += in_vdw ? 1 : 0;
     }
     f_normal_of[q] = f_normal;
-    clamped += (is_touching & (fn_raw < 0.0)) ? 1 : 0;
+    clamped += normal.clamped ? 1 : 0;
   }
 
 #pragma omp simd reduction(+ : sliding)

@@ -9,13 +9,19 @@
 namespace finepack {
 
 double ForceField::reach() const {
+  if (s_.laws.normal_model == NormalModel::kJkr) return s_.material.jkr_reach;
   return s_.laws.vdw ? s_.material.vdw_cutoff : 0.0;
 }
 
 ForceStats ForceField::compute(Particles& particles, const Domain& domain, VerletList& list,
                                double history_dt, const PairVisitor* visit) {
-  if (visit) return compute_impl<true>(particles, domain, list, history_dt, visit);
-  return compute_impl<false>(particles, domain, list, history_dt, nullptr);
+  const bool jkr = s_.laws.normal_model == NormalModel::kJkr;
+  if (visit) {
+    return jkr ? compute_impl<true, true>(particles, domain, list, history_dt, visit)
+               : compute_impl<true, false>(particles, domain, list, history_dt, visit);
+  }
+  return jkr ? compute_impl<false, true>(particles, domain, list, history_dt, nullptr)
+             : compute_impl<false, false>(particles, domain, list, history_dt, nullptr);
 }
 
 // One serial pass, in the stepping path's order (force_pipeline.cpp), so
@@ -24,7 +30,7 @@ ForceStats ForceField::compute(Particles& particles, const Domain& domain, Verle
 // floor, the sums and rolling friction, in that order. The records of the
 // outputs' evaluation go in rising order instead (rows, then each row's
 // floor), the order of contacts.csv.
-template <bool kRecord>
+template <bool kRecord, bool kJkr>
 ForceStats ForceField::compute_impl(Particles& p, const Domain& domain, VerletList& list,
                                     double history_dt, const PairVisitor* visit) {
   const std::size_t n = p.size();
@@ -58,8 +64,9 @@ ForceStats ForceField::compute_impl(Particles& p, const Domain& domain, VerletLi
       }
       return;
     }
-    const contact::PairTerms t = contact::pair_terms(c, laws.vdw, d, ri, rj, p.velocity[i] - p.velocity[j],
-                                                     ri * p.omega[i] + rj * p.omega[j], list.shear[k]);
+    const contact::PairTerms t =
+        contact::pair_terms<kJkr>(c, laws.vdw, d, ri, rj, p.velocity[i] - p.velocity[j],
+                                  ri * p.omega[i] + rj * p.omega[j], list.shear[k], list.touching[k] != 0);
     if (t.touching) {
       ++stats.contacts;
       stats.clamped += t.clamped;
@@ -74,12 +81,12 @@ ForceStats ForceField::compute_impl(Particles& p, const Domain& domain, VerletLi
       list.touching[k] = t.touching ? 1 : 0;
       sums[i].force += t.force;
       sums[i].torque += ri * t.arm;
-      sums[i].fn += t.fn;
+      sums[i].fn += t.load;
       sums[j].force -= t.force;
       sums[j].torque += rj * t.arm;
-      sums[j].fn += t.fn;
+      sums[j].fn += t.load;
       if (relative_roll) {
-        const Vec3 q = laws::relative_rolling_per_radius(m.rolling_friction, t.fn, dt, p.omega[i] - p.omega[j],
+        const Vec3 q = laws::relative_rolling_per_radius(m.rolling_friction, t.load, dt, p.omega[i] - p.omega[j],
                                                          ri, p.inertia[i], rj, p.inertia[j]);
         sums[i].torque -= ri * q;
         sums[j].torque += rj * q;
@@ -92,7 +99,7 @@ ForceStats ForceField::compute_impl(Particles& p, const Domain& domain, VerletLi
   auto floor = [&](std::size_t i, Vec3& shear, std::uint8_t& touching, contact::FloorTerms& fl) {
     if (!domain.floor) return false;
     if (!(p.position[i].z - p.radius[i] < floor_reach) && touching == 0) return false;
-    fl = contact::floor_interaction(floor_in, p.position[i], p.velocity[i], p.omega[i], p.radius[i],
+    fl = contact::floor_interaction<kJkr>(floor_in, p.position[i], p.velocity[i], p.omega[i], p.radius[i],
                                     p.inertia[i], shear, touching);
     if (fl.touching) {
       ++stats.floor_contacts;

@@ -88,11 +88,11 @@ class ForceField {
   [[nodiscard]] double reach() const;
 
  private:
-  template <bool kRecord>
+  template <bool kRecord, bool kJkr>
   ForceStats compute_impl(Particles& particles, const Domain& domain, VerletList& list,
                           double history_dt, const PairVisitor* visit);
 
-  template <bool kVdw, bool kRelativeRoll>
+  template <ContactParts kParts>
   ForceStats pipeline(Particles& particles, const Domain& domain, VerletList& list, NextStep next,
                       StepEnd* end);
   void size_pipeline(std::size_t particles);

@@ -303,7 +303,7 @@ inline void floor_overlaps(const StepInputs& in, std::size_t first, std::size_t 
 // write the histories back and add each pair's terms to the sums (or to the
 // seam buffer for a later thread's particle); then the floor's overlaps,
 // for the health check. Counts go to `counts`.
-template <bool kVdw, bool kRelativeRoll>
+template <ContactParts kParts>
 void pair_phase(const StepInputs& inputs, ThreadScratch& own, std::size_t run_begin, std::size_t run_end,
                 ForceStats& counts) {
   // Local copies, here and in the closing phase: the loops' stores may alias
@@ -327,7 +327,9 @@ void pair_phase(const StepInputs& inputs, ThreadScratch& own, std::size_t run_be
     PackedPairs& pk = own.packed;
     ApartPairs& apart = own.apart;
     pk.reserve_for(entries_end - base + kKernelPad);
-    const bool split = kVdw && !kRelativeRoll && !own.mostly_in_range[b];
+    // The split serves Hamaker's pairs apart; JKR's apart pairs carry a
+    // contact flag, and relative rolling sums pairs in scalars.
+    const bool split = kParts.hamaker && !kParts.jkr && !kParts.relative_rolling && !own.mostly_in_range[b];
     std::uint32_t pairs = 0, contact_pairs = 0, apart_pairs = 0;
     if (own.mostly_in_range[b]) {
       contact_pairs = pairs = find_and_pack<true>(in.entries, base, entries_end, pk);
@@ -343,8 +345,9 @@ void pair_phase(const StepInputs& inputs, ThreadScratch& own, std::size_t run_be
     // its scalar remainder (several times the cost per pair).
     const std::size_t padded = pk.pad(contact_pairs);
     KernelCounts block;
-    if (contact_kernel<kVdw, false>(pk, padded, in.constants, block) > 0) {
-      contact_kernel<kVdw, true>(pk, padded, in.constants, block);
+    const std::uint8_t* const touching_before = list.touching.data();
+    if (contact_kernel<kParts, false>(pk, padded, in.constants, block, touching_before) > 0) {
+      contact_kernel<kParts, true>(pk, padded, in.constants, block, touching_before);
     }
     if (split) counts.vdw_pairs += apart_kernel(apart, apart.pad(apart_pairs), in.constants);
     counts.contacts += block.contacts;
@@ -360,7 +363,7 @@ void pair_phase(const StepInputs& inputs, ThreadScratch& own, std::size_t run_be
     // order (see the top of the file).
     if (run_end < in.n) own.seam.reserve_more(pairs);
     const SumTargets<TermSums> targets{in.row_of, in.partner, in.radius, run_end, in.sums, own.seam};
-    if constexpr (kRelativeRoll) {
+    if constexpr (kParts.relative_rolling) {
       add_pair_sums_relative(pk, pairs, targets, RelativeRolling{in.mu_r, in.dt, in.w, in.inertia}, own.seam_roll);
     } else {
       pair_terms(pk.fx.data(), pk.fy.data(), pk.fz.data(), pk.ax.data(), pk.ay.data(), pk.az.data(),
@@ -406,7 +409,8 @@ void add_seam_terms(const StepInputs& in, const std::vector<SeamBuffer>& seams,
 // one sweep over the particles, in chunks whose floor terms come first,
 // then the rest four particles at a time (closing_pass.hpp). Returns whether
 // a particle moved beyond the list's limit; raises `drift_speed2`.
-inline bool closing_phase(const StepInputs& inputs, const ClosingPass<TermSums>& closing_pass,
+template <bool kJkr>
+bool closing_phase(const StepInputs& inputs, const ClosingPass<TermSums>& closing_pass,
                           FloorChunk& floor_terms, std::uint8_t* floor_touching, Vec3* floor_shear,
                           std::size_t first, std::size_t last, ForceStats& counts, double& drift_speed2) {
   const StepInputs in = inputs;
@@ -443,7 +447,7 @@ inline bool closing_phase(const StepInputs& inputs, const ClosingPass<TermSums>&
     const FloorChunk& chunk_floor = near_floor ? floor_terms : kNoFloorTerms;
     for (std::uint32_t c = 0; c < count; ++c) {
       const std::size_t q = on_floor[c], j = chunk + q;
-      const contact::FloorTerms fl = contact::floor_interaction(floor_in, x[j], v[j], w[j], radius[j], inertia[j],
+      const contact::FloorTerms fl = contact::floor_interaction<kJkr>(floor_in, x[j], v[j], w[j], radius[j], inertia[j],
                                                                 floor_shear[j], floor_touching[j]);
       floor_terms.fx[q] = fl.force.x, floor_terms.fy[q] = fl.force.y, floor_terms.fz[q] = fl.force.z;
       floor_terms.tx[q] = fl.torque.x, floor_terms.ty[q] = fl.torque.y, floor_terms.tz[q] = fl.torque.z;
@@ -499,15 +503,19 @@ void ForceField::release_stepping_scratch() {
 ForceStats ForceField::compute_and_kick(Particles& particles, const Domain& domain,
                                         VerletList& list, NextStep next, StepEnd* end) {
   const bool relative = s_.laws.rolling && s_.laws.rolling_mode == RollingMode::kRelative;
-  if (s_.laws.vdw) {
-    return relative ? pipeline<true, true>(particles, domain, list, next, end)
-                    : pipeline<true, false>(particles, domain, list, next, end);
+  const bool jkr = s_.laws.normal_model == NormalModel::kJkr;
+  // One instantiation per combination of the parts (contact_terms.hpp).
+  auto run = [&]<ContactParts kParts>() { return pipeline<kParts>(particles, domain, list, next, end); };
+  if (jkr) {
+    return relative ? run.operator()<ContactParts{true, false, true}>() : run.operator()<ContactParts{true, false, false}>();
   }
-  return relative ? pipeline<false, true>(particles, domain, list, next, end)
-                  : pipeline<false, false>(particles, domain, list, next, end);
+  if (s_.laws.vdw) {
+    return relative ? run.operator()<ContactParts{false, true, true}>() : run.operator()<ContactParts{false, true, false}>();
+  }
+  return relative ? run.operator()<ContactParts{false, false, true}>() : run.operator()<ContactParts{false, false, false}>();
 }
 
-template <bool kVdw, bool kRelativeRoll>
+template <ContactParts kParts>
 ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& list, NextStep next,
                                 StepEnd* end) {
   const std::size_t n = p.size();
@@ -521,7 +529,7 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
   const double g = laws.gravity ? s_.gravity : 0.0;
   const ContactConstants constants = contact_constants(m, laws, dt, reach);
   const double mu_r = m.rolling_friction;
-  const contact::FloorInput floor_in{constants, laws.vdw && laws.vdw_floor, kRelativeRoll, mu_r, dt};
+  const contact::FloorInput floor_in{constants, laws.vdw && laws.vdw_floor, kParts.relative_rolling, mu_r, dt};
   const EntryArrays entries{list.rows(), list.partners(), p.position.data(), p.velocity.data(), p.omega.data(),
                             p.radius.data(), domain.lx, domain.ly, reach, list.shear.data(), list.touching.data()};
   // The pairs' sums per particle, zero at the start of a step; the closing
@@ -560,7 +568,7 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
                       pipe_.mostly_in_range[t], pipe_.floor_chunk[t]};
     own.seam.clear();
     own.seam_roll.clear();
-    pair_phase<kVdw, kRelativeRoll>(in, own, run_begin, run_end, counts);
+    pair_phase<kParts>(in, own, run_begin, run_end, counts);
     SeamBuffer::publish();
     const double pairs_time = omp_get_wtime() - pairs_started;
 
@@ -575,7 +583,7 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
     const bool begin_next = wait_for_all ? may_begin_next() : next.begin;
 
     const double closing_started = omp_get_wtime();
-    add_seam_terms<kRelativeRoll>(in, pipe_.seam, pipe_.seam_roll, threads, run_begin, run_end);
+    add_seam_terms<kParts.relative_rolling>(in, pipe_.seam, pipe_.seam_roll, threads, run_begin, run_end);
     // Raw pointers and local copies: the byte stores to floor_touching may
     // alias anything, and would otherwise make the compiler reload every
     // vector's data pointer and every setting after each of them.
@@ -583,9 +591,9 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
                                              pipe_.kick_v.data(), pipe_.kick_w.data(), list.built_at().data(),
                                              p.position.data(), p.velocity.data(), p.omega.data(), p.force.data(),
                                              p.torque.data(), g, mu_r, dt, list.move_limit2(), domain,
-                                             laws.rolling && !kRelativeRoll, begin_next};
+                                             laws.rolling && !kParts.relative_rolling, begin_next};
     double drift_speed2_own = 0.0;
-    moved = closing_phase(in, closing, own.floor_chunk, list.floor_touching.data(), list.floor_shear.data(),
+    moved = closing_phase<kParts.jkr>(in, closing, own.floor_chunk, list.floor_touching.data(), list.floor_shear.data(),
                           run_begin, run_end, counts, drift_speed2_own) || moved;
     // Both phases in one: the same cut serves both.
     pipe_.shares.record(thread, pairs_time + (omp_get_wtime() - closing_started));

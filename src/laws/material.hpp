@@ -6,6 +6,9 @@ namespace finepack {
 
 enum class RollingMode { kAbsolute, kRelative };
 
+// The normal contact law: Hertz (the paper's, eq. 5) or JKR adhesion.
+enum class NormalModel { kHertz, kJkr };
+
 struct MaterialParams {
   double youngs_modulus = 1e7;     // Y, Pa
   double poisson_ratio = 0.3;      // sigma
@@ -16,6 +19,8 @@ struct MaterialParams {
   double hamaker = 6.5e-20;        // H_a, J
   double min_separation = 2e-9;    // h_min, m
   double vdw_cutoff = 0.0;         // h_cut, m (resolved, > 0 when vdW is on)
+  double work_of_adhesion = 0.06;  // w, J/m^2 (JKR)
+  double jkr_reach = 0.0;          // m, -delta_f of the largest pair or the floor (resolved, JKR)
 
   // E = Y / (1 - sigma^2), the modulus of eq. 5.
   [[nodiscard]] double contact_modulus() const {
@@ -34,6 +39,7 @@ struct LawSwitches {
   bool tangential = true;
   bool rolling = true;
   RollingMode rolling_mode = RollingMode::kAbsolute;
+  NormalModel normal_model = NormalModel::kHertz;
   bool vdw = true;
   bool vdw_floor = true;
   bool gravity = true;

@@ -12,6 +12,7 @@
 #include "insertion/lattice.hpp"
 #include "insertion/particle_csv.hpp"
 #include "laws/hamaker.hpp"
+#include "laws/jkr.hpp"
 
 namespace finepack {
 namespace {
@@ -64,6 +65,45 @@ SizeDistribution size_distribution(const CaseConfig& config) {
   return d;
 }
 
+// The force settings of the case with its ranges resolved: the vdW cut-off
+// (given, or where the attraction falls to a small fraction of the smallest
+// weight) and JKR's reach (the break overlap of the largest pair, or of the
+// largest sphere on the floor).
+ForceSettings resolve_forces(const CaseConfig& c, double r_min, double r_max) {
+  if (c.laws.normal_model == NormalModel::kJkr && c.laws.vdw) {
+    throw ConfigError(fmt::format("{}: forces.normal_model = \"jkr\" already holds the spheres' adhesion; "
+                                  "set forces.vdw = false (Hamaker's attraction would count it twice)", c.source));
+  }
+  if (c.laws.normal_model == NormalModel::kJkr && !c.laws.normal) {
+    throw ConfigError(fmt::format("{}: forces.normal_model = \"jkr\" needs forces.normal = true", c.source));
+  }
+  ForceSettings f;
+  f.material = c.material;
+  f.laws = c.laws;
+  f.gravity = c.domain.gravity;
+  const double g = c.laws.gravity ? c.domain.gravity : 0.0;
+  if (c.laws.vdw) {
+    const double m_min = 4.0 / 3.0 * std::numbers::pi * std::pow(r_min, 3) * c.material.density;
+    // Reference force: the smallest weight, or without gravity the smallest
+    // contact adhesion.
+    const double reference = g > 0.0 ? m_min * g
+                                     : laws::hamaker_force_near_contact(c.material.hamaker, 0.5 * r_min,
+                                                                        c.material.min_separation);
+    f.material.vdw_cutoff = c.vdw_cutoff ? *c.vdw_cutoff
+                                         : auto_vdw_cutoff(c.material, r_max,
+                                                           c.domain.floor && c.laws.vdw_floor, reference);
+  } else {
+    f.material.vdw_cutoff = 0.0;
+  }
+  f.material.jkr_reach = 0.0;
+  if (c.laws.normal_model == NormalModel::kJkr) {
+    const double r_eff = c.domain.floor ? r_max : 0.5 * r_max;  // the largest R*: |delta_f| grows with it
+    f.material.jkr_reach = -laws::jkr_break_overlap(laws::jkr_modulus(c.material.contact_modulus()), r_eff,
+                                                    c.material.work_of_adhesion);
+  }
+  return f;
+}
+
 PreparedCase prepare_case(const CaseConfig& c) {
   PreparedCase out;
   try {
@@ -108,24 +148,9 @@ PreparedCase prepare_case(const CaseConfig& c) {
   }
   out.monosized = out.r_max - out.r_min <= 1e-12 * out.r_max;
 
+  out.forces = resolve_forces(c, out.r_min, out.r_max);
   ForceSettings& f = out.forces;
-  f.material = c.material;
-  f.laws = c.laws;
-  f.gravity = c.domain.gravity;
   const double g = c.laws.gravity ? c.domain.gravity : 0.0;
-  if (c.laws.vdw) {
-    const double m_min = 4.0 / 3.0 * std::numbers::pi * std::pow(out.r_min, 3) * c.material.density;
-    // Reference force: the smallest weight, or without gravity the smallest
-    // contact adhesion.
-    const double reference = g > 0.0 ? m_min * g
-                                     : laws::hamaker_force_near_contact(c.material.hamaker, 0.5 * out.r_min,
-                                                                        c.material.min_separation);
-    f.material.vdw_cutoff = c.vdw_cutoff ? *c.vdw_cutoff
-                                         : auto_vdw_cutoff(c.material, out.r_max,
-                                                           c.domain.floor && c.laws.vdw_floor, reference);
-  } else {
-    f.material.vdw_cutoff = 0.0;
-  }
 
   // Largest expected impact: the initial speeds plus a fall from the top.
   double z_top = 0.0, v_max = 0.0;
@@ -154,7 +179,7 @@ PreparedCase prepare_case(const CaseConfig& c) {
   out.neighbor.sort_particles = c.neighbor.sort;
 
   // The minimum image must be the only image within the interaction range.
-  const double range = 2.0 * out.r_max + f.material.vdw_cutoff + out.neighbor.skin.max_skin;
+  const double range = 2.0 * out.r_max + f.material.vdw_cutoff + f.material.jkr_reach + out.neighbor.skin.max_skin;
   if (out.domain.lx < 2.0 * range || out.domain.ly < 2.0 * range) {
     throw ConfigError(fmt::format(
         "{}: the periodic box {:.4g} x {:.4g} m is too small for spheres of {:.4g} m: it must be at least "
