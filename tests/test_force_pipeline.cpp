@@ -60,7 +60,7 @@ TEST_P(PipelineAgreesWithReference, ForcesKickAndHistory) {
   f.laws.tangential = var.tangential;
   f.laws.damping = var.damping;
   if (var.jkr) {
-    f.laws.normal_model = NormalModel::kJkr;
+    f.laws.normal_law = NormalLaw::kJkr;
     f.material.jkr_reach = -laws::jkr_break_overlap(laws::jkr_modulus(f.material.contact_modulus()), 25.9e-6,
                                                     f.material.work_of_adhesion);
   }

@@ -7,6 +7,7 @@
 #include "app/commands.hpp"
 #include "setup/case_setup.hpp"
 #include "laws/hamaker.hpp"
+#include "laws/jkr.hpp"
 
 namespace finepack {
 namespace {
@@ -25,12 +26,18 @@ void print_sizes(const PreparedCase& prep, const CaseConfig& c) {
     radii.emplace_back("largest d", prep.r_max);
   }
   const double g = c.laws.gravity ? c.domain.gravity : 0.0;
-  fmt::print("sizes (Bond number = vdW at contact over weight; pair of equal spheres / sphere on floor):\n");
+  const bool jkr = c.laws.normal_law == NormalLaw::kJkr;
+  fmt::print("sizes (Bond number = {} over weight; pair of equal spheres / sphere on floor):\n",
+             jkr ? "JKR pull-off force" : "vdW at contact");
   for (const auto& [label, r] : radii) {
     if (!shown.insert(r).second) continue;
     const double m = 4.0 / 3.0 * std::numbers::pi * r * r * r * c.material.density;
-    const double pair = laws::hamaker_force_near_contact(c.material.hamaker, 0.5 * r, c.material.min_separation);
-    const double wall = laws::hamaker_force_near_contact(c.material.hamaker, r, c.material.min_separation);
+    // Adhesion of a pair (R* = R/2) and of a sphere on the floor (R* = R).
+    auto adhesion = [&](double r_eff) {
+      return jkr ? laws::jkr_pull_off_force(r_eff, c.material.work_of_adhesion)
+                 : laws::hamaker_force_near_contact(c.material.hamaker, r_eff, c.material.min_separation);
+    };
+    const double pair = adhesion(0.5 * r), wall = adhesion(r);
     const double weight = m * g;
     fmt::print("  {:>10} = {:8.3f} um  mass {:.4e} kg  weight {:.4e} N  Bo {:.4g} / {:.4g}\n", label, 2e6 * r, m,
                weight, weight > 0 ? pair / weight : INFINITY, weight > 0 ? wall / weight : INFINITY);
@@ -53,6 +60,10 @@ int command_info(const InfoArgs& args) {
   if (c.laws.vdw) {
     fmt::print("vdW cut-off: {:.4g} m ({})\n", prep.forces.material.vdw_cutoff,
                c.vdw_cutoff ? "set" : "auto: force below 1e-3 of the smallest weight");
+  }
+  if (c.laws.normal_law == NormalLaw::kJkr) {
+    fmt::print("JKR: work of adhesion {:.4g} J/m^2; contacts hold down to an overlap of -{:.4g} m (the largest)\n",
+               c.material.work_of_adhesion, prep.forces.material.jkr_reach);
   }
   const SkinPolicy& skin = prep.neighbor.skin;
   if (skin.automatic) {

@@ -180,13 +180,13 @@ std::vector<ParamSpec> make_table() {
 
   // Laws, docs/PHYSICS.md sections 2-5.
   t.push_back(boolean("forces.normal", "Hertz normal contact force (eq. 5)", [](C& c) -> bool& { return c.laws.normal; }));
-  t.push_back({"forces.normal_model", "", "\"hertz\" (the paper, eq. 5) or \"jkr\" (JKR adhesion, work of adhesion w)",
+  t.push_back({"forces.normal_law", "", "\"hertz\" (the paper, eq. 5) or \"jkr\" (JKR adhesion, work of adhesion w)",
                [](C& c, const toml::node& n) {
                  const auto s = n.value<std::string>();
                  if (!n.is_string() || (*s != "hertz" && *s != "jkr")) throw ConfigError("must be \"hertz\" or \"jkr\"");
-                 c.laws.normal_model = *s == "hertz" ? NormalModel::kHertz : NormalModel::kJkr;
+                 c.laws.normal_law = *s == "hertz" ? NormalLaw::kHertz : NormalLaw::kJkr;
                },
-               [](const C& c) { return nlohmann::json(c.laws.normal_model == NormalModel::kHertz ? "hertz" : "jkr"); }});
+               [](const C& c) { return nlohmann::json(c.laws.normal_law == NormalLaw::kHertz ? "hertz" : "jkr"); }});
   t.push_back(boolean("forces.damping", "viscous part of the normal force", [](C& c) -> bool& { return c.laws.damping; }));
   t.push_back(boolean("forces.tangential", "Mindlin-Deresiewicz friction (eqs. 6-9)", [](C& c) -> bool& { return c.laws.tangential; }));
   t.push_back(boolean("forces.rolling", "rolling friction torque (eq. 11)", [](C& c) -> bool& { return c.laws.rolling; }));

@@ -9,13 +9,13 @@
 namespace finepack {
 
 double ForceField::reach() const {
-  if (s_.laws.normal_model == NormalModel::kJkr) return s_.material.jkr_reach;
+  if (s_.laws.normal_law == NormalLaw::kJkr) return s_.material.jkr_reach;
   return s_.laws.vdw ? s_.material.vdw_cutoff : 0.0;
 }
 
 ForceStats ForceField::compute(Particles& particles, const Domain& domain, VerletList& list,
                                double history_dt, const PairVisitor* visit) {
-  const bool jkr = s_.laws.normal_model == NormalModel::kJkr;
+  const bool jkr = s_.laws.normal_law == NormalLaw::kJkr;
   if (visit) {
     return jkr ? compute_impl<true, true>(particles, domain, list, history_dt, visit)
                : compute_impl<true, false>(particles, domain, list, history_dt, visit);

@@ -503,7 +503,7 @@ void ForceField::release_stepping_scratch() {
 ForceStats ForceField::compute_and_kick(Particles& particles, const Domain& domain,
                                         VerletList& list, NextStep next, StepEnd* end) {
   const bool relative = s_.laws.rolling && s_.laws.rolling_mode == RollingMode::kRelative;
-  const bool jkr = s_.laws.normal_model == NormalModel::kJkr;
+  const bool jkr = s_.laws.normal_law == NormalLaw::kJkr;
   // One instantiation per combination of the parts (contact_terms.hpp).
   auto run = [&]<ContactParts kParts>() { return pipeline<kParts>(particles, domain, list, next, end); };
   if (jkr) {

@@ -7,7 +7,7 @@ namespace finepack {
 enum class RollingMode { kAbsolute, kRelative };
 
 // The normal contact law: Hertz (the paper's, eq. 5) or JKR adhesion.
-enum class NormalModel { kHertz, kJkr };
+enum class NormalLaw { kHertz, kJkr };
 
 struct MaterialParams {
   double youngs_modulus = 1e7;     // Y, Pa
@@ -39,7 +39,7 @@ struct LawSwitches {
   bool tangential = true;
   bool rolling = true;
   RollingMode rolling_mode = RollingMode::kAbsolute;
-  NormalModel normal_model = NormalModel::kHertz;
+  NormalLaw normal_law = NormalLaw::kHertz;
   bool vdw = true;
   bool vdw_floor = true;
   bool gravity = true;

@@ -70,12 +70,12 @@ SizeDistribution size_distribution(const CaseConfig& config) {
 // weight) and JKR's reach (the break overlap of the largest pair, or of the
 // largest sphere on the floor).
 ForceSettings resolve_forces(const CaseConfig& c, double r_min, double r_max) {
-  if (c.laws.normal_model == NormalModel::kJkr && c.laws.vdw) {
-    throw ConfigError(fmt::format("{}: forces.normal_model = \"jkr\" already holds the spheres' adhesion; "
+  if (c.laws.normal_law == NormalLaw::kJkr && c.laws.vdw) {
+    throw ConfigError(fmt::format("{}: forces.normal_law = \"jkr\" already holds the spheres' adhesion; "
                                   "set forces.vdw = false (Hamaker's attraction would count it twice)", c.source));
   }
-  if (c.laws.normal_model == NormalModel::kJkr && !c.laws.normal) {
-    throw ConfigError(fmt::format("{}: forces.normal_model = \"jkr\" needs forces.normal = true", c.source));
+  if (c.laws.normal_law == NormalLaw::kJkr && !c.laws.normal) {
+    throw ConfigError(fmt::format("{}: forces.normal_law = \"jkr\" needs forces.normal = true", c.source));
   }
   ForceSettings f;
   f.material = c.material;
@@ -96,7 +96,7 @@ ForceSettings resolve_forces(const CaseConfig& c, double r_min, double r_max) {
     f.material.vdw_cutoff = 0.0;
   }
   f.material.jkr_reach = 0.0;
-  if (c.laws.normal_model == NormalModel::kJkr) {
+  if (c.laws.normal_law == NormalLaw::kJkr) {
     const double r_eff = c.domain.floor ? r_max : 0.5 * r_max;  // the largest R*: |delta_f| grows with it
     f.material.jkr_reach = -laws::jkr_break_overlap(laws::jkr_modulus(c.material.contact_modulus()), r_eff,
                                                     c.material.work_of_adhesion);

@@ -7,6 +7,7 @@
 #include <fmt/format.h>
 
 #include "laws/hamaker.hpp"
+#include "laws/jkr.hpp"
 
 namespace finepack {
 namespace {
@@ -65,18 +66,34 @@ TimeStepReport safe_time_step(const MaterialParams& m, const LawSwitches& laws,
     r.vdw_period = 2.0 * std::numbers::pi * std::sqrt(0.5 * m_small / k);
   }
 
+  if (laws.normal_law == NormalLaw::kJkr) {
+    // The adhesive contact's stiffness at zero load for the smallest pair:
+    // a settled or captured pair vibrates about it.
+    const double k = laws::jkr_stiffness_at_zero_load(laws::jkr_modulus(modulus), 0.5 * in.r_min, m.work_of_adhesion);
+    r.jkr_period = 2.0 * std::numbers::pi * std::sqrt(0.5 * m_small / k);
+  }
+
   const double by_rayleigh = kRayleighFraction * r.rayleigh_time;
   const double by_hertz = r.hertz_time / kStepsPerCollision;
   const double by_vdw = r.vdw_period > 0.0 ? r.vdw_period / kStepsPerVdwPeriod : INFINITY;
-  r.safe_dt = std::min({by_rayleigh, by_hertz, by_vdw});
-  r.limited_by = r.safe_dt == by_hertz ? "Hertz collision time" : r.safe_dt == by_rayleigh ? "Rayleigh time" : "vdW period";
+  const double by_jkr = r.jkr_period > 0.0 ? r.jkr_period / kStepsPerCollision : INFINITY;
+  r.safe_dt = std::min({by_rayleigh, by_hertz, by_vdw, by_jkr});
+  r.limited_by = r.safe_dt == by_hertz      ? "Hertz collision time"
+                 : r.safe_dt == by_rayleigh ? "Rayleigh time"
+                 : r.safe_dt == by_vdw      ? "vdW period"
+                                            : "JKR contact period";
   r.explanation = fmt::format(
       "  Rayleigh time of the smallest sphere   {:.4g} s  -> 0.2 x = {:.4g} s\n"
       "  shortest Hertz collision at {:.3g} m/s  {:.4g} s  -> 1/50 = {:.4g} s\n"
       "  vdW oscillation period near h_min      {:.4g} s  -> 1/20 = {:.4g} s\n"
+      "{}"
       "  safe time step                         {:.4g} s  (set by the {})",
       r.rayleigh_time, by_rayleigh, r.impact_speed, r.hertz_time, by_hertz, r.vdw_period,
-      r.vdw_period > 0.0 ? by_vdw : 0.0, r.safe_dt, r.limited_by);
+      r.vdw_period > 0.0 ? by_vdw : 0.0,
+      r.jkr_period > 0.0 ? fmt::format("  JKR contact period at zero load      {:.4g} s  -> 1/50 = {:.4g} s\n",
+                                       r.jkr_period, by_jkr)
+                         : "",
+      r.safe_dt, r.limited_by);
   return r;
 }
 

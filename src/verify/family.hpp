@@ -33,5 +33,6 @@ Family rolling_family();
 Family van_der_waals_family();
 Family conservation_family();
 Family convergence_family();
+Family jkr_family();
 
 }  // namespace finepack::verify
