@@ -6,6 +6,7 @@
 #include <cmath>
 #include <filesystem>
 #include <string>
+#include <vector>
 
 #include "setup/time_step.hpp"
 #include "file_fixtures.hpp"
@@ -16,6 +17,10 @@
 
 namespace finepack {
 namespace {
+
+// Every family of the suite, by id.
+const std::vector<std::string> kFamilies{"elastic_impact", "restitution", "oblique_impact", "rolling",
+                                         "van_der_waals",  "conservation", "convergence",   "jkr"};
 
 class VerifyQuick : public ::testing::TestWithParam<std::string> {};
 
@@ -33,15 +38,17 @@ TEST_P(VerifyQuick, AllChecksPass) {
 }
 
 INSTANTIATE_TEST_SUITE_P(Families, VerifyQuick,
-                         ::testing::Values("elastic_impact", "restitution", "oblique_impact",
-                                           "rolling", "van_der_waals", "conservation",
-                                           "convergence"),
+                         ::testing::ValuesIn(kFamilies),
                          [](const ::testing::TestParamInfo<std::string>& info) {
                            return info.param;
                          });
 
 // The family ids above are the suite's: a family added later must be added here.
-TEST(VerifySuite, EveryFamilyIsTested) { EXPECT_EQ(verify::all_families().size(), 7u); }
+TEST(VerifySuite, EveryFamilyIsTested) {
+  std::vector<std::string> ids;
+  for (const verify::Family& f : verify::all_families()) ids.push_back(f.id);
+  EXPECT_EQ(ids, kFamilies);
+}
 
 // The suite's yardsticks are written out independently of src/laws; the two
 // transcriptions must agree.
