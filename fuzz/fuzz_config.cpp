@@ -6,7 +6,7 @@
 
 #include "config/config_error.hpp"
 #include "config/load_case.hpp"
-#include "engine/case_setup.hpp"
+#include "setup/case_setup.hpp"
 
 extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size) {
   const std::string text(reinterpret_cast<const char*>(data), size);
