@@ -55,7 +55,8 @@ double ns_per_op(long iterations, Op op) {
   for (long k = 0; k < iterations; ++k) {
     v0 = op(v0), v1 = op(v1), v2 = op(v2), v3 = op(v3);
     v4 = op(v4), v5 = op(v5), v6 = op(v6), v7 = op(v7);
-    asm volatile("" : "+x"(v0), "+x"(v1), "+x"(v2), "+x"(v3), "+x"(v4), "+x"(v5), "+x"(v6), "+x"(v7));
+    asm volatile(""
+                 : "+x"(v0), "+x"(v1), "+x"(v2), "+x"(v3), "+x"(v4), "+x"(v5), "+x"(v6), "+x"(v7));
   }
   const double ns = seconds_since(start) * 1e9 / (8.0 * static_cast<double>(iterations));
   const __m256d sum = _mm256_add_pd(_mm256_add_pd(_mm256_add_pd(v0, v1), _mm256_add_pd(v2, v3)),
@@ -116,7 +117,8 @@ int main(int argc, char** argv) {
   // 1 and x + 0.5 grow slowly enough to stay finite for any run.
   const double sqrt_ns = ns_per_op(iterations, [&](__m256d x) { return _mm256_sqrt_pd(x); });
   const double div_ns = ns_per_op(iterations, [&](__m256d x) { return _mm256_div_pd(one, x); });
-  const double mul_ns = ns_per_op(iterations, [&](__m256d x) { return _mm256_mul_pd(x, near_one); });
+  const double mul_ns =
+      ns_per_op(iterations, [&](__m256d x) { return _mm256_mul_pd(x, near_one); });
   const double add_ns = ns_per_op(iterations, [&](__m256d x) { return _mm256_add_pd(x, half); });
   // Whether square roots and divisions share a unit: the pair takes their
   // sum if they do, the larger of the two if not.
@@ -127,9 +129,13 @@ int main(int argc, char** argv) {
   const struct {
     const char* name;
     double ns;
-  } rows[] = {{"sqrt", sqrt_ns},     {"division", div_ns}, {"sqrt, division", both_ns},
-              {"multiply", mul_ns}, {"add", add_ns}};
-  for (const auto& row : rows) std::printf("%-16s %11.3f %15.2f\n", row.name, row.ns, row.ns / cycle);
+  } rows[] = {{"sqrt", sqrt_ns},
+              {"division", div_ns},
+              {"sqrt, division", both_ns},
+              {"multiply", mul_ns},
+              {"add", add_ns}};
+  for (const auto& row : rows)
+    std::printf("%-16s %11.3f %15.2f\n", row.name, row.ns, row.ns / cycle);
   const Streaming memory = stream_rates(std::size_t{1} << 27, 5);  // 1 GiB, five passes
   std::printf("memory, one thread, 1 GiB: read %.1f GB/s, read and write back %.1f GB/s\n",
               memory.read * 1e-9, memory.read_write * 1e-9);
@@ -139,7 +145,9 @@ int main(int argc, char** argv) {
 #else
 
 int main() {
-  std::fprintf(stderr, "finepack_machine_limits needs AVX2 (build with FINEPACK_NATIVE=ON on such a machine)\n");
+  std::fprintf(
+      stderr,
+      "finepack_machine_limits needs AVX2 (build with FINEPACK_NATIVE=ON on such a machine)\n");
   return 1;
 }
 

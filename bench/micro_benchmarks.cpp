@@ -22,7 +22,8 @@ struct Bed {
     for (int k = 0; k < n; ++k)
       for (int j = 0; j < n; ++j)
         for (int i = 0; i < n; ++i)
-          p.add(r, 2500.0, {(i + 0.5) * a, (j + 0.5) * a, r + k * a}, {1e-4 * (i % 3), 0, 0}, {0, 1.0 * (j % 2), 0});
+          p.add(r, 2500.0, {(i + 0.5) * a, (j + 0.5) * a, r + k * a}, {1e-4 * (i % 3), 0, 0},
+                {0, 1.0 * (j % 2), 0});
     d.lx = d.ly = n * a;
     f.dt = 1e-7;
     f.laws.vdw = vdw;
@@ -39,7 +40,11 @@ void BM_ForcePipeline(benchmark::State& state) {
   for (auto _ : state) benchmark::DoNotOptimize(field.compute_and_kick(bed.p, bed.d, list));
   state.SetItemsProcessed(state.iterations() * static_cast<long long>(bed.p.size()));
 }
-BENCHMARK(BM_ForcePipeline)->Args({16, 0})->Args({16, 1})->Args({32, 0})->Unit(benchmark::kMicrosecond);
+BENCHMARK(BM_ForcePipeline)
+    ->Args({16, 0})
+    ->Args({16, 1})
+    ->Args({32, 0})
+    ->Unit(benchmark::kMicrosecond);
 
 // The per-pair reference evaluation, which output and analysis use.
 void BM_ForceReference(benchmark::State& state) {

@@ -8,7 +8,7 @@ build=${1:-"$here/build"}
 shift $(($# > 0 ? 1 : 0))
 
 packages=(build-essential cmake libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libfmt-dev
-          libgtest-dev libgmock-dev libbenchmark-dev python3-numpy python3-matplotlib)
+          libgtest-dev libgmock-dev libbenchmark-dev python3-numpy python3-matplotlib clang-format)
 missing=()
 for p in "${packages[@]}"; do
   dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")

@@ -61,8 +61,8 @@ void expect_grid_matches_brute_force(double box, std::uint64_t seed) {
   for (int i = 0; i < 600; ++i) {
     const double r = u(rng) < 0.5 ? kSmall : kLarge;
     // Some positions outside [0, l): the analysis must not need wrapped input.
-    p.add(r, 2500, {(1.4 * u(rng) - 0.2) * domain.lx, (1.4 * u(rng) - 0.2) * domain.ly,
-                    6e-4 * u(rng)});
+    p.add(r, 2500,
+          {(1.4 * u(rng) - 0.2) * domain.lx, (1.4 * u(rng) - 0.2) * domain.ly, 6e-4 * u(rng)});
   }
   const std::vector<int> grid = coordination_numbers(p, domain);
   std::vector<int> brute(p.size(), 0);

@@ -202,15 +202,23 @@ TEST(AnalysisHistogram, StreamedRangeIsTheRoundedQuantile) {
     for (std::size_t k = 0; k < n; ++k) {
       const double x = std::pow(10.0, exponent(rng));
       switch (rng() % 5) {
-        case 0: v.push_back(round_up_125(x)); break;                      // on a 1-2-5 value
-        case 1: v.push_back(std::nextafter(round_up_125(x), 0.0)); break;  // just below one
-        case 2: v.push_back(0.0); break;
-        default: v.push_back(x);
+        case 0:
+          v.push_back(round_up_125(x));
+          break;  // on a 1-2-5 value
+        case 1:
+          v.push_back(std::nextafter(round_up_125(x), 0.0));
+          break;  // just below one
+        case 2:
+          v.push_back(0.0);
+          break;
+        default:
+          v.push_back(x);
       }
     }
     const double expected = round_up_125(quantile(v, kAutoRangeQuantile));
     const DensityHistogram h = density_histogram(v, 20);
-    ASSERT_EQ(h.z_max, expected > 0.0 ? expected : 1.0) << "trial " << trial << ", " << n << " samples";
+    ASSERT_EQ(h.z_max, expected > 0.0 ? expected : 1.0)
+        << "trial " << trial << ", " << n << " samples";
   }
   // Every sample 0: the range falls back to 1.
   EXPECT_EQ(density_histogram(std::vector<double>(10, 0.0), 5).z_max, 1.0);
@@ -239,7 +247,8 @@ TEST(AnalysisForceDistribution, StreamedEqualsTables) {
   b.end_survey();
   for (const PairRecord& r : c.pairs) b.bin(r);
   const ForceDistributions streamed = b.finish();
-  const DensityHistogram* t[] = {&table.contact_zc, &table.contact_zv, &table.particle_zc, &table.particle_zv};
+  const DensityHistogram* t[] = {&table.contact_zc, &table.contact_zv, &table.particle_zc,
+                                 &table.particle_zv};
   const DensityHistogram* s[] = {&streamed.contact_zc, &streamed.contact_zv, &streamed.particle_zc,
                                  &streamed.particle_zv};
   for (int k = 0; k < 4; ++k) {

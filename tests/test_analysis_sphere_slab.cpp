@@ -35,7 +35,7 @@ TEST(AnalysisSphereSlab, ClosedForms) {
   const double sphere = 4.0 / 3.0 * std::numbers::pi * r * r * r;
   EXPECT_NEAR(sphere_slab_volume(r, zc, zc - 2 * r, zc + 2 * r), sphere, 1e-14 * sphere);
   EXPECT_NEAR(sphere_slab_volume(r, zc, zc, zc + 5 * r), 0.5 * sphere, 1e-14 * sphere);
-  EXPECT_EQ(sphere_slab_volume(r, zc, zc + r, zc + 2 * r), 0.0);  // touches only
+  EXPECT_EQ(sphere_slab_volume(r, zc, zc + r, zc + 2 * r), 0.0);          // touches only
   EXPECT_EQ(sphere_slab_volume(r, zc, zc + 0.5 * r, zc - 0.5 * r), 0.0);  // empty slab
   // Cap of height h: pi h^2 (3R - h) / 3.
   for (const double h : {0.1 * r, 0.5 * r, 1.3 * r}) {

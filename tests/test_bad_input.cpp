@@ -46,13 +46,16 @@ class BadInput : public ::testing::Test {
   std::string refuse(const std::string& toml, const std::string& extra = "") {
     const fs::path file = dir_ / "case.toml";
     std::ofstream(file) << toml;
-    const Outcome o = run_finepack("run " + file.string() + " --quiet --out " + (dir_ / "out").string() + " " + extra);
+    const Outcome o = run_finepack("run " + file.string() + " --quiet --out " +
+                                   (dir_ / "out").string() + " " + extra);
     EXPECT_EQ(o.status, 2) << o.output;
     EXPECT_FALSE(fs::exists(dir_ / "out" / "summary.json"));
     EXPECT_NE(o.output.find("error"), std::string::npos) << o.output;
     return o.output;
   }
-  void write(const std::string& name, const std::string& text) { std::ofstream(dir_ / name) << text; }
+  void write(const std::string& name, const std::string& text) {
+    std::ofstream(dir_ / name) << text;
+  }
   fs::path dir_;
 };
 
@@ -64,9 +67,13 @@ TEST_F(BadInput, UnknownKeyNamesLineAndSuggests) {
   EXPECT_MENTIONS(m, "did you mean 'material.friction'");
 }
 
-TEST_F(BadInput, WrongType) { EXPECT_MENTIONS(refuse("[run]\nend_time = \"long\"\n"), "'run.end_time' expected a number"); }
+TEST_F(BadInput, WrongType) {
+  EXPECT_MENTIONS(refuse("[run]\nend_time = \"long\"\n"), "'run.end_time' expected a number");
+}
 
-TEST_F(BadInput, MalformedToml) { EXPECT_MENTIONS(refuse("[run\nend_time = 1\n"), "not valid TOML"); }
+TEST_F(BadInput, MalformedToml) {
+  EXPECT_MENTIONS(refuse("[run\nend_time = 1\n"), "not valid TOML");
+}
 
 TEST_F(BadInput, MissingRequiredValue) {
   write("p.csv", "id,radius,x,y,z,vx,vy,vz,wx,wy,wz\n0,1e-5,1e-4,1e-4,2e-5,0,0,0,0,0,0\n");
@@ -79,9 +86,14 @@ TEST_F(BadInput, NonPositiveAndNonFiniteValues) {
   EXPECT_MENTIONS(refuse("[particles]\ndiameter = 0.0\n"), "'particles.diameter' must be > 0");
 }
 
-TEST_F(BadInput, PoissonRatioOutsideRange) { EXPECT_MENTIONS(refuse("[material]\npoisson_ratio = 0.5\n"), "(-1, 0.5)"); }
+TEST_F(BadInput, PoissonRatioOutsideRange) {
+  EXPECT_MENTIONS(refuse("[material]\npoisson_ratio = 0.5\n"), "(-1, 0.5)");
+}
 
-TEST_F(BadInput, NegativeFriction) { EXPECT_MENTIONS(refuse("[material]\nrolling_friction = -0.01\n"), "'material.rolling_friction' must be >= 0"); }
+TEST_F(BadInput, NegativeFriction) {
+  EXPECT_MENTIONS(refuse("[material]\nrolling_friction = -0.01\n"),
+                  "'material.rolling_friction' must be >= 0");
+}
 
 TEST_F(BadInput, BimodalSizesInWrongOrder) {
   EXPECT_MENTIONS(refuse("[particles]\ndistribution = \"bimodal\"\nd1 = 1e-4\nd2 = 5e-5\n"), "d1");
@@ -92,7 +104,10 @@ TEST_F(BadInput, PopulationRatioWithoutWholeCounts) {
 }
 
 TEST_F(BadInput, GaussianRangeExcludingTheMean) {
-  EXPECT_MENTIONS(refuse("[particles]\ndistribution = \"gaussian\"\nmean = 40e-6\nd_min = 50e-6\nd_max = 60e-6\n"), "mean");
+  EXPECT_MENTIONS(
+      refuse(
+          "[particles]\ndistribution = \"gaussian\"\nmean = 40e-6\nd_min = 50e-6\nd_max = 60e-6\n"),
+      "mean");
 }
 
 TEST_F(BadInput, BoxTooSmallForTheParticles) {
@@ -104,20 +119,29 @@ TEST_F(BadInput, LatticeCellNotLargerThanTheSpheres) {
 }
 
 TEST_F(BadInput, OverlappingParticlesInAList) {
-  write("p.csv", "id,radius,x,y,z,vx,vy,vz,wx,wy,wz\n0,2e-5,1e-4,1e-4,5e-5,0,0,0,0,0,0\n7,2e-5,1.2e-4,1e-4,5e-5,0,0,0,0,0,0\n");
-  const std::string m = refuse("[insertion]\nmethod = \"list\"\nfile = \"p.csv\"\n[domain]\nbox = [5e-4, 5e-4]\n");
+  write("p.csv",
+        "id,radius,x,y,z,vx,vy,vz,wx,wy,wz\n0,2e-5,1e-4,1e-4,5e-5,0,0,0,0,0,0\n7,2e-5,1.2e-4,1e-4,"
+        "5e-5,0,0,0,0,0,0\n");
+  const std::string m =
+      refuse("[insertion]\nmethod = \"list\"\nfile = \"p.csv\"\n[domain]\nbox = [5e-4, 5e-4]\n");
   EXPECT_MENTIONS(m, "p.csv:3");
   EXPECT_MENTIONS(m, "overlap");
 }
 
 TEST_F(BadInput, NonPositiveRadiusInAList) {
   write("p.csv", "id,radius,x,y,z,vx,vy,vz,wx,wy,wz\n0,-2e-5,1e-4,1e-4,5e-5,0,0,0,0,0,0\n");
-  EXPECT_MENTIONS(refuse("[insertion]\nmethod = \"list\"\nfile = \"p.csv\"\n[domain]\nbox = [5e-4, 5e-4]\n"), "p.csv:2");
+  EXPECT_MENTIONS(
+      refuse("[insertion]\nmethod = \"list\"\nfile = \"p.csv\"\n[domain]\nbox = [5e-4, 5e-4]\n"),
+      "p.csv:2");
 }
 
 TEST_F(BadInput, ListSpanningAnAbsurdHeight) {
-  write("p.csv", "id,radius,x,y,z,vx,vy,vz,wx,wy,wz\n0,2e-5,1e-4,1e-4,5e-5,0,0,0,0,0,0\n1,2e-5,1e-4,1e-4,2e45,0,0,0,0,0,0\n");
-  EXPECT_MENTIONS(refuse("[insertion]\nmethod = \"list\"\nfile = \"p.csv\"\n[domain]\nbox = [5e-4, 5e-4]\n"), "in metres");
+  write("p.csv",
+        "id,radius,x,y,z,vx,vy,vz,wx,wy,wz\n0,2e-5,1e-4,1e-4,5e-5,0,0,0,0,0,0\n1,2e-5,1e-4,1e-4,"
+        "2e45,0,0,0,0,0,0\n");
+  EXPECT_MENTIONS(
+      refuse("[insertion]\nmethod = \"list\"\nfile = \"p.csv\"\n[domain]\nbox = [5e-4, 5e-4]\n"),
+      "in metres");
 }
 
 TEST_F(BadInput, TimeStepAboveTheSafeOne) {
@@ -129,11 +153,14 @@ TEST_F(BadInput, BadOverrideOnTheCommandLine) {
 }
 
 TEST_F(BadInput, OutputFolderHoldingAnotherRun) {
-  const std::string toml = "[insertion]\ncells = [4, 4, 2]\n[run]\nend_time = 1e-5\n[output]\nvtu_interval = 0\n";
+  const std::string toml =
+      "[insertion]\ncells = [4, 4, 2]\n[run]\nend_time = 1e-5\n[output]\nvtu_interval = 0\n";
   std::ofstream(dir_ / "case.toml") << toml;
   const std::string out = (dir_ / "out").string();
-  ASSERT_EQ(run_finepack("run " + (dir_ / "case.toml").string() + " --quiet --out " + out).status, 0);
-  const Outcome again = run_finepack("run " + (dir_ / "case.toml").string() + " --quiet --out " + out);
+  ASSERT_EQ(run_finepack("run " + (dir_ / "case.toml").string() + " --quiet --out " + out).status,
+            0);
+  const Outcome again =
+      run_finepack("run " + (dir_ / "case.toml").string() + " --quiet --out " + out);
   EXPECT_EQ(again.status, 2);
   EXPECT_MENTIONS(again.output, "--overwrite");
   EXPECT_TRUE(fs::exists(dir_ / "out" / "summary.json")) << "the earlier run must be kept";

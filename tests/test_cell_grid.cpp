@@ -135,7 +135,8 @@ void expect_runs_hold_the_stencils_particles(int columns, int layers) {
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::vector<Vec3> positions;
   for (int k = 0; k < 2 * columns * columns * layers; ++k) {
-    positions.push_back({domain.lx * unit(rng), domain.ly * unit(rng), (layers - 0.5) * kCell * unit(rng)});
+    positions.push_back(
+        {domain.lx * unit(rng), domain.ly * unit(rng), (layers - 0.5) * kCell * unit(rng)});
   }
   CellGrid grid;
   grid.build(positions, domain, kCell);
@@ -164,7 +165,8 @@ TEST(CellGrid, FollowingTheCellOrderIsBuildingAnew) {
   std::mt19937_64 rng(11);
   std::uniform_real_distribution<double> unit(0.0, 1.0);
   std::vector<Vec3> positions;
-  for (int k = 0; k < 600; ++k) positions.push_back({domain.lx * unit(rng), domain.ly * unit(rng), 4 * kCell * unit(rng)});
+  for (int k = 0; k < 600; ++k)
+    positions.push_back({domain.lx * unit(rng), domain.ly * unit(rng), 4 * kCell * unit(rng)});
   CellGrid followed;
   followed.build(positions, domain, kCell);
   ASSERT_FALSE(followed.in_particle_order());  // else the test shows nothing
@@ -176,9 +178,12 @@ TEST(CellGrid, FollowingTheCellOrderIsBuildingAnew) {
   EXPECT_TRUE(followed.in_particle_order());
   EXPECT_EQ(followed.cell_order(), built.cell_order());
   ASSERT_EQ(followed.cell_count(), built.cell_count());
-  for (std::size_t k = 0; k < sorted.size(); ++k) ASSERT_EQ(followed.cell_of(k), built.cell_of(k)) << "particle " << k;
+  for (std::size_t k = 0; k < sorted.size(); ++k)
+    ASSERT_EQ(followed.cell_of(k), built.cell_of(k)) << "particle " << k;
   for (std::uint32_t c = 0; c < built.cell_count(); ++c) {
-    ASSERT_EQ(followed.begin(c) - followed.cell_order().data(), built.begin(c) - built.cell_order().data()) << "cell " << c;
+    ASSERT_EQ(followed.begin(c) - followed.cell_order().data(),
+              built.begin(c) - built.cell_order().data())
+        << "cell " << c;
   }
 }
 

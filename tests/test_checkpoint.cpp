@@ -2,7 +2,6 @@
 // another thread count) ends bit-identical to an uninterrupted one; a bad
 // newest checkpoint falls back to the previous one.
 #include <gtest/gtest.h>
-
 #include <omp.h>
 
 #include <filesystem>

@@ -32,9 +32,9 @@ TEST(Config, DefaultIsThePapersMonosized50umCase) {
 }
 
 TEST(Config, ReadsTablesAndOverrides) {
-  const CaseConfig c = load_case_text("[material]\nfriction = 0.5\n[run]\ndt = \"auto\"\n", "t.toml",
-                                      {parse_override("particles.diameter=1e-4"),
-                                       parse_override("forces.vdw=false")});
+  const CaseConfig c = load_case_text(
+      "[material]\nfriction = 0.5\n[run]\ndt = \"auto\"\n", "t.toml",
+      {parse_override("particles.diameter=1e-4"), parse_override("forces.vdw=false")});
   EXPECT_DOUBLE_EQ(c.material.friction, 0.5);
   EXPECT_FALSE(c.run.dt.has_value());
   EXPECT_DOUBLE_EQ(c.particles.diameter, 1e-4);
@@ -48,7 +48,9 @@ TEST(Config, UnknownKeySuggestsTheNearest) {
 }
 
 TEST(Config, WrongTypeAndBadValuesAreNamed) {
-  EXPECT_NE(error_of("[material]\ndensity = \"heavy\"\n").find("'material.density' expected a number"), std::string::npos);
+  EXPECT_NE(
+      error_of("[material]\ndensity = \"heavy\"\n").find("'material.density' expected a number"),
+      std::string::npos);
   EXPECT_NE(error_of("[material]\npoisson_ratio = 0.6\n").find("(-1, 0.5)"), std::string::npos);
   EXPECT_NE(error_of("[material]\nfriction = -0.1\n").find(">= 0"), std::string::npos);
   EXPECT_NE(error_of("[particles]\ndiameter = 0\n").find("> 0"), std::string::npos);
@@ -56,8 +58,9 @@ TEST(Config, WrongTypeAndBadValuesAreNamed) {
 }
 
 TEST(Config, BimodalRatioMustGiveWholeCounts) {
-  const std::string e = error_of("[particles]\ndistribution = \"bimodal\"\nd1 = 5e-5\nd2 = 1e-4\nratio = [3, 7]\n"
-                                 "[insertion]\ncells = [5, 5, 5]\n");
+  const std::string e = error_of(
+      "[particles]\ndistribution = \"bimodal\"\nd1 = 5e-5\nd2 = 1e-4\nratio = [3, 7]\n"
+      "[insertion]\ncells = [5, 5, 5]\n");
   EXPECT_NE(e.find("whole"), std::string::npos) << e;
 }
 
@@ -85,8 +88,8 @@ TEST(Config, AutoCutoffMakesTheForceAThousandthOfTheWeight) {
 
 TEST(Config, EveryKeyRoundTripsThroughItsJson) {
   // The resolved config in summary.json must read back to the same values.
-  const CaseConfig c = load_case("", {parse_override("material.hamaker=1e-19"),
-                                      parse_override("insertion.cells=[3,4,5]")});
+  const CaseConfig c = load_case(
+      "", {parse_override("material.hamaker=1e-19"), parse_override("insertion.cells=[3,4,5]")});
   const nlohmann::json resolved = config_to_json(c);
   std::vector<Override> back;
   for (const auto& [k, v] : resolved.items()) back.push_back({k, v.dump()});

@@ -1,7 +1,6 @@
 // Invariants of the engine: Newton's third law, energy without dissipation,
 // history across rebuilds, thread-count and output independence.
 #include <gtest/gtest.h>
-
 #include <omp.h>
 
 #include <algorithm>
@@ -66,7 +65,8 @@ double conservative_energy(const Simulation& sim) {
   auto vdw_potential = [&](double ri, double rj, double h) {
     // W(h) - W(h_cut) above h_min; continued linearly with the constant force below.
     const double w_cut = laws::hamaker_energy_sphere_sphere(m.hamaker, ri, rj, m.vdw_cutoff);
-    if (h >= m.min_separation) return laws::hamaker_energy_sphere_sphere(m.hamaker, ri, rj, h) - w_cut;
+    if (h >= m.min_separation)
+      return laws::hamaker_energy_sphere_sphere(m.hamaker, ri, rj, h) - w_cut;
     const double f = laws::hamaker_sphere_sphere(m.hamaker, ri, rj, m.min_separation);
     return laws::hamaker_energy_sphere_sphere(m.hamaker, ri, rj, m.min_separation) - w_cut -
            f * (m.min_separation - h);
@@ -76,7 +76,8 @@ double conservative_energy(const Simulation& sim) {
       const Vec3 d = sim.domain().minimum_image(p.position[i] - p.position[j]);
       const double gap = norm(d) - p.radius[i] - p.radius[j];
       if (gap < 0.0) {
-        u += laws::hertz_energy(m.contact_modulus(), p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]), -gap);
+        u += laws::hertz_energy(m.contact_modulus(),
+                                p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]), -gap);
       }
       if (vdw && gap < m.vdw_cutoff) u += vdw_potential(p.radius[i], p.radius[j], gap);
     }
@@ -265,7 +266,10 @@ TEST(EngineInvariants, HistorySurvivesRebuildAndReordering) {
         if (!l.touching[k]) continue;
         std::uint32_t a = p.tag[i], b = p.tag[l.partner(k)];
         Vec3 xi = l.shear[k];
-        if (a > b) { std::swap(a, b); xi = -xi; }
+        if (a > b) {
+          std::swap(a, b);
+          xi = -xi;
+        }
         h.emplace_back(a, b, xi);
       }
     std::sort(h.begin(), h.end(), [](auto& x, auto& y) {

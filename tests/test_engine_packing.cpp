@@ -21,9 +21,9 @@ namespace fs = std::filesystem;
 using testing::fresh_dir;
 
 TEST(EnginePacking, SmallCohesivePackingSettlesOnTheFloor) {
-  const CaseConfig c = load_case("", {{"insertion.cells", "[5, 5, 6]"},
-                                      {"run.end_time", "0.05"},
-                                      {"output.vtu_interval", "0"}});
+  const CaseConfig c = load_case(
+      "",
+      {{"insertion.cells", "[5, 5, 6]"}, {"run.end_time", "0.05"}, {"output.vtu_interval", "0"}});
   RunOptions o;
   o.out_dir = fresh_dir("packing");
   o.quiet = true;
@@ -37,7 +37,8 @@ TEST(EnginePacking, SmallCohesivePackingSettlesOnTheFloor) {
   const double top_start = 6 * 1.1 * 50e-6;
   for (std::size_t i = 0; i < p.size(); ++i) {
     // Contact overlaps under a few particle weights are nanometres.
-    EXPECT_GT(p.position[i].z - p.radius[i], -0.01 * p.radius[i]) << "particle " << i << " sank into the floor";
+    EXPECT_GT(p.position[i].z - p.radius[i], -0.01 * p.radius[i])
+        << "particle " << i << " sank into the floor";
     EXPECT_LT(p.position[i].z, top_start) << "particle " << i << " rose above the start";
     EXPECT_GE(p.position[i].x, 0.0);
     EXPECT_LT(p.position[i].x, s["box_lengths"][0].get<double>());
@@ -48,8 +49,9 @@ TEST(EnginePacking, SmallCohesivePackingSettlesOnTheFloor) {
   EXPECT_LT(s["porosity"].get<double>(), 0.75);
   EXPECT_GT(s["coordination_number"].get<double>(), 2.0);
   EXPECT_LT(s["coordination_number"].get<double>(), 6.5);
-  for (const char* f : {"summary.json", "particles.csv", "contacts.csv", "rdf.csv", "coordination.csv",
-                        "forces.csv", "energy.csv", "particles.pvd", "particles_0000.vtu", "particles_0001.vtu"}) {
+  for (const char* f :
+       {"summary.json", "particles.csv", "contacts.csv", "rdf.csv", "coordination.csv",
+        "forces.csv", "energy.csv", "particles.pvd", "particles_0000.vtu", "particles_0001.vtu"}) {
     EXPECT_TRUE(fs::exists(o.out_dir / f)) << f;
   }
 }
@@ -94,9 +96,9 @@ TEST(EnginePacking, NumericalFailureNamesTheContactAndKeepsTheState) {
 }
 
 TEST(EnginePacking, OutputFolderHoldingARunIsRefusedUnlessOverwrite) {
-  const CaseConfig c = load_case("", {{"insertion.cells", "[4, 4, 2]"},
-                                      {"run.end_time", "1e-5"},
-                                      {"output.vtu_interval", "0"}});
+  const CaseConfig c = load_case(
+      "",
+      {{"insertion.cells", "[4, 4, 2]"}, {"run.end_time", "1e-5"}, {"output.vtu_interval", "0"}});
   RunOptions o;
   o.out_dir = fresh_dir("refuse");
   o.quiet = true;

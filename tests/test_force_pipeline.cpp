@@ -43,7 +43,8 @@ struct Variant {
 std::size_t first_difference(std::span<const Vec3> a, std::span<const Vec3> b) {
   if (a.size() != b.size()) return 0;
   for (std::size_t i = 0; i < a.size(); ++i) {
-    for (const auto& [x, y] : {std::pair{a[i].x, b[i].x}, std::pair{a[i].y, b[i].y}, std::pair{a[i].z, b[i].z}}) {
+    for (const auto& [x, y] :
+         {std::pair{a[i].x, b[i].x}, std::pair{a[i].y, b[i].y}, std::pair{a[i].z, b[i].z}}) {
       if (std::bit_cast<std::uint64_t>(x) != std::bit_cast<std::uint64_t>(y)) return i;
     }
   }
@@ -61,8 +62,8 @@ TEST_P(PipelineAgreesWithReference, ForcesKickAndHistory) {
   f.laws.damping = var.damping;
   if (var.jkr) {
     f.laws.normal_law = NormalLaw::kJkr;
-    f.material.jkr_reach = -laws::jkr_break_overlap(laws::jkr_modulus(f.material.contact_modulus()), 25.9e-6,
-                                                    f.material.work_of_adhesion);
+    f.material.jkr_reach = -laws::jkr_break_overlap(laws::jkr_modulus(f.material.contact_modulus()),
+                                                    25.9e-6, f.material.work_of_adhesion);
   }
   const double spacing = 52e-6;
   Domain domain;
@@ -107,7 +108,8 @@ TEST_P(PipelineAgreesWithReference, ForcesKickAndHistory) {
     for (std::size_t i = 0; i < a.size(); ++i) {
       for (std::uint32_t k = list_a.row_begin(i); k < list_a.row_end(i); ++k) {
         const std::uint32_t j = list_a.partner(k);
-        const double gap = norm(domain.minimum_image(a.position[i] - a.position[j])) - a.radius[i] - a.radius[j];
+        const double gap =
+            norm(domain.minimum_image(a.position[i] - a.position[j])) - a.radius[i] - a.radius[j];
         stretched += list_a.touching[k] && gap > 0.0;
       }
     }
@@ -144,7 +146,8 @@ INSTANTIATE_TEST_SUITE_P(
                       Variant{"no_tangential", true, RollingMode::kAbsolute, false, true},
                       Variant{"no_damping", false, RollingMode::kAbsolute, true, false},
                       Variant{"jkr", false, RollingMode::kAbsolute, true, true, true},
-                      Variant{"jkr_relative_rolling", false, RollingMode::kRelative, true, true, true}),
+                      Variant{"jkr_relative_rolling", false, RollingMode::kRelative, true, true,
+                              true}),
     [](const ::testing::TestParamInfo<Variant>& info) { return info.param.name; });
 
 // The kernel as the pipeline calls it on one block: the series pass, then
@@ -152,7 +155,8 @@ INSTANTIATE_TEST_SUITE_P(
 void run_block(PackedPairs& pk, std::size_t pairs, const ContactConstants& c) {
   const std::size_t padded = pk.pad(pairs);
   KernelCounts counts;
-  if (contact_kernel<kHamaker, false>(pk, padded, c, counts) > 0) contact_kernel<kHamaker, true>(pk, padded, c, counts);
+  if (contact_kernel<kHamaker, false>(pk, padded, c, counts) > 0)
+    contact_kernel<kHamaker, true>(pk, padded, c, counts);
 }
 
 // A touching pair of 25 um spheres with history of tilt c (the squared
@@ -212,10 +216,12 @@ TEST(ContactKernel, APairsResultDoesNotDependOnTheOtherPairsOfItsBlock) {
 void expect_same_packing(const PackedPairs& a, const PackedPairs& b, std::uint32_t pairs) {
   for (std::uint32_t q = 0; q < pairs; ++q) {
     ASSERT_EQ(a.entry[q], b.entry[q]) << "pair " << q;
-    const std::span<const double> in_a[] = {a.dx, a.dy, a.dz, a.ri, a.rj, a.dvx, a.dvy, a.dvz,
-                                            a.cwx, a.cwy, a.cwz, a.shear_x, a.shear_y, a.shear_z};
-    const std::span<const double> in_b[] = {b.dx, b.dy, b.dz, b.ri, b.rj, b.dvx, b.dvy, b.dvz,
-                                            b.cwx, b.cwy, b.cwz, b.shear_x, b.shear_y, b.shear_z};
+    const std::span<const double> in_a[] = {a.dx,  a.dy,      a.dz,      a.ri,     a.rj,
+                                            a.dvx, a.dvy,     a.dvz,     a.cwx,    a.cwy,
+                                            a.cwz, a.shear_x, a.shear_y, a.shear_z};
+    const std::span<const double> in_b[] = {b.dx,  b.dy,      b.dz,      b.ri,     b.rj,
+                                            b.dvx, b.dvy,     b.dvz,     b.cwx,    b.cwy,
+                                            b.cwz, b.shear_x, b.shear_y, b.shear_z};
     for (std::size_t f = 0; f < std::size(in_a); ++f) {
       ASSERT_EQ(std::bit_cast<std::uint64_t>(in_a[f][q]), std::bit_cast<std::uint64_t>(in_b[f][q]))
           << "pair " << q << ", array " << f;
@@ -257,7 +263,8 @@ TEST(PairFinder, FourWideFormPacksWhatTheScalarLoopPacks) {
     list.touching[k] = static_cast<std::uint8_t>(k % 3 == 0);
     list.shear[k] = list.touching[k] ? Vec3{u(rng), u(rng), u(rng)} : Vec3{};
   }
-  for (std::size_t i = 0; i < p.size(); ++i) p.omega[i] = {u(rng) * 1e9, u(rng) * 1e9, u(rng) * 1e9};
+  for (std::size_t i = 0; i < p.size(); ++i)
+    p.omega[i] = {u(rng) * 1e9, u(rng) * 1e9, u(rng) * 1e9};
   const std::uint32_t entries = static_cast<std::uint32_t>(list.pair_count());
   ASSERT_GT(entries, 200u);
 
@@ -265,16 +272,25 @@ TEST(PairFinder, FourWideFormPacksWhatTheScalarLoopPacks) {
   for (std::uint32_t length : {1u, 2u, 3u, 4u, 5u, 7u, 64u, 130u, entries}) {
     for (std::uint32_t base = 0; base + length <= entries; base += std::max(length, entries / 3)) {
       VerletList list_scalar = list, list_wide = list;
-      const EntryArrays scalar_entries{list.rows(), list.partners(), p.position.data(), p.velocity.data(),
-                                       p.omega.data(), p.radius.data(), domain.lx, domain.ly,
-                                       list.reach(), list_scalar.shear.data(), list_scalar.touching.data()};
+      const EntryArrays scalar_entries{list.rows(),
+                                       list.partners(),
+                                       p.position.data(),
+                                       p.velocity.data(),
+                                       p.omega.data(),
+                                       p.radius.data(),
+                                       domain.lx,
+                                       domain.ly,
+                                       list.reach(),
+                                       list_scalar.shear.data(),
+                                       list_scalar.touching.data()};
       EntryArrays wide_entries = scalar_entries;
       wide_entries.shear = list_wide.shear.data();
       wide_entries.touching = list_wide.touching.data();
       PackedPairs scalar, wide;
       scalar.reserve_for(length + kKernelPad);
       wide.reserve_for(length + kKernelPad);
-      const std::uint32_t got_scalar = find_in_range_scalar<true>(scalar_entries, base, base + length, scalar);
+      const std::uint32_t got_scalar =
+          find_in_range_scalar<true>(scalar_entries, base, base + length, scalar);
       const std::uint32_t got_wide = find_and_pack<true>(wide_entries, base, base + length, wide);
       ASSERT_EQ(got_scalar, got_wide) << "block " << base << " + " << length;
       expect_same_packing(scalar, wide, got_scalar);
@@ -294,7 +310,8 @@ TEST(PairFinder, FourWideFormPacksWhatTheScalarLoopPacks) {
       EXPECT_EQ(list_scalar.shear, list_two_pass.shear);
       in_range += got_scalar;
       considered += length;
-      for (std::size_t k = 0; k < entries; ++k) forgotten += list.touching[k] != list_scalar.touching[k];
+      for (std::size_t k = 0; k < entries; ++k)
+        forgotten += list.touching[k] != list_scalar.touching[k];
     }
   }
   // The gas must give both outcomes and the forgetting.
@@ -326,7 +343,9 @@ TEST(PairFinder, FourWideWriteBackStoresWhatTheScalarLoopStores) {
   write_back_history(pk, kPairs, shear_wide.data(), touching_wide.data());
   EXPECT_EQ(shear_scalar, shear_wide);
   EXPECT_EQ(touching_scalar, touching_wide);
-  EXPECT_EQ(shear_scalar[pk.entry[kPairs - 1]], (Vec3{pk.new_shear_x[kPairs - 1], pk.new_shear_y[kPairs - 1], pk.new_shear_z[kPairs - 1]}));
+  EXPECT_EQ(
+      shear_scalar[pk.entry[kPairs - 1]],
+      (Vec3{pk.new_shear_x[kPairs - 1], pk.new_shear_y[kPairs - 1], pk.new_shear_z[kPairs - 1]}));
   EXPECT_EQ(touching_scalar[pk.entry[1]], 1);
 }
 
@@ -379,7 +398,8 @@ TEST(ApartPairs, SplitBlockGivesTheFullKernelsTermsAndHistories) {
   auto entry_arrays = [&](VerletList& l) { return gas.entry_arrays(l); };
   auto kernel_and_terms = [&](PackedPairs& pk, std::uint32_t pairs, KernelCounts& counts) {
     const std::size_t padded = pk.pad(pairs);
-    if (contact_kernel<kHamaker, false>(pk, padded, c, counts) > 0) contact_kernel<kHamaker, true>(pk, padded, c, counts);
+    if (contact_kernel<kHamaker, false>(pk, padded, c, counts) > 0)
+      contact_kernel<kHamaker, true>(pk, padded, c, counts);
     pair_terms(pk.fx.data(), pk.fy.data(), pk.fz.data(), pk.ax.data(), pk.ay.data(), pk.az.data(),
                pk.fn.data(), pk.ri.data(), pk.rj.data(), padded, pk.terms.data());
   };
@@ -508,7 +528,8 @@ struct ClosingState {
     auto in_box = [&] {
       // Half near a face in x or y, so that a drift of 1 um crosses it.
       const double edge = 1e-6 * u(rng);
-      const double a = unit(rng) < 0.5 ? std::fmod(edge + domain.lx, domain.lx) : unit(rng) * domain.lx;
+      const double a =
+          unit(rng) < 0.5 ? std::fmod(edge + domain.lx, domain.lx) : unit(rng) * domain.lx;
       return Vec3{a, unit(rng) * domain.ly, 1e-4 * unit(rng)};
     };
     for (std::size_t i = 0; i < n; ++i) {
@@ -523,10 +544,12 @@ struct ClosingState {
       const bool resting = i % 7 == 0, free = i % 5 == 0 || (i >= 8 && i < 12);
       sums.push_back({{1e-6 * u(rng), 1e-6 * u(rng), 1e-6 * u(rng)},
                       {1e-11 * u(rng), 1e-11 * u(rng), 1e-11 * u(rng)},
-                      free ? 0.0 : 1e-6 * unit(rng), 0.0});
+                      free ? 0.0 : 1e-6 * unit(rng),
+                      0.0});
       position.push_back(in_box());
       built_at.push_back(unit(rng) < 0.5 ? position.back() : in_box());
-      velocity.push_back({10.0 * u(rng), 10.0 * u(rng), u(rng)});  // up to 1 um per step: crosses faces
+      velocity.push_back(
+          {10.0 * u(rng), 10.0 * u(rng), u(rng)});  // up to 1 um per step: crosses faces
       omega.push_back(resting ? Vec3{} : Vec3{1e3 * u(rng), 1e3 * u(rng), 1e3 * u(rng)});
     }
     // One a hair below x = 0 after the drift: the wrap's lx - 1e-20 rounds
@@ -545,9 +568,25 @@ struct ClosingState {
   }
 
   ClosingPass<Sum> pass(const Domain& domain, bool rolling, bool begin_next) {
-    return {sums.data(), mass.data(), radius.data(), inertia.data(), kick_v.data(), kick_w.data(),
-            built_at.data(), position.data(), velocity.data(), omega.data(), force.data(), torque.data(),
-            9.81, 0.1, 1e-7, 1e-12, domain, rolling, begin_next};
+    return {sums.data(),
+            mass.data(),
+            radius.data(),
+            inertia.data(),
+            kick_v.data(),
+            kick_w.data(),
+            built_at.data(),
+            position.data(),
+            velocity.data(),
+            omega.data(),
+            force.data(),
+            torque.data(),
+            9.81,
+            0.1,
+            1e-7,
+            1e-12,
+            domain,
+            rolling,
+            begin_next};
   }
 };
 
@@ -555,7 +594,8 @@ std::uint64_t bits(double d) { return std::bit_cast<std::uint64_t>(d); }
 
 void expect_same_bits(std::span<const Vec3> a, std::span<const Vec3> b, const char* what) {
   for (std::size_t i = 0; i < a.size(); ++i) {
-    ASSERT_TRUE(bits(a[i].x) == bits(b[i].x) && bits(a[i].y) == bits(b[i].y) && bits(a[i].z) == bits(b[i].z))
+    ASSERT_TRUE(bits(a[i].x) == bits(b[i].x) && bits(a[i].y) == bits(b[i].y) &&
+                bits(a[i].z) == bits(b[i].z))
         << what << " of particle " << i;
   }
 }
@@ -573,11 +613,13 @@ TEST(ClosingPassForms, FourWideFormGivesTheBitsOfOneAtATime) {
       const ClosingPass<ClosingState::Sum> pass_four = four.pass(domain, rolling, begin_next);
       std::size_t moved_one = 0, moved_four = 0;
       double drift_one = 0.0, drift_four = 0.0;
-      for (std::size_t j = 0; j < kParticles; ++j) moved_one += close_one(pass_one, one.floor, j, j, drift_one);
+      for (std::size_t j = 0; j < kParticles; ++j)
+        moved_one += close_one(pass_one, one.floor, j, j, drift_one);
       std::size_t j = 0;
 #if defined(__AVX2__)
       __m256d drift_lanes = _mm256_setzero_pd();
-      for (; j + 4 <= kParticles; j += 4) moved_four += avx2::close_four(pass_four, four.floor, j, j, drift_lanes);
+      for (; j + 4 <= kParticles; j += 4)
+        moved_four += avx2::close_four(pass_four, four.floor, j, j, drift_lanes);
       avx2::raise_to_max_lane(drift_four, drift_lanes);
 #endif
       for (; j < kParticles; ++j) moved_four += close_one(pass_four, four.floor, j, j, drift_four);
@@ -597,9 +639,10 @@ TEST(ClosingPassForms, FourWideFormGivesTheBitsOfOneAtATime) {
       // Both leave every sums record zero (+0) for the next step's pairs.
       for (const ClosingState* state : {&one, &four}) {
         for (const ClosingState::Sum& sum : state->sums) {
-          const double fields[] = {sum.force.x, sum.force.y, sum.force.z, sum.torque.x,
-                                   sum.torque.y, sum.torque.z, sum.fn, sum.unused};
-          for (const double d : fields) ASSERT_EQ(bits(d), 0u) << (state == &one ? "one at a time" : "four wide");
+          const double fields[] = {sum.force.x,  sum.force.y,  sum.force.z, sum.torque.x,
+                                   sum.torque.y, sum.torque.z, sum.fn,      sum.unused};
+          for (const double d : fields)
+            ASSERT_EQ(bits(d), 0u) << (state == &one ? "one at a time" : "four wide");
         }
       }
       double speed2 = 0.0;

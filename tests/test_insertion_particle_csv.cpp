@@ -132,8 +132,9 @@ TEST(InsertionParticleCsv, ErrorsNameFileAndLine) {
       {header + "-2,1e-5,1e-4,1e-4,1e-4,0,0,0,0,0,0\n", 3, "is not a non-negative integer"},
       {header + good + "\n" + good, 5, "id 0 was already used on line 3"},
       // The first repeat in file order (id 1, line 5), not the smallest id.
-      {header + good + "1,1e-5,3e-4,1e-4,1e-4,0,0,0,0,0,0\n1,1e-5,5e-4,1e-4,1e-4,0,0,0,0,0,0\n" + good, 5,
-       "id 1 was already used on line 4"},
+      {header + good + "1,1e-5,3e-4,1e-4,1e-4,0,0,0,0,0,0\n1,1e-5,5e-4,1e-4,1e-4,0,0,0,0,0,0\n" +
+           good,
+       5, "id 1 was already used on line 4"},
       {"id,radius,x,y,z,vx,vy,vz\n" + good, 1,
        "expected the header 'id,radius,x,y,z,vx,vy,vz,wx,wy,wz'"},
   };

@@ -30,7 +30,8 @@ TEST(HertzLaw, ElasticForceIsTwoThirdsESqrtRXi32) {
 TEST(HertzLaw, StiffnessIsDerivativeOfForce) {
   const double xi = 2e-7, h = 1e-12;
   const double numeric = (laws::hertz_normal(kE, kR, xi + h, 0, 0).magnitude -
-                          laws::hertz_normal(kE, kR, xi - h, 0, 0).magnitude) / (2 * h);
+                          laws::hertz_normal(kE, kR, xi - h, 0, 0).magnitude) /
+                         (2 * h);
   EXPECT_NEAR(laws::hertz_stiffness(kE, kR, xi), numeric, 1e-6 * numeric);
 }
 
@@ -82,7 +83,8 @@ TEST(MindlinLaw, SlidesAtCoulombLimitBeyondXiMax) {
   const Vec3 n{0, 0, 1};
   Vec3 xi{};
   // Drive the contact tangentially well past shear_max.
-  for (int s = 0; s < 100; ++s) xi = laws::advance_displacement(xi, n, {1e-3, 0, 0}, 1e-6, shear_max);
+  for (int s = 0; s < 100; ++s)
+    xi = laws::advance_displacement(xi, n, {1e-3, 0, 0}, 1e-6, shear_max);
   EXPECT_NEAR(norm(xi), shear_max, 1e-20);  // clamped: |xi| stops growing
   const Vec3 ft = laws::mindlin_force(mu, fn, xi, shear_max);
   EXPECT_NEAR(norm(ft), mu * fn, 1e-15);
@@ -107,7 +109,8 @@ TEST(HamakerLaw, MatchesEq10AtAGap) {
   const double H = 6.5e-20, ri = 25e-6, rj = 40e-6, h = 50e-9;
   const double a = h * h + 2 * ri * h + 2 * rj * h;
   const double b = a + 4 * ri * rj;
-  const double expected = H / 6 * 64 * std::pow(ri, 3) * std::pow(rj, 3) * (h + ri + rj) / (a * a * b * b);
+  const double expected =
+      H / 6 * 64 * std::pow(ri, 3) * std::pow(rj, 3) * (h + ri + rj) / (a * a * b * b);
   EXPECT_NEAR(laws::hamaker_sphere_sphere(H, ri, rj, h), expected, 1e-12 * expected);
 }
 
@@ -124,7 +127,8 @@ TEST(HamakerLaw, ForceIsMinusGradientOfEnergy) {
   for (double h : {2e-9, 3e-8, 2e-7}) {
     const double dh = h * 1e-5;
     const double dw = (laws::hamaker_energy_sphere_sphere(H, ri, rj, h + dh) -
-                       laws::hamaker_energy_sphere_sphere(H, ri, rj, h - dh)) / (2 * dh);
+                       laws::hamaker_energy_sphere_sphere(H, ri, rj, h - dh)) /
+                      (2 * dh);
     const double f = laws::hamaker_sphere_sphere(H, ri, rj, h);
     // Attractive force magnitude equals dW/dh; tolerance set by the
     // cancellation in the energy's logarithm at small h.
@@ -139,7 +143,8 @@ TEST(HamakerLaw, SpherePlaneIsLargeRadiusLimitOfSphereSphere) {
   EXPECT_NEAR(huge / plane, 1.0, 1e-6);
   const double dh = h * 1e-5;
   const double dw = (laws::hamaker_energy_sphere_plane(H, r, h + dh) -
-                     laws::hamaker_energy_sphere_plane(H, r, h - dh)) / (2 * dh);
+                     laws::hamaker_energy_sphere_plane(H, r, h - dh)) /
+                    (2 * dh);
   EXPECT_NEAR(plane, dw, 1e-5 * plane);
 }
 
@@ -163,11 +168,13 @@ TEST(RollingLaw, CapStopsSpinWithoutReversal) {
 // JKR with the head-on reference case's numbers (docs/verification/lammps_jkr):
 // two 50 um spheres, E = 1e7 Pa, sigma = 0.3, w = 0.06 J/m^2.
 constexpr double kJkrE = 1e7 / (1.0 - 0.09) / 2.0;  // E* = E/2, E of eq. 5
-constexpr double kJkrR = 12.5e-6;                    // R*
+constexpr double kJkrR = 12.5e-6;                   // R*
 constexpr double kJkrW = 0.06;
 
 // The overlap of JKR's contact radius a: a^2/R* - sqrt(2 pi w a / E*).
-double jkr_overlap_of(double a) { return a * a / kJkrR - std::sqrt(2.0 * std::numbers::pi * kJkrW * a / kJkrE); }
+double jkr_overlap_of(double a) {
+  return a * a / kJkrR - std::sqrt(2.0 * std::numbers::pi * kJkrW * a / kJkrE);
+}
 
 TEST(JkrLaw, ContactRadiusInvertsTheOverlapRelation) {
   const double d_break = laws::jkr_break_overlap(kJkrE, kJkrR, kJkrW);
@@ -185,14 +192,15 @@ TEST(JkrLaw, PullOffForceIsTheLargestPull) {
   double least = 0.0;
   for (int k = 0; k <= 20000; ++k) {
     const double delta = d_break * (1.0 - k / 20000.0) + 3e-7 * (k / 20000.0);
-    least = std::min(least, laws::jkr_elastic_force(kJkrE, kJkrR, kJkrW,
-                                                     laws::jkr_contact_radius(kJkrE, kJkrR, kJkrW, delta)));
+    least = std::min(least,
+                     laws::jkr_elastic_force(kJkrE, kJkrR, kJkrW,
+                                             laws::jkr_contact_radius(kJkrE, kJkrR, kJkrW, delta)));
   }
   const double pull_off = laws::jkr_pull_off_force(kJkrR, kJkrW);
   EXPECT_NEAR(pull_off, 3.534291735e-6, 1e-15);  // 1.5 pi 0.06 12.5e-6
   EXPECT_NEAR(-least, pull_off, 1e-9 * pull_off);
-  const double at_break = laws::jkr_elastic_force(kJkrE, kJkrR, kJkrW,
-                                                  laws::jkr_contact_radius(kJkrE, kJkrR, kJkrW, d_break));
+  const double at_break = laws::jkr_elastic_force(
+      kJkrE, kJkrR, kJkrW, laws::jkr_contact_radius(kJkrE, kJkrR, kJkrW, d_break));
   EXPECT_NEAR(-at_break, pull_off, 1e-9 * pull_off);
   EXPECT_NEAR(d_break, -8.834842e-8, 1e-13);  // where LAMMPS' granular jkr breaks it
 }
@@ -201,11 +209,13 @@ TEST(JkrLaw, ContactRadiusUnderLoadIsJkrs) {
   // For a load P, the overlap where the law's force is P (bisection), and
   // the radius there against JKR's closed form.
   const double pull_off = laws::jkr_pull_off_force(kJkrR, kJkrW);
-  for (double load : {-0.9 * pull_off, -0.5 * pull_off, 0.0, pull_off, 10.0 * pull_off, 1e3 * pull_off}) {
+  for (double load :
+       {-0.9 * pull_off, -0.5 * pull_off, 0.0, pull_off, 10.0 * pull_off, 1e3 * pull_off}) {
     double lo = laws::jkr_break_overlap(kJkrE, kJkrR, kJkrW), hi = 1e-4;
     for (int it = 0; it < 200; ++it) {
       const double mid = 0.5 * (lo + hi);
-      const double f = laws::jkr_elastic_force(kJkrE, kJkrR, kJkrW, laws::jkr_contact_radius(kJkrE, kJkrR, kJkrW, mid));
+      const double f = laws::jkr_elastic_force(kJkrE, kJkrR, kJkrW,
+                                               laws::jkr_contact_radius(kJkrE, kJkrR, kJkrW, mid));
       (f < load ? lo : hi) = mid;
     }
     const double a = laws::jkr_contact_radius(kJkrE, kJkrR, kJkrW, lo);

@@ -32,15 +32,16 @@ TEST(LineReader, TextSplitsAtNewlines) {
 TEST(LineReader, FileInPiecesGivesTheLinesOfTheWholeText) {
   const fs::path dir = testing::fresh_dir("line_reader");
   fs::create_directories(dir);
-  const std::vector<std::string> texts = {
-      "", "\n", "one line, no newline", "id,radius\r\n0,1e-5\r\n1,2e-5\r\n",
-      "a\nbb\nccc\ndddd\neeeee\n\n\nlast without newline"};
+  const std::vector<std::string> texts = {"", "\n", "one line, no newline",
+                                          "id,radius\r\n0,1e-5\r\n1,2e-5\r\n",
+                                          "a\nbb\nccc\ndddd\neeeee\n\n\nlast without newline"};
   for (const std::string& text : texts) {
     const fs::path file = dir / "lines.txt";
     std::ofstream(file, std::ios::binary) << text;
     for (const std::size_t piece : {1, 2, 3, 7, 1 << 20}) {
       std::vector<std::string> got;
-      ASSERT_TRUE(for_each_file_line(file, [&](std::string_view line) { got.emplace_back(line); }, piece));
+      ASSERT_TRUE(for_each_file_line(
+          file, [&](std::string_view line) { got.emplace_back(line); }, piece));
       EXPECT_EQ(got, lines_of_text(text)) << "piece " << piece << ", text '" << text << "'";
     }
   }

@@ -2,7 +2,6 @@
 // and that a list whose skin changes at every rebuild still holds every
 // interacting pair, with the same bits for any thread count.
 #include <gtest/gtest.h>
-
 #include <omp.h>
 
 #include <cmath>
@@ -56,16 +55,19 @@ TEST(SkinPolicy, ListWithAChangingSkinHoldsEveryInteractingPair) {
   std::size_t checked = 0;
   for (int stretch = 0; stretch < 40; ++stretch) {
     sim.advance(100);
-    if (skins.empty() || skins.back() != sim.neighbors().skin()) skins.push_back(sim.neighbors().skin());
+    if (skins.empty() || skins.back() != sim.neighbors().skin())
+      skins.push_back(sim.neighbors().skin());
     // Every pair within its interaction range must have an entry.
     const Particles& p = sim.particles();
     const double reach = sim.neighbors().reach();
     for (std::uint32_t i = 0; i < p.size(); ++i) {
       for (std::uint32_t j = i + 1; j < p.size(); ++j) {
-        const double gap = norm(sim.domain().minimum_image(p.position[i] - p.position[j])) - p.radius[i] - p.radius[j];
+        const double gap = norm(sim.domain().minimum_image(p.position[i] - p.position[j])) -
+                           p.radius[i] - p.radius[j];
         if (gap < reach) {
           ++checked;
-          EXPECT_GE(sim.neighbors().find(i, j), 0) << "pair " << i << "-" << j << " at step " << sim.steps();
+          EXPECT_GE(sim.neighbors().find(i, j), 0)
+              << "pair " << i << "-" << j << " at step " << sim.steps();
         }
       }
     }

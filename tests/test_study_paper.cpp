@@ -1,9 +1,9 @@
 // The paper's 36 cases (docs/PHYSICS.md section 7) as the study defines them.
+#include <gtest/gtest.h>
+
 #include <algorithm>
 #include <map>
 #include <set>
-
-#include <gtest/gtest.h>
 
 #include "config/config_error.hpp"
 #include "setup/case_setup.hpp"

@@ -1,9 +1,9 @@
 // `finepack plot` end to end on the tiny study: the executable finds the
 // script, Debian's Python draws the figures. Skipped where the executable
 // (FINEPACK_BIN, set by ctest) or numpy and matplotlib are missing.
-#include <cstdlib>
-
 #include <gtest/gtest.h>
+
+#include <cstdlib>
 
 #include "study/plot_launcher.hpp"
 #include "study/study_runner.hpp"

@@ -1,6 +1,7 @@
 // Running a study: every case once, finished cases skipped on resume, an
 // interrupted case run again, no mixing of two studies in one folder.
 #include <gtest/gtest.h>
+
 #include <nlohmann/json.hpp>
 
 #include "config/config_error.hpp"

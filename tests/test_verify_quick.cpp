@@ -8,9 +8,9 @@
 #include <string>
 #include <vector>
 
-#include "setup/time_step.hpp"
 #include "file_fixtures.hpp"
 #include "laws/hamaker.hpp"
+#include "setup/time_step.hpp"
 #include "verify/report.hpp"
 #include "verify/suite.hpp"
 #include "verify/theory.hpp"
@@ -19,8 +19,9 @@ namespace finepack {
 namespace {
 
 // Every family of the suite, by id.
-const std::vector<std::string> kFamilies{"elastic_impact", "restitution", "oblique_impact", "rolling",
-                                         "van_der_waals",  "conservation", "convergence",   "jkr"};
+const std::vector<std::string> kFamilies{
+    "elastic_impact", "restitution",  "oblique_impact", "rolling",
+    "van_der_waals",  "conservation", "convergence",    "jkr"};
 
 class VerifyQuick : public ::testing::TestWithParam<std::string> {};
 
@@ -37,8 +38,7 @@ TEST_P(VerifyQuick, AllChecksPass) {
   std::filesystem::remove_all(options.out_dir);
 }
 
-INSTANTIATE_TEST_SUITE_P(Families, VerifyQuick,
-                         ::testing::ValuesIn(kFamilies),
+INSTANTIATE_TEST_SUITE_P(Families, VerifyQuick, ::testing::ValuesIn(kFamilies),
                          [](const ::testing::TestParamInfo<std::string>& info) {
                            return info.param;
                          });

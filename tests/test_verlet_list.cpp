@@ -7,12 +7,11 @@
 // tile by tile, and a cell below may then have a higher number), and on
 // several threads.
 #include <gtest/gtest.h>
+#include <omp.h>
 
 #include <cstdint>
 #include <random>
 #include <vector>
-
-#include <omp.h>
 
 #include "boundary/domain.hpp"
 #include "neighbor/verlet_list.hpp"

@@ -67,7 +67,8 @@ void DensityHistogramBuilder::end_survey() {
   const std::size_t bins = count_.size();
   h_.bin_width = h_.z_max / static_cast<double>(bins);
   h_.centre.resize(bins);
-  for (std::size_t k = 0; k < bins; ++k) h_.centre[k] = (static_cast<double>(k) + 0.5) * h_.bin_width;
+  for (std::size_t k = 0; k < bins; ++k)
+    h_.centre[k] = (static_cast<double>(k) + 0.5) * h_.bin_width;
   surveyed_all_ = true;
 }
 

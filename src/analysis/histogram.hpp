@@ -11,7 +11,7 @@
 namespace finepack {
 
 struct DensityHistogram {
-  double z_max = 0.0;      // upper end of the binned range [0, z_max]
+  double z_max = 0.0;  // upper end of the binned range [0, z_max]
   double bin_width = 0.0;
   std::vector<double> centre;
   // Samples per unit z over the total sample count, so that the density is

@@ -40,7 +40,8 @@ class PairGrid {
  private:
   [[nodiscard]] std::size_t cell_index(int cx, int cy, int cz) const {
     return (static_cast<std::size_t>(cz) * static_cast<std::size_t>(ny_) +
-            static_cast<std::size_t>(cy)) * static_cast<std::size_t>(nx_) +
+            static_cast<std::size_t>(cy)) *
+               static_cast<std::size_t>(nx_) +
            static_cast<std::size_t>(cx);
   }
 

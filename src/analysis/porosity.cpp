@@ -13,8 +13,7 @@ constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
 }  // namespace
 
-double slab_porosity(const Particles& particles, const Domain& domain, double z_lo,
-                     double z_hi) {
+double slab_porosity(const Particles& particles, const Domain& domain, double z_lo, double z_hi) {
   if (!(z_hi > z_lo)) return kNaN;
   double solid = 0.0;
   for (std::size_t i = 0; i < particles.size(); ++i) {

@@ -39,8 +39,8 @@ Rdf radial_distribution(const Particles& particles, const Domain& domain, double
   }
   // Whole bins, rounded up (the tolerance keeps r_max = 3, width 0.01 at 300
   // bins) unless that would cross half the box.
-  auto bins = static_cast<std::size_t>(
-      std::max(1.0, std::ceil(r_max_units / bin_width_units - 1e-9)));
+  auto bins =
+      static_cast<std::size_t>(std::max(1.0, std::ceil(r_max_units / bin_width_units - 1e-9)));
   if (static_cast<double>(bins) * out.bin_width > half_box) --bins;
   if (bins == 0) {
     throw std::invalid_argument("radial_distribution: the bin width exceeds half the box");
@@ -58,9 +58,9 @@ Rdf radial_distribution(const Particles& particles, const Domain& domain, double
 
   const std::size_t count = particles.size();
   if (count < 2) return out;
-  const auto [zlo, zhi] = std::minmax_element(
-      particles.position.begin(), particles.position.end(),
-      [](const Vec3& a, const Vec3& b) { return a.z < b.z; });
+  const auto [zlo, zhi] =
+      std::minmax_element(particles.position.begin(), particles.position.end(),
+                          [](const Vec3& a, const Vec3& b) { return a.z < b.z; });
   out.zc_min = zlo->z;
   out.zc_max = zhi->z;
   const double height = out.zc_max - out.zc_min;

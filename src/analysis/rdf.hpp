@@ -26,16 +26,16 @@
 namespace finepack {
 
 struct Rdf {
-  double length_unit = 0.0;  // m
-  double bin_width = 0.0;    // m
-  double rho_n = 0.0;        // 1/m^3, number density in the slab of centres
-  double zc_min = 0.0;       // m, lowest centre
-  double zc_max = 0.0;       // m, highest centre
-  bool valid = false;        // false (g all NaN) for N < 2 or centres all at one height
+  double length_unit = 0.0;         // m
+  double bin_width = 0.0;           // m
+  double rho_n = 0.0;               // 1/m^3, number density in the slab of centres
+  double zc_min = 0.0;              // m, lowest centre
+  double zc_max = 0.0;              // m, highest centre
+  bool valid = false;               // false (g all NaN) for N < 2 or centres all at one height
   std::vector<double> r;            // m, bin centres
   std::vector<double> r_over_unit;  // r / length_unit
   std::vector<double> g;
-  std::vector<std::size_t> pairs;   // ordered pairs (both i-j and j-i) counted per bin
+  std::vector<std::size_t> pairs;  // ordered pairs (both i-j and j-i) counted per bin
 };
 
 // The diameter when all radii agree to 1e-12 relative, else the smallest

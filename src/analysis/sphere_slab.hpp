@@ -14,8 +14,7 @@ namespace finepack {
 
 // Volume of the sphere (centre height zc, radius R) inside z_lo <= z <= z_hi;
 // 0 when they do not meet.
-[[nodiscard]] inline double sphere_slab_volume(double radius, double zc, double z_lo,
-                                               double z_hi) {
+[[nodiscard]] inline double sphere_slab_volume(double radius, double zc, double z_lo, double z_hi) {
   const double u = std::max(z_lo - zc, -radius);
   const double v = std::min(z_hi - zc, radius);
   if (!(v > u)) return 0.0;

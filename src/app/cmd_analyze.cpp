@@ -1,13 +1,13 @@
+#include <fmt/format.h>
+
 #include <filesystem>
 #include <fstream>
-
-#include <fmt/format.h>
 #include <nlohmann/json.hpp>
 
 #include "app/commands.hpp"
 #include "config/config_error.hpp"
-#include "insertion/particle_csv.hpp"
 #include "files/atomic_file.hpp"
+#include "insertion/particle_csv.hpp"
 #include "run/run_case.hpp"
 
 namespace finepack {
@@ -36,12 +36,16 @@ int command_analyze(const AnalyzeArgs& args) {
   const fs::path csv = args.particles_file;
   const fs::path summary = csv.parent_path() / "summary.json";
   CaseConfig c;
-  if (!args.case_file.empty()) c = load_case(args.case_file);
-  else if (fs::exists(summary)) c = config_from_summary(summary);
+  if (!args.case_file.empty())
+    c = load_case(args.case_file);
+  else if (fs::exists(summary))
+    c = config_from_summary(summary);
   if (args.box.size() == 2) c.domain.box = args.box;
   if (c.domain.box.size() != 2) {
-    throw ConfigError(fmt::format("{}: the periodic box is unknown; pass --box LX LY (m) or keep the "
-                                  "run's summary.json beside the file", csv.string()));
+    throw ConfigError(
+        fmt::format("{}: the periodic box is unknown; pass --box LX LY (m) or keep the "
+                    "run's summary.json beside the file",
+                    csv.string()));
   }
   Domain domain;
   domain.lx = c.domain.box[0];
@@ -53,7 +57,8 @@ int command_analyze(const AnalyzeArgs& args) {
   } catch (const ParticleCsvError& e) {
     throw ConfigError(e.what());
   }
-  const fs::path out = args.out_dir.empty() ? csv.parent_path() / "analysis" : fs::path(args.out_dir);
+  const fs::path out =
+      args.out_dir.empty() ? csv.parent_path() / "analysis" : fs::path(args.out_dir);
   fs::create_directories(out);
   nlohmann::json s = analyze_state(p, domain, nullptr, c, out);
   s["n_particles"] = p.size();

@@ -16,9 +16,10 @@ int command_run(const RunArgs& args) {
   options.quiet = args.quiet;
   options.overwrite = args.overwrite;
   options.threads = args.threads;
-  const RunResult r = args.resume_dir.empty()
-                          ? run_case(load_case(args.case_file, parse_overrides(args.overrides)), options)
-                          : resume_run(args.resume_dir, options);
+  const RunResult r =
+      args.resume_dir.empty()
+          ? run_case(load_case(args.case_file, parse_overrides(args.overrides)), options)
+          : resume_run(args.resume_dir, options);
   return r.summary.value("history_lost", 0) == 0 ? 0 : 1;
 }
 

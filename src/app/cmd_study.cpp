@@ -1,9 +1,9 @@
 // `finepack study` (run the paper's 36 cases or a study file, resumable) and
 // `finepack plot` (the paper's figures from a study folder).
+#include <fmt/format.h>
+
 #include <filesystem>
 #include <memory>
-
-#include <fmt/format.h>
 
 #include "app/commands.hpp"
 #include "config/config_error.hpp"

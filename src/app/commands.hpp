@@ -1,10 +1,9 @@
 // The subcommands of the finepack executable, one file each.
 #pragma once
 
+#include <CLI/CLI.hpp>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
 
 #include "config/load_case.hpp"
 
@@ -42,7 +41,7 @@ int command_params();
 
 // Self-registering subcommands: each adds itself to the app and writes its
 // exit status to `status` from its callback (exceptions propagate to main).
-void add_verify_command(CLI::App& app, int& status);   // cmd_verify.cpp
-void add_study_commands(CLI::App& app, int& status);   // cmd_study.cpp: study, plot
+void add_verify_command(CLI::App& app, int& status);  // cmd_verify.cpp
+void add_study_commands(CLI::App& app, int& status);  // cmd_study.cpp: study, plot
 
 }  // namespace finepack

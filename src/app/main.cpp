@@ -1,11 +1,11 @@
 // finepack command line: run | info | analyze | params.
+#include <fmt/format.h>
+
+#include <CLI/CLI.hpp>
 #include <cstdio>
 #include <exception>
 #include <string>
 #include <vector>
-
-#include <CLI/CLI.hpp>
-#include <fmt/format.h>
 
 #include "app/commands.hpp"
 #include "config/config_error.hpp"
@@ -18,17 +18,23 @@ int main(int argc, char** argv) {
   app.require_subcommand(1);
 
   RunArgs run;
-  CLI::App* run_cmd = app.add_subcommand("run", "run a case (default: the paper's monosized 50 um case)");
+  CLI::App* run_cmd =
+      app.add_subcommand("run", "run a case (default: the paper's monosized 50 um case)");
   run_cmd->add_option("case", run.case_file, "case file (TOML)")->check(CLI::ExistingFile);
   run_cmd->add_option("--out", run.out_dir, "output folder (default: output.dir of the case)");
-  run_cmd->add_option("--set", run.overrides, "override a config key, e.g. --set particles.diameter=1e-4")
+  run_cmd
+      ->add_option("--set", run.overrides,
+                   "override a config key, e.g. --set particles.diameter=1e-4")
       ->take_all();
   run_cmd->add_option("--threads", run.threads, "OpenMP threads (results do not depend on it)")
       ->check(CLI::NonNegativeNumber);
   run_cmd->add_flag("--quiet", run.quiet, "no progress line or messages");
   run_cmd->add_flag("--overwrite", run.overwrite, "replace a run already in the output folder");
-  run_cmd->add_option("--resume", run.resume_dir, "continue the run in this folder from its checkpoint")
-      ->check(CLI::ExistingDirectory)->excludes("case");
+  run_cmd
+      ->add_option("--resume", run.resume_dir,
+                   "continue the run in this folder from its checkpoint")
+      ->check(CLI::ExistingDirectory)
+      ->excludes("case");
 
   InfoArgs info;
   CLI::App* info_cmd = app.add_subcommand("info", "print the derived quantities of a case");
@@ -36,12 +42,16 @@ int main(int argc, char** argv) {
   info_cmd->add_option("--set", info.overrides, "override a config key")->take_all();
 
   AnalyzeArgs analyze;
-  CLI::App* analyze_cmd = app.add_subcommand("analyze", "recompute the measurements of a saved state");
+  CLI::App* analyze_cmd =
+      app.add_subcommand("analyze", "recompute the measurements of a saved state");
   analyze_cmd->add_option("particles", analyze.particles_file, "particles.csv of a run")
-      ->required()->check(CLI::ExistingFile);
-  analyze_cmd->add_option("--case", analyze.case_file, "case file (default: summary.json beside the CSV)");
+      ->required()
+      ->check(CLI::ExistingFile);
+  analyze_cmd->add_option("--case", analyze.case_file,
+                          "case file (default: summary.json beside the CSV)");
   analyze_cmd->add_option("--box", analyze.box, "periodic lengths lx ly (m)")->expected(2);
-  analyze_cmd->add_option("--out", analyze.out_dir, "output folder (default: beside the CSV, analysis/)");
+  analyze_cmd->add_option("--out", analyze.out_dir,
+                          "output folder (default: beside the CSV, analysis/)");
 
   CLI::App* params_cmd = app.add_subcommand("params", "list every config key (markdown)");
 

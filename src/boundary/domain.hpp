@@ -26,8 +26,10 @@ struct Domain {
   // farther (analysis of unwrapped input) takes the general path.
   static double nearest_image(double d, double l) {
     const double h = 0.5 * l;
-    if (d > h) d -= l;
-    else if (d < -h) d += l;
+    if (d > h)
+      d -= l;
+    else if (d < -h)
+      d += l;
     if (d > h || d < -h) d -= l * std::nearbyint(d / l);
     return d;
   }

@@ -14,14 +14,14 @@
 namespace finepack {
 
 struct ParticleConfig {
-  std::string distribution = "monosized";  // monosized | bimodal | gaussian | lognormal | table
-  double diameter = 50e-6;                 // monosized
-  double d1 = 50e-6, d2 = 100e-6;          // bimodal
-  std::vector<double> ratio{8.0, 2.0};     // bimodal n1:n2
-  double mean = 75e-6, deviation = 5e-6;   // gaussian
+  std::string distribution = "monosized";      // monosized | bimodal | gaussian | lognormal | table
+  double diameter = 50e-6;                     // monosized
+  double d1 = 50e-6, d2 = 100e-6;              // bimodal
+  std::vector<double> ratio{8.0, 2.0};         // bimodal n1:n2
+  double mean = 75e-6, deviation = 5e-6;       // gaussian
   double median = 60e-6, geometric_std = 1.2;  // lognormal
   double d_min = 50e-6, d_max = 100e-6;        // gaussian, lognormal truncation
-  std::vector<double> table_diameters;          // table
+  std::vector<double> table_diameters;         // table
   std::vector<double> table_cumulative;
   std::string table_basis = "number";  // number | volume
 };
@@ -33,8 +33,8 @@ struct InsertionConfig {
   double velocity_jitter = 0.01;  // m/s
   double position_jitter = 0.0;   // fraction of the free gap
   std::int64_t seed = 12345;
-  std::string file;        // list: CSV file
-  std::string inline_csv;  // list: CSV text in the case file
+  std::string file;                 // list: CSV file
+  std::string inline_csv;           // list: CSV text in the case file
   double overlap_tolerance = 0.01;  // list: accepted overlap, fraction of R_i + R_j
 };
 
@@ -45,23 +45,23 @@ struct DomainConfig {
 };
 
 struct RunConfig {
-  double end_time = 0.1;           // s
-  std::optional<double> dt = 1e-7; // s; empty = "auto"
+  double end_time = 0.1;            // s
+  std::optional<double> dt = 1e-7;  // s; empty = "auto"
   bool force_dt = false;
   bool settle = true;
   double settle_ke_fraction = 1e-6;
-  double settle_check_interval = 1e-3;  // s
-  double settle_min_time = 0.01;        // s
-  int threads = 0;                      // 0: all cores
-  double max_overlap_fraction = 0.1;    // numerical failure beyond this overlap / radius
-  double checkpoint_interval = 0.005;   // s simulated; 0: off
+  double settle_check_interval = 1e-3;      // s
+  double settle_min_time = 0.01;            // s
+  int threads = 0;                          // 0: all cores
+  double max_overlap_fraction = 0.1;        // numerical failure beyond this overlap / radius
+  double checkpoint_interval = 0.005;       // s simulated; 0: off
   double checkpoint_wall_interval = 600.0;  // s of wall time; 0: off
 };
 
 struct NeighborConfig {
-  double skin = 0.2;       // fraction of the smallest diameter; with auto_skin, the largest
-  bool auto_skin = true;   // choose the skin at each rebuild from the fastest particle
-  double min_skin = 0.005; // fraction of the smallest diameter, with auto_skin
+  double skin = 0.2;        // fraction of the smallest diameter; with auto_skin, the largest
+  bool auto_skin = true;    // choose the skin at each rebuild from the fastest particle
+  double min_skin = 0.005;  // fraction of the smallest diameter, with auto_skin
   bool sort = true;
 };
 
@@ -71,10 +71,10 @@ struct OutputConfig {
   double energy_interval = 1e-4;  // s
   std::int64_t trace_every = 0;   // steps; 0: off
   bool progress = true;
-  double rdf_max = 6.0;     // in RDF length units
-  double rdf_bin = 0.02;    // in RDF length units
+  double rdf_max = 6.0;   // in RDF length units
+  double rdf_bin = 0.02;  // in RDF length units
   int force_bins = 60;
-  double bulk_margin = 3.0; // mean diameters from floor and top
+  double bulk_margin = 3.0;  // mean diameters from floor and top
 };
 
 struct CaseConfig {

@@ -1,8 +1,9 @@
 #include "config/load_case.hpp"
 
 #include <fmt/format.h>
-#include <nlohmann/json.hpp>
 #include <toml++/toml.h>
+
+#include <nlohmann/json.hpp>
 
 #include "config/config_error.hpp"
 #include "config/param_table.hpp"
@@ -21,15 +22,17 @@ std::string where(const std::string& origin, const toml::node& n) {
 void apply_table(const toml::table& table, const std::string& prefix, const std::string& origin,
                  CaseConfig& config) {
   for (const auto& [k, node] : table) {
-    const std::string key = prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+    const std::string key =
+        prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
     if (const toml::table* sub = node.as_table(); sub && !find_param(key)) {
       apply_table(*sub, key, origin, config);
       continue;
     }
     const ParamSpec* spec = find_param(key);
     if (!spec) {
-      throw ConfigError(fmt::format("{}: unknown key '{}'; did you mean '{}'? (`finepack params` lists every key)",
-                                    where(origin, node), key, nearest_param(key)));
+      throw ConfigError(fmt::format(
+          "{}: unknown key '{}'; did you mean '{}'? (`finepack params` lists every key)",
+          where(origin, node), key, nearest_param(key)));
     }
     try {
       spec->read(config, node);
@@ -41,7 +44,8 @@ void apply_table(const toml::table& table, const std::string& prefix, const std:
 
 void insert_override(toml::table& root, const Override& o) {
   if (!find_param(o.key)) {
-    throw ConfigError(fmt::format("--set: unknown key '{}'; did you mean '{}'?", o.key, nearest_param(o.key)));
+    throw ConfigError(
+        fmt::format("--set: unknown key '{}'; did you mean '{}'?", o.key, nearest_param(o.key)));
   }
   toml::table value_table;
   try {
@@ -61,13 +65,17 @@ void insert_override(toml::table& root, const Override& o) {
 }
 
 void check_consistency(const CaseConfig& c, const std::string& origin) {
-  auto fail = [&](const std::string& msg) { throw ConfigError(fmt::format("{}: {}", origin, msg)); };
+  auto fail = [&](const std::string& msg) {
+    throw ConfigError(fmt::format("{}: {}", origin, msg));
+  };
   if (c.neighbor.auto_skin && c.neighbor.min_skin > c.neighbor.skin)
-    fail(fmt::format("'neighbor.min_skin' ({}) must not exceed 'neighbor.skin' ({}), the largest automatic skin",
-                     c.neighbor.min_skin, c.neighbor.skin));
+    fail(fmt::format(
+        "'neighbor.min_skin' ({}) must not exceed 'neighbor.skin' ({}), the largest automatic skin",
+        c.neighbor.min_skin, c.neighbor.skin));
   if (c.insertion.method == "lattice" && c.insertion.cell_factor <= 1.0)
-    fail(fmt::format("'insertion.cell_factor' must be > 1 so that lattice neighbours do not overlap, got {}",
-                     c.insertion.cell_factor));
+    fail(fmt::format(
+        "'insertion.cell_factor' must be > 1 so that lattice neighbours do not overlap, got {}",
+        c.insertion.cell_factor));
   if (c.insertion.method == "list") {
     if (c.insertion.file.empty() == c.insertion.inline_csv.empty())
       fail("list insertion needs exactly one of 'insertion.file' and 'insertion.inline_csv'");
@@ -77,7 +85,8 @@ void check_consistency(const CaseConfig& c, const std::string& origin) {
     fail("'material.vdw_cutoff' must be larger than 'material.min_separation'");
 }
 
-CaseConfig finish(toml::table root, const std::string& origin, const std::vector<Override>& overrides) {
+CaseConfig finish(toml::table root, const std::string& origin,
+                  const std::vector<Override>& overrides) {
   for (const Override& o : overrides) insert_override(root, o);
   CaseConfig config;
   config.source = origin;
@@ -101,7 +110,8 @@ CaseConfig load_case_text(const std::string& text, const std::string& origin,
   try {
     root = toml::parse(text, origin);
   } catch (const toml::parse_error& e) {
-    throw ConfigError(fmt::format("{}:{}: not valid TOML: {}", origin, e.source().begin.line, e.description()));
+    throw ConfigError(
+        fmt::format("{}:{}: not valid TOML: {}", origin, e.source().begin.line, e.description()));
   }
   return finish(std::move(root), origin, overrides);
 }
@@ -122,7 +132,8 @@ CaseConfig config_from_json(const std::string& json_text, const std::string& ori
 CaseConfig load_case(const std::string& path, const std::vector<Override>& overrides) {
   if (path.empty()) return finish(toml::table{}, "<default case>", overrides);
   std::string text;
-  if (!read_whole_file(path, text)) throw ConfigError(fmt::format("{}: cannot open the case file", path));
+  if (!read_whole_file(path, text))
+    throw ConfigError(fmt::format("{}: cannot open the case file", path));
   return load_case_text(text, path, overrides);
 }
 

@@ -1,10 +1,10 @@
 #include "config/param_table.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <limits>
-
-#include <fmt/format.h>
 
 #include "config/config_error.hpp"
 
@@ -15,13 +15,20 @@ enum class Bound { kAny, kPositive, kNonNegative, kPoisson };
 
 std::string type_name(const toml::node& n) {
   switch (n.type()) {
-    case toml::node_type::string: return "a string";
-    case toml::node_type::integer: return "an integer";
-    case toml::node_type::floating_point: return "a number";
-    case toml::node_type::boolean: return "true/false";
-    case toml::node_type::array: return "an array";
-    case toml::node_type::table: return "a table";
-    default: return "a date or time";
+    case toml::node_type::string:
+      return "a string";
+    case toml::node_type::integer:
+      return "an integer";
+    case toml::node_type::floating_point:
+      return "a number";
+    case toml::node_type::boolean:
+      return "true/false";
+    case toml::node_type::array:
+      return "an array";
+    case toml::node_type::table:
+      return "a table";
+    default:
+      return "a date or time";
   }
 }
 
@@ -42,10 +49,10 @@ void check_bound(double v, Bound b) {
     case Bound::kPoisson:
       if (v <= -1.0 || v >= 0.5) throw ConfigError(fmt::format("must lie in (-1, 0.5), got {}", v));
       break;
-    case Bound::kAny: break;
+    case Bound::kAny:
+      break;
   }
 }
-
 
 template <class T>
 using Access = T& (*)(CaseConfig&);
@@ -72,7 +79,8 @@ ParamSpec number_or_auto(std::string key, std::string unit, std::string help,
   return {std::move(key), std::move(unit), std::move(help),
           [at](CaseConfig& c, const toml::node& n) {
             if (auto s = n.value<std::string>(); s && n.is_string()) {
-              if (*s != "auto") throw ConfigError(fmt::format("expected a number or \"auto\", got \"{}\"", *s));
+              if (*s != "auto")
+                throw ConfigError(fmt::format("expected a number or \"auto\", got \"{}\"", *s));
               at(c).reset();
               return;
             }
@@ -91,9 +99,11 @@ ParamSpec integer(std::string key, std::string unit, std::string help, Access<In
                   long long min_value) {
   return {std::move(key), std::move(unit), std::move(help),
           [at, min_value](CaseConfig& c, const toml::node& n) {
-            if (!n.is_integer()) throw ConfigError(fmt::format("expected an integer, got {}", type_name(n)));
+            if (!n.is_integer())
+              throw ConfigError(fmt::format("expected an integer, got {}", type_name(n)));
             const long long v = *n.value<long long>();
-            if (v < min_value) throw ConfigError(fmt::format("must be >= {}, got {}", min_value, v));
+            if (v < min_value)
+              throw ConfigError(fmt::format("must be >= {}, got {}", min_value, v));
             if (v > static_cast<long long>(std::numeric_limits<Int>::max()))
               throw ConfigError(fmt::format("is too large: {}", v));
             at(c) = static_cast<Int>(v);
@@ -104,7 +114,8 @@ ParamSpec integer(std::string key, std::string unit, std::string help, Access<In
 ParamSpec boolean(std::string key, std::string help, Access<bool> at) {
   return {std::move(key), "", std::move(help),
           [at](CaseConfig& c, const toml::node& n) {
-            if (!n.is_boolean()) throw ConfigError(fmt::format("expected true or false, got {}", type_name(n)));
+            if (!n.is_boolean())
+              throw ConfigError(fmt::format("expected true or false, got {}", type_name(n)));
             at(c) = *n.value<bool>();
           },
           [at](const CaseConfig& c) { return nlohmann::json(cref(at, c)); }};
@@ -114,22 +125,25 @@ ParamSpec text(std::string key, std::string help, Access<std::string> at,
                std::vector<std::string> choices = {}) {
   return {std::move(key), "", std::move(help),
           [at, choices](CaseConfig& c, const toml::node& n) {
-            if (!n.is_string()) throw ConfigError(fmt::format("expected a string, got {}", type_name(n)));
+            if (!n.is_string())
+              throw ConfigError(fmt::format("expected a string, got {}", type_name(n)));
             std::string v = *n.value<std::string>();
             if (!choices.empty() && std::find(choices.begin(), choices.end(), v) == choices.end()) {
-              throw ConfigError(fmt::format("must be one of {}, got \"{}\"", fmt::join(choices, ", "), v));
+              throw ConfigError(
+                  fmt::format("must be one of {}, got \"{}\"", fmt::join(choices, ", "), v));
             }
             at(c) = std::move(v);
           },
           [at](const CaseConfig& c) { return nlohmann::json(cref(at, c)); }};
 }
 
-ParamSpec numbers(std::string key, std::string unit, std::string help, Access<std::vector<double>> at,
-                  Bound bound, std::size_t exact_size = 0) {
+ParamSpec numbers(std::string key, std::string unit, std::string help,
+                  Access<std::vector<double>> at, Bound bound, std::size_t exact_size = 0) {
   return {std::move(key), std::move(unit), std::move(help),
           [at, bound, exact_size](CaseConfig& c, const toml::node& n) {
             const toml::array* a = n.as_array();
-            if (!a) throw ConfigError(fmt::format("expected an array of numbers, got {}", type_name(n)));
+            if (!a)
+              throw ConfigError(fmt::format("expected an array of numbers, got {}", type_name(n)));
             // An empty array means "not set" (domain.box of a lattice case).
             if (exact_size && !a->empty() && a->size() != exact_size)
               throw ConfigError(fmt::format("expected {} numbers, got {}", exact_size, a->size()));
@@ -148,7 +162,8 @@ ParamSpec cells(std::string key, std::string help, Access<std::array<int, 3>> at
   return {std::move(key), "-", std::move(help),
           [at](CaseConfig& c, const toml::node& n) {
             const toml::array* a = n.as_array();
-            if (!a || a->size() != 3) throw ConfigError("expected three positive integers [nx, ny, nz]");
+            if (!a || a->size() != 3)
+              throw ConfigError("expected three positive integers [nx, ny, nz]");
             std::array<int, 3> out{};
             for (std::size_t k = 0; k < 3; ++k) {
               const toml::node& e = *a->get(k);
@@ -164,102 +179,240 @@ ParamSpec cells(std::string key, std::string help, Access<std::array<int, 3>> at
 std::vector<ParamSpec> make_table() {
   using C = CaseConfig;
   std::vector<ParamSpec> t;
-  t.push_back(text("name", "case name, used in summaries and plots", [](C& c) -> std::string& { return c.name; }));
+  t.push_back(text("name", "case name, used in summaries and plots",
+                   [](C& c) -> std::string& { return c.name; }));
 
   // Material, docs/PHYSICS.md section 6.
-  t.push_back(number("material.youngs_modulus", "Pa", "Young's modulus Y", [](C& c) -> double& { return c.material.youngs_modulus; }, Bound::kPositive));
-  t.push_back(number("material.poisson_ratio", "-", "Poisson's ratio sigma, in (-1, 0.5)", [](C& c) -> double& { return c.material.poisson_ratio; }, Bound::kPoisson));
-  t.push_back(number("material.density", "kg/m^3", "particle density rho", [](C& c) -> double& { return c.material.density; }, Bound::kPositive));
-  t.push_back(number("material.friction", "-", "sliding friction mu (eq. 6)", [](C& c) -> double& { return c.material.friction; }, Bound::kNonNegative));
-  t.push_back(number("material.rolling_friction", "-", "rolling friction mu_r (eq. 11)", [](C& c) -> double& { return c.material.rolling_friction; }, Bound::kNonNegative));
-  t.push_back(number("material.damping", "s", "normal damping gamma (eq. 5)", [](C& c) -> double& { return c.material.damping; }, Bound::kNonNegative));
-  t.push_back(number("material.hamaker", "J", "Hamaker constant H_a (eq. 10)", [](C& c) -> double& { return c.material.hamaker; }, Bound::kNonNegative));
-  t.push_back(number("material.work_of_adhesion", "J/m^2", "JKR: work of adhesion w (twice the surface energy)", [](C& c) -> double& { return c.material.work_of_adhesion; }, Bound::kPositive));
-  t.push_back(number("material.min_separation", "m", "minimum separation h_min of the vdW force", [](C& c) -> double& { return c.material.min_separation; }, Bound::kPositive));
-  t.push_back(number_or_auto("material.vdw_cutoff", "m", "vdW cut-off gap h_cut; \"auto\": where the force falls below 1e-3 of the smallest weight", [](C& c) -> std::optional<double>& { return c.vdw_cutoff; }));
+  t.push_back(number(
+      "material.youngs_modulus", "Pa", "Young's modulus Y",
+      [](C& c) -> double& { return c.material.youngs_modulus; }, Bound::kPositive));
+  t.push_back(number(
+      "material.poisson_ratio", "-", "Poisson's ratio sigma, in (-1, 0.5)",
+      [](C& c) -> double& { return c.material.poisson_ratio; }, Bound::kPoisson));
+  t.push_back(number(
+      "material.density", "kg/m^3", "particle density rho",
+      [](C& c) -> double& { return c.material.density; }, Bound::kPositive));
+  t.push_back(number(
+      "material.friction", "-", "sliding friction mu (eq. 6)",
+      [](C& c) -> double& { return c.material.friction; }, Bound::kNonNegative));
+  t.push_back(number(
+      "material.rolling_friction", "-", "rolling friction mu_r (eq. 11)",
+      [](C& c) -> double& { return c.material.rolling_friction; }, Bound::kNonNegative));
+  t.push_back(number(
+      "material.damping", "s", "normal damping gamma (eq. 5)",
+      [](C& c) -> double& { return c.material.damping; }, Bound::kNonNegative));
+  t.push_back(number(
+      "material.hamaker", "J", "Hamaker constant H_a (eq. 10)",
+      [](C& c) -> double& { return c.material.hamaker; }, Bound::kNonNegative));
+  t.push_back(number(
+      "material.work_of_adhesion", "J/m^2", "JKR: work of adhesion w (twice the surface energy)",
+      [](C& c) -> double& { return c.material.work_of_adhesion; }, Bound::kPositive));
+  t.push_back(number(
+      "material.min_separation", "m", "minimum separation h_min of the vdW force",
+      [](C& c) -> double& { return c.material.min_separation; }, Bound::kPositive));
+  t.push_back(number_or_auto(
+      "material.vdw_cutoff", "m",
+      "vdW cut-off gap h_cut; \"auto\": where the force falls below 1e-3 of the smallest weight",
+      [](C& c) -> std::optional<double>& { return c.vdw_cutoff; }));
 
   // Laws, docs/PHYSICS.md sections 2-5.
-  t.push_back(boolean("forces.normal", "Hertz normal contact force (eq. 5)", [](C& c) -> bool& { return c.laws.normal; }));
-  t.push_back({"forces.normal_law", "", "\"hertz\" (the paper, eq. 5) or \"jkr\" (JKR adhesion, work of adhesion w)",
+  t.push_back(boolean("forces.normal", "Hertz normal contact force (eq. 5)",
+                      [](C& c) -> bool& { return c.laws.normal; }));
+  t.push_back({"forces.normal_law", "",
+               "\"hertz\" (the paper, eq. 5) or \"jkr\" (JKR adhesion, work of adhesion w)",
                [](C& c, const toml::node& n) {
                  const auto s = n.value<std::string>();
-                 if (!n.is_string() || (*s != "hertz" && *s != "jkr")) throw ConfigError("must be \"hertz\" or \"jkr\"");
+                 if (!n.is_string() || (*s != "hertz" && *s != "jkr"))
+                   throw ConfigError("must be \"hertz\" or \"jkr\"");
                  c.laws.normal_law = *s == "hertz" ? NormalLaw::kHertz : NormalLaw::kJkr;
                },
-               [](const C& c) { return nlohmann::json(c.laws.normal_law == NormalLaw::kHertz ? "hertz" : "jkr"); }});
-  t.push_back(boolean("forces.damping", "viscous part of the normal force", [](C& c) -> bool& { return c.laws.damping; }));
-  t.push_back(boolean("forces.tangential", "Mindlin-Deresiewicz friction (eqs. 6-9)", [](C& c) -> bool& { return c.laws.tangential; }));
-  t.push_back(boolean("forces.rolling", "rolling friction torque (eq. 11)", [](C& c) -> bool& { return c.laws.rolling; }));
-  t.push_back({"forces.rolling_mode", "", "\"absolute\" (the paper: w_i) or \"relative\" (w_i - w_j)",
-               [](C& c, const toml::node& n) {
-                 const auto s = n.value<std::string>();
-                 if (!n.is_string() || (*s != "absolute" && *s != "relative"))
-                   throw ConfigError("must be \"absolute\" or \"relative\"");
-                 c.laws.rolling_mode = *s == "absolute" ? RollingMode::kAbsolute : RollingMode::kRelative;
-               },
-               [](const C& c) { return nlohmann::json(c.laws.rolling_mode == RollingMode::kAbsolute ? "absolute" : "relative"); }});
-  t.push_back(boolean("forces.vdw", "Hamaker van der Waals force between spheres (eq. 10)", [](C& c) -> bool& { return c.laws.vdw; }));
-  t.push_back(boolean("forces.vdw_floor", "Hamaker force between spheres and the floor", [](C& c) -> bool& { return c.laws.vdw_floor; }));
-  t.push_back(boolean("forces.gravity", "gravity along -z", [](C& c) -> bool& { return c.laws.gravity; }));
+               [](const C& c) {
+                 return nlohmann::json(c.laws.normal_law == NormalLaw::kHertz ? "hertz" : "jkr");
+               }});
+  t.push_back(boolean("forces.damping", "viscous part of the normal force",
+                      [](C& c) -> bool& { return c.laws.damping; }));
+  t.push_back(boolean("forces.tangential", "Mindlin-Deresiewicz friction (eqs. 6-9)",
+                      [](C& c) -> bool& { return c.laws.tangential; }));
+  t.push_back(boolean("forces.rolling", "rolling friction torque (eq. 11)",
+                      [](C& c) -> bool& { return c.laws.rolling; }));
+  t.push_back(
+      {"forces.rolling_mode", "", "\"absolute\" (the paper: w_i) or \"relative\" (w_i - w_j)",
+       [](C& c, const toml::node& n) {
+         const auto s = n.value<std::string>();
+         if (!n.is_string() || (*s != "absolute" && *s != "relative"))
+           throw ConfigError("must be \"absolute\" or \"relative\"");
+         c.laws.rolling_mode = *s == "absolute" ? RollingMode::kAbsolute : RollingMode::kRelative;
+       },
+       [](const C& c) {
+         return nlohmann::json(c.laws.rolling_mode == RollingMode::kAbsolute ? "absolute"
+                                                                             : "relative");
+       }});
+  t.push_back(boolean("forces.vdw", "Hamaker van der Waals force between spheres (eq. 10)",
+                      [](C& c) -> bool& { return c.laws.vdw; }));
+  t.push_back(boolean("forces.vdw_floor", "Hamaker force between spheres and the floor",
+                      [](C& c) -> bool& { return c.laws.vdw_floor; }));
+  t.push_back(
+      boolean("forces.gravity", "gravity along -z", [](C& c) -> bool& { return c.laws.gravity; }));
 
   // Sizes, docs/PHYSICS.md section 7.
-  t.push_back(text("particles.distribution", "size distribution family", [](C& c) -> std::string& { return c.particles.distribution; },
+  t.push_back(text("particles.distribution", "size distribution family",
+                   [](C& c) -> std::string& { return c.particles.distribution; },
                    {"monosized", "bimodal", "gaussian", "lognormal", "table"}));
-  t.push_back(number("particles.diameter", "m", "monosized: diameter", [](C& c) -> double& { return c.particles.diameter; }, Bound::kPositive));
-  t.push_back(number("particles.d1", "m", "bimodal: small diameter", [](C& c) -> double& { return c.particles.d1; }, Bound::kPositive));
-  t.push_back(number("particles.d2", "m", "bimodal: large diameter", [](C& c) -> double& { return c.particles.d2; }, Bound::kPositive));
-  t.push_back(numbers("particles.ratio", "-", "bimodal: number ratio [n1, n2]", [](C& c) -> std::vector<double>& { return c.particles.ratio; }, Bound::kPositive, 2));
-  t.push_back(number("particles.mean", "m", "gaussian: mean diameter", [](C& c) -> double& { return c.particles.mean; }, Bound::kPositive));
-  t.push_back(number("particles.deviation", "m", "gaussian: standard deviation S", [](C& c) -> double& { return c.particles.deviation; }, Bound::kPositive));
-  t.push_back(number("particles.median", "m", "lognormal: median diameter", [](C& c) -> double& { return c.particles.median; }, Bound::kPositive));
-  t.push_back(number("particles.geometric_std", "-", "lognormal: geometric standard deviation (> 1)", [](C& c) -> double& { return c.particles.geometric_std; }, Bound::kPositive));
-  t.push_back(number("particles.d_min", "m", "gaussian, lognormal: smallest diameter (truncation)", [](C& c) -> double& { return c.particles.d_min; }, Bound::kPositive));
-  t.push_back(number("particles.d_max", "m", "gaussian, lognormal: largest diameter (truncation)", [](C& c) -> double& { return c.particles.d_max; }, Bound::kPositive));
-  t.push_back(numbers("particles.table_diameters", "m", "table: diameters, increasing", [](C& c) -> std::vector<double>& { return c.particles.table_diameters; }, Bound::kPositive));
-  t.push_back(numbers("particles.table_cumulative", "-", "table: cumulative fraction at each diameter, 0..1", [](C& c) -> std::vector<double>& { return c.particles.table_cumulative; }, Bound::kNonNegative));
-  t.push_back(text("particles.table_basis", "table: \"number\" or \"volume\" cumulative", [](C& c) -> std::string& { return c.particles.table_basis; }, {"number", "volume"}));
+  t.push_back(number(
+      "particles.diameter", "m", "monosized: diameter",
+      [](C& c) -> double& { return c.particles.diameter; }, Bound::kPositive));
+  t.push_back(number(
+      "particles.d1", "m", "bimodal: small diameter",
+      [](C& c) -> double& { return c.particles.d1; }, Bound::kPositive));
+  t.push_back(number(
+      "particles.d2", "m", "bimodal: large diameter",
+      [](C& c) -> double& { return c.particles.d2; }, Bound::kPositive));
+  t.push_back(numbers(
+      "particles.ratio", "-", "bimodal: number ratio [n1, n2]",
+      [](C& c) -> std::vector<double>& { return c.particles.ratio; }, Bound::kPositive, 2));
+  t.push_back(number(
+      "particles.mean", "m", "gaussian: mean diameter",
+      [](C& c) -> double& { return c.particles.mean; }, Bound::kPositive));
+  t.push_back(number(
+      "particles.deviation", "m", "gaussian: standard deviation S",
+      [](C& c) -> double& { return c.particles.deviation; }, Bound::kPositive));
+  t.push_back(number(
+      "particles.median", "m", "lognormal: median diameter",
+      [](C& c) -> double& { return c.particles.median; }, Bound::kPositive));
+  t.push_back(number(
+      "particles.geometric_std", "-", "lognormal: geometric standard deviation (> 1)",
+      [](C& c) -> double& { return c.particles.geometric_std; }, Bound::kPositive));
+  t.push_back(number(
+      "particles.d_min", "m", "gaussian, lognormal: smallest diameter (truncation)",
+      [](C& c) -> double& { return c.particles.d_min; }, Bound::kPositive));
+  t.push_back(number(
+      "particles.d_max", "m", "gaussian, lognormal: largest diameter (truncation)",
+      [](C& c) -> double& { return c.particles.d_max; }, Bound::kPositive));
+  t.push_back(numbers(
+      "particles.table_diameters", "m", "table: diameters, increasing",
+      [](C& c) -> std::vector<double>& { return c.particles.table_diameters; }, Bound::kPositive));
+  t.push_back(numbers(
+      "particles.table_cumulative", "-", "table: cumulative fraction at each diameter, 0..1",
+      [](C& c) -> std::vector<double>& { return c.particles.table_cumulative; },
+      Bound::kNonNegative));
+  t.push_back(text("particles.table_basis", "table: \"number\" or \"volume\" cumulative",
+                   [](C& c) -> std::string& { return c.particles.table_basis; },
+                   {"number", "volume"}));
 
   // Insertion, docs/PHYSICS.md section 7.
-  t.push_back(text("insertion.method", "\"lattice\" (the paper) or \"list\" (explicit particles)", [](C& c) -> std::string& { return c.insertion.method; }, {"lattice", "list"}));
-  t.push_back(cells("insertion.cells", "lattice cells [nx, ny, nz]; the particle count is their product", [](C& c) -> std::array<int, 3>& { return c.insertion.cells; }));
-  t.push_back(number("insertion.cell_factor", "-", "lattice cell length over the largest diameter (> 1)", [](C& c) -> double& { return c.insertion.cell_factor; }, Bound::kPositive));
-  t.push_back(number("insertion.velocity_jitter", "m/s", "each initial velocity component uniform in [-j, j]", [](C& c) -> double& { return c.insertion.velocity_jitter; }, Bound::kNonNegative));
-  t.push_back(number("insertion.position_jitter", "-", "random shift, as a fraction of the free gap in a cell", [](C& c) -> double& { return c.insertion.position_jitter; }, Bound::kNonNegative));
-  t.push_back(integer<std::int64_t>("insertion.seed", "-", "random seed (sizes, site assignment, jitter)", [](C& c) -> std::int64_t& { return c.insertion.seed; }, 0));
-  t.push_back(text("insertion.file", "list: CSV file (id,radius,x,y,z,vx,vy,vz,wx,wy,wz), relative to the case file", [](C& c) -> std::string& { return c.insertion.file; }));
-  t.push_back(text("insertion.inline_csv", "list: the same CSV as text inside the case file", [](C& c) -> std::string& { return c.insertion.inline_csv; }));
+  t.push_back(text("insertion.method", "\"lattice\" (the paper) or \"list\" (explicit particles)",
+                   [](C& c) -> std::string& { return c.insertion.method; }, {"lattice", "list"}));
+  t.push_back(cells("insertion.cells",
+                    "lattice cells [nx, ny, nz]; the particle count is their product",
+                    [](C& c) -> std::array<int, 3>& { return c.insertion.cells; }));
+  t.push_back(number(
+      "insertion.cell_factor", "-", "lattice cell length over the largest diameter (> 1)",
+      [](C& c) -> double& { return c.insertion.cell_factor; }, Bound::kPositive));
+  t.push_back(number(
+      "insertion.velocity_jitter", "m/s", "each initial velocity component uniform in [-j, j]",
+      [](C& c) -> double& { return c.insertion.velocity_jitter; }, Bound::kNonNegative));
+  t.push_back(number(
+      "insertion.position_jitter", "-", "random shift, as a fraction of the free gap in a cell",
+      [](C& c) -> double& { return c.insertion.position_jitter; }, Bound::kNonNegative));
+  t.push_back(integer<std::int64_t>(
+      "insertion.seed", "-", "random seed (sizes, site assignment, jitter)",
+      [](C& c) -> std::int64_t& { return c.insertion.seed; }, 0));
+  t.push_back(text("insertion.file",
+                   "list: CSV file (id,radius,x,y,z,vx,vy,vz,wx,wy,wz), relative to the case file",
+                   [](C& c) -> std::string& { return c.insertion.file; }));
+  t.push_back(text("insertion.inline_csv", "list: the same CSV as text inside the case file",
+                   [](C& c) -> std::string& { return c.insertion.inline_csv; }));
 
-  t.push_back(number("insertion.overlap_tolerance", "-", "list: overlap accepted between listed spheres, as a fraction of R_i + R_j (a settled state has small contact overlaps)", [](C& c) -> double& { return c.insertion.overlap_tolerance; }, Bound::kNonNegative));
-  t.push_back(numbers("domain.box", "m", "periodic lengths [lx, ly] (list insertion; the lattice sets its own)", [](C& c) -> std::vector<double>& { return c.domain.box; }, Bound::kPositive, 2));
-  t.push_back(boolean("domain.floor", "flat floor at z = 0", [](C& c) -> bool& { return c.domain.floor; }));
-  t.push_back(number("domain.gravity", "m/s^2", "gravitational acceleration along -z", [](C& c) -> double& { return c.domain.gravity; }, Bound::kNonNegative));
+  t.push_back(number(
+      "insertion.overlap_tolerance", "-",
+      "list: overlap accepted between listed spheres, as a fraction of R_i + R_j (a settled state "
+      "has small contact overlaps)",
+      [](C& c) -> double& { return c.insertion.overlap_tolerance; }, Bound::kNonNegative));
+  t.push_back(numbers(
+      "domain.box", "m", "periodic lengths [lx, ly] (list insertion; the lattice sets its own)",
+      [](C& c) -> std::vector<double>& { return c.domain.box; }, Bound::kPositive, 2));
+  t.push_back(
+      boolean("domain.floor", "flat floor at z = 0", [](C& c) -> bool& { return c.domain.floor; }));
+  t.push_back(number(
+      "domain.gravity", "m/s^2", "gravitational acceleration along -z",
+      [](C& c) -> double& { return c.domain.gravity; }, Bound::kNonNegative));
 
-  t.push_back(number("run.end_time", "s", "simulated time", [](C& c) -> double& { return c.run.end_time; }, Bound::kPositive));
-  t.push_back(number_or_auto("run.dt", "s", "time step; \"auto\" derives a safe one (see finepack info)", [](C& c) -> std::optional<double>& { return c.run.dt; }));
-  t.push_back(boolean("run.force_dt", "accept a time step above the safe one", [](C& c) -> bool& { return c.run.force_dt; }));
-  t.push_back(boolean("run.settle", "stop early once the packing is at rest", [](C& c) -> bool& { return c.run.settle; }));
-  t.push_back(number("run.settle_ke_fraction", "-", "at rest: kinetic energy below this fraction of the potential energy released", [](C& c) -> double& { return c.run.settle_ke_fraction; }, Bound::kPositive));
-  t.push_back(number("run.settle_check_interval", "s", "how often the rest criterion is checked; it must hold at two checks in a row", [](C& c) -> double& { return c.run.settle_check_interval; }, Bound::kPositive));
-  t.push_back(number("run.settle_min_time", "s", "no early stop before this time", [](C& c) -> double& { return c.run.settle_min_time; }, Bound::kNonNegative));
-  t.push_back(integer<int>("run.threads", "-", "OpenMP threads; 0: all cores (results do not depend on it)", [](C& c) -> int& { return c.run.threads; }, 0));
+  t.push_back(number(
+      "run.end_time", "s", "simulated time", [](C& c) -> double& { return c.run.end_time; },
+      Bound::kPositive));
+  t.push_back(number_or_auto("run.dt", "s",
+                             "time step; \"auto\" derives a safe one (see finepack info)",
+                             [](C& c) -> std::optional<double>& { return c.run.dt; }));
+  t.push_back(boolean("run.force_dt", "accept a time step above the safe one",
+                      [](C& c) -> bool& { return c.run.force_dt; }));
+  t.push_back(boolean("run.settle", "stop early once the packing is at rest",
+                      [](C& c) -> bool& { return c.run.settle; }));
+  t.push_back(number(
+      "run.settle_ke_fraction", "-",
+      "at rest: kinetic energy below this fraction of the potential energy released",
+      [](C& c) -> double& { return c.run.settle_ke_fraction; }, Bound::kPositive));
+  t.push_back(number(
+      "run.settle_check_interval", "s",
+      "how often the rest criterion is checked; it must hold at two checks in a row",
+      [](C& c) -> double& { return c.run.settle_check_interval; }, Bound::kPositive));
+  t.push_back(number(
+      "run.settle_min_time", "s", "no early stop before this time",
+      [](C& c) -> double& { return c.run.settle_min_time; }, Bound::kNonNegative));
+  t.push_back(integer<int>(
+      "run.threads", "-", "OpenMP threads; 0: all cores (results do not depend on it)",
+      [](C& c) -> int& { return c.run.threads; }, 0));
 
-  t.push_back(number("run.max_overlap_fraction", "-", "stop as a numerical failure when an overlap exceeds this fraction of the smaller radius", [](C& c) -> double& { return c.run.max_overlap_fraction; }, Bound::kPositive));
-  t.push_back(number("run.checkpoint_interval", "s", "write a checkpoint every this much simulated time (0: off; SIGINT/SIGTERM always write one)", [](C& c) -> double& { return c.run.checkpoint_interval; }, Bound::kNonNegative));
-  t.push_back(number("run.checkpoint_wall_interval", "s", "also write one after this much wall time (0: off)", [](C& c) -> double& { return c.run.checkpoint_wall_interval; }, Bound::kNonNegative));
-  t.push_back(number("neighbor.skin", "-", "Verlet skin as a fraction of the smallest diameter (with auto_skin: the largest)", [](C& c) -> double& { return c.neighbor.skin; }, Bound::kPositive));
-  t.push_back(boolean("neighbor.auto_skin", "choose the skin at each rebuild from the fastest particle's displacement per step (same forces, fewer list entries; docs/PERFORMANCE.md)", [](C& c) -> bool& { return c.neighbor.auto_skin; }));
-  t.push_back(number("neighbor.min_skin", "-", "smallest automatic skin, as a fraction of the smallest diameter", [](C& c) -> double& { return c.neighbor.min_skin; }, Bound::kPositive));
-  t.push_back(boolean("neighbor.sort", "re-order particles by cell at each rebuild (locality)", [](C& c) -> bool& { return c.neighbor.sort; }));
+  t.push_back(number(
+      "run.max_overlap_fraction", "-",
+      "stop as a numerical failure when an overlap exceeds this fraction of the smaller radius",
+      [](C& c) -> double& { return c.run.max_overlap_fraction; }, Bound::kPositive));
+  t.push_back(number(
+      "run.checkpoint_interval", "s",
+      "write a checkpoint every this much simulated time (0: off; SIGINT/SIGTERM always write one)",
+      [](C& c) -> double& { return c.run.checkpoint_interval; }, Bound::kNonNegative));
+  t.push_back(number(
+      "run.checkpoint_wall_interval", "s", "also write one after this much wall time (0: off)",
+      [](C& c) -> double& { return c.run.checkpoint_wall_interval; }, Bound::kNonNegative));
+  t.push_back(number(
+      "neighbor.skin", "-",
+      "Verlet skin as a fraction of the smallest diameter (with auto_skin: the largest)",
+      [](C& c) -> double& { return c.neighbor.skin; }, Bound::kPositive));
+  t.push_back(boolean("neighbor.auto_skin",
+                      "choose the skin at each rebuild from the fastest particle's displacement "
+                      "per step (same forces, fewer list entries; docs/PERFORMANCE.md)",
+                      [](C& c) -> bool& { return c.neighbor.auto_skin; }));
+  t.push_back(number(
+      "neighbor.min_skin", "-", "smallest automatic skin, as a fraction of the smallest diameter",
+      [](C& c) -> double& { return c.neighbor.min_skin; }, Bound::kPositive));
+  t.push_back(boolean("neighbor.sort", "re-order particles by cell at each rebuild (locality)",
+                      [](C& c) -> bool& { return c.neighbor.sort; }));
 
-  t.push_back(text("output.dir", "output folder (--out overrides)", [](C& c) -> std::string& { return c.output.dir; }));
-  t.push_back(number("output.vtu_interval", "s", "ParaView snapshot interval; 0: initial and final only", [](C& c) -> double& { return c.output.vtu_interval; }, Bound::kNonNegative));
-  t.push_back(number("output.energy_interval", "s", "energy.csv row interval", [](C& c) -> double& { return c.output.energy_interval; }, Bound::kPositive));
-  t.push_back(integer<std::int64_t>("output.trace_every", "steps", "write every particle's state every k steps to trace.csv; 0: off", [](C& c) -> std::int64_t& { return c.output.trace_every; }, 0));
-  t.push_back(boolean("output.progress", "live progress line (--quiet switches it off)", [](C& c) -> bool& { return c.output.progress; }));
-  t.push_back(number("output.rdf_max", "-", "RDF range, in RDF length units (diameter or smallest radius)", [](C& c) -> double& { return c.output.rdf_max; }, Bound::kPositive));
-  t.push_back(number("output.rdf_bin", "-", "RDF bin width, in the same units", [](C& c) -> double& { return c.output.rdf_bin; }, Bound::kPositive));
-  t.push_back(integer<int>("output.force_bins", "-", "bins of the force distributions", [](C& c) -> int& { return c.output.force_bins; }, 1));
-  t.push_back(number("output.bulk_margin", "-", "bulk porosity slab: this many mean diameters from floor and top", [](C& c) -> double& { return c.output.bulk_margin; }, Bound::kNonNegative));
+  t.push_back(text("output.dir", "output folder (--out overrides)",
+                   [](C& c) -> std::string& { return c.output.dir; }));
+  t.push_back(number(
+      "output.vtu_interval", "s", "ParaView snapshot interval; 0: initial and final only",
+      [](C& c) -> double& { return c.output.vtu_interval; }, Bound::kNonNegative));
+  t.push_back(number(
+      "output.energy_interval", "s", "energy.csv row interval",
+      [](C& c) -> double& { return c.output.energy_interval; }, Bound::kPositive));
+  t.push_back(integer<std::int64_t>(
+      "output.trace_every", "steps",
+      "write every particle's state every k steps to trace.csv; 0: off",
+      [](C& c) -> std::int64_t& { return c.output.trace_every; }, 0));
+  t.push_back(boolean("output.progress", "live progress line (--quiet switches it off)",
+                      [](C& c) -> bool& { return c.output.progress; }));
+  t.push_back(number(
+      "output.rdf_max", "-", "RDF range, in RDF length units (diameter or smallest radius)",
+      [](C& c) -> double& { return c.output.rdf_max; }, Bound::kPositive));
+  t.push_back(number(
+      "output.rdf_bin", "-", "RDF bin width, in the same units",
+      [](C& c) -> double& { return c.output.rdf_bin; }, Bound::kPositive));
+  t.push_back(integer<int>(
+      "output.force_bins", "-", "bins of the force distributions",
+      [](C& c) -> int& { return c.output.force_bins; }, 1));
+  t.push_back(number(
+      "output.bulk_margin", "-", "bulk porosity slab: this many mean diameters from floor and top",
+      [](C& c) -> double& { return c.output.bulk_margin; }, Bound::kNonNegative));
   return t;
 }
 
@@ -269,7 +422,8 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
   for (std::size_t i = 1; i <= a.size(); ++i) {
     cur[0] = i;
     for (std::size_t j = 1; j <= b.size(); ++j) {
-      cur[j] = std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
+      cur[j] =
+          std::min({prev[j] + 1, cur[j - 1] + 1, prev[j - 1] + (a[i - 1] == b[j - 1] ? 0 : 1)});
     }
     prev.swap(cur);
   }

@@ -4,13 +4,13 @@
 // come from this table, so they cannot drift apart.
 #pragma once
 
+#include <toml++/toml.h>
+
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <string>
 #include <string_view>
 #include <vector>
-
-#include <nlohmann/json.hpp>
-#include <toml++/toml.h>
 
 #include "config/case_config.hpp"
 

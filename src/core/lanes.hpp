@@ -28,7 +28,9 @@ inline __m256d less(__m256d a, __m256d b) { return _mm256_cmp_pd(a, b, _CMP_LT_O
 inline __m256d not_at_most(__m256d a, __m256d b) { return _mm256_cmp_pd(a, b, _CMP_NLE_UQ); }
 inline __m256d not_equal(__m256d a, __m256d b) { return _mm256_cmp_pd(a, b, _CMP_NEQ_UQ); }
 inline __m256d both(__m256d a, __m256d b) { return _mm256_and_pd(a, b); }
-inline __m256d select(__m256d mask, __m256d yes, __m256d no) { return _mm256_blendv_pd(no, yes, mask); }
+inline __m256d select(__m256d mask, __m256d yes, __m256d no) {
+  return _mm256_blendv_pd(no, yes, mask);
+}
 inline __m256d broadcast(double a, __m256d /*like*/) { return _mm256_set1_pd(a); }
 #endif
 

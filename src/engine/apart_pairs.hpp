@@ -90,8 +90,9 @@ inline std::size_t apart_kernel(ApartPairs& b, std::size_t count, const ContactC
     const double inv_r = laws::pair_reciprocals(r, touch, 0.0).inv_r;  // no history
     const double overlap = touch - r;
     const bool in_vdw = laws::in_vdw_range(-overlap, c.reach);
-    const double f_normal =
-        0.0 - (in_vdw ? laws::hamaker_sphere_sphere(c.hamaker, ri, rj, laws::vdw_gap(-overlap, c.h_min)) : 0.0);
+    const double f_normal = 0.0 - (in_vdw ? laws::hamaker_sphere_sphere(
+                                                c.hamaker, ri, rj, laws::vdw_gap(-overlap, c.h_min))
+                                          : 0.0);
     double* const record = terms + kTermDoubles * q;
     record[0] = f_normal * (dx[q] * inv_r);
     record[1] = f_normal * (dy[q] * inv_r);

@@ -21,17 +21,21 @@ struct Vec3Lanes {
   __m256d x, y, z;
 };
 
-inline Vec3Lanes gather(const Vec3* base, std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) {
+inline Vec3Lanes gather(const Vec3* base, std::uint32_t a, std::uint32_t b, std::uint32_t c,
+                        std::uint32_t d) {
   const double *pa = &base[a].x, *pb = &base[b].x, *pc = &base[c].x, *pd = &base[d].x;
-  const __m256d xy_ac = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(pa)), _mm_loadu_pd(pc), 1);
-  const __m256d xy_bd = _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(pb)), _mm_loadu_pd(pd), 1);
+  const __m256d xy_ac =
+      _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(pa)), _mm_loadu_pd(pc), 1);
+  const __m256d xy_bd =
+      _mm256_insertf128_pd(_mm256_castpd128_pd256(_mm_loadu_pd(pb)), _mm_loadu_pd(pd), 1);
   const __m128d z_ab = _mm_loadh_pd(_mm_load_sd(pa + 2), pb + 2);
   const __m128d z_cd = _mm_loadh_pd(_mm_load_sd(pc + 2), pd + 2);
   return {_mm256_unpacklo_pd(xy_ac, xy_bd), _mm256_unpackhi_pd(xy_ac, xy_bd),
           _mm256_insertf128_pd(_mm256_castpd128_pd256(z_ab), z_cd, 1)};
 }
 
-inline __m256d gather(const double* base, std::uint32_t a, std::uint32_t b, std::uint32_t c, std::uint32_t d) {
+inline __m256d gather(const double* base, std::uint32_t a, std::uint32_t b, std::uint32_t c,
+                      std::uint32_t d) {
   return _mm256_set_pd(base[d], base[c], base[b], base[a]);
 }
 
@@ -41,7 +45,9 @@ inline __m256d gather(const double* base, std::uint32_t a, std::uint32_t b, std:
 struct ImageLanes {
   __m256d half, minus_half, length;
   explicit ImageLanes(double l)
-      : half(_mm256_set1_pd(0.5 * l)), minus_half(_mm256_set1_pd(-(0.5 * l))), length(_mm256_set1_pd(l)) {}
+      : half(_mm256_set1_pd(0.5 * l)),
+        minus_half(_mm256_set1_pd(-(0.5 * l))),
+        length(_mm256_set1_pd(l)) {}
 };
 
 inline __m256d nearest_image_select(__m256d d, const ImageLanes& l) {
@@ -54,8 +60,8 @@ inline __m256d nearest_image_select(__m256d d, const ImageLanes& l) {
 inline Vec3Lanes load_consecutive(const Vec3* from) {
   const double* p = &from->x;
   const __m256d a = _mm256_loadu_pd(p), b = _mm256_loadu_pd(p + 4), c = _mm256_loadu_pd(p + 8);
-  const __m256d xy_xy = _mm256_blend_pd(a, b, 0b1100);   // x0 y0 x2 y2
-  const __m256d yz_yz = _mm256_blend_pd(b, c, 0b1100);   // y1 z1 y3 z3
+  const __m256d xy_xy = _mm256_blend_pd(a, b, 0b1100);       // x0 y0 x2 y2
+  const __m256d yz_yz = _mm256_blend_pd(b, c, 0b1100);       // y1 z1 y3 z3
   const __m256d zx_zx = _mm256_permute2f128_pd(a, c, 0x21);  // z0 x1 z2 x3
   return {_mm256_shuffle_pd(xy_xy, zx_zx, 0b1010), _mm256_shuffle_pd(xy_xy, yz_yz, 0b0101),
           _mm256_shuffle_pd(zx_zx, yz_yz, 0b1010)};

@@ -43,7 +43,7 @@ struct ClosingPass {
   // and a separate clearing pass would read them all again.
   Sum* sums;
   const double *mass, *radius, *inertia, *kick_v, *kick_w;  // kick: dt/2 over mass, over inertia
-  const Vec3* built_at;  // positions at the last list build
+  const Vec3* built_at;                                     // positions at the last list build
   Vec3 *position, *velocity, *omega, *force, *torque;
   double g, mu_r, dt, move_limit2;
   Domain domain;
@@ -84,7 +84,8 @@ inline bool close_one(const ClosingPass<Sum>& c, const FloorChunk& fl, std::size
   bool moved = false;
   if (c.begin_next) {
     Vec3 x = c.position[j];
-    moved = kick_drift_one(x, v, w, f, t, c.kick_v[j], c.kick_w[j], c.dt, c.domain, c.built_at[j], c.move_limit2);
+    moved = kick_drift_one(x, v, w, f, t, c.kick_v[j], c.kick_w[j], c.dt, c.domain, c.built_at[j],
+                           c.move_limit2);
     c.position[j] = x;
     const double speed2 = norm2(v);
     drift_speed2 = drift_speed2 > speed2 ? drift_speed2 : speed2;  // as _mm256_max_pd: the same max
@@ -99,15 +100,17 @@ namespace avx2 {
 
 inline __m256d add(__m256d a, __m256d b) { return _mm256_add_pd(a, b); }
 inline __m256d mul(__m256d a, __m256d b) { return _mm256_mul_pd(a, b); }
-inline __m256d select(__m256d mask, __m256d yes, __m256d no) { return _mm256_blendv_pd(no, yes, mask); }
+inline __m256d select(__m256d mask, __m256d yes, __m256d no) {
+  return _mm256_blendv_pd(no, yes, mask);
+}
 
 // close_one for particles j .. j + 3 (slots q .. q + 3); returns "moved".
 // `drift_speed2` holds a running max per lane. Always inlined: called out of
 // line (GCC's choice), it reloads the settings and the running max from
 // memory per call.
 template <class Sum>
-[[gnu::always_inline]] inline bool close_four(const ClosingPass<Sum>& c, const FloorChunk& fl, std::size_t q, std::size_t j,
-                       __m256d& drift_speed2) {
+[[gnu::always_inline]] inline bool close_four(const ClosingPass<Sum>& c, const FloorChunk& fl,
+                                              std::size_t q, std::size_t j, __m256d& drift_speed2) {
   static_assert(sizeof(Sum) == 8 * sizeof(double));
   const __m256d zero = _mm256_setzero_pd();
   // Per particle its sums record, Fx Fy Fz Tx and Ty Tz |Fn| -, turned into
@@ -116,21 +119,23 @@ template <class Sum>
   double *const s2 = &c.sums[j + 2].force.x, *const s3 = &c.sums[j + 3].force.x;
   Lanes4 s_a[4], s_b[4];
   transpose_lanes(load_lanes(s0), load_lanes(s1), load_lanes(s2), load_lanes(s3), s_a);
-  transpose_lanes(load_lanes(s0 + 4), load_lanes(s1 + 4), load_lanes(s2 + 4), load_lanes(s3 + 4), s_b);
+  transpose_lanes(load_lanes(s0 + 4), load_lanes(s1 + 4), load_lanes(s2 + 4), load_lanes(s3 + 4),
+                  s_b);
   for (double* const record : {s0, s1, s2, s3}) {
     store_lanes(record, Lanes4{});
     store_lanes(record + 4, Lanes4{});
   }
-  const __m256d on = _mm256_castsi256_pd(
-      _mm256_cmpgt_epi64(_mm256_loadu_si256(reinterpret_cast<const __m256i*>(fl.on + q)), _mm256_setzero_si256()));
+  const __m256d on = _mm256_castsi256_pd(_mm256_cmpgt_epi64(
+      _mm256_loadu_si256(reinterpret_cast<const __m256i*>(fl.on + q)), _mm256_setzero_si256()));
   // f = {0, 0, -m g}, plus the floor's force where on; then the sums.
-  const __m256d minus_mg = _mm256_mul_pd(_mm256_xor_pd(_mm256_loadu_pd(c.mass + j), _mm256_set1_pd(-0.0)),
-                                         _mm256_set1_pd(c.g));
+  const __m256d minus_mg = _mm256_mul_pd(
+      _mm256_xor_pd(_mm256_loadu_pd(c.mass + j), _mm256_set1_pd(-0.0)), _mm256_set1_pd(c.g));
   Vec3Lanes f{select(on, add(zero, _mm256_loadu_pd(fl.fx + q)), zero),
-           select(on, add(zero, _mm256_loadu_pd(fl.fy + q)), zero),
-           select(on, add(minus_mg, _mm256_loadu_pd(fl.fz + q)), minus_mg)};
-  Vec3Lanes t{select(on, _mm256_loadu_pd(fl.tx + q), zero), select(on, _mm256_loadu_pd(fl.ty + q), zero),
-           select(on, _mm256_loadu_pd(fl.tz + q), zero)};
+              select(on, add(zero, _mm256_loadu_pd(fl.fy + q)), zero),
+              select(on, add(minus_mg, _mm256_loadu_pd(fl.fz + q)), minus_mg)};
+  Vec3Lanes t{select(on, _mm256_loadu_pd(fl.tx + q), zero),
+              select(on, _mm256_loadu_pd(fl.ty + q), zero),
+              select(on, _mm256_loadu_pd(fl.tz + q), zero)};
   __m256d fn = select(on, _mm256_loadu_pd(fl.fn + q), zero);
   f = {add(f.x, s_a[0]), add(f.y, s_a[1]), add(f.z, s_a[2])};
   t = {add(t.x, s_a[3]), add(t.y, s_b[0]), add(t.z, s_b[1])};
@@ -145,7 +150,8 @@ template <class Sum>
     t = {add(t.x, zero), add(t.y, zero), add(t.z, zero)};
   } else if (c.rolling) {
     Vec3Lanes roll;
-    laws::rolling_torque(w.x, w.y, w.z, magnitude, _mm256_loadu_pd(c.inertia + j), c.dt, roll.x, roll.y, roll.z);
+    laws::rolling_torque(w.x, w.y, w.z, magnitude, _mm256_loadu_pd(c.inertia + j), c.dt, roll.x,
+                         roll.y, roll.z);
     t = {add(t.x, roll.x), add(t.y, roll.y), add(t.z, roll.z)};
   }
   if (!c.begin_next) {

@@ -43,10 +43,12 @@ inline constexpr std::size_t kKernelPad = 8;
 inline std::size_t block_capacity(std::size_t pairs) {
   return (pairs + 499) / 512 * 512 + 12;  // the least 512 m + 12 >= pairs
 }
-inline void lay_out_block_arrays(std::vector<double>& storage, std::span<std::span<double>* const> arrays,
+inline void lay_out_block_arrays(std::vector<double>& storage,
+                                 std::span<std::span<double>* const> arrays,
                                  std::span<double>& terms, std::size_t capacity) {
   storage.assign((arrays.size() + kTermDoubles) * capacity + 7, 0.0);
-  double* const start = storage.data() + (64 - reinterpret_cast<std::uintptr_t>(storage.data()) % 64) % 64 / 8;
+  double* const start =
+      storage.data() + (64 - reinterpret_cast<std::uintptr_t>(storage.data()) % 64) % 64 / 8;
   for (std::size_t k = 0; k < arrays.size(); ++k) *arrays[k] = {start + k * capacity, capacity};
   terms = {start + arrays.size() * capacity, kTermDoubles * capacity};
 }
@@ -88,9 +90,12 @@ struct PackedPairs {
   void reserve_for(std::size_t pairs) {
     if (capacity_ >= pairs) return;
     capacity_ = block_capacity(pairs);
-    std::span<double>* const arrays[] = {&dx, &dy, &dz, &ri, &rj, &dvx, &dvy, &dvz, &cwx, &cwy, &cwz, &shear_x, &shear_y, &shear_z, &fx, &fy, &fz, &ax, &ay, &az, &fn, &new_shear_x, &new_shear_y, &new_shear_z, &nx, &ny,
-                                         &nz, &shear_max, &f_normal, &r, &inv_old2, &r_eff, &slack, &inv_len,
-                                         &cap_scale};
+    std::span<double>* const arrays[] = {
+        &dx,          &dy,          &dz,          &ri,    &rj,      &dvx,     &dvy,
+        &dvz,         &cwx,         &cwy,         &cwz,   &shear_x, &shear_y, &shear_z,
+        &fx,          &fy,          &fz,          &ax,    &ay,      &az,      &fn,
+        &new_shear_x, &new_shear_y, &new_shear_z, &nx,    &ny,      &nz,      &shear_max,
+        &f_normal,    &r,           &inv_old2,    &r_eff, &slack,   &inv_len, &cap_scale};
     lay_out_block_arrays(storage_, arrays, terms, capacity_);
     touching_storage_.assign(capacity_, 0);
     touching = touching_storage_;
@@ -107,7 +112,8 @@ struct PackedPairs {
     for (std::size_t a = pairs; a < padded; ++a) {
       dx[a] = 10.0, dy[a] = 0.0, dz[a] = 0.0;
       ri[a] = rj[a] = 1.0;
-      dvx[a] = dvy[a] = dvz[a] = cwx[a] = cwy[a] = cwz[a] = shear_x[a] = shear_y[a] = shear_z[a] = 0.0;
+      dvx[a] = dvy[a] = dvz[a] = cwx[a] = cwy[a] = cwz[a] = shear_x[a] = shear_y[a] = shear_z[a] =
+          0.0;
       entry[a] = 0;  // a valid entry, for the kernel's look at last step's contact flag
     }
     return padded;
@@ -131,8 +137,9 @@ struct KernelCounts {
 // only that run's outputs and counts. With JKR, `touching_before` is the
 // list's contact flags of last step (by entry: the contact's hysteresis).
 template <ContactParts kParts, bool kExactTilt>
-inline std::size_t contact_kernel(PackedPairs& b, std::size_t count, const ContactConstants& constants,
-                                  KernelCounts& counts, const std::uint8_t* touching_before = nullptr) {
+inline std::size_t contact_kernel(PackedPairs& b, std::size_t count,
+                                  const ContactConstants& constants, KernelCounts& counts,
+                                  const std::uint8_t* touching_before = nullptr) {
   constexpr bool kJkr = kParts.jkr;
   const ContactConstants c = constants;  // a local: no store in the loops can change it
   const double* __restrict dx = b.dx.data();
@@ -192,7 +199,8 @@ inline std::size_t contact_kernel(PackedPairs& b, std::size_t count, const Conta
     const double touch = ri + rj;
     const double r = std::sqrt(dx[q] * dx[q] + dy[q] * dy[q] + dz[q] * dz[q]);
     const double shear_x = shear_x_of[q], shear_y = shear_y_of[q], shear_z = shear_z_of[q];
-    const laws::PairReciprocals inv = laws::pair_reciprocals(r, touch, shear_x * shear_x + shear_y * shear_y + shear_z * shear_z);
+    const laws::PairReciprocals inv =
+        laws::pair_reciprocals(r, touch, shear_x * shear_x + shear_y * shear_y + shear_z * shear_z);
     n_x[q] = dx[q] * inv.inv_r, n_y[q] = dy[q] * inv.inv_r, n_z[q] = dz[q] * inv.inv_r;
     const double overlap = touch - r;
     const double r_eff = laws::effective_radius(ri, rj, r, inv.inv_r_touch);
@@ -225,7 +233,8 @@ inline std::size_t contact_kernel(PackedPairs& b, std::size_t count, const Conta
     const double uz = dvz[q] - (cwx[q] * ny - cwy[q] * nx);
     const double vn = ux * nx + uy * ny + uz * nz;
 
-    const contact::NormalTerms normal = contact::normal_terms<kJkr>(c, is_touching, overlap, r_eff_of[q], vn);
+    const contact::NormalTerms normal =
+        contact::normal_terms<kJkr>(c, is_touching, overlap, r_eff_of[q], vn);
 
     // Mindlin-Deresiewicz, stages 1 and 2 (laws/mindlin.hpp); the cap comes
     // in the next loop. The series-only pass counts the contacts that need
@@ -249,7 +258,9 @@ inline std::size_t contact_kernel(PackedPairs& b, std::size_t count, const Conta
     double f_normal = normal.force;
     if constexpr (kParts.hamaker) {
       const bool in_vdw = laws::in_vdw_range(-overlap, c.reach);
-      f_normal -= in_vdw ? laws::hamaker_sphere_sphere(c.hamaker, ri, rj, laws::vdw_gap(-overlap, c.h_min)) : 0.0;
+      f_normal -=
+          in_vdw ? laws::hamaker_sphere_sphere(c.hamaker, ri, rj, laws::vdw_gap(-overlap, c.h_min))
+                 : 0.0;
       vdw_pairs += in_vdw ? 1 : 0;
     }
     f_normal_of[q] = f_normal;
@@ -258,7 +269,8 @@ inline std::size_t contact_kernel(PackedPairs& b, std::size_t count, const Conta
 
 #pragma omp simd reduction(+ : sliding)
   for (std::size_t q = 0; q < count; ++q) {  // Mindlin stage 3: the cap at shear_max
-    const double shear_x = new_shear_x_of[q], shear_y = new_shear_y_of[q], shear_z = new_shear_z_of[q];
+    const double shear_x = new_shear_x_of[q], shear_y = new_shear_y_of[q],
+                 shear_z = new_shear_z_of[q];
     const double shear_max = shear_max_of[q];
     const bool keep_shear = (touching_out[q] != 0) & tangential;
     const double len2 = shear_x * shear_x + shear_y * shear_y + shear_z * shear_z;
@@ -272,9 +284,11 @@ inline std::size_t contact_kernel(PackedPairs& b, std::size_t count, const Conta
 #pragma omp simd
   for (std::size_t q = 0; q < count; ++q) {  // Mindlin stage 4, eq. 6; the pair's outputs
     const double cap_scale = cap_scale_of[q];
-    const double shear_x = new_shear_x_of[q] * cap_scale, shear_y = new_shear_y_of[q] * cap_scale, shear_z = new_shear_z_of[q] * cap_scale;
+    const double shear_x = new_shear_x_of[q] * cap_scale, shear_y = new_shear_y_of[q] * cap_scale,
+                 shear_z = new_shear_z_of[q] * cap_scale;
     const double nx = n_x[q], ny = n_y[q], nz = n_z[q];
-    const double ft_scale = laws::mindlin_factor(mu, fn_out[q], {cap_scale, slack_of[q], inv_len_of[q]});
+    const double ft_scale =
+        laws::mindlin_factor(mu, fn_out[q], {cap_scale, slack_of[q], inv_len_of[q]});
     const double ftx = shear_x * ft_scale, fty = shear_y * ft_scale, ftz = shear_z * ft_scale;
     const bool keep_shear = (touching_out[q] != 0) & tangential;
     new_shear_x_of[q] = keep_shear ? shear_x : 0.0;

@@ -23,17 +23,17 @@ namespace finepack {
 // The contact laws' constants, a switched-off law as a zero factor, so that
 // no path branches on the switches.
 struct ContactConstants {
-  double modulus;     // E, or 0 with the normal law off
-  double gamma;       // damping time, or 0 with damping off
-  double slip;        // shear_max / xi_n
-  double mu;          // sliding friction, or 0 with the tangential law off
-  bool tangential;    // keep a tangential shear
-  double dt;          // s, the time over which the shear advances
-  double reach;       // m, the vdW cut-off beyond touching (0 without vdW)
-  double h_min;       // m
-  double hamaker;     // H, J
-  double e_star;      // E* = E / 2, Pa (JKR)
-  double w;           // work of adhesion, J/m^2 (JKR)
+  double modulus;   // E, or 0 with the normal law off
+  double gamma;     // damping time, or 0 with damping off
+  double slip;      // shear_max / xi_n
+  double mu;        // sliding friction, or 0 with the tangential law off
+  bool tangential;  // keep a tangential shear
+  double dt;        // s, the time over which the shear advances
+  double reach;     // m, the vdW cut-off beyond touching (0 without vdW)
+  double h_min;     // m
+  double hamaker;   // H, J
+  double e_star;    // E* = E / 2, Pa (JKR)
+  double w;         // work of adhesion, J/m^2 (JKR)
 };
 
 // The parts of a contact model that change the stepping path's code, one
@@ -47,8 +47,8 @@ struct ContactParts {
   bool relative_rolling = false;  // rolling: relative spin, else absolute (or off)
 };
 
-inline ContactConstants contact_constants(const MaterialParams& m, const LawSwitches& laws, double history_dt,
-                                          double reach) {
+inline ContactConstants contact_constants(const MaterialParams& m, const LawSwitches& laws,
+                                          double history_dt, double reach) {
   return {laws.normal ? m.contact_modulus() : 0.0,
           laws.damping ? m.damping : 0.0,
           m.slip_ratio(),
@@ -70,7 +70,8 @@ namespace contact {
 template <bool kJkr>
 inline bool in_contact(const ContactConstants& c, double overlap, double r_eff, bool was_touching) {
   if constexpr (kJkr) {
-    return laws::touching(overlap) || (was_touching && overlap > laws::jkr_break_overlap(c.e_star, r_eff, c.w));
+    return laws::touching(overlap) ||
+           (was_touching && overlap > laws::jkr_break_overlap(c.e_star, r_eff, c.w));
   } else {
     return laws::touching(overlap);
   }
@@ -92,7 +93,8 @@ struct NormalTerms {
 // |F_elastic + 2 F_pull-off| (as LAMMPS' granular jkr) and its slip overlap a^2/R*
 // (the overlap Hertz would have at the contact radius a).
 template <bool kJkr>
-inline NormalTerms normal_terms(const ContactConstants& c, bool touching, double overlap, double r_eff, double vn) {
+inline NormalTerms normal_terms(const ContactConstants& c, bool touching, double overlap,
+                                double r_eff, double vn) {
   if constexpr (kJkr) {
     const double a = touching ? laws::jkr_contact_radius(c.e_star, r_eff, c.w, overlap) : 0.0;
     const double elastic = touching ? laws::jkr_elastic_force(c.e_star, r_eff, c.w, a) : 0.0;
@@ -108,15 +110,15 @@ inline NormalTerms normal_terms(const ContactConstants& c, bool touching, double
 
 // A sphere pair in range (touching or inside the vdW cut-off).
 struct PairTerms {
-  Vec3 n;              // unit normal, from j to i
-  double overlap;      // m, R_i + R_j - r (negative: apart)
-  double fn;           // N, the normal contact force along n (0 apart; JKR's may be negative)
-  double load;         // N, the normal load of friction and rolling (|Fn| for Hertz)
-  double f_vdw;        // N, the Hamaker attraction's magnitude (0 out of its range)
-  Vec3 ft;             // N, tangential force on i
-  Vec3 force;          // N, the whole force on i (on j: -force)
-  Vec3 arm;            // torque on i is R_i arm, on j R_j arm
-  Vec3 shear;        // the new tangential displacement (0 apart)
+  Vec3 n;          // unit normal, from j to i
+  double overlap;  // m, R_i + R_j - r (negative: apart)
+  double fn;       // N, the normal contact force along n (0 apart; JKR's may be negative)
+  double load;     // N, the normal load of friction and rolling (|Fn| for Hertz)
+  double f_vdw;    // N, the Hamaker attraction's magnitude (0 out of its range)
+  Vec3 ft;         // N, tangential force on i
+  Vec3 force;      // N, the whole force on i (on j: -force)
+  Vec3 arm;        // torque on i is R_i arm, on j R_j arm
+  Vec3 shear;      // the new tangential displacement (0 apart)
   bool touching, in_vdw, clamped, sliding;
 };
 
@@ -124,8 +126,9 @@ struct PairTerms {
 // shear: the stored tangential displacement; was_touching: in contact last
 // step. vdw: the Hamaker law acts.
 template <bool kJkr>
-inline PairTerms pair_terms(const ContactConstants& c, bool vdw, const Vec3& d, double ri, double rj, const Vec3& dv,
-                            const Vec3& cw, const Vec3& shear, bool was_touching) {
+inline PairTerms pair_terms(const ContactConstants& c, bool vdw, const Vec3& d, double ri,
+                            double rj, const Vec3& dv, const Vec3& cw, const Vec3& shear,
+                            bool was_touching) {
   PairTerms out{};
   // The frame.
   const double touch = ri + rj;
@@ -153,7 +156,9 @@ inline PairTerms pair_terms(const ContactConstants& c, bool vdw, const Vec3& d, 
   double f_normal = normal.force;
   if (vdw) {
     out.in_vdw = laws::in_vdw_range(-out.overlap, c.reach);
-    out.f_vdw = out.in_vdw ? laws::hamaker_sphere_sphere(c.hamaker, ri, rj, laws::vdw_gap(-out.overlap, c.h_min)) : 0.0;
+    out.f_vdw = out.in_vdw ? laws::hamaker_sphere_sphere(c.hamaker, ri, rj,
+                                                         laws::vdw_gap(-out.overlap, c.h_min))
+                           : 0.0;
     f_normal -= out.f_vdw;
   }
 
@@ -173,9 +178,9 @@ inline PairTerms pair_terms(const ContactConstants& c, bool vdw, const Vec3& d, 
 // Everything the floor (a partner of infinite radius and mass at z = 0) does
 // to one sphere.
 struct FloorTerms {
-  Vec3 force;       // N, contact + vdW
-  Vec3 torque;      // N m, tangential and (relative mode) rolling
-  double fn = 0.0;  // N, the normal load, for the sphere's rolling friction
+  Vec3 force;            // N, contact + vdW
+  Vec3 torque;           // N m, tangential and (relative mode) rolling
+  double fn = 0.0;       // N, the normal load, for the sphere's rolling friction
   double overlap = 0.0;  // m, -gap
   Vec3 normal_force, tangential_force, vdw_force;  // N, for pair records
   bool touching = false, in_vdw_range = false, clamped = false, sliding = false;
@@ -183,17 +188,18 @@ struct FloorTerms {
 
 struct FloorInput {
   ContactConstants c;
-  bool vdw;           // the floor's Hamaker attraction acts
+  bool vdw;  // the floor's Hamaker attraction acts
   bool relative_roll;
-  double mu_r, dt;    // rolling friction, the step (relative mode)
+  double mu_r, dt;  // rolling friction, the step (relative mode)
 };
 
 // The pair's composition with an infinite partner: n = up, R* = R, no
 // partner spin; the shear (which stays in the floor's plane) is turned
 // and advanced as a pair's.
 template <bool kJkr>
-inline FloorTerms floor_interaction(const FloorInput& in, const Vec3& x, const Vec3& v, const Vec3& w, double r,
-                                    double inertia, Vec3& shear, std::uint8_t& touching) {
+inline FloorTerms floor_interaction(const FloorInput& in, const Vec3& x, const Vec3& v,
+                                    const Vec3& w, double r, double inertia, Vec3& shear,
+                                    std::uint8_t& touching) {
   const ContactConstants& c = in.c;
   FloorTerms out;
   const double gap = x.z - r;
@@ -224,7 +230,8 @@ inline FloorTerms floor_interaction(const FloorInput& in, const Vec3& x, const V
     out.fn = normal.load;
     out.clamped = normal.clamped;
     if (in.relative_roll) {  // the floor does not spin: w_rel = w
-      out.torque -= r * laws::relative_rolling_per_radius(in.mu_r, normal.load, in.dt, w, r, inertia, 0.0, 0.0);
+      out.torque -= r * laws::relative_rolling_per_radius(in.mu_r, normal.load, in.dt, w, r,
+                                                          inertia, 0.0, 0.0);
     }
   } else if (touching) {
     touching = 0;

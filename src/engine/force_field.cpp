@@ -41,7 +41,8 @@ ForceStats ForceField::compute_impl(Particles& p, const Domain& domain, VerletLi
   const double g = laws.gravity ? s_.gravity : 0.0;
   const double dt = s_.dt;
   const ContactConstants c = contact_constants(m, laws, history_dt, reach);
-  const contact::FloorInput floor_in{c, laws.vdw && laws.vdw_floor, relative_roll, m.rolling_friction, dt};
+  const contact::FloorInput floor_in{c, laws.vdw && laws.vdw_floor, relative_roll,
+                                     m.rolling_friction, dt};
   // Spheres lower than this interact with the floor (and those that touched it).
   const double floor_reach = laws.vdw && laws.vdw_floor ? reach : 0.0;
 
@@ -64,9 +65,9 @@ ForceStats ForceField::compute_impl(Particles& p, const Domain& domain, VerletLi
       }
       return;
     }
-    const contact::PairTerms t =
-        contact::pair_terms<kJkr>(c, laws.vdw, d, ri, rj, p.velocity[i] - p.velocity[j],
-                                  ri * p.omega[i] + rj * p.omega[j], list.shear[k], list.touching[k] != 0);
+    const contact::PairTerms t = contact::pair_terms<kJkr>(
+        c, laws.vdw, d, ri, rj, p.velocity[i] - p.velocity[j], ri * p.omega[i] + rj * p.omega[j],
+        list.shear[k], list.touching[k] != 0);
     if (t.touching) {
       ++stats.contacts;
       stats.clamped += t.clamped;
@@ -86,8 +87,9 @@ ForceStats ForceField::compute_impl(Particles& p, const Domain& domain, VerletLi
       sums[j].torque += rj * t.arm;
       sums[j].fn += t.load;
       if (relative_roll) {
-        const Vec3 q = laws::relative_rolling_per_radius(m.rolling_friction, t.load, dt, p.omega[i] - p.omega[j],
-                                                         ri, p.inertia[i], rj, p.inertia[j]);
+        const Vec3 q = laws::relative_rolling_per_radius(m.rolling_friction, t.load, dt,
+                                                         p.omega[i] - p.omega[j], ri, p.inertia[i],
+                                                         rj, p.inertia[j]);
         sums[i].torque -= ri * q;
         sums[j].torque += rj * q;
       }
@@ -99,8 +101,8 @@ ForceStats ForceField::compute_impl(Particles& p, const Domain& domain, VerletLi
   auto floor = [&](std::size_t i, Vec3& shear, std::uint8_t& touching, contact::FloorTerms& fl) {
     if (!domain.floor) return false;
     if (!(p.position[i].z - p.radius[i] < floor_reach) && touching == 0) return false;
-    fl = contact::floor_interaction<kJkr>(floor_in, p.position[i], p.velocity[i], p.omega[i], p.radius[i],
-                                    p.inertia[i], shear, touching);
+    fl = contact::floor_interaction<kJkr>(floor_in, p.position[i], p.velocity[i], p.omega[i],
+                                          p.radius[i], p.inertia[i], shear, touching);
     if (fl.touching) {
       ++stats.floor_contacts;
       stats.clamped += fl.clamped;
@@ -142,7 +144,9 @@ ForceStats ForceField::compute_impl(Particles& p, const Domain& domain, VerletLi
     t += sums[i].torque;
     fn += sums[i].fn;
     // Rolling friction acts on the total (docs/PHYSICS.md section 5).
-    if (rolling_abs) t += laws::rolling_torque(p.omega[i], m.rolling_friction * p.radius[i] * fn, p.inertia[i], dt);
+    if (rolling_abs)
+      t +=
+          laws::rolling_torque(p.omega[i], m.rolling_friction * p.radius[i] * fn, p.inertia[i], dt);
     p.force[i] = f;
     p.torque[i] = t;
   }

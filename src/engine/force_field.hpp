@@ -111,7 +111,7 @@ class ForceField {
     // are 64 B, not 88 (at 1,000,000 spheres on 2 threads the seam holds
     // about 1e5 of them).
     std::vector<std::vector<Vec3>> seam_roll;
-    HotArray<TermSums> sums;  // per particle
+    HotArray<TermSums> sums;   // per particle
     RowShares shares;          // the threads' runs of rows, one cut for both phases
     PairPhaseHandoff handoff;  // which threads have finished their pairs this step
     // A bound on this step's largest overlap ratio from the last step, which

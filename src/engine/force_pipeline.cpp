@@ -29,18 +29,18 @@
 //      have their pairs (pair_phase_handoff.hpp): no barrier between the
 //      phases, except where the step's overlap may be near the limit that
 //      decides whether it begins the next (overlap_bound_after).
+#include <omp.h>
+
 #include <algorithm>
 #include <cmath>
 #include <cstring>
 #include <limits>
 #include <stdexcept>
 
-#include <omp.h>
-
 #include "engine/apart_finder.hpp"
 #include "engine/apart_pairs.hpp"
-#include "engine/contact_kernel.hpp"
 #include "engine/closing_pass.hpp"
+#include "engine/contact_kernel.hpp"
 #include "engine/contact_terms.hpp"
 #include "engine/force_field.hpp"
 #include "engine/pair_finder.hpp"
@@ -73,7 +73,8 @@ static_assert(kBlockRows % FloorChunk::kSize == 0 && RowShares::kGrain % FloorCh
 // the reach and the skin), nor does a pair that comes into range (ratio
 // <= 0 now). The margin covers the rounding of the overlaps (about 1e-16
 // of a radius).
-double overlap_bound_after(double max_overlap_ratio, double dt, double drift_speed2, double min_radius) {
+double overlap_bound_after(double max_overlap_ratio, double dt, double drift_speed2,
+                           double min_radius) {
   constexpr double kMargin = 1e-9;
   return max_overlap_ratio + 2.0 * dt * std::sqrt(drift_speed2) / min_radius + kMargin;
 }
@@ -227,8 +228,8 @@ void add_pair_sums_relative(const PackedPairs& pk, std::uint32_t pairs, const Su
     const Vec3 force{pk.fx[a], pk.fy[a], pk.fz[a]};
     const Vec3 arm{pk.ax[a], pk.ay[a], pk.az[a]};
     const double fn = pk.fn[a];
-    const Vec3 roll_q = laws::relative_rolling_per_radius(rr.mu_r, fn, rr.dt, rr.w[i] - rr.w[j], radius[i],
-                                                          rr.inertia[i], radius[j], rr.inertia[j]);
+    const Vec3 roll_q = laws::relative_rolling_per_radius(
+        rr.mu_r, fn, rr.dt, rr.w[i] - rr.w[j], radius[i], rr.inertia[i], radius[j], rr.inertia[j]);
     f_own += force;
     t_own += radius[i] * arm;
     t_own -= radius[i] * roll_q;
@@ -246,7 +247,6 @@ void add_pair_sums_relative(const PackedPairs& pk, std::uint32_t pairs, const Su
     sums[owner] = {f_own, t_own, fn_own};
   }
 }
-
 
 // What every thread of a step reads, set once per step.
 struct StepInputs {
@@ -281,10 +281,12 @@ struct ThreadScratch {
 // closing pass); only in a block with a sphere below its radius. The
 // chunks' lowest gaps are kept for the closing pass: no sphere moves
 // before it reaches them.
-inline void floor_overlaps(const StepInputs& in, std::size_t first, std::size_t last, double& max_overlap_ratio) {
+inline void floor_overlaps(const StepInputs& in, std::size_t first, std::size_t last,
+                           double& max_overlap_ratio) {
   double block_gap = std::numeric_limits<double>::infinity();
   for (std::size_t chunk = first; chunk < last; chunk += FloorChunk::kSize) {
-    const double gap = lowest_floor_gap(in.x, in.radius, chunk, std::min(last, chunk + FloorChunk::kSize));
+    const double gap =
+        lowest_floor_gap(in.x, in.radius, chunk, std::min(last, chunk + FloorChunk::kSize));
     in.chunk_floor_gap[chunk / FloorChunk::kSize] = gap;
     block_gap = std::min(block_gap, gap);
   }
@@ -297,15 +299,14 @@ inline void floor_overlaps(const StepInputs& in, std::size_t first, std::size_t 
   }
 }
 
-
 // The pair phase of one thread's run of rows [run_begin, run_end): per block,
 // the last first, find the pairs in range and pack them, run the kernel,
 // write the histories back and add each pair's terms to the sums (or to the
 // seam buffer for a later thread's particle); then the floor's overlaps,
 // for the health check. Counts go to `counts`.
 template <ContactParts kParts>
-void pair_phase(const StepInputs& inputs, ThreadScratch& own, std::size_t run_begin, std::size_t run_end,
-                ForceStats& counts) {
+void pair_phase(const StepInputs& inputs, ThreadScratch& own, std::size_t run_begin,
+                std::size_t run_end, ForceStats& counts) {
   // Local copies, here and in the closing phase: the loops' stores may alias
   // anything reached through a reference, and would make the compiler reload
   // every pointer and setting after each of them.
@@ -329,7 +330,8 @@ void pair_phase(const StepInputs& inputs, ThreadScratch& own, std::size_t run_be
     pk.reserve_for(entries_end - base + kKernelPad);
     // The split serves Hamaker's pairs apart; JKR's apart pairs carry a
     // contact flag, and relative rolling sums pairs in scalars.
-    const bool split = kParts.hamaker && !kParts.jkr && !kParts.relative_rolling && !own.mostly_in_range[b];
+    const bool split =
+        kParts.hamaker && !kParts.jkr && !kParts.relative_rolling && !own.mostly_in_range[b];
     std::uint32_t pairs = 0, contact_pairs = 0, apart_pairs = 0;
     if (own.mostly_in_range[b]) {
       contact_pairs = pairs = find_and_pack<true>(in.entries, base, entries_end, pk);
@@ -362,14 +364,17 @@ void pair_phase(const StepInputs& inputs, ThreadScratch& own, std::size_t run_be
     // Each pair's terms into the two particles' sums, in falling entry
     // order (see the top of the file).
     if (run_end < in.n) own.seam.reserve_more(pairs);
-    const SumTargets<TermSums> targets{in.row_of, in.partner, in.radius, run_end, in.sums, own.seam};
+    const SumTargets<TermSums> targets{in.row_of, in.partner, in.radius,
+                                       run_end,   in.sums,    own.seam};
     if constexpr (kParts.relative_rolling) {
-      add_pair_sums_relative(pk, pairs, targets, RelativeRolling{in.mu_r, in.dt, in.w, in.inertia}, own.seam_roll);
+      add_pair_sums_relative(pk, pairs, targets, RelativeRolling{in.mu_r, in.dt, in.w, in.inertia},
+                             own.seam_roll);
     } else {
       pair_terms(pk.fx.data(), pk.fy.data(), pk.fz.data(), pk.ax.data(), pk.ay.data(), pk.az.data(),
                  pk.fn.data(), pk.ri.data(), pk.rj.data(), padded, pk.terms.data());
       if (split) {
-        add_pair_sums(TermsOfTwoKinds{apart.entry.data(), apart.source.data(), pk.terms.data(), apart.terms.data()},
+        add_pair_sums(TermsOfTwoKinds{apart.entry.data(), apart.source.data(), pk.terms.data(),
+                                      apart.terms.data()},
                       pairs, targets);
       } else {
         add_pair_sums(TermsInOrder{pk.entry.data(), pk.terms.data()}, pairs, targets);
@@ -385,8 +390,8 @@ void pair_phase(const StepInputs& inputs, ThreadScratch& own, std::size_t run_be
 // thread's first.
 template <bool kRelativeRoll>
 void add_seam_terms(const StepInputs& in, const std::vector<SeamBuffer>& seams,
-                    const std::vector<std::vector<Vec3>>& seam_rolls, int threads, std::size_t first,
-                    std::size_t last) {
+                    const std::vector<std::vector<Vec3>>& seam_rolls, int threads,
+                    std::size_t first, std::size_t last) {
   for (int from = threads - 1; from >= 0; --from) {
     // Thread `from` left terms only for partners past its own run.
     if (last <= in.shares.begin(from + 1, threads)) continue;
@@ -395,8 +400,8 @@ void add_seam_terms(const StepInputs& in, const std::vector<SeamBuffer>& seams,
     for (std::size_t q = 0; q < terms.size(); ++q) {
       const SeamTerm& s = terms[q];
       if (s.partner < first || s.partner >= last) continue;  // another thread's
-      add_partner_terms<kRelativeRoll>(in.sums, s.partner, s.force, s.torque, kRelativeRoll ? rolls[q] : Vec3{},
-                                       s.fn);
+      add_partner_terms<kRelativeRoll>(in.sums, s.partner, s.force, s.torque,
+                                       kRelativeRoll ? rolls[q] : Vec3{}, s.fn);
     }
   }
 }
@@ -411,8 +416,8 @@ void add_seam_terms(const StepInputs& in, const std::vector<SeamBuffer>& seams,
 // a particle moved beyond the list's limit; raises `drift_speed2`.
 template <bool kJkr>
 bool closing_phase(const StepInputs& inputs, const ClosingPass<TermSums>& closing_pass,
-                          FloorChunk& floor_terms, std::uint8_t* floor_touching, Vec3* floor_shear,
-                          std::size_t first, std::size_t last, ForceStats& counts, double& drift_speed2) {
+                   FloorChunk& floor_terms, std::uint8_t* floor_touching, Vec3* floor_shear,
+                   std::size_t first, std::size_t last, ForceStats& counts, double& drift_speed2) {
   const StepInputs in = inputs;
   const ClosingPass<TermSums> closing = closing_pass;
   const contact::FloorInput floor_in = in.floor_in;
@@ -431,8 +436,9 @@ bool closing_phase(const StepInputs& inputs, const ClosingPass<TermSums>& closin
     // its reach and none that touched it last step, has none.
     std::uint32_t on_floor[FloorChunk::kSize];
     std::uint32_t count = 0;
-    const bool near_floor = in.floor && (in.chunk_floor_gap[chunk / FloorChunk::kSize] < floor_reach ||
-                                         any_flag(floor_touching, chunk, chunk_end));
+    const bool near_floor =
+        in.floor && (in.chunk_floor_gap[chunk / FloorChunk::kSize] < floor_reach ||
+                     any_flag(floor_touching, chunk, chunk_end));
     if (near_floor) {
       for (std::size_t j = chunk; j < chunk_end; ++j) {
         const std::size_t q = j - chunk;
@@ -447,10 +453,12 @@ bool closing_phase(const StepInputs& inputs, const ClosingPass<TermSums>& closin
     const FloorChunk& chunk_floor = near_floor ? floor_terms : kNoFloorTerms;
     for (std::uint32_t c = 0; c < count; ++c) {
       const std::size_t q = on_floor[c], j = chunk + q;
-      const contact::FloorTerms fl = contact::floor_interaction<kJkr>(floor_in, x[j], v[j], w[j], radius[j], inertia[j],
-                                                                floor_shear[j], floor_touching[j]);
-      floor_terms.fx[q] = fl.force.x, floor_terms.fy[q] = fl.force.y, floor_terms.fz[q] = fl.force.z;
-      floor_terms.tx[q] = fl.torque.x, floor_terms.ty[q] = fl.torque.y, floor_terms.tz[q] = fl.torque.z;
+      const contact::FloorTerms fl = contact::floor_interaction<kJkr>(
+          floor_in, x[j], v[j], w[j], radius[j], inertia[j], floor_shear[j], floor_touching[j]);
+      floor_terms.fx[q] = fl.force.x, floor_terms.fy[q] = fl.force.y,
+      floor_terms.fz[q] = fl.force.z;
+      floor_terms.tx[q] = fl.torque.x, floor_terms.ty[q] = fl.torque.y,
+      floor_terms.tz[q] = fl.torque.z;
       floor_terms.fn[q] = fl.fn;
       if (fl.touching) {
         ++counts.floor_contacts;
@@ -465,7 +473,8 @@ bool closing_phase(const StepInputs& inputs, const ClosingPass<TermSums>& closin
       moved = avx2::close_four(closing, chunk_floor, j - chunk, j, drift_speed2_four) || moved;
     }
 #endif
-    for (; j < chunk_end; ++j) moved = close_one(closing, chunk_floor, j - chunk, j, drift_speed2) || moved;
+    for (; j < chunk_end; ++j)
+      moved = close_one(closing, chunk_floor, j - chunk, j, drift_speed2) || moved;
   }
 #if defined(__AVX2__)
   avx2::raise_to_max_lane(drift_speed2, drift_speed2_four);
@@ -505,14 +514,19 @@ ForceStats ForceField::compute_and_kick(Particles& particles, const Domain& doma
   const bool relative = s_.laws.rolling && s_.laws.rolling_mode == RollingMode::kRelative;
   const bool jkr = s_.laws.normal_law == NormalLaw::kJkr;
   // One instantiation per combination of the parts (contact_terms.hpp).
-  auto run = [&]<ContactParts kParts>() { return pipeline<kParts>(particles, domain, list, next, end); };
+  auto run = [&]<ContactParts kParts>() {
+    return pipeline<kParts>(particles, domain, list, next, end);
+  };
   if (jkr) {
-    return relative ? run.operator()<ContactParts{true, false, true}>() : run.operator()<ContactParts{true, false, false}>();
+    return relative ? run.operator()<ContactParts{true, false, true}>()
+                    : run.operator()<ContactParts{true, false, false}>();
   }
   if (s_.laws.vdw) {
-    return relative ? run.operator()<ContactParts{false, true, true}>() : run.operator()<ContactParts{false, true, false}>();
+    return relative ? run.operator()<ContactParts{false, true, true}>()
+                    : run.operator()<ContactParts{false, true, false}>();
   }
-  return relative ? run.operator()<ContactParts{false, false, true}>() : run.operator()<ContactParts{false, false, false}>();
+  return relative ? run.operator()<ContactParts{false, false, true}>()
+                  : run.operator()<ContactParts{false, false, false}>();
 }
 
 template <ContactParts kParts>
@@ -529,22 +543,42 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
   const double g = laws.gravity ? s_.gravity : 0.0;
   const ContactConstants constants = contact_constants(m, laws, dt, reach);
   const double mu_r = m.rolling_friction;
-  const contact::FloorInput floor_in{constants, laws.vdw && laws.vdw_floor, kParts.relative_rolling, mu_r, dt};
-  const EntryArrays entries{list.rows(), list.partners(), p.position.data(), p.velocity.data(), p.omega.data(),
-                            p.radius.data(), domain.lx, domain.ly, reach, list.shear.data(), list.touching.data()};
+  const contact::FloorInput floor_in{constants, laws.vdw && laws.vdw_floor, kParts.relative_rolling,
+                                     mu_r, dt};
+  const EntryArrays entries{list.rows(),       list.partners(),     p.position.data(),
+                            p.velocity.data(), p.omega.data(),      p.radius.data(),
+                            domain.lx,         domain.ly,           reach,
+                            list.shear.data(), list.touching.data()};
   // The pairs' sums per particle, zero at the start of a step; the closing
   // pass adds the rest, stores the totals in the particles' force and torque
   // where a stretch ends, and zeroes the sums again.
-  const StepInputs in{entries, list, constants, floor_in, pipe_.shares, list.rows(), list.partners(),
-                      p.position.data(), p.velocity.data(), p.omega.data(), p.radius.data(), p.inertia.data(),
-                      pipe_.sums.data(), pipe_.chunk_floor_gap.data(), n, mu_r, dt,
-                      laws.vdw && laws.vdw_floor ? reach : 0.0, domain.floor};
+  const StepInputs in{entries,
+                      list,
+                      constants,
+                      floor_in,
+                      pipe_.shares,
+                      list.rows(),
+                      list.partners(),
+                      p.position.data(),
+                      p.velocity.data(),
+                      p.omega.data(),
+                      p.radius.data(),
+                      p.inertia.data(),
+                      pipe_.sums.data(),
+                      pipe_.chunk_floor_gap.data(),
+                      n,
+                      mu_r,
+                      dt,
+                      laws.vdw && laws.vdw_floor ? reach : 0.0,
+                      domain.floor};
 
   const int planned_threads = omp_get_max_threads();
   ForceStats total;
   bool moved = false;
   // Read once every thread's pairs are done (after a barrier, or the region).
-  const auto may_begin_next = [&] { return next.begin && total.max_overlap_ratio <= next.overlap_limit; };
+  const auto may_begin_next = [&] {
+    return next.begin && total.max_overlap_ratio <= next.overlap_limit;
+  };
   // Whether this step may begin the next depends on its largest overlap,
   // known only when every thread has its pairs: a barrier. The last step,
   // which began this one, bounds it instead (overlap_bound_after), and where
@@ -564,8 +598,8 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
     const std::size_t run_begin = pipe_.shares.begin(thread, threads);
     const std::size_t run_end = pipe_.shares.begin(thread + 1, threads);
     // Per thread, as the packed arrays: a region has at most omp_get_max_threads().
-    ThreadScratch own{pipe_.packed[t], pipe_.apart[t], pipe_.seam[t], pipe_.seam_roll[t],
-                      pipe_.mostly_in_range[t], pipe_.floor_chunk[t]};
+    ThreadScratch own{pipe_.packed[t],    pipe_.apart[t],           pipe_.seam[t],
+                      pipe_.seam_roll[t], pipe_.mostly_in_range[t], pipe_.floor_chunk[t]};
     own.seam.clear();
     own.seam_roll.clear();
     pair_phase<kParts>(in, own, run_begin, run_end, counts);
@@ -583,18 +617,35 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
     const bool begin_next = wait_for_all ? may_begin_next() : next.begin;
 
     const double closing_started = omp_get_wtime();
-    add_seam_terms<kParts.relative_rolling>(in, pipe_.seam, pipe_.seam_roll, threads, run_begin, run_end);
+    add_seam_terms<kParts.relative_rolling>(in, pipe_.seam, pipe_.seam_roll, threads, run_begin,
+                                            run_end);
     // Raw pointers and local copies: the byte stores to floor_touching may
     // alias anything, and would otherwise make the compiler reload every
     // vector's data pointer and every setting after each of them.
-    const ClosingPass<TermSums> closing{pipe_.sums.data(), p.mass.data(), p.radius.data(), p.inertia.data(),
-                                             pipe_.kick_v.data(), pipe_.kick_w.data(), list.built_at().data(),
-                                             p.position.data(), p.velocity.data(), p.omega.data(), p.force.data(),
-                                             p.torque.data(), g, mu_r, dt, list.move_limit2(), domain,
-                                             laws.rolling && !kParts.relative_rolling, begin_next};
+    const ClosingPass<TermSums> closing{pipe_.sums.data(),
+                                        p.mass.data(),
+                                        p.radius.data(),
+                                        p.inertia.data(),
+                                        pipe_.kick_v.data(),
+                                        pipe_.kick_w.data(),
+                                        list.built_at().data(),
+                                        p.position.data(),
+                                        p.velocity.data(),
+                                        p.omega.data(),
+                                        p.force.data(),
+                                        p.torque.data(),
+                                        g,
+                                        mu_r,
+                                        dt,
+                                        list.move_limit2(),
+                                        domain,
+                                        laws.rolling && !kParts.relative_rolling,
+                                        begin_next};
     double drift_speed2_own = 0.0;
-    moved = closing_phase<kParts.jkr>(in, closing, own.floor_chunk, list.floor_touching.data(), list.floor_shear.data(),
-                          run_begin, run_end, counts, drift_speed2_own) || moved;
+    moved = closing_phase<kParts.jkr>(in, closing, own.floor_chunk, list.floor_touching.data(),
+                                      list.floor_shear.data(), run_begin, run_end, counts,
+                                      drift_speed2_own) ||
+            moved;
     // Both phases in one: the same cut serves both.
     pipe_.shares.record(thread, pairs_time + (omp_get_wtime() - closing_started));
 
@@ -612,9 +663,12 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
 
   const bool began_next = may_begin_next();
   if (!wait_for_all && began_next != next.begin) {  // the closing pass went on without the check
-    throw std::logic_error("force pipeline: a step began the next although its overlap exceeds the limit");
+    throw std::logic_error(
+        "force pipeline: a step began the next although its overlap exceeds the limit");
   }
-  if (began_next) pipe_.overlap_bound = overlap_bound_after(total.max_overlap_ratio, dt, drift_speed2, pipe_.min_radius);
+  if (began_next)
+    pipe_.overlap_bound =
+        overlap_bound_after(total.max_overlap_ratio, dt, drift_speed2, pipe_.min_radius);
   if (end) *end = {began_next, moved};
   return total;
 }

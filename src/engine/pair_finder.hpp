@@ -34,7 +34,7 @@ struct EntryArrays {
   const Vec3 *x, *v, *w;
   const double* radius;
   double lx, ly, reach;
-  Vec3* shear;            // per entry: forgotten when a pair leaves range
+  Vec3* shear;  // per entry: forgotten when a pair leaves range
   std::uint8_t* touching;
 };
 
@@ -53,18 +53,31 @@ struct PackedInputs {
   std::uint32_t* entry;
   double *dx, *dy, *dz, *ri, *rj, *dvx, *dvy, *dvz, *cwx, *cwy, *cwz, *shear_x, *shear_y, *shear_z;
   explicit PackedInputs(PackedPairs& pk)
-      : entry(pk.entry.data()), dx(pk.dx.data()), dy(pk.dy.data()), dz(pk.dz.data()), ri(pk.ri.data()),
-        rj(pk.rj.data()), dvx(pk.dvx.data()), dvy(pk.dvy.data()), dvz(pk.dvz.data()), cwx(pk.cwx.data()),
-        cwy(pk.cwy.data()), cwz(pk.cwz.data()), shear_x(pk.shear_x.data()), shear_y(pk.shear_y.data()), shear_z(pk.shear_z.data()) {}
+      : entry(pk.entry.data()),
+        dx(pk.dx.data()),
+        dy(pk.dy.data()),
+        dz(pk.dz.data()),
+        ri(pk.ri.data()),
+        rj(pk.rj.data()),
+        dvx(pk.dvx.data()),
+        dvy(pk.dvy.data()),
+        dvz(pk.dvz.data()),
+        cwx(pk.cwx.data()),
+        cwy(pk.cwy.data()),
+        cwz(pk.cwz.data()),
+        shear_x(pk.shear_x.data()),
+        shear_y(pk.shear_y.data()),
+        shear_z(pk.shear_z.data()) {}
 };
 
 // What the kernel reads of a pair's motion and history, for entry k of
 // row i and partner j, into packed slot a.
-inline void pack_motion(const PackedInputs& out, const EntryArrays& e, std::uint32_t a, std::uint32_t k,
-                        std::uint32_t i, std::uint32_t j) {
+inline void pack_motion(const PackedInputs& out, const EntryArrays& e, std::uint32_t a,
+                        std::uint32_t k, std::uint32_t i, std::uint32_t j) {
   const double ri = e.radius[i], rj = e.radius[j];
   out.ri[a] = ri, out.rj[a] = rj;
-  out.dvx[a] = e.v[i].x - e.v[j].x, out.dvy[a] = e.v[i].y - e.v[j].y, out.dvz[a] = e.v[i].z - e.v[j].z;
+  out.dvx[a] = e.v[i].x - e.v[j].x, out.dvy[a] = e.v[i].y - e.v[j].y,
+  out.dvz[a] = e.v[i].z - e.v[j].z;
   out.cwx[a] = ri * e.w[i].x + rj * e.w[j].x;
   out.cwy[a] = ri * e.w[i].y + rj * e.w[j].y;
   out.cwz[a] = ri * e.w[i].z + rj * e.w[j].z;
@@ -78,8 +91,8 @@ inline void pack_motion(const PackedInputs& out, const EntryArrays& e, std::uint
 // written at the next position, which advances only for those in range (no
 // branch), so one out of range is overwritten by the next.
 template <bool kPackAll>
-std::uint32_t find_in_range_scalar(const EntryArrays& e, std::uint32_t base, std::uint32_t end, PackedPairs& pk,
-                                   std::uint32_t pairs = 0) {
+std::uint32_t find_in_range_scalar(const EntryArrays& e, std::uint32_t base, std::uint32_t end,
+                                   PackedPairs& pk, std::uint32_t pairs = 0) {
   // Raw pointers and local copies: the byte store to `touching` may alias
   // anything, and would otherwise make the compiler reload every vector's
   // data pointer and every field of `e`.
@@ -124,12 +137,13 @@ inline void pack_motion_of_scalar(const EntryArrays& e, PackedPairs& pk, std::ui
 
 // The kernel's new histories back to the pairs' list entries (the
 // inverse of the packing), pairs [from, pairs) of `pk`.
-inline void write_back_history_scalar(const PackedPairs& pk, std::uint32_t from, std::uint32_t pairs, Vec3* shear,
-                                      std::uint8_t* touching) {
+inline void write_back_history_scalar(const PackedPairs& pk, std::uint32_t from,
+                                      std::uint32_t pairs, Vec3* shear, std::uint8_t* touching) {
   // Local pointers: through pk's views, every byte store made the compiler
   // reload all four data pointers.
   const std::uint32_t* const entry_of = pk.entry.data();
-  const double *const new_x = pk.new_shear_x.data(), *const new_y = pk.new_shear_y.data(), *const new_z = pk.new_shear_z.data();
+  const double *const new_x = pk.new_shear_x.data(), *const new_y = pk.new_shear_y.data(),
+                      *const new_z = pk.new_shear_z.data();
   const std::uint64_t* const touching_now = pk.touching.data();
   for (std::uint32_t a = from; a < pairs; ++a) {
     const std::uint32_t k = entry_of[a];
@@ -202,7 +216,8 @@ inline void store_motion(const PackedInputs& out, const Vec3* v, const Vec3* w,
 // gets one store of four lanes per four entries, starting at the next
 // position: the lanes in range first, so those out of range are overwritten.
 template <bool kPackAll>
-std::uint32_t find_in_range(const EntryArrays& e, std::uint32_t base, std::uint32_t end, PackedPairs& pk) {
+std::uint32_t find_in_range(const EntryArrays& e, std::uint32_t base, std::uint32_t end,
+                            PackedPairs& pk) {
   static const CompactTable table;
   const PackedInputs out(pk);
   const std::uint32_t* const row_of = e.row_of;
@@ -219,7 +234,8 @@ std::uint32_t find_in_range(const EntryArrays& e, std::uint32_t base, std::uint3
   std::uint32_t k = base;
   for (; k + 4 <= end; k += 4) {
     const std::uint32_t i0 = row_of[k], i1 = row_of[k + 1], i2 = row_of[k + 2], i3 = row_of[k + 3];
-    const std::uint32_t j0 = partner[k], j1 = partner[k + 1], j2 = partner[k + 2], j3 = partner[k + 3];
+    const std::uint32_t j0 = partner[k], j1 = partner[k + 1], j2 = partner[k + 2],
+                        j3 = partner[k + 3];
     const Vec3Lanes xi = gather(x, i0, i1, i2, i3), xj = gather(x, j0, j1, j2, j3);
     const __m256d dx = nearest_image_select(_mm256_sub_pd(xi.x, xj.x), image_x);
     const __m256d dy = nearest_image_select(_mm256_sub_pd(xi.y, xj.y), image_y);
@@ -240,8 +256,10 @@ std::uint32_t find_in_range(const EntryArrays& e, std::uint32_t base, std::uint3
           [&] { return load_consecutive(shear + k); },
           [&](double* to, __m256d lanes) { store_compacted(to + pairs, lanes, index); });
     }
-    const __m128i entries = _mm_add_epi32(_mm_set1_epi32(static_cast<int>(k)), _mm_setr_epi32(0, 1, 2, 3));
-    _mm_storeu_si128(reinterpret_cast<__m128i*>(out.entry + pairs), _mm_shuffle_epi8(entries, table.entry_bytes[in]));
+    const __m128i entries =
+        _mm_add_epi32(_mm_set1_epi32(static_cast<int>(k)), _mm_setr_epi32(0, 1, 2, 3));
+    _mm_storeu_si128(reinterpret_cast<__m128i*>(out.entry + pairs),
+                     _mm_shuffle_epi8(entries, table.entry_bytes[in]));
     // Touched last step, out of range now: forget the history (rare).
     const std::uint32_t touched_lanes = flag_lanes(touching + k);
     const std::uint32_t forget = touched_lanes & ~static_cast<std::uint32_t>(in);
@@ -286,17 +304,21 @@ inline void pack_motion_of(const EntryArrays& e, PackedPairs& pk, std::uint32_t 
 // consecutive (most groups in a settled bed): their histories are 96
 // contiguous bytes, three stores instead of eight, and their four flags
 // one store instead of four.
-inline void write_back_history(const PackedPairs& pk, std::uint32_t pairs, Vec3* shear, std::uint8_t* touching) {
+inline void write_back_history(const PackedPairs& pk, std::uint32_t pairs, Vec3* shear,
+                               std::uint8_t* touching) {
   const std::uint32_t* const entry_of = pk.entry.data();
-  const double *const new_x = pk.new_shear_x.data(), *const new_y = pk.new_shear_y.data(), *const new_z = pk.new_shear_z.data();
+  const double *const new_x = pk.new_shear_x.data(), *const new_y = pk.new_shear_y.data(),
+                      *const new_z = pk.new_shear_z.data();
   const std::uint64_t* const touching_now = pk.touching.data();
   std::uint32_t a = 0;
   for (; a + 4 <= pairs; a += 4) {
     const std::uint32_t k = entry_of[a];
     if (entry_of[a + 3] == k + 3) {
-      store_consecutive(shear + k, {_mm256_loadu_pd(new_x + a), _mm256_loadu_pd(new_y + a), _mm256_loadu_pd(new_z + a)});
-      const std::uint32_t flags = static_cast<std::uint32_t>(touching_now[a] | touching_now[a + 1] << 8 |
-                                                             touching_now[a + 2] << 16 | touching_now[a + 3] << 24);
+      store_consecutive(shear + k, {_mm256_loadu_pd(new_x + a), _mm256_loadu_pd(new_y + a),
+                                    _mm256_loadu_pd(new_z + a)});
+      const std::uint32_t flags =
+          static_cast<std::uint32_t>(touching_now[a] | touching_now[a + 1] << 8 |
+                                     touching_now[a + 2] << 16 | touching_now[a + 3] << 24);
       std::memcpy(touching + k, &flags, sizeof flags);
     } else {
       write_back_history_scalar(pk, a, a + 4, shear, touching);
@@ -318,7 +340,8 @@ inline void pack_motion_of(const EntryArrays& e, PackedPairs& pk, std::uint32_t 
 }
 
 // The four-wide form where it exists.
-inline void write_back_history(const PackedPairs& pk, std::uint32_t pairs, Vec3* shear, std::uint8_t* touching) {
+inline void write_back_history(const PackedPairs& pk, std::uint32_t pairs, Vec3* shear,
+                               std::uint8_t* touching) {
 #if defined(__AVX2__)
   avx2::write_back_history(pk, pairs, shear, touching);
 #else
@@ -328,7 +351,8 @@ inline void write_back_history(const PackedPairs& pk, std::uint32_t pairs, Vec3*
 
 // find_in_range_scalar's result, the four-wide form where it exists.
 template <bool kPackAll>
-std::uint32_t find_in_range(const EntryArrays& e, std::uint32_t base, std::uint32_t end, PackedPairs& pk) {
+std::uint32_t find_in_range(const EntryArrays& e, std::uint32_t base, std::uint32_t end,
+                            PackedPairs& pk) {
 #if defined(__AVX2__)
   return avx2::find_in_range<kPackAll>(e, base, end, pk);
 #else
@@ -342,7 +366,8 @@ std::uint32_t find_in_range(const EntryArrays& e, std::uint32_t base, std::uint3
 // dilute fall, where most entries are out of range). Both give the same
 // packed arrays.
 template <bool kPackAll>
-std::uint32_t find_and_pack(const EntryArrays& e, std::uint32_t base, std::uint32_t end, PackedPairs& pk) {
+std::uint32_t find_and_pack(const EntryArrays& e, std::uint32_t base, std::uint32_t end,
+                            PackedPairs& pk) {
   const std::uint32_t pairs = find_in_range<kPackAll>(e, base, end, pk);
   if constexpr (!kPackAll) pack_motion_of(e, pk, pairs);
   return pairs;

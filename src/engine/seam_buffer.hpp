@@ -31,7 +31,8 @@ struct alignas(64) SeamTerm {
   double fn;    // |Fn|, N
 };
 static_assert(sizeof(SeamTerm) == 64, "a seam term is one cache line");
-static_assert(offsetof(SeamTerm, force) == 8, "append() writes the partner into the line's first 8 bytes");
+static_assert(offsetof(SeamTerm, force) == 8,
+              "append() writes the partner into the line's first 8 bytes");
 
 class SeamBuffer {
  public:

@@ -52,7 +52,8 @@ std::uint64_t Simulation::advance(std::uint64_t steps, double overlap_limit) {
   for (std::uint64_t done = 1;; ++done) {
     if (rebuild) rebuild_neighbors();
     StepEnd end;
-    stats_ = field_.compute_and_kick(particles_, domain_, list_, {done < steps, overlap_limit}, &end);
+    stats_ =
+        field_.compute_and_kick(particles_, domain_, list_, {done < steps, overlap_limit}, &end);
     time_ = static_cast<double>(++steps_) * dt;
     if (!end.began_next) return done;
     rebuild = end.moved;

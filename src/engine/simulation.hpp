@@ -52,7 +52,9 @@ class Simulation {
     std::uint64_t steps;
     std::size_t history_lost;
   };
-  [[nodiscard]] SavedView saved_view() const { return {particles_, list_.view(), steps_, history_lost_}; }
+  [[nodiscard]] SavedView saved_view() const {
+    return {particles_, list_.view(), steps_, history_lost_};
+  }
 
   // Advances one time step.
   void step() { advance(1); }

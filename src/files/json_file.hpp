@@ -4,9 +4,8 @@
 
 #include <filesystem>
 #include <fstream>
-#include <optional>
-
 #include <nlohmann/json.hpp>
+#include <optional>
 
 namespace finepack {
 

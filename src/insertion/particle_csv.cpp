@@ -10,9 +10,9 @@
 #include <numeric>
 #include <vector>
 
-#include "insertion/overlap_check.hpp"
 #include "files/atomic_file.hpp"
 #include "files/line_reader.hpp"
+#include "insertion/overlap_check.hpp"
 
 namespace finepack {
 namespace {
@@ -172,7 +172,8 @@ class ListBuilder {
   }
 
   Particles finish(const ParticleCsvOptions& options) {
-    if (!have_header_) parser_.fail(0, fmt::format("no header line '{}' found", kParticleCsvHeader));
+    if (!have_header_)
+      parser_.fail(0, fmt::format("no header line '{}' found", kParticleCsvHeader));
     check_unique_ids();
     if (options.overlap_domain) check_overlaps(parser_, p_, line_of_, options);
     return std::move(p_);
@@ -187,8 +188,9 @@ class ListBuilder {
     std::vector<std::uint32_t> by_id(p_.size());
     std::iota(by_id.begin(), by_id.end(), 0u);
     // Stable: equal ids stay in file order.
-    std::stable_sort(by_id.begin(), by_id.end(),
-                     [&](std::uint32_t a, std::uint32_t b) { return p_.user_id[a] < p_.user_id[b]; });
+    std::stable_sort(by_id.begin(), by_id.end(), [&](std::uint32_t a, std::uint32_t b) {
+      return p_.user_id[a] < p_.user_id[b];
+    });
     std::size_t repeat = by_id.size(), first = 0;
     for (std::size_t k = 1, group = 0; k < by_id.size(); ++k) {
       if (p_.user_id[by_id[k]] != p_.user_id[by_id[group]]) {
@@ -199,8 +201,9 @@ class ListBuilder {
       }
     }
     if (repeat == by_id.size()) return;
-    parser_.fail(line_of_[by_id[repeat]], fmt::format("id {} was already used on line {}",
-                                                      p_.user_id[by_id[repeat]], line_of_[by_id[first]]));
+    parser_.fail(line_of_[by_id[repeat]],
+                 fmt::format("id {} was already used on line {}", p_.user_id[by_id[repeat]],
+                             line_of_[by_id[first]]));
   }
 
   const Parser& parser_;
@@ -217,7 +220,8 @@ Particles parse_particle_csv(std::string_view text, double density,
                              const ParticleCsvOptions& options, std::string_view source) {
   check_arguments(density, options);
   const Parser parser(source);
-  ListBuilder list(parser, density, static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1);
+  ListBuilder list(parser, density,
+                   static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1);
   for_each_line(text, [&](std::string_view line) { list.line(line); });
   return list.finish(options);
 }
@@ -228,11 +232,14 @@ Particles read_particle_csv(const std::filesystem::path& file, double density,
   // The text is never held whole (it is larger than the particles it holds).
   check_arguments(density, options);
   const Parser parser(file.string());
-  auto unreadable = [&] { return ParticleCsvError(file.string(), 0, "cannot open the particle list for reading"); };
+  auto unreadable = [&] {
+    return ParticleCsvError(file.string(), 0, "cannot open the particle list for reading");
+  };
   std::size_t lines = 0;
   if (!for_each_file_line(file, [&](std::string_view) { ++lines; })) throw unreadable();
   ListBuilder list(parser, density, lines);
-  if (!for_each_file_line(file, [&](std::string_view line) { list.line(line); })) throw unreadable();
+  if (!for_each_file_line(file, [&](std::string_view line) { list.line(line); }))
+    throw unreadable();
   return list.finish(options);
 }
 

@@ -36,8 +36,8 @@ bool kick_drift(Particles& p, const Domain& domain, double dt, std::span<const V
   for (long long ii = 0; ii < n; ++ii) {
     const auto i = static_cast<std::size_t>(ii);
     Vec3 x = p.position[i], v = p.velocity[i], w = p.omega[i];
-    moved = kick_drift_one(x, v, w, p.force[i], p.torque[i], 0.5 * dt / p.mass[i], 0.5 * dt / p.inertia[i], dt,
-                           domain, reference[i], limit2) ||
+    moved = kick_drift_one(x, v, w, p.force[i], p.torque[i], 0.5 * dt / p.mass[i],
+                           0.5 * dt / p.inertia[i], dt, domain, reference[i], limit2) ||
             moved;
     p.position[i] = x;
     p.velocity[i] = v;

@@ -14,7 +14,8 @@ inline double vdw_gap(double gap, double h_min) { return gap > h_min ? gap : h_m
 inline bool in_vdw_range(double gap, double cutoff) { return gap < cutoff; }
 
 // Sphere-sphere, eq. 10, at a gap h > 0 (vdw_gap applied):
-//   F = (H/6) 64 Ri^3 Rj^3 (h + Ri + Rj) / [(h^2 + 2(Ri + Rj) h)^2 (h^2 + 2(Ri + Rj) h + 4 Ri Rj)^2]
+//   F = (H/6) 64 Ri^3 Rj^3 (h + Ri + Rj) / [(h^2 + 2(Ri + Rj) h)^2 (h^2 + 2(Ri + Rj) h + 4 Ri
+//   Rj)^2]
 inline double hamaker_sphere_sphere(double hamaker, double ri, double rj, double h) {
   const double touch = ri + rj;
   const double a = h * h + 2.0 * touch * h;

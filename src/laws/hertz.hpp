@@ -26,7 +26,8 @@ struct NormalForce {
   bool clamped = false;    // damping would have made the contact attractive
 };
 
-inline NormalForce hertz_normal(double modulus, double r_eff, double overlap, double vn, double gamma) {
+inline NormalForce hertz_normal(double modulus, double r_eff, double overlap, double vn,
+                                double gamma) {
   const double raw = hertz_force(modulus, r_eff, overlap, vn, gamma);
   return {clamp_repulsive(raw), raw < 0.0};
 }

@@ -32,7 +32,9 @@ inline double jkr_break_overlap(double e_star, double r_eff, double w) {
 }
 
 // The pull-off force, 3/2 pi w R* (N, a magnitude).
-inline double jkr_pull_off_force(double r_eff, double w) { return 1.5 * std::numbers::pi * w * r_eff; }
+inline double jkr_pull_off_force(double r_eff, double w) {
+  return 1.5 * std::numbers::pi * w * r_eff;
+}
 
 // The contact radius at overlap delta >= delta_b (the stable branch's a;
 // below delta_b it is taken at delta_b). Closed form: with x = sqrt(a),
@@ -43,10 +45,11 @@ inline double jkr_pull_off_force(double r_eff, double w) { return 1.5 * std::num
 // For w -> 0 it tends to Hertz's sqrt(R* delta).
 inline double jkr_contact_radius(double e_star, double r_eff, double w, double overlap) {
   const double c = std::sqrt(2.0 * std::numbers::pi * w / e_star);
-  const double delta = overlap > jkr_break_overlap(e_star, r_eff, w) ? overlap : jkr_break_overlap(e_star, r_eff, w);
-  const double p3 = r_eff * delta / 3.0;                  // P / 3
-  const double half_q = r_eff * r_eff * c * c / 16.0;     // -Q / 2 > 0
-  const double disc = half_q * half_q + p3 * p3 * p3;     // >= 0 for delta >= delta_f
+  const double delta =
+      overlap > jkr_break_overlap(e_star, r_eff, w) ? overlap : jkr_break_overlap(e_star, r_eff, w);
+  const double p3 = r_eff * delta / 3.0;               // P / 3
+  const double half_q = r_eff * r_eff * c * c / 16.0;  // -Q / 2 > 0
+  const double disc = half_q * half_q + p3 * p3 * p3;  // >= 0 for delta >= delta_f
   const double u = std::cbrt(half_q + std::sqrt(disc > 0.0 ? disc : 0.0));
   const double m = 2.0 * half_q / (u * u + p3 + p3 * p3 / (u * u));  // the cubic's real root
   const double s = std::sqrt(2.0 * m);

@@ -30,7 +30,9 @@ inline constexpr double kTiltSeries = 1e-4;
 // kTiltSeries the series to c^3 is exact to rounding (error 35/128 c^4 <
 // 3e-17). Which form a contact gets depends on its own c only.
 inline double keep_length_series(double c) { return 1.0 + c * (0.5 + c * (0.375 + c * 0.3125)); }
-inline double keep_length_exact(double c) { return c < 1.0 ? 1.0 / std::sqrt(c < 1.0 ? 1.0 - c : 1.0) : 0.0; }
+inline double keep_length_exact(double c) {
+  return c < 1.0 ? 1.0 / std::sqrt(c < 1.0 ? 1.0 - c : 1.0) : 0.0;
+}
 // old2 = |shear|^2; no history (old2 = 0) keeps nothing.
 inline double keep_length(double c, double old2) {
   return old2 > 0.0 ? (c < kTiltSeries ? keep_length_series(c) : keep_length_exact(c)) : 0.0;
@@ -49,11 +51,14 @@ inline ShearCap cap_shear(double len2, double shear_max) {
   const double inv_div = 1.0 / (len_xi_max > 0.0 ? len_xi_max : 1.0);
   const double inv = len_xi_max > 0.0 ? inv_div : 0.0;  // 1 / (|shear| shear_max)
   const bool capped = len2 > shear_max * shear_max;
-  return {capped ? shear_max * shear_max * inv : 1.0, capped ? 0.0 : 1.0 - len2 * inv, capped ? len * inv : shear_max * inv};
+  return {capped ? shear_max * shear_max * inv : 1.0, capped ? 0.0 : 1.0 - len2 * inv,
+          capped ? len * inv : shear_max * inv};
 }
 
 // The contact slides: the advanced |shear| reached shear_max (to rounding).
-inline bool sliding(double len2, double shear_max) { return len2 >= shear_max * shear_max * (1.0 - 1e-12); }
+inline bool sliding(double len2, double shear_max) {
+  return len2 >= shear_max * shear_max * (1.0 - 1e-12);
+}
 
 // Stage 4: Ft = shear mindlin_factor, shear the capped displacement.
 inline double mindlin_factor(double mu, double fn, const ShearCap& cap) {
@@ -75,8 +80,8 @@ inline Vec3 rotate_into_plane(const Vec3& shear, const Vec3& n) {
 
 // Stages 2-4 for one contact: advances `shear` (rotated) by v_t dt, caps it,
 // returns the force.
-inline Vec3 advance_and_force(Vec3& shear, const Vec3& v_t, double dt, double shear_max, double mu, double fn,
-                              bool& is_sliding) {
+inline Vec3 advance_and_force(Vec3& shear, const Vec3& v_t, double dt, double shear_max, double mu,
+                              double fn, bool& is_sliding) {
   const Vec3 advanced = shear + v_t * dt;
   const double len2 = norm2(advanced);
   const ShearCap cap = cap_shear(len2, shear_max);
@@ -86,7 +91,8 @@ inline Vec3 advance_and_force(Vec3& shear, const Vec3& v_t, double dt, double sh
 }
 
 // One step of the history alone: rotate, advance, cap.
-inline Vec3 advance_displacement(const Vec3& shear, const Vec3& n, const Vec3& v_t, double dt, double shear_max) {
+inline Vec3 advance_displacement(const Vec3& shear, const Vec3& n, const Vec3& v_t, double dt,
+                                 double shear_max) {
   const Vec3 advanced = rotate_into_plane(shear, n) + v_t * dt;
   return advanced * cap_shear(norm2(advanced), shear_max).scale;
 }

@@ -16,10 +16,12 @@ namespace finepack::laws {
 // stops w in one step. Zero where magnitude <= 0 (no contact) or w = 0.
 // L: double, or four spheres' lanes (the closing pass).
 template <class L>
-inline void rolling_torque(L wx, L wy, L wz, L magnitude, L inertia, double dt, L& tx, L& ty, L& tz) {
+inline void rolling_torque(L wx, L wy, L wz, L magnitude, L inertia, double dt, L& tx, L& ty,
+                           L& tz) {
   const L zero{};
   const L w_len = lanes::sqrt(wx * wx + wy * wy + wz * wz);
-  const auto active = lanes::both(lanes::not_at_most(magnitude, zero), lanes::not_equal(w_len, zero));
+  const auto active =
+      lanes::both(lanes::not_at_most(magnitude, zero), lanes::not_equal(w_len, zero));
   const L cap = inertia * w_len / lanes::broadcast(dt, zero);
   const L limited = lanes::select(lanes::less(magnitude, cap), magnitude, cap);
   const L scale = -limited / w_len;
@@ -29,7 +31,8 @@ inline void rolling_torque(L wx, L wy, L wz, L magnitude, L inertia, double dt, 
 }
 
 inline Vec3 rolling_torque(const Vec3& w, double magnitude, double inertia, double dt) {
-  if (magnitude <= 0.0) return Vec3{};  // the law's zero without its square root (most of a dilute fall)
+  if (magnitude <= 0.0)
+    return Vec3{};  // the law's zero without its square root (most of a dilute fall)
   Vec3 t;
   rolling_torque(w.x, w.y, w.z, magnitude, inertia, dt, t.x, t.y, t.z);
   return t;
@@ -39,8 +42,8 @@ inline Vec3 rolling_torque(const Vec3& w, double magnitude, double inertia, doub
 // relative spin w_rel = w_i - w_j (on i: -R_i q, on j: +R_j q), of
 // magnitude mu_r |Fn|, scaled down where it would reverse w_rel within one
 // step. ii, ij: moments of inertia (ij = 0 for the floor, which does not spin).
-inline Vec3 relative_rolling_per_radius(double mu_r, double fn, double dt, const Vec3& w_rel, double ri,
-                                        double ii, double rj, double ij) {
+inline Vec3 relative_rolling_per_radius(double mu_r, double fn, double dt, const Vec3& w_rel,
+                                        double ri, double ii, double rj, double ij) {
   const double w = norm(w_rel);
   if (w == 0.0 || fn <= 0.0) return Vec3{};
   const double per_radius = mu_r * fn;

@@ -139,7 +139,8 @@ void CellGrid::stencil_runs(std::uint32_t c, std::vector<Run>& out, bool from_c,
   const Coords at = coords(c);
   // Cell numbers as signed offsets from c: a row below c has lower numbers.
   const auto run_of = [&](std::int64_t first, std::int64_t last) {
-    out.push_back({cell_start_[static_cast<std::size_t>(first)], cell_start_[static_cast<std::size_t>(last) + 1]});
+    out.push_back({cell_start_[static_cast<std::size_t>(first)],
+                   cell_start_[static_cast<std::size_t>(last) + 1]});
   };
   if (one_tile_ && at.x >= 1 && at.x + 1 < nx_ && at.y >= 1 && at.y + 1 < ny_) {
     // No row of the block wraps: each is cells base - 1 .. base + 1, base

@@ -23,11 +23,11 @@ namespace finepack {
 
 struct SkinPolicy {
   bool automatic = false;
-  double max_skin = 5e-6;   // m; also the fixed skin when not automatic
-  double min_skin = 2.5e-7; // m
-  double diameter = 5e-5;   // m, the smallest sphere diameter (the length scale)
+  double max_skin = 5e-6;    // m; also the fixed skin when not automatic
+  double min_skin = 2.5e-7;  // m
+  double diameter = 5e-5;    // m, the smallest sphere diameter (the length scale)
 
-  static constexpr double kCostRatio = 8.0;   // 2 R / (a d), see above
+  static constexpr double kCostRatio = 8.0;  // 2 R / (a d), see above
 
   // The skin for a list built now, when the fastest particle moves at
   // v_max (m/s) and the step is dt (s).

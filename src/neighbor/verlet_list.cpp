@@ -1,12 +1,11 @@
 #include "neighbor/verlet_list.hpp"
 
+#include <fmt/format.h>
+#include <omp.h>
+
 #include <algorithm>
 #include <memory>
 #include <stdexcept>
-
-#include <omp.h>
-
-#include <fmt/format.h>
 
 #include "neighbor/cell_grid.hpp"
 
@@ -61,7 +60,8 @@ struct RowSearch {
 
   // Partners j > i of rows [first, last), each row's in increasing order,
   // appended to `found`; row i's count into counts[i].
-  void rows(std::size_t first, std::size_t last, FoundPartners& found, std::uint32_t* counts) const {
+  void rows(std::size_t first, std::size_t last, FoundPartners& found,
+            std::uint32_t* counts) const {
     std::vector<std::uint32_t> cells;  // the stencil's scratch
     std::vector<CellGrid::Run> runs;
     std::size_t candidates = 0;
@@ -105,10 +105,12 @@ std::int64_t VerletList::find(std::uint32_t i, std::uint32_t j) const {
   return it - partner_.begin();
 }
 
-void VerletList::build_rows(const Particles& particles, const Domain& domain, const CellGrid& grid) {
+void VerletList::build_rows(const Particles& particles, const Domain& domain,
+                            const CellGrid& grid) {
   const std::size_t n = particles.size();
-  const RowSearch search{grid, particles.position.data(), particles.radius.data(), domain.lx, domain.ly,
-                         reach_, skin_, grid.in_particle_order()};
+  const RowSearch search{
+      grid,  particles.position.data(), particles.radius.data(), domain.lx, domain.ly, reach_,
+      skin_, grid.in_particle_order()};
 
   // One search per row: each thread finds the partners of a contiguous run
   // of rows into a buffer of its own, then copies them into place once the
@@ -123,7 +125,9 @@ void VerletList::build_rows(const Particles& particles, const Domain& domain, co
   const std::size_t old_entries = partner_.size();
   row_of_ = {};
   row_start_.assign(n + 1, 0);
-  const auto run_begin = [n](std::size_t thread, std::size_t threads) { return n * thread / threads; };
+  const auto run_begin = [n](std::size_t thread, std::size_t threads) {
+    return n * thread / threads;
+  };
   const auto planned = static_cast<std::size_t>(omp_get_max_threads());
   std::vector<FoundPartners> found;
   found.reserve(planned);
@@ -132,7 +136,7 @@ void VerletList::build_rows(const Particles& particles, const Domain& domain, co
     const std::size_t share = n > 0 ? old_entries * rows / n : 0;
     found.emplace_back(256 + (old_entries > 0 ? share + share / 4 : 4 * rows));
   }
-#pragma omp parallel num_threads(static_cast<int>(planned))
+#pragma omp parallel num_threads(static_cast <int>(planned))
   {
     const auto thread = static_cast<std::size_t>(omp_get_thread_num());
     const auto threads = static_cast<std::size_t>(omp_get_num_threads());
@@ -151,7 +155,8 @@ void VerletList::build_rows(const Particles& particles, const Domain& domain, co
 void VerletList::index_rows() {
   row_of_.resize(partner_.size());
   for (std::size_t i = 0; i + 1 < row_start_.size(); ++i) {
-    for (std::uint32_t k = row_start_[i]; k < row_start_[i + 1]; ++k) row_of_[k] = static_cast<std::uint32_t>(i);
+    for (std::uint32_t k = row_start_[i]; k < row_start_[i + 1]; ++k)
+      row_of_[k] = static_cast<std::uint32_t>(i);
   }
 }
 

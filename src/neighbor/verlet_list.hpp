@@ -60,7 +60,6 @@ class VerletList {
   // engine keeps them: separations take the minimum image by one shift.
   RebuildStats rebuild(Particles& particles, const Domain& domain, bool sort);
 
-
   // Positions at the last build and the squared displacement that calls for
   // a rebuild, (skin/2)^2: the stepping loop checks it in its drift pass
   // (kick_drift in src/integrate).
@@ -86,8 +85,8 @@ class VerletList {
   HotArray<std::uint8_t> floor_touching;
 
   [[nodiscard]] VerletListView view() const {
-    return {row_start_, partner_, built_at_, shear, floor_shear,
-            touching, floor_touching, builds_, skin_};
+    return {row_start_, partner_,       built_at_, shear, floor_shear,
+            touching,   floor_touching, builds_,   skin_};
   }
   void load(VerletListState state);
 

@@ -9,7 +9,8 @@ namespace finepack {
 // Streamed: at a million spheres the text would be several hundred MB.
 ContactsCsvWriter::ContactsCsvWriter(const std::filesystem::path& file, const Particles& particles)
     : particles_(particles), out_(file) {
-  out_.write("id_i,id_j,overlap_m,fn_x_N,fn_y_N,fn_z_N,ft_x_N,ft_y_N,ft_z_N,fv_x_N,fv_y_N,fv_z_N\n");
+  out_.write(
+      "id_i,id_j,overlap_m,fn_x_N,fn_y_N,fn_z_N,ft_x_N,ft_y_N,ft_z_N,fv_x_N,fv_y_N,fv_z_N\n");
 }
 
 void ContactsCsvWriter::write(const PairRecord& r) {

@@ -5,11 +5,10 @@
 #include <filesystem>
 #include <vector>
 
-#include "files/atomic_file.hpp"
-
 #include "analysis/coordination.hpp"
 #include "analysis/force_distribution.hpp"
 #include "analysis/rdf.hpp"
+#include "files/atomic_file.hpp"
 #include "state/pair_record.hpp"
 #include "state/particles.hpp"
 

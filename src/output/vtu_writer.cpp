@@ -1,11 +1,11 @@
 #include "output/vtu_writer.hpp"
 
+#include <fmt/format.h>
+#include <fmt/os.h>
+
 #include <fstream>
 #include <span>
 #include <stdexcept>
-
-#include <fmt/format.h>
-#include <fmt/os.h>
 
 #include "files/atomic_file.hpp"
 
@@ -20,18 +20,24 @@ std::vector<std::size_t> tag_order(const Particles& p) {
 
 void vector_array(AtomicFileWriter& out, const char* name, std::span<const Vec3> v,
                   const std::vector<std::size_t>& order) {
-  out.print("        <DataArray type=\"Float64\" Name=\"{}\" NumberOfComponents=\"3\" format=\"ascii\">\n", name);
+  out.print(
+      "        <DataArray type=\"Float64\" Name=\"{}\" NumberOfComponents=\"3\" "
+      "format=\"ascii\">\n",
+      name);
   for (std::size_t s : order) out.print("{} {} {}\n", v[s].x, v[s].y, v[s].z);
   out.write("        </DataArray>\n");
 }
 
 template <class T, class Allocator>
-void scalar_array(AtomicFileWriter& out, const char* type, const char* name, const std::vector<T, Allocator>& v,
-                  const std::vector<std::size_t>& order, double scale = 1.0) {
+void scalar_array(AtomicFileWriter& out, const char* type, const char* name,
+                  const std::vector<T, Allocator>& v, const std::vector<std::size_t>& order,
+                  double scale = 1.0) {
   out.print("        <DataArray type=\"{}\" Name=\"{}\" format=\"ascii\">\n", type, name);
   for (std::size_t s : order) {
-    if constexpr (std::is_floating_point_v<T>) out.print("{}\n", v[s] * scale);
-    else out.print("{}\n", v[s]);
+    if constexpr (std::is_floating_point_v<T>)
+      out.print("{}\n", v[s] * scale);
+    else
+      out.print("{}\n", v[s]);
   }
   out.write("        </DataArray>\n");
 }
@@ -44,9 +50,10 @@ void write_vtu(const std::filesystem::path& file, const Particles& p,
   const std::size_t n = p.size();
   // Streamed to the file: at a million spheres the text is about 200 MB.
   AtomicFileWriter out(file);
-  out.write("<?xml version=\"1.0\"?>\n"
-            "<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
-            "  <UnstructuredGrid>\n");
+  out.write(
+      "<?xml version=\"1.0\"?>\n"
+      "<VTKFile type=\"UnstructuredGrid\" version=\"0.1\" byte_order=\"LittleEndian\">\n"
+      "  <UnstructuredGrid>\n");
   out.print("    <Piece NumberOfPoints=\"{}\" NumberOfCells=\"{}\">\n", n, n);
   out.write("      <PointData Scalars=\"radius\" Vectors=\"velocity\">\n");
   scalar_array(out, "Float64", "radius", p.radius, order);
@@ -57,14 +64,19 @@ void write_vtu(const std::filesystem::path& file, const Particles& p,
   scalar_array(out, "Int64", "id", p.user_id, order);
   out.write("      </PointData>\n      <Points>\n");
   vector_array(out, "position", p.position, order);
-  out.write("      </Points>\n      <Cells>\n"
-            "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n");
+  out.write(
+      "      </Points>\n      <Cells>\n"
+      "        <DataArray type=\"Int64\" Name=\"connectivity\" format=\"ascii\">\n");
   for (std::size_t k = 0; k < n; ++k) out.print("{}\n", k);
-  out.write("        </DataArray>\n        <DataArray type=\"Int64\" Name=\"offsets\" format=\"ascii\">\n");
+  out.write(
+      "        </DataArray>\n        <DataArray type=\"Int64\" Name=\"offsets\" "
+      "format=\"ascii\">\n");
   for (std::size_t k = 0; k < n; ++k) out.print("{}\n", k + 1);
-  out.write("        </DataArray>\n        <DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n");
+  out.write(
+      "        </DataArray>\n        <DataArray type=\"UInt8\" Name=\"types\" format=\"ascii\">\n");
   for (std::size_t k = 0; k < n; ++k) out.write("1\n");  // VTK_VERTEX
-  out.write("        </DataArray>\n      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n");
+  out.write(
+      "        </DataArray>\n      </Cells>\n    </Piece>\n  </UnstructuredGrid>\n</VTKFile>\n");
   out.commit();
 }
 
@@ -82,10 +94,12 @@ std::vector<std::string> PvdSeries::files() const {
 
 void PvdSeries::restore(const std::vector<double>& times, const std::vector<std::string>& files) {
   entries_.clear();
-  for (std::size_t k = 0; k < times.size() && k < files.size(); ++k) entries_.push_back({times[k], files[k]});
+  for (std::size_t k = 0; k < times.size() && k < files.size(); ++k)
+    entries_.push_back({times[k], files[k]});
 }
 
-void PvdSeries::write(double time, const Particles& particles, const std::vector<int>& coordination) {
+void PvdSeries::write(double time, const Particles& particles,
+                      const std::vector<int>& coordination) {
   const std::string name = fmt::format("{}_{:04d}.vtu", stem_, entries_.size());
   write_vtu(dir_ / name, particles, coordination);
   entries_.push_back({time, name});

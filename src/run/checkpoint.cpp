@@ -1,10 +1,10 @@
 #include "run/checkpoint.hpp"
 
+#include <fmt/format.h>
+
 #include <array>
 #include <cstring>
 #include <type_traits>
-
-#include <fmt/format.h>
 
 #include "files/atomic_file.hpp"
 #include "files/whole_file.hpp"
@@ -83,7 +83,8 @@ class Reader {
   template <class T, class Allocator>
   void vec_into(std::vector<T, Allocator>& v) {
     const auto n = pod<std::uint64_t>();
-    if (n > (in_.size() - pos_) / sizeof(T)) throw CheckpointError("truncated (array longer than the file)");
+    if (n > (in_.size() - pos_) / sizeof(T))
+      throw CheckpointError("truncated (array longer than the file)");
     v.resize(n);
     take(v.data(), n * sizeof(T));
   }
@@ -180,8 +181,9 @@ Checkpoint decode(std::string_view payload) {
   for (std::uint64_t k = 0; k < files; ++k) c.run.vtu_files.push_back(r.str());
   if (!r.done()) throw CheckpointError("trailing bytes after the last field");
   const std::size_t n = p.radius.size();
-  for (std::size_t s : {p.tag.size(), p.user_id.size(), p.mass.size(), p.position.size(), p.velocity.size(),
-                        p.omega.size(), p.force.size(), p.torque.size(), l.floor_shear.size()}) {
+  for (std::size_t s :
+       {p.tag.size(), p.user_id.size(), p.mass.size(), p.position.size(), p.velocity.size(),
+        p.omega.size(), p.force.size(), p.torque.size(), l.floor_shear.size()}) {
     if (s != n) throw CheckpointError("particle arrays of different lengths");
   }
   return c;
@@ -192,7 +194,8 @@ Checkpoint decode(std::string_view payload) {
 void write_checkpoint(const std::filesystem::path& dir, const CheckpointView& c) {
   const auto current = dir / kCheckpointFile;
   std::error_code ec;
-  if (std::filesystem::exists(current)) std::filesystem::rename(current, dir / kPreviousCheckpointFile, ec);
+  if (std::filesystem::exists(current))
+    std::filesystem::rename(current, dir / kPreviousCheckpointFile, ec);
   // Streamed from the live state: a checkpoint of a million spheres is
   // about 300 MB, which is not copied. The header's size and checksum are
   // filled in once the payload is written.
@@ -203,24 +206,30 @@ void write_checkpoint(const std::filesystem::path& dir, const CheckpointView& c)
   out.write(bytes_of(std::array<std::uint64_t, 2>{0, 0}));  // size and checksum, below
   Writer w(out);
   encode(c, w);
-  out.overwrite_at(sizeof(kMagic) + sizeof version, bytes_of(std::array<std::uint64_t, 2>{w.size(), w.sum()}));
+  out.overwrite_at(sizeof(kMagic) + sizeof version,
+                   bytes_of(std::array<std::uint64_t, 2>{w.size(), w.sum()}));
   out.commit();
 }
 
 Checkpoint read_checkpoint_file(const std::filesystem::path& file) {
   std::string bytes;
-  if (!read_whole_file(file, bytes)) throw CheckpointError(fmt::format("{}: cannot open", file.string()));
+  if (!read_whole_file(file, bytes))
+    throw CheckpointError(fmt::format("{}: cannot open", file.string()));
   constexpr std::size_t header = sizeof(kMagic) + 4 + 8 + 8;
   try {
     if (bytes.size() < header) throw CheckpointError("truncated header");
-    if (std::memcmp(bytes.data(), kMagic, sizeof(kMagic)) != 0) throw CheckpointError("not a finepack checkpoint");
+    if (std::memcmp(bytes.data(), kMagic, sizeof(kMagic)) != 0)
+      throw CheckpointError("not a finepack checkpoint");
     std::uint32_t version;
     std::uint64_t size, sum;
     std::memcpy(&version, bytes.data() + 8, 4);
     std::memcpy(&size, bytes.data() + 12, 8);
     std::memcpy(&sum, bytes.data() + 20, 8);
-    if (version != kVersion) throw CheckpointError(fmt::format("format version {}, this finepack reads {}", version, kVersion));
-    if (bytes.size() - header != size) throw CheckpointError(fmt::format("truncated: {} of {} bytes", bytes.size() - header, size));
+    if (version != kVersion)
+      throw CheckpointError(
+          fmt::format("format version {}, this finepack reads {}", version, kVersion));
+    if (bytes.size() - header != size)
+      throw CheckpointError(fmt::format("truncated: {} of {} bytes", bytes.size() - header, size));
     const std::string_view payload(bytes.data() + header, size);
     if (checksum(payload) != sum) throw CheckpointError("checksum mismatch (corrupted)");
     return decode(payload);

@@ -23,10 +23,10 @@ class CheckpointError : public std::runtime_error {
 
 // What the run loop needs besides the simulation state.
 struct RunBookkeeping {
-  double pe_initial = 0.0;   // J, for the rest criterion
+  double pe_initial = 0.0;  // J, for the rest criterion
   std::int32_t rest_hits = 0;
-  double wall_time = 0.0;    // s spent stepping before this checkpoint
-  std::vector<double> vtu_times;        // s, snapshots written so far
+  double wall_time = 0.0;         // s spent stepping before this checkpoint
+  std::vector<double> vtu_times;  // s, snapshots written so far
   std::vector<std::string> vtu_files;
 };
 

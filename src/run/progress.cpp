@@ -1,9 +1,9 @@
 #include "run/progress.hpp"
 
-#include <cstdio>
-
 #include <fmt/format.h>
 #include <unistd.h>
+
+#include <cstdio>
 
 namespace finepack {
 namespace {
@@ -19,10 +19,14 @@ std::string duration(double s) {
 }  // namespace
 
 Progress::Progress(bool enabled, double end_time)
-    : enabled_(enabled), tty_(::isatty(STDERR_FILENO) != 0), end_time_(end_time),
-      start_(Clock::now()), last_(start_) {}
+    : enabled_(enabled),
+      tty_(::isatty(STDERR_FILENO) != 0),
+      end_time_(end_time),
+      start_(Clock::now()),
+      last_(start_) {}
 
-void Progress::update(double time, std::uint64_t steps, double kinetic_energy, std::size_t contacts) {
+void Progress::update(double time, std::uint64_t steps, double kinetic_energy,
+                      std::size_t contacts) {
   if (!enabled_) return;
   const auto now = Clock::now();
   const double since_last = std::chrono::duration<double>(now - last_).count();
@@ -34,8 +38,10 @@ void Progress::update(double time, std::uint64_t steps, double kinetic_energy, s
   const std::string line = fmt::format(
       "{:5.1f}%  t {:.4g} s  {:.0f} steps/s  ETA {}  KE {:.3e} J  contacts {}", 100.0 * fraction,
       time, static_cast<double>(steps) / elapsed, duration(eta), kinetic_energy, contacts);
-  if (tty_) std::fprintf(stderr, "\r%-100s", line.c_str());
-  else std::fprintf(stderr, "%s\n", line.c_str());
+  if (tty_)
+    std::fprintf(stderr, "\r%-100s", line.c_str());
+  else
+    std::fprintf(stderr, "%s\n", line.c_str());
   std::fflush(stderr);
   printed_ = true;
 }

@@ -12,7 +12,8 @@ class RestCriterion {
  public:
   // pe_initial: the potential energy at the start (J); hits: consecutive
   // quiet checks so far (a resumed run's).
-  RestCriterion(const RunConfig& run, double pe_initial, int hits) : run_(run), pe0_(pe_initial), hits_(hits) {}
+  RestCriterion(const RunConfig& run, double pe_initial, int hits)
+      : run_(run), pe0_(pe_initial), hits_(hits) {}
   [[nodiscard]] int hits() const { return hits_; }
   // Counts this check; true once the run may stop.
   bool check(double t, const Energy& e) {

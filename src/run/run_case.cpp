@@ -1,5 +1,6 @@
 #include "run/run_case.hpp"
 
+#include <fmt/format.h>
 #include <omp.h>
 #include <sys/resource.h>
 
@@ -8,8 +9,6 @@
 #include <cmath>
 #include <fstream>
 #include <optional>
-
-#include <fmt/format.h>
 
 #include "analysis/coordination.hpp"
 #include "config/config_error.hpp"
@@ -37,14 +36,17 @@ constexpr const char* kRunMarkers[] = {"summary.json", "energy.csv", "particles.
 void prepare_out_dir(const fs::path& dir, bool overwrite) {
   for (const char* m : kRunMarkers) {
     if (fs::exists(dir / m) && !overwrite) {
-      throw ConfigError(fmt::format("output folder '{}' already holds a run ({}); choose another "
-                                    "with --out or pass --overwrite",
-                                    dir.string(), m));
+      throw ConfigError(
+          fmt::format("output folder '{}' already holds a run ({}); choose another "
+                      "with --out or pass --overwrite",
+                      dir.string(), m));
     }
   }
   std::error_code ec;
   fs::create_directories(dir, ec);
-  if (ec) throw ConfigError(fmt::format("cannot create output folder '{}': {}", dir.string(), ec.message()));
+  if (ec)
+    throw ConfigError(
+        fmt::format("cannot create output folder '{}': {}", dir.string(), ec.message()));
   fs::remove(dir / "summary.json");  // a stale summary must not describe this run
 }
 
@@ -61,7 +63,9 @@ std::uint64_t every(double interval, double dt) {
 }
 
 // The same for an event that may be off (interval 0: 0 steps, never).
-std::uint64_t every_or_never(double interval, double dt) { return interval > 0.0 ? every(interval, dt) : 0; }
+std::uint64_t every_or_never(double interval, double dt) {
+  return interval > 0.0 ? every(interval, dt) : 0;
+}
 
 // The thread count of a run: the option's, else the config's; automatic
 // (0) means one thread below a few thousand spheres, where a step is too
@@ -88,7 +92,8 @@ struct Schedule {
   // Where a stretch of steps from `from` ends: at the next event, at most
   // `cap` steps on, at a multiple of 1000 (the wall-clock checkpoint's
   // look), or at `stop_after` (tests).
-  [[nodiscard]] std::uint64_t stretch_end(std::uint64_t from, std::uint64_t cap, std::uint64_t stop_after) const {
+  [[nodiscard]] std::uint64_t stretch_end(std::uint64_t from, std::uint64_t cap,
+                                          std::uint64_t stop_after) const {
     auto next_multiple = [from](std::uint64_t period) { return (from / period + 1) * period; };
     std::uint64_t until = std::min({total, from + cap, next_multiple(1000)});
     for (const std::uint64_t period : {energy, settle, vtu, checkpoint, trace}) {
@@ -103,8 +108,8 @@ struct Schedule {
 // checkpoints, health checks, the rest criterion and the progress line.
 class RunLoop {
  public:
-  RunLoop(const CaseConfig& config, const RunOptions& options, const PreparedCase& prep, Simulation& sim,
-          const fs::path& dir, const Checkpoint* resume)
+  RunLoop(const CaseConfig& config, const RunOptions& options, const PreparedCase& prep,
+          Simulation& sim, const fs::path& dir, const Checkpoint* resume)
       : config_(config),
         options_(options),
         sim_(sim),
@@ -121,7 +126,8 @@ class RunLoop {
       truncate_log(dir / "energy.csv", sim.time(), 0);
       if (every_.trace > 0) truncate_log(dir / "trace.csv", static_cast<double>(sim.steps()), 0);
       if (!options.quiet) {
-        fmt::print(stderr, "finepack: resuming at step {} (t = {:.6g} s)\n", sim.steps(), sim.time());
+        fmt::print(stderr, "finepack: resuming at step {} (t = {:.6g} s)\n", sim.steps(),
+                   sim.time());
       }
       vtu_.restore(resume->run.vtu_times, resume->run.vtu_files);
     }
@@ -146,13 +152,14 @@ class RunLoop {
     // work) for a signal or the wall-clock checkpoint to be seen within a
     // second or so.
     constexpr std::uint64_t kStretchParticleSteps = 10'000'000;
-    const std::uint64_t cap =
-        std::max<std::uint64_t>(1, kStretchParticleSteps / std::max<std::size_t>(sim_.particles().size(), 1));
+    const std::uint64_t cap = std::max<std::uint64_t>(
+        1, kStretchParticleSteps / std::max<std::size_t>(sim_.particles().size(), 1));
     double last_wall_checkpoint = 0.0;
     Energy e = sim_.energy();
     while (sim_.steps() < every_.total) {
       const std::uint64_t from = sim_.steps();
-      sim_.advance(every_.stretch_end(from, cap, options_.stop_after_steps) - from, config_.run.max_overlap_fraction);
+      sim_.advance(every_.stretch_end(from, cap, options_.stop_after_steps) - from,
+                   config_.run.max_overlap_fraction);
       const std::uint64_t s = sim_.steps();
       const bool energy_due = s % every_.energy == 0;
       const bool settle_due = s % every_.settle == 0;
@@ -166,18 +173,21 @@ class RunLoop {
       if (every_.vtu && s % every_.vtu == 0 && s < every_.total) snapshot();
       progress_.update(sim_.time(), s, e.kinetic(), sim_.last_stats().contacts);
       if (settle_due && rest_.check(sim_.time(), e)) return true;
-      const bool stop = StopSignals::requested() || (options_.stop_after_steps && s == options_.stop_after_steps);
-      const bool wall_due = config_.run.checkpoint_wall_interval > 0.0 && s % 1000 == 0 &&
-                            wall_elapsed() - last_wall_checkpoint > config_.run.checkpoint_wall_interval;
+      const bool stop =
+          StopSignals::requested() || (options_.stop_after_steps && s == options_.stop_after_steps);
+      const bool wall_due =
+          config_.run.checkpoint_wall_interval > 0.0 && s % 1000 == 0 &&
+          wall_elapsed() - last_wall_checkpoint > config_.run.checkpoint_wall_interval;
       if (stop || wall_due || (every_.checkpoint && s % every_.checkpoint == 0)) {
         save();
         if (wall_due) last_wall_checkpoint = wall_elapsed();
       }
       if (stop) {
         progress_.finish();
-        throw RunInterrupted(fmt::format("stopped at step {} (t = {:.6g} s); the state is saved: continue "
-                                         "with `finepack run --resume {}`",
-                                         s, sim_.time(), dir_.string()));
+        throw RunInterrupted(
+            fmt::format("stopped at step {} (t = {:.6g} s); the state is saved: continue "
+                        "with `finepack run --resume {}`",
+                        s, sim_.time(), dir_.string()));
       }
     }
     return false;
@@ -203,7 +213,10 @@ class RunLoop {
     return std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start_).count();
   }
 
-  void snapshot() { vtu_.write(sim_.time(), sim_.particles(), coordination_numbers(sim_.particles(), sim_.domain())); }
+  void snapshot() {
+    vtu_.write(sim_.time(), sim_.particles(),
+               coordination_numbers(sim_.particles(), sim_.domain()));
+  }
 
   void save() const {
     const std::string config_json = config_to_json(config_).dump();
@@ -219,7 +232,8 @@ class RunLoop {
     write_particle_csv(dir_ / "failed_state.csv", sim_.particles());
     nlohmann::json f{{"error", why}, {"step", sim_.steps()}, {"time_s", sim_.time()}};
     write_file_atomically(dir_ / "failure.json", f.dump(2) + "\n");
-    throw NumericalFailure(why + fmt::format("\n(last state in {})", (dir_ / "failed_state.csv").string()));
+    throw NumericalFailure(
+        why + fmt::format("\n(last state in {})", (dir_ / "failed_state.csv").string()));
   }
 
   const CaseConfig& config_;
@@ -239,16 +253,17 @@ class RunLoop {
 };
 
 // What summary.json says of a run besides the packing's measurements.
-nlohmann::json run_summary(const CaseConfig& config, const PreparedCase& prep, const Simulation& sim,
-                           const Energy& e, double wall, bool settled, bool resumed, std::size_t memory_stepping,
-                           std::size_t snapshots) {
+nlohmann::json run_summary(const CaseConfig& config, const PreparedCase& prep,
+                           const Simulation& sim, const Energy& e, double wall, bool settled,
+                           bool resumed, std::size_t memory_stepping, std::size_t snapshots) {
   nlohmann::json s;
   s["steps"] = sim.steps();
   s["dt"] = sim.dt();
   s["safe_dt"] = prep.time_step.safe_dt;
   s["simulated_time"] = sim.time();
   s["wall_time_s"] = wall;
-  s["particle_steps_per_s"] = wall > 0.0 ? static_cast<double>(sim.particles().size()) * sim.steps() / wall : 0.0;
+  s["particle_steps_per_s"] =
+      wall > 0.0 ? static_cast<double>(sim.particles().size()) * sim.steps() / wall : 0.0;
   s["kinetic_energy"] = e.kinetic();
   s["settled"] = settled;
   s["resumed"] = resumed;
@@ -264,10 +279,16 @@ nlohmann::json run_summary(const CaseConfig& config, const PreparedCase& prep, c
   s["peak_memory_stepping_bytes"] = memory_stepping;
   s["vtu_snapshots"] = snapshots;
   s["config"] = config_to_json(config);
-  s["units"] = {{"box_lengths", "m"}, {"dt", "s"}, {"simulated_time", "s"}, {"wall_time_s", "s"},
-                {"kinetic_energy", "J"}, {"particle_steps_per_s", "1/s"}, {"porosity", "-"},
+  s["units"] = {{"box_lengths", "m"},
+                {"dt", "s"},
+                {"simulated_time", "s"},
+                {"wall_time_s", "s"},
+                {"kinetic_energy", "J"},
+                {"particle_steps_per_s", "1/s"},
+                {"porosity", "-"},
                 {"peak_memory_stepping_bytes", "B"},
-                {"coordination_number", "-"}, {"vdw_cutoff_m", "m"}};
+                {"coordination_number", "-"},
+                {"vdw_cutoff_m", "m"}};
   return s;
 }
 
@@ -284,14 +305,17 @@ RunResult run_impl(const CaseConfig& config, const RunOptions& options, const Ch
   set_threads(config, options, n);
   if (!resume) prepare_out_dir(dir, options.overwrite);
   if (talk) {
-    fmt::print(stderr, "finepack: {} particles ({}), box {:.4g} x {:.4g} m, dt {:.4g} s, end {:.4g} s\n",
-               n, prep.size_description, prep.domain.lx, prep.domain.ly, prep.forces.dt,
+    fmt::print(stderr,
+               "finepack: {} particles ({}), box {:.4g} x {:.4g} m, dt {:.4g} s, end {:.4g} s\n", n,
+               prep.size_description, prep.domain.lx, prep.domain.ly, prep.forces.dt,
                config.run.end_time);
-    if (config.laws.vdw) fmt::print(stderr, "finepack: vdW cut-off {:.4g} m\n", prep.forces.material.vdw_cutoff);
+    if (config.laws.vdw)
+      fmt::print(stderr, "finepack: vdW cut-off {:.4g} m\n", prep.forces.material.vdw_cutoff);
   }
 
-  Simulation sim = resume ? Simulation(resume->state, resume->domain, prep.forces, prep.neighbor)
-                          : Simulation(std::move(prep.particles), prep.domain, prep.forces, prep.neighbor);
+  Simulation sim =
+      resume ? Simulation(resume->state, resume->domain, prep.forces, prep.neighbor)
+             : Simulation(std::move(prep.particles), prep.domain, prep.forces, prep.neighbor);
   // From here to the summary, SIGINT and SIGTERM stop the run at the end
   // of a stretch, with a checkpoint.
   const StopSignals signals;
@@ -310,15 +334,17 @@ RunResult run_impl(const CaseConfig& config, const RunOptions& options, const Ch
   s["n_particles"] = sim.particles().size();
   s["box_lengths"] = {sim.domain().lx, sim.domain().ly};
   s.update(analyze_state(sim.particles(), sim.domain(), &pairs, config, dir));
-  s.update(run_summary(config, prep, sim, e, wall, settled, resume != nullptr, memory_stepping, loop.snapshots()));
+  s.update(run_summary(config, prep, sim, e, wall, settled, resume != nullptr, memory_stepping,
+                       loop.snapshots()));
   write_file_atomically(dir / "summary.json", s.dump(2) + "\n");
   if (talk) {
-    fmt::print(stderr, "finepack: {} steps, t = {:.4g} s{}, {:.1f} s wall, {:.3g} particle-steps/s\n",
+    fmt::print(stderr,
+               "finepack: {} steps, t = {:.4g} s{}, {:.1f} s wall, {:.3g} particle-steps/s\n",
                sim.steps(), sim.time(), settled ? " (settled)" : "", wall,
                s["particle_steps_per_s"].get<double>());
     fmt::print(stderr, "finepack: porosity {:.4f}, bulk {}, coordination {:.3f}; outputs in {}\n",
-               s["porosity"].get<double>(), s["porosity_bulk"].dump(), s["coordination_number"].get<double>(),
-               dir.string());
+               s["porosity"].get<double>(), s["porosity_bulk"].dump(),
+               s["coordination_number"].get<double>(), dir.string());
   }
   return result;
 }
@@ -326,11 +352,13 @@ RunResult run_impl(const CaseConfig& config, const RunOptions& options, const Ch
 // The summary of the run in `dir` if it finished at the checkpoint's step
 // (summary.json is written last, after the final checkpoint, so a summary
 // whose step count matches the checkpoint's belongs to a finished run).
-std::optional<nlohmann::json> finished_summary(const fs::path& dir, std::uint64_t checkpoint_steps) {
+std::optional<nlohmann::json> finished_summary(const fs::path& dir,
+                                               std::uint64_t checkpoint_steps) {
   std::ifstream in(dir / "summary.json");
   if (!in) return std::nullopt;
   nlohmann::json s = nlohmann::json::parse(in, nullptr, /*allow_exceptions=*/false);
-  if (!s.is_object() || !s.contains("steps") || !s["steps"].is_number_unsigned()) return std::nullopt;
+  if (!s.is_object() || !s.contains("steps") || !s["steps"].is_number_unsigned())
+    return std::nullopt;
   if (s["steps"].get<std::uint64_t>() != checkpoint_steps) return std::nullopt;
   return s;
 }
@@ -352,8 +380,10 @@ RunResult resume_run(const fs::path& dir, const RunOptions& options) {
   if (!note.empty() && !options.quiet) fmt::print(stderr, "finepack: warning: {}\n", note);
   if (std::optional<nlohmann::json> done = finished_summary(dir, c.state.steps)) {
     if (!options.quiet) {
-      fmt::print(stderr, "finepack: the run in {} finished at step {}; nothing to resume, its outputs are kept\n",
-                 dir.string(), c.state.steps);
+      fmt::print(
+          stderr,
+          "finepack: the run in {} finished at step {}; nothing to resume, its outputs are kept\n",
+          dir.string(), c.state.steps);
     }
     return {std::move(*done), dir, true};
   }

@@ -4,10 +4,9 @@
 
 #include <filesystem>
 #include <functional>
+#include <nlohmann/json.hpp>
 #include <stdexcept>
 #include <string>
-
-#include <nlohmann/json.hpp>
 
 #include "config/case_config.hpp"
 #include "engine/simulation.hpp"
@@ -53,7 +52,8 @@ using PairSource = std::function<void(const PairVisitor&)>;
 // coordination, RDF and, when `pairs` is given, the force distributions and
 // contacts.csv, written to out_dir; returns their summary fields. `pairs`
 // is null when the forces are unknown.
-nlohmann::json analyze_state(const Particles& particles, const Domain& domain, const PairSource* pairs,
-                             const CaseConfig& config, const std::filesystem::path& out_dir);
+nlohmann::json analyze_state(const Particles& particles, const Domain& domain,
+                             const PairSource* pairs, const CaseConfig& config,
+                             const std::filesystem::path& out_dir);
 
 }  // namespace finepack

@@ -1,10 +1,10 @@
 #include "run/run_logs.hpp"
 
+#include <fmt/format.h>
+
 #include <stdexcept>
 #include <string>
 #include <vector>
-
-#include <fmt/format.h>
 
 #include "files/atomic_file.hpp"
 
@@ -12,9 +12,12 @@ namespace finepack {
 
 namespace fs = std::filesystem;
 
-EnergyLog::EnergyLog(const fs::path& file, bool append) : out_(file, append ? std::ios::app : std::ios::trunc) {
+EnergyLog::EnergyLog(const fs::path& file, bool append)
+    : out_(file, append ? std::ios::app : std::ios::trunc) {
   if (!out_) throw std::runtime_error("cannot write " + file.string());
-  if (!append) out_ << "t_s,ke_translational_J,ke_rotational_J,pe_gravity_J,contacts,floor_contacts,max_speed_m_per_s\n";
+  if (!append)
+    out_ << "t_s,ke_translational_J,ke_rotational_J,pe_gravity_J,contacts,floor_contacts,max_speed_"
+            "m_per_s\n";
 }
 
 void EnergyLog::write(double t, const Energy& e, const ForceStats& s) {
@@ -24,10 +27,12 @@ void EnergyLog::write(double t, const Energy& e, const ForceStats& s) {
   if (!out_) throw std::runtime_error("cannot write energy.csv (disk full?)");
 }
 
-TraceLog::TraceLog(const fs::path& file, bool append) : out_(file, append ? std::ios::app : std::ios::trunc) {
+TraceLog::TraceLog(const fs::path& file, bool append)
+    : out_(file, append ? std::ios::app : std::ios::trunc) {
   if (!out_) throw std::runtime_error("cannot write " + file.string());
   if (!append) {
-    out_ << "step,t_s,id,radius_m,x_m,y_m,z_m,vx_m_per_s,vy_m_per_s,vz_m_per_s,wx_rad_per_s,wy_rad_per_s,"
+    out_ << "step,t_s,id,radius_m,x_m,y_m,z_m,vx_m_per_s,vy_m_per_s,vz_m_per_s,wx_rad_per_s,wy_rad_"
+            "per_s,"
             "wz_rad_per_s\n";
   }
 }
@@ -36,9 +41,10 @@ void TraceLog::write(std::uint64_t step, double t, const Particles& p) {
   std::vector<std::size_t> slot(p.size());
   for (std::size_t s = 0; s < p.size(); ++s) slot[p.tag[s]] = s;
   for (std::size_t s : slot) {
-    out_ << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{}\n", step, t, p.user_id[s], p.radius[s],
-                        p.position[s].x, p.position[s].y, p.position[s].z, p.velocity[s].x, p.velocity[s].y,
-                        p.velocity[s].z, p.omega[s].x, p.omega[s].y, p.omega[s].z);
+    out_ << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{}\n", step, t, p.user_id[s],
+                        p.radius[s], p.position[s].x, p.position[s].y, p.position[s].z,
+                        p.velocity[s].x, p.velocity[s].y, p.velocity[s].z, p.omega[s].x,
+                        p.omega[s].y, p.omega[s].z);
   }
 }
 

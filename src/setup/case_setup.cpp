@@ -1,12 +1,12 @@
 #include "setup/case_setup.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
 #include <numbers>
 #include <stdexcept>
-
-#include <fmt/format.h>
 
 #include "config/config_error.hpp"
 #include "insertion/lattice.hpp"
@@ -49,10 +49,14 @@ Particles read_list(const CaseConfig& c, const Domain& domain) {
 SizeDistribution size_distribution(const CaseConfig& config) {
   const ParticleConfig& p = config.particles;
   SizeDistribution d;
-  if (p.distribution == "monosized") d = Monosized{p.diameter};
-  else if (p.distribution == "bimodal") d = Bimodal{p.d1, p.d2, p.ratio[0], p.ratio[1]};
-  else if (p.distribution == "gaussian") d = Gaussian{p.mean, p.deviation, p.d_min, p.d_max};
-  else if (p.distribution == "lognormal") d = Lognormal{p.median, p.geometric_std, p.d_min, p.d_max};
+  if (p.distribution == "monosized")
+    d = Monosized{p.diameter};
+  else if (p.distribution == "bimodal")
+    d = Bimodal{p.d1, p.d2, p.ratio[0], p.ratio[1]};
+  else if (p.distribution == "gaussian")
+    d = Gaussian{p.mean, p.deviation, p.d_min, p.d_max};
+  else if (p.distribution == "lognormal")
+    d = Lognormal{p.median, p.geometric_std, p.d_min, p.d_max};
   else {
     d = Tabulated{p.table_diameters, p.table_cumulative,
                   p.table_basis == "volume" ? CumulativeBasis::Volume : CumulativeBasis::Number};
@@ -71,11 +75,14 @@ SizeDistribution size_distribution(const CaseConfig& config) {
 // largest sphere on the floor).
 ForceSettings resolve_forces(const CaseConfig& c, double r_min, double r_max) {
   if (c.laws.normal_law == NormalLaw::kJkr && c.laws.vdw) {
-    throw ConfigError(fmt::format("{}: forces.normal_law = \"jkr\" already holds the spheres' adhesion; "
-                                  "set forces.vdw = false (Hamaker's attraction would count it twice)", c.source));
+    throw ConfigError(
+        fmt::format("{}: forces.normal_law = \"jkr\" already holds the spheres' adhesion; "
+                    "set forces.vdw = false (Hamaker's attraction would count it twice)",
+                    c.source));
   }
   if (c.laws.normal_law == NormalLaw::kJkr && !c.laws.normal) {
-    throw ConfigError(fmt::format("{}: forces.normal_law = \"jkr\" needs forces.normal = true", c.source));
+    throw ConfigError(
+        fmt::format("{}: forces.normal_law = \"jkr\" needs forces.normal = true", c.source));
   }
   ForceSettings f;
   f.material = c.material;
@@ -86,20 +93,23 @@ ForceSettings resolve_forces(const CaseConfig& c, double r_min, double r_max) {
     const double m_min = 4.0 / 3.0 * std::numbers::pi * std::pow(r_min, 3) * c.material.density;
     // Reference force: the smallest weight, or without gravity the smallest
     // contact adhesion.
-    const double reference = g > 0.0 ? m_min * g
-                                     : laws::hamaker_force_near_contact(c.material.hamaker, 0.5 * r_min,
-                                                                        c.material.min_separation);
-    f.material.vdw_cutoff = c.vdw_cutoff ? *c.vdw_cutoff
-                                         : auto_vdw_cutoff(c.material, r_max,
-                                                           c.domain.floor && c.laws.vdw_floor, reference);
+    const double reference = g > 0.0
+                                 ? m_min * g
+                                 : laws::hamaker_force_near_contact(c.material.hamaker, 0.5 * r_min,
+                                                                    c.material.min_separation);
+    f.material.vdw_cutoff =
+        c.vdw_cutoff
+            ? *c.vdw_cutoff
+            : auto_vdw_cutoff(c.material, r_max, c.domain.floor && c.laws.vdw_floor, reference);
   } else {
     f.material.vdw_cutoff = 0.0;
   }
   f.material.jkr_reach = 0.0;
   if (c.laws.normal_law == NormalLaw::kJkr) {
-    const double r_eff = c.domain.floor ? r_max : 0.5 * r_max;  // the largest R*: |delta_f| grows with it
-    f.material.jkr_reach = -laws::jkr_break_overlap(laws::jkr_modulus(c.material.contact_modulus()), r_eff,
-                                                    c.material.work_of_adhesion);
+    const double r_eff =
+        c.domain.floor ? r_max : 0.5 * r_max;  // the largest R*: |delta_f| grows with it
+    f.material.jkr_reach = -laws::jkr_break_overlap(laws::jkr_modulus(c.material.contact_modulus()),
+                                                    r_eff, c.material.work_of_adhesion);
   }
   return f;
 }
@@ -129,9 +139,11 @@ PreparedCase prepare_case(const CaseConfig& c) {
     throw ConfigError(fmt::format("{}: {}", c.source, e.what()));
   }
   out.domain.floor = c.domain.floor;
-  if (out.particles.size() == 0) throw ConfigError(fmt::format("{}: the case has no particles", c.source));
+  if (out.particles.size() == 0)
+    throw ConfigError(fmt::format("{}: the case has no particles", c.source));
 
-  const auto [rmin, rmax] = std::minmax_element(out.particles.radius.begin(), out.particles.radius.end());
+  const auto [rmin, rmax] =
+      std::minmax_element(out.particles.radius.begin(), out.particles.radius.end());
   out.r_min = *rmin;
   out.r_max = *rmax;
   // The neighbour grid has one layer of cells per two diameters of height:
@@ -143,8 +155,10 @@ PreparedCase prepare_case(const CaseConfig& c) {
   }
   constexpr double kMaxHeightInDiameters = 1e5;
   if (z_hi - z_lo > kMaxHeightInDiameters * 2.0 * out.r_max) {
-    throw ConfigError(fmt::format("{}: the particles span {:.4g} m in height, more than {:.0e} diameters; "
-                                  "positions are in metres", c.source, z_hi - z_lo, kMaxHeightInDiameters));
+    throw ConfigError(
+        fmt::format("{}: the particles span {:.4g} m in height, more than {:.0e} diameters; "
+                    "positions are in metres",
+                    c.source, z_hi - z_lo, kMaxHeightInDiameters));
   }
   out.monosized = out.r_max - out.r_min <= 1e-12 * out.r_max;
 
@@ -166,7 +180,8 @@ PreparedCase prepare_case(const CaseConfig& c) {
       throw ConfigError(fmt::format(
           "{}: 'run.dt' = {:.4g} s is above the safe time step {:.4g} s (set by the {}).\n{}\n"
           "Use a smaller dt, dt = \"auto\", or set run.force_dt = true to run anyway.",
-          c.source, f.dt, out.time_step.safe_dt, out.time_step.limited_by, out.time_step.explanation));
+          c.source, f.dt, out.time_step.safe_dt, out.time_step.limited_by,
+          out.time_step.explanation));
     }
   } else {
     f.dt = out.time_step.safe_dt;
@@ -179,13 +194,16 @@ PreparedCase prepare_case(const CaseConfig& c) {
   out.neighbor.sort_particles = c.neighbor.sort;
 
   // The minimum image must be the only image within the interaction range.
-  const double range = 2.0 * out.r_max + f.material.vdw_cutoff + f.material.jkr_reach + out.neighbor.skin.max_skin;
+  const double range =
+      2.0 * out.r_max + f.material.vdw_cutoff + f.material.jkr_reach + out.neighbor.skin.max_skin;
   if (out.domain.lx < 2.0 * range || out.domain.ly < 2.0 * range) {
-    throw ConfigError(fmt::format(
-        "{}: the periodic box {:.4g} x {:.4g} m is too small for spheres of {:.4g} m: it must be at least "
-        "twice the interaction range, {:.4g} m; use a wider box (more lattice cells in x and y, or a "
-        "larger domain.box)",
-        c.source, out.domain.lx, out.domain.ly, 2.0 * out.r_max, 2.0 * range));
+    throw ConfigError(
+        fmt::format("{}: the periodic box {:.4g} x {:.4g} m is too small for spheres of {:.4g} m: "
+                    "it must be at least "
+                    "twice the interaction range, {:.4g} m; use a wider box (more lattice cells in "
+                    "x and y, or a "
+                    "larger domain.box)",
+                    c.source, out.domain.lx, out.domain.ly, 2.0 * out.r_max, 2.0 * range));
   }
   return out;
 }

@@ -8,8 +8,8 @@
 #include "config/case_config.hpp"
 #include "engine/force_field.hpp"
 #include "engine/simulation.hpp"
-#include "setup/time_step.hpp"
 #include "insertion/size_distribution.hpp"
+#include "setup/time_step.hpp"
 #include "state/particles.hpp"
 
 namespace finepack {

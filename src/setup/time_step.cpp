@@ -1,10 +1,10 @@
 #include "setup/time_step.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <cmath>
 #include <numbers>
-
-#include <fmt/format.h>
 
 #include "laws/hamaker.hpp"
 #include "laws/jkr.hpp"
@@ -69,7 +69,8 @@ TimeStepReport safe_time_step(const MaterialParams& m, const LawSwitches& laws,
   if (laws.normal_law == NormalLaw::kJkr) {
     // The adhesive contact's stiffness at zero load for the smallest pair:
     // a settled or captured pair vibrates about it.
-    const double k = laws::jkr_stiffness_at_zero_load(laws::jkr_modulus(modulus), 0.5 * in.r_min, m.work_of_adhesion);
+    const double k = laws::jkr_stiffness_at_zero_load(laws::jkr_modulus(modulus), 0.5 * in.r_min,
+                                                      m.work_of_adhesion);
     r.jkr_period = 2.0 * std::numbers::pi * std::sqrt(0.5 * m_small / k);
   }
 
@@ -90,9 +91,10 @@ TimeStepReport safe_time_step(const MaterialParams& m, const LawSwitches& laws,
       "  safe time step                         {:.4g} s  (set by the {})",
       r.rayleigh_time, by_rayleigh, r.impact_speed, r.hertz_time, by_hertz, r.vdw_period,
       r.vdw_period > 0.0 ? by_vdw : 0.0,
-      r.jkr_period > 0.0 ? fmt::format("  JKR contact period at zero load      {:.4g} s  -> 1/50 = {:.4g} s\n",
-                                       r.jkr_period, by_jkr)
-                         : "",
+      r.jkr_period > 0.0
+          ? fmt::format("  JKR contact period at zero load      {:.4g} s  -> 1/50 = {:.4g} s\n",
+                        r.jkr_period, by_jkr)
+          : "",
       r.safe_dt, r.limited_by);
   return r;
 }

@@ -11,21 +11,21 @@
 namespace finepack {
 
 struct TimeStepInputs {
-  double r_min = 0.0;          // m
-  double r_max = 0.0;          // m
-  double impact_speed = 0.0;   // m/s, largest expected
+  double r_min = 0.0;         // m
+  double r_max = 0.0;         // m
+  double impact_speed = 0.0;  // m/s, largest expected
   bool floor = true;
 };
 
 struct TimeStepReport {
-  double rayleigh_time = 0.0;   // s, of the smallest sphere
-  double hertz_time = 0.0;      // s, shortest collision duration
-  double vdw_period = 0.0;      // s, 0 when vdW is off
-  double jkr_period = 0.0;      // s, 0 without JKR
-  double impact_speed = 0.0;    // m/s
-  double safe_dt = 0.0;         // s
-  std::string limited_by;       // which of them set it
-  std::string explanation;      // several lines for `finepack info`
+  double rayleigh_time = 0.0;  // s, of the smallest sphere
+  double hertz_time = 0.0;     // s, shortest collision duration
+  double vdw_period = 0.0;     // s, 0 when vdW is off
+  double jkr_period = 0.0;     // s, 0 without JKR
+  double impact_speed = 0.0;   // m/s
+  double safe_dt = 0.0;        // s
+  std::string limited_by;      // which of them set it
+  std::string explanation;     // several lines for `finepack info`
 };
 
 // Fractions applied: dt <= 0.2 T_Rayleigh, t_Hertz / 50, T_vdW / 20, and with

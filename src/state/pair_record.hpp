@@ -15,12 +15,12 @@ namespace finepack {
 struct PairRecord {
   static constexpr std::uint32_t kFloor = std::numeric_limits<std::uint32_t>::max();
 
-  std::uint32_t i = 0;       // slot of particle i
-  std::uint32_t j = 0;       // slot of particle j, or kFloor
-  double overlap = 0.0;      // m, R_i + R_j - distance (negative: a gap)
-  Vec3 normal_force;         // N, Hertz + damping, on i
-  Vec3 tangential_force;     // N, Mindlin-Deresiewicz, on i
-  Vec3 vdw_force;            // N, Hamaker, on i
+  std::uint32_t i = 0;    // slot of particle i
+  std::uint32_t j = 0;    // slot of particle j, or kFloor
+  double overlap = 0.0;   // m, R_i + R_j - distance (negative: a gap)
+  Vec3 normal_force;      // N, Hertz + damping, on i
+  Vec3 tangential_force;  // N, Mindlin-Deresiewicz, on i
+  Vec3 vdw_force;         // N, Hamaker, on i
 
   [[nodiscard]] bool in_contact() const { return laws::touching(overlap); }
   [[nodiscard]] bool with_floor() const { return j == kFloor; }

@@ -2,10 +2,10 @@
 // key=value` takes) and into short labels for case names.
 #pragma once
 
+#include <toml++/toml.h>
+
 #include <string>
 #include <vector>
-
-#include <toml++/toml.h>
 
 #include "config/load_case.hpp"
 

@@ -1,8 +1,8 @@
 #include "study/paper_study.hpp"
 
-#include <array>
-
 #include <fmt/format.h>
+
+#include <array>
 
 #include "config/config_error.hpp"
 

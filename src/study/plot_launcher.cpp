@@ -1,13 +1,12 @@
 #include "study/plot_launcher.hpp"
 
+#include <fmt/format.h>
 #include <spawn.h>
 #include <sys/wait.h>
 
 #include <cerrno>
 #include <cstdlib>
 #include <cstring>
-
-#include <fmt/format.h>
 
 #include "config/config_error.hpp"
 

@@ -1,8 +1,8 @@
 #include "study/study.hpp"
 
-#include <set>
-
 #include <fmt/format.h>
+
+#include <set>
 
 #include "config/config_error.hpp"
 

@@ -8,9 +8,8 @@
 #include <chrono>
 #include <cstddef>
 #include <mutex>
-#include <string>
-
 #include <nlohmann/json.hpp>
+#include <string>
 
 namespace finepack {
 

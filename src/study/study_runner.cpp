@@ -1,24 +1,23 @@
 #include "study/study_runner.hpp"
 
+#include <fmt/format.h>
+
 #include <atomic>
 #include <chrono>
 #include <cmath>
 #include <fstream>
 #include <mutex>
+#include <nlohmann/json.hpp>
 #include <optional>
 #include <set>
 #include <thread>
 
-#include <fmt/format.h>
-#include <nlohmann/json.hpp>
-
-#include "files/json_file.hpp"
-
 #include "config/config_error.hpp"
 #include "config/param_table.hpp"
-#include "setup/case_setup.hpp"
+#include "files/json_file.hpp"
 #include "run/checkpoint.hpp"
 #include "run/run_case.hpp"
+#include "setup/case_setup.hpp"
 #include "study/study_manifest.hpp"
 #include "study/study_progress.hpp"
 #include "study/study_table.hpp"

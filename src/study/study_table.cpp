@@ -1,14 +1,13 @@
 #include "study/study_table.hpp"
 
+#include <fmt/format.h>
+
 #include <fstream>
+#include <nlohmann/json.hpp>
 #include <optional>
 
-#include <fmt/format.h>
-#include <nlohmann/json.hpp>
-
-#include "files/json_file.hpp"
-
 #include "files/atomic_file.hpp"
+#include "files/json_file.hpp"
 
 namespace finepack {
 namespace {

@@ -2,13 +2,14 @@
 // forms (the pull-off force, the contact radius under load), a sphere
 // resting on the floor against the contact radius its weight gives, and a
 // head-on collision against LAMMPS' granular jkr and the energy balance.
+#include "laws/jkr.hpp"
+
 #include <fmt/format.h>
 
 #include <algorithm>
 #include <cmath>
 #include <numbers>
 
-#include "laws/jkr.hpp"
 #include "verify/family.hpp"
 #include "verify/impact_case.hpp"
 #include "verify/list_case.hpp"
@@ -22,9 +23,12 @@ constexpr double kW = 0.06;        // J/m^2, twice LAMMPS' surface energy 0.03
 constexpr double kLawTol = 1e-9;
 
 double e_star() { return laws::jkr_modulus(paper_material().contact_modulus()); }
-double sphere_mass() { return 4.0 / 3.0 * std::numbers::pi * std::pow(kRadius, 3) * paper_material().density; }
+double sphere_mass() {
+  return 4.0 / 3.0 * std::numbers::pi * std::pow(kRadius, 3) * paper_material().density;
+}
 double law_force(double r_eff, double overlap) {
-  return laws::jkr_elastic_force(e_star(), r_eff, kW, laws::jkr_contact_radius(e_star(), r_eff, kW, overlap));
+  return laws::jkr_elastic_force(e_star(), r_eff, kW,
+                                 laws::jkr_contact_radius(e_star(), r_eff, kW, overlap));
 }
 
 // The law alone: its largest pull over the contact's range (a scan) and its
@@ -33,7 +37,8 @@ void law_checks(CheckTable& table) {
   const double r_eff = 0.5 * kRadius;
   const double d_break = laws::jkr_break_overlap(e_star(), r_eff, kW);
   double least = 0.0;
-  for (int k = 0; k <= 20000; ++k) least = std::min(least, law_force(r_eff, d_break + (3e-7 - d_break) * k / 20000.0));
+  for (int k = 0; k <= 20000; ++k)
+    least = std::min(least, law_force(r_eff, d_break + (3e-7 - d_break) * k / 20000.0));
   table.relative("largest pull over the contact = pull-off force 3/2 pi w R*", -least,
                  laws::jkr_pull_off_force(r_eff, kW), kLawTol, "N");
   const double pull_off = laws::jkr_pull_off_force(r_eff, kW);
@@ -43,9 +48,10 @@ void law_checks(CheckTable& table) {
       const double mid = 0.5 * (lo + hi);
       (law_force(r_eff, mid) < load ? lo : hi) = mid;
     }
-    table.relative(fmt::format("contact radius under a load of {:g} pull-off forces", load / pull_off),
-                   laws::jkr_contact_radius(e_star(), r_eff, kW, lo),
-                   laws::jkr_radius_under_load(e_star(), r_eff, kW, load), kLawTol, "m");
+    table.relative(
+        fmt::format("contact radius under a load of {:g} pull-off forces", load / pull_off),
+        laws::jkr_contact_radius(e_star(), r_eff, kW, lo),
+        laws::jkr_radius_under_load(e_star(), r_eff, kW, load), kLawTol, "m");
   }
 }
 
@@ -114,10 +120,10 @@ void collisions(const Context& ctx, CheckTable& table) {
   const double v = 0.2;
   const ImpactResult fast = head_on(ctx, v);
   const double e = fast.rebound / fast.approach;
-  table.relative("head-on at 0.2 m/s: restitution against LAMMPS' granular jkr", e, kLammpsRestitution,
-                 kCollisionTol, "-");
-  table.relative("head-on at 0.2 m/s: largest overlap against LAMMPS' granular jkr", fast.contact.max_overlap,
-                 kLammpsMaxOverlap, kCollisionTol, "m");
+  table.relative("head-on at 0.2 m/s: restitution against LAMMPS' granular jkr", e,
+                 kLammpsRestitution, kCollisionTol, "-");
+  table.relative("head-on at 0.2 m/s: largest overlap against LAMMPS' granular jkr",
+                 fast.contact.max_overlap, kLammpsMaxOverlap, kCollisionTol, "m");
   table.relative("head-on at 0.2 m/s: restitution against the energy balance", e,
                  std::sqrt(1.0 - 2.0 * loss / (m_eff * v * v)), kCollisionTol, "-");
   const double capture = std::sqrt(2.0 * loss / m_eff);
@@ -127,10 +133,10 @@ void collisions(const Context& ctx, CheckTable& table) {
   const ImpactResult slow = head_on(ctx, 0.97 * capture);
   const ImpactResult brisk = head_on(ctx, 1.03 * capture);
   const double d_break = laws::jkr_break_overlap(e_star(), 0.5 * kRadius, kW);
-  table.at_least("head-on 3% below the capture speed: still in contact (overlap at the end)", -slow.separation,
-                 d_break, "m");
-  table.at_least("head-on 3% above the capture speed: apart (gap at the end)", brisk.separation, -2.0 * d_break,
-                 "m");
+  table.at_least("head-on 3% below the capture speed: still in contact (overlap at the end)",
+                 -slow.separation, d_break, "m");
+  table.at_least("head-on 3% above the capture speed: apart (gap at the end)", brisk.separation,
+                 -2.0 * d_break, "m");
 }
 
 void run(const Context& ctx, CheckTable& table) {

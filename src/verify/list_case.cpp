@@ -6,8 +6,8 @@
 #include <fstream>
 
 #include "config/load_case.hpp"
-#include "setup/case_setup.hpp"
 #include "run/run_case.hpp"
+#include "setup/case_setup.hpp"
 
 namespace finepack::verify {
 namespace {

@@ -19,7 +19,8 @@ std::string markdown_report(const SuiteResult& result, const SuiteOptions& optio
       options.quick ? " --quick" : "");
   out +=
       "`finepack verify` checks the engine's physics against closed forms, published results "
-      "and independent high-accuracy integrations of the model's equations (docs/PHYSICS.md). Every "
+      "and independent high-accuracy integrations of the model's equations (docs/PHYSICS.md). "
+      "Every "
       "test is a case like any other: an explicit particle list (`insertion.method = \"list\"`) "
       "read by the config loader and prepared by the case setup, run by the engine; the impact, "
       "rolling and vdW-approach tests go through the `finepack run` driver itself and are "
