@@ -176,9 +176,9 @@ ParamSpec cells(std::string key, std::string help, Access<std::array<int, 3>> at
           [at](const CaseConfig& c) { return nlohmann::json(cref(at, c)); }};
 }
 
-std::vector<ParamSpec> make_table() {
+// The rows of name and material, docs/PHYSICS.md section 6.
+void material_rows(std::vector<ParamSpec>& t) {
   using C = CaseConfig;
-  std::vector<ParamSpec> t;
   t.push_back(text("name", "case name, used in summaries and plots",
                    [](C& c) -> std::string& { return c.name; }));
 
@@ -214,6 +214,11 @@ std::vector<ParamSpec> make_table() {
       "material.vdw_cutoff", "m",
       "vdW cut-off gap h_cut; \"auto\": where the force falls below 1e-3 of the smallest weight",
       [](C& c) -> std::optional<double>& { return c.vdw_cutoff; }));
+}
+
+// The rows of the laws and the parts of the contact model, docs/PHYSICS.md sections 2-5.
+void law_rows(std::vector<ParamSpec>& t) {
+  using C = CaseConfig;
 
   // Laws, docs/PHYSICS.md sections 2-5.
   t.push_back(boolean("forces.normal", "Hertz normal contact force (eq. 5)",
@@ -253,6 +258,11 @@ std::vector<ParamSpec> make_table() {
                       [](C& c) -> bool& { return c.laws.vdw_floor; }));
   t.push_back(
       boolean("forces.gravity", "gravity along -z", [](C& c) -> bool& { return c.laws.gravity; }));
+}
+
+// The rows of sizes, docs/PHYSICS.md section 7.
+void size_rows(std::vector<ParamSpec>& t) {
+  using C = CaseConfig;
 
   // Sizes, docs/PHYSICS.md section 7.
   t.push_back(text("particles.distribution", "size distribution family",
@@ -298,6 +308,11 @@ std::vector<ParamSpec> make_table() {
   t.push_back(text("particles.table_basis", "table: \"number\" or \"volume\" cumulative",
                    [](C& c) -> std::string& { return c.particles.table_basis; },
                    {"number", "volume"}));
+}
+
+// The rows of insertion and the domain, docs/PHYSICS.md section 7.
+void insertion_rows(std::vector<ParamSpec>& t) {
+  using C = CaseConfig;
 
   // Insertion, docs/PHYSICS.md section 7.
   t.push_back(text("insertion.method", "\"lattice\" (the paper) or \"list\" (explicit particles)",
@@ -336,6 +351,11 @@ std::vector<ParamSpec> make_table() {
   t.push_back(number(
       "domain.gravity", "m/s^2", "gravitational acceleration along -z",
       [](C& c) -> double& { return c.domain.gravity; }, Bound::kNonNegative));
+}
+
+// The rows of the run: time, step, rest, checkpoints.
+void run_rows(std::vector<ParamSpec>& t) {
+  using C = CaseConfig;
 
   t.push_back(number(
       "run.end_time", "s", "simulated time", [](C& c) -> double& { return c.run.end_time; },
@@ -373,6 +393,11 @@ std::vector<ParamSpec> make_table() {
   t.push_back(number(
       "run.checkpoint_wall_interval", "s", "also write one after this much wall time (0: off)",
       [](C& c) -> double& { return c.run.checkpoint_wall_interval; }, Bound::kNonNegative));
+}
+
+// The rows of the neighbour list and the outputs.
+void output_rows(std::vector<ParamSpec>& t) {
+  using C = CaseConfig;
   t.push_back(number(
       "neighbor.skin", "-",
       "Verlet skin as a fraction of the smallest diameter (with auto_skin: the largest)",
@@ -413,6 +438,16 @@ std::vector<ParamSpec> make_table() {
   t.push_back(number(
       "output.bulk_margin", "-", "bulk porosity slab: this many mean diameters from floor and top",
       [](C& c) -> double& { return c.output.bulk_margin; }, Bound::kNonNegative));
+}
+
+std::vector<ParamSpec> make_table() {
+  std::vector<ParamSpec> t;
+  material_rows(t);
+  law_rows(t);
+  size_rows(t);
+  insertion_rows(t);
+  run_rows(t);
+  output_rows(t);
   return t;
 }
 

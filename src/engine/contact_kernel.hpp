@@ -131,70 +131,43 @@ struct KernelCounts {
   double max_overlap_ratio = 0.0;
 };
 
-// Returns the number of pairs whose tilt reached kTiltSeries (always 0 with
-// kExactTilt); the caller then runs the block again with kExactTilt, which
-// gives those pairs the exact form and the others the same series, and keeps
-// only that run's outputs and counts. With JKR, `touching_before` is the
-// list's contact flags of last step (by entry: the contact's hysteresis).
-template <ContactParts kParts, bool kExactTilt>
-inline std::size_t contact_kernel(PackedPairs& b, std::size_t count,
-                                  const ContactConstants& constants, KernelCounts& counts,
-                                  const std::uint8_t* touching_before = nullptr) {
-  constexpr bool kJkr = kParts.jkr;
-  const ContactConstants c = constants;  // a local: no store in the loops can change it
+// The kernel runs four loops over the block, one per stage below, each
+// short enough for the core to overlap the long chains (square root,
+// division, square root ...) of several iterations: as one loop of some 250
+// instructions per 4 pairs, one iteration fills the reorder window and the
+// chains of successive pairs run one after another. What passes from one
+// stage to the next is stored as doubles in PackedPairs' arrays, so the
+// arithmetic, in the same order, gives the same results bit for bit as one
+// pair at a time (contact::pair_terms).
+namespace kernel {
+
+// Stage 1, the frame: the normal, the separation, R*, the reciprocals, and
+// whether each pair is in contact (with JKR, `touching_before` holds last
+// step's flags by entry: the contact's hysteresis).
+template <bool kJkr>
+inline void frame(PackedPairs& b, std::size_t count, const ContactConstants& c,
+                  const std::uint8_t* touching_before, std::size_t& contacts_out,
+                  double& max_ratio_out) {
   const double* __restrict dx = b.dx.data();
   const double* __restrict dy = b.dy.data();
   const double* __restrict dz = b.dz.data();
   const double* __restrict rad_i = b.ri.data();
   const double* __restrict rad_j = b.rj.data();
-  const double* __restrict dvx = b.dvx.data();
-  const double* __restrict dvy = b.dvy.data();
-  const double* __restrict dvz = b.dvz.data();
-  const double* __restrict cwx = b.cwx.data();
-  const double* __restrict cwy = b.cwy.data();
-  const double* __restrict cwz = b.cwz.data();
   const double* __restrict shear_x_of = b.shear_x.data();
   const double* __restrict shear_y_of = b.shear_y.data();
   const double* __restrict shear_z_of = b.shear_z.data();
-  double* __restrict fx = b.fx.data();
-  double* __restrict fy = b.fy.data();
-  double* __restrict fz = b.fz.data();
-  double* __restrict ax = b.ax.data();
-  double* __restrict ay = b.ay.data();
-  double* __restrict az = b.az.data();
-  double* __restrict fn_out = b.fn.data();
-  double* __restrict new_shear_x_of = b.new_shear_x.data();
-  double* __restrict new_shear_y_of = b.new_shear_y.data();
-  double* __restrict new_shear_z_of = b.new_shear_z.data();
-  std::uint64_t* __restrict touching_out = b.touching.data();
   const std::uint32_t* __restrict entry_of = b.entry.data();
+  std::uint64_t* __restrict touching_out = b.touching.data();
   double* __restrict n_x = b.nx.data();
   double* __restrict n_y = b.ny.data();
   double* __restrict n_z = b.nz.data();
-  double* __restrict shear_max_of = b.shear_max.data();
-  double* __restrict f_normal_of = b.f_normal.data();
   double* __restrict r_of = b.r.data();
   double* __restrict inv_old2_of = b.inv_old2.data();
   double* __restrict r_eff_of = b.r_eff.data();
-  double* __restrict slack_of = b.slack.data();
-  double* __restrict inv_len_of = b.inv_len.data();
-  double* __restrict cap_scale_of = b.cap_scale.data();
-
-  std::size_t contacts = 0, vdw_pairs = 0, clamped = 0, sliding = 0, steep = 0;
+  std::size_t contacts = 0;
   double max_ratio = 0.0;
-  const double slip = c.slip, mu = c.mu, dt = c.dt;
-  const bool tangential = c.tangential;
-
-  // Four loops over the block, each short enough for the core to overlap
-  // the long chains (square root, division, square root ...) of several
-  // iterations. As one loop of some 250 instructions per 4 pairs, one
-  // iteration fills the reorder window and the chains of successive pairs
-  // run one after another. What
-  // passes from one loop to the next is stored as doubles (PackedPairs' arrays
-  // passed between the loops), so the arithmetic, in the same order,
-  // gives the same results bit for bit.
 #pragma omp simd reduction(+ : contacts) reduction(max : max_ratio)
-  for (std::size_t q = 0; q < count; ++q) {  // the frame: normal, separation, R*
+  for (std::size_t q = 0; q < count; ++q) {
     const double ri = rad_i[q], rj = rad_j[q];
     const double touch = ri + rj;
     const double r = std::sqrt(dx[q] * dx[q] + dy[q] * dy[q] + dz[q] * dz[q]);
@@ -215,9 +188,47 @@ inline std::size_t contact_kernel(PackedPairs& b, std::size_t count,
     const double ratio = ov / (ri < rj ? ri : rj);  // std::min would take addresses
     max_ratio = max_ratio > ratio ? max_ratio : ratio;
   }
+  contacts_out = contacts;
+  max_ratio_out = max_ratio;
+}
 
+// Stage 2: the normal law (and Hamaker's attraction), and Mindlin's stages
+// 1 and 2 (laws/mindlin.hpp): the shear turned into the tangent plane and
+// advanced. The series-only pass (kExactTilt false) counts, in `steep`, the
+// contacts that need the exact form.
+template <ContactParts kParts, bool kExactTilt>
+inline void normal_and_turn(PackedPairs& b, std::size_t count, const ContactConstants& c,
+                            std::size_t& vdw_pairs_out, std::size_t& clamped_out,
+                            std::size_t& steep_out) {
+  constexpr bool kJkr = kParts.jkr;
+  const double* __restrict rad_i = b.ri.data();
+  const double* __restrict rad_j = b.rj.data();
+  const double* __restrict dvx = b.dvx.data();
+  const double* __restrict dvy = b.dvy.data();
+  const double* __restrict dvz = b.dvz.data();
+  const double* __restrict cwx = b.cwx.data();
+  const double* __restrict cwy = b.cwy.data();
+  const double* __restrict cwz = b.cwz.data();
+  const double* __restrict shear_x_of = b.shear_x.data();
+  const double* __restrict shear_y_of = b.shear_y.data();
+  const double* __restrict shear_z_of = b.shear_z.data();
+  const std::uint64_t* __restrict touching_of = b.touching.data();
+  const double* __restrict n_x = b.nx.data();
+  const double* __restrict n_y = b.ny.data();
+  const double* __restrict n_z = b.nz.data();
+  const double* __restrict r_of = b.r.data();
+  const double* __restrict inv_old2_of = b.inv_old2.data();
+  const double* __restrict r_eff_of = b.r_eff.data();
+  double* __restrict fn_out = b.fn.data();
+  double* __restrict new_shear_x_of = b.new_shear_x.data();
+  double* __restrict new_shear_y_of = b.new_shear_y.data();
+  double* __restrict new_shear_z_of = b.new_shear_z.data();
+  double* __restrict shear_max_of = b.shear_max.data();
+  double* __restrict f_normal_of = b.f_normal.data();
+  const double slip = c.slip, dt = c.dt;
+  std::size_t vdw_pairs = 0, clamped = 0, steep = 0;
 #pragma omp simd reduction(+ : vdw_pairs, clamped, steep)
-  for (std::size_t q = 0; q < count; ++q) {  // the normal force; the history turned and advanced
+  for (std::size_t q = 0; q < count; ++q) {
     const double ri = rad_i[q], rj = rad_j[q];
     const double touch = ri + rj;
     const double r = r_of[q];
@@ -225,7 +236,7 @@ inline std::size_t contact_kernel(PackedPairs& b, std::size_t count,
     const double shear_x = shear_x_of[q], shear_y = shear_y_of[q], shear_z = shear_z_of[q];
     const double old2 = shear_x * shear_x + shear_y * shear_y + shear_z * shear_z;
     const double overlap = touch - r;
-    const bool is_touching = kJkr ? touching_out[q] != 0 : laws::touching(overlap);
+    const bool is_touching = kJkr ? touching_of[q] != 0 : laws::touching(overlap);
 
     // Contact-point velocity of i relative to j: v_ij - (R_i w_i + R_j w_j) x n.
     const double ux = dvx[q] - (cwy[q] * nz - cwz[q] * ny);
@@ -236,9 +247,6 @@ inline std::size_t contact_kernel(PackedPairs& b, std::size_t count,
     const contact::NormalTerms normal =
         contact::normal_terms<kJkr>(c, is_touching, overlap, r_eff_of[q], vn);
 
-    // Mindlin-Deresiewicz, stages 1 and 2 (laws/mindlin.hpp); the cap comes
-    // in the next loop. The series-only pass counts the contacts that need
-    // the exact form; the caller then runs the block again with it.
     const double sn = shear_x * nx + shear_y * ny + shear_z * nz;
     const double tx = shear_x - sn * nx, ty = shear_y - sn * ny, tz = shear_z - sn * nz;
     const double c_tilt = sn * sn * inv_old2_of[q];
@@ -266,13 +274,28 @@ inline std::size_t contact_kernel(PackedPairs& b, std::size_t count,
     f_normal_of[q] = f_normal;
     clamped += normal.clamped ? 1 : 0;
   }
+  vdw_pairs_out = vdw_pairs;
+  clamped_out = clamped;
+  steep_out = steep;
+}
 
+// Stage 3, Mindlin's cap at shear_max; counts the sliding contacts.
+inline std::size_t cap(PackedPairs& b, std::size_t count, bool tangential) {
+  const double* __restrict new_shear_x_of = b.new_shear_x.data();
+  const double* __restrict new_shear_y_of = b.new_shear_y.data();
+  const double* __restrict new_shear_z_of = b.new_shear_z.data();
+  const double* __restrict shear_max_of = b.shear_max.data();
+  const std::uint64_t* __restrict touching_of = b.touching.data();
+  double* __restrict cap_scale_of = b.cap_scale.data();
+  double* __restrict slack_of = b.slack.data();
+  double* __restrict inv_len_of = b.inv_len.data();
+  std::size_t sliding = 0;
 #pragma omp simd reduction(+ : sliding)
-  for (std::size_t q = 0; q < count; ++q) {  // Mindlin stage 3: the cap at shear_max
+  for (std::size_t q = 0; q < count; ++q) {
     const double shear_x = new_shear_x_of[q], shear_y = new_shear_y_of[q],
                  shear_z = new_shear_z_of[q];
     const double shear_max = shear_max_of[q];
-    const bool keep_shear = (touching_out[q] != 0) & tangential;
+    const bool keep_shear = (touching_of[q] != 0) & tangential;
     const double len2 = shear_x * shear_x + shear_y * shear_y + shear_z * shear_z;
     const laws::ShearCap cap = laws::cap_shear(len2, shear_max);
     cap_scale_of[q] = cap.scale;
@@ -280,17 +303,40 @@ inline std::size_t contact_kernel(PackedPairs& b, std::size_t count,
     inv_len_of[q] = cap.inv_len;
     sliding += (keep_shear & laws::sliding(len2, shear_max)) ? 1 : 0;
   }
+  return sliding;
+}
 
+// Stage 4, Mindlin's force (eq. 6), and the pair's outputs: the force on i,
+// the torque arm, the new shear.
+inline void tangential_and_outputs(PackedPairs& b, std::size_t count, double mu, bool tangential) {
+  const double* __restrict cap_scale_of = b.cap_scale.data();
+  const double* __restrict slack_of = b.slack.data();
+  const double* __restrict inv_len_of = b.inv_len.data();
+  const double* __restrict fn_of = b.fn.data();
+  const double* __restrict f_normal_of = b.f_normal.data();
+  const double* __restrict n_x = b.nx.data();
+  const double* __restrict n_y = b.ny.data();
+  const double* __restrict n_z = b.nz.data();
+  const std::uint64_t* __restrict touching_of = b.touching.data();
+  double* __restrict new_shear_x_of = b.new_shear_x.data();
+  double* __restrict new_shear_y_of = b.new_shear_y.data();
+  double* __restrict new_shear_z_of = b.new_shear_z.data();
+  double* __restrict fx = b.fx.data();
+  double* __restrict fy = b.fy.data();
+  double* __restrict fz = b.fz.data();
+  double* __restrict ax = b.ax.data();
+  double* __restrict ay = b.ay.data();
+  double* __restrict az = b.az.data();
 #pragma omp simd
-  for (std::size_t q = 0; q < count; ++q) {  // Mindlin stage 4, eq. 6; the pair's outputs
+  for (std::size_t q = 0; q < count; ++q) {
     const double cap_scale = cap_scale_of[q];
     const double shear_x = new_shear_x_of[q] * cap_scale, shear_y = new_shear_y_of[q] * cap_scale,
                  shear_z = new_shear_z_of[q] * cap_scale;
     const double nx = n_x[q], ny = n_y[q], nz = n_z[q];
     const double ft_scale =
-        laws::mindlin_factor(mu, fn_out[q], {cap_scale, slack_of[q], inv_len_of[q]});
+        laws::mindlin_factor(mu, fn_of[q], {cap_scale, slack_of[q], inv_len_of[q]});
     const double ftx = shear_x * ft_scale, fty = shear_y * ft_scale, ftz = shear_z * ft_scale;
-    const bool keep_shear = (touching_out[q] != 0) & tangential;
+    const bool keep_shear = (touching_of[q] != 0) & tangential;
     new_shear_x_of[q] = keep_shear ? shear_x : 0.0;
     new_shear_y_of[q] = keep_shear ? shear_y : 0.0;
     new_shear_z_of[q] = keep_shear ? shear_z : 0.0;
@@ -303,7 +349,27 @@ inline std::size_t contact_kernel(PackedPairs& b, std::size_t count,
     ay[q] = ftz * nx - ftx * nz;
     az[q] = ftx * ny - fty * nx;
   }
-  counts = {contacts, vdw_pairs, clamped, sliding, max_ratio};
+}
+
+}  // namespace kernel
+
+// The kernel over a block of `count` packed pairs (a multiple of
+// kKernelPad). Returns the number of pairs whose tilt reached kTiltSeries
+// (always 0 with kExactTilt); the caller then runs the block again with
+// kExactTilt, which gives those pairs the exact form and the others the same
+// series, and keeps only that run's outputs and counts. With JKR,
+// `touching_before` is the list's contact flags of last step, by entry.
+template <ContactParts kParts, bool kExactTilt>
+inline std::size_t contact_kernel(PackedPairs& b, std::size_t count,
+                                  const ContactConstants& constants, KernelCounts& counts,
+                                  const std::uint8_t* touching_before = nullptr) {
+  const ContactConstants c = constants;  // a local: no store in the loops can change it
+  std::size_t steep = 0;
+  kernel::frame<kParts.jkr>(b, count, c, touching_before, counts.contacts,
+                            counts.max_overlap_ratio);
+  kernel::normal_and_turn<kParts, kExactTilt>(b, count, c, counts.vdw_pairs, counts.clamped, steep);
+  counts.sliding = kernel::cap(b, count, c.tangential);
+  kernel::tangential_and_outputs(b, count, c.mu, c.tangential);
   return steep;
 }
 

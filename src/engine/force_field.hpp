@@ -84,14 +84,11 @@ class ForceField {
   void release_stepping_scratch();
 
   [[nodiscard]] const ForceSettings& settings() const { return s_; }
-  // The range beyond touching within which pairs interact (the vdW cut-off).
+  // The range beyond touching within which pairs interact (the vdW cut-off,
+  // or the break overlap of JKR contacts).
   [[nodiscard]] double reach() const;
 
  private:
-  template <bool kRecord, bool kJkr>
-  ForceStats compute_impl(Particles& particles, const Domain& domain, VerletList& list,
-                          double history_dt, const PairVisitor* visit);
-
   template <ContactParts kParts>
   ForceStats pipeline(Particles& particles, const Domain& domain, VerletList& list, NextStep next,
                       StepEnd* end);
