@@ -94,6 +94,8 @@ class ForceField {
                       StepEnd* end);
   void size_pipeline(std::size_t particles);
   void refresh_kick_factors(const Particles& particles, const VerletList& list);
+  ClosingPass<TermSums> closing_pass(Particles& particles, const VerletList& list,
+                                     const Domain& domain, bool rolling_abs, bool begin_next);
 
   ForceSettings s_;
   // Scratch of the stepping path.

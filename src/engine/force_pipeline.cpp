@@ -248,12 +248,22 @@ void add_pair_sums_relative(const PackedPairs& pk, std::uint32_t pairs, const Su
   }
 }
 
+// A thread's integer counts into the step's (the max overlap goes in
+// earlier, for the decision to begin the next step).
+void add_counts(ForceStats& total, const ForceStats& counts) {
+  total.contacts += counts.contacts;
+  total.floor_contacts += counts.floor_contacts;
+  total.vdw_pairs += counts.vdw_pairs;
+  total.clamped += counts.clamped;
+  total.sliding += counts.sliding;
+}
+
 // What every thread of a step reads, set once per step.
 struct StepInputs {
-  const EntryArrays& entries;
+  EntryArrays entries;
   VerletList& list;
-  const ContactConstants& constants;
-  const contact::FloorInput& floor_in;
+  ContactConstants constants;
+  contact::FloorInput floor_in;
   const RowShares& shares;
   const std::uint32_t *row_of, *partner;
   const Vec3 *x, *v, *w;
@@ -275,6 +285,40 @@ struct ThreadScratch {
   std::vector<std::uint8_t>& mostly_in_range;  // per block of the run, last step
   FloorChunk& floor_chunk;
 };
+
+// The inputs of a step: s the force settings, reach the field's; shares,
+// sums and chunk_floor_gap the stepping path's scratch.
+StepInputs step_inputs(const ForceSettings& s, double reach, Particles& p, const Domain& domain,
+                       VerletList& list, const RowShares& shares, TermSums* sums,
+                       double* chunk_floor_gap, bool relative_rolling) {
+  const MaterialParams& m = s.material;
+  const LawSwitches& laws = s.laws;
+  const ContactConstants constants = contact_constants(m, laws, s.dt, reach);
+  const EntryArrays entries{list.rows(),       list.partners(),     p.position.data(),
+                            p.velocity.data(), p.omega.data(),      p.radius.data(),
+                            domain.lx,         domain.ly,           reach,
+                            list.shear.data(), list.touching.data()};
+  const bool floor_vdw = laws.vdw && laws.vdw_floor;
+  return {entries,
+          list,
+          constants,
+          {constants, floor_vdw, relative_rolling, m.rolling_friction, s.dt},
+          shares,
+          list.rows(),
+          list.partners(),
+          p.position.data(),
+          p.velocity.data(),
+          p.omega.data(),
+          p.radius.data(),
+          p.inertia.data(),
+          sums,
+          chunk_floor_gap,
+          p.size(),
+          m.rolling_friction,
+          s.dt,
+          floor_vdw ? reach : 0.0,
+          domain.floor};
+}
 
 // The floor's overlaps of rows [first, last), for the health check that
 // decides whether this step may begin the next (its forces come in the
@@ -536,41 +580,9 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
   size_pipeline(n);
   refresh_kick_factors(p, list);
 
-  const MaterialParams& m = s_.material;
-  const LawSwitches& laws = s_.laws;
+  const StepInputs in = step_inputs(s_, reach(), p, domain, list, pipe_.shares, pipe_.sums.data(),
+                                    pipe_.chunk_floor_gap.data(), kParts.relative_rolling);
   const double dt = s_.dt;
-  const double reach = this->reach();
-  const double g = laws.gravity ? s_.gravity : 0.0;
-  const ContactConstants constants = contact_constants(m, laws, dt, reach);
-  const double mu_r = m.rolling_friction;
-  const contact::FloorInput floor_in{constants, laws.vdw && laws.vdw_floor, kParts.relative_rolling,
-                                     mu_r, dt};
-  const EntryArrays entries{list.rows(),       list.partners(),     p.position.data(),
-                            p.velocity.data(), p.omega.data(),      p.radius.data(),
-                            domain.lx,         domain.ly,           reach,
-                            list.shear.data(), list.touching.data()};
-  // The pairs' sums per particle, zero at the start of a step; the closing
-  // pass adds the rest, stores the totals in the particles' force and torque
-  // where a stretch ends, and zeroes the sums again.
-  const StepInputs in{entries,
-                      list,
-                      constants,
-                      floor_in,
-                      pipe_.shares,
-                      list.rows(),
-                      list.partners(),
-                      p.position.data(),
-                      p.velocity.data(),
-                      p.omega.data(),
-                      p.radius.data(),
-                      p.inertia.data(),
-                      pipe_.sums.data(),
-                      pipe_.chunk_floor_gap.data(),
-                      n,
-                      mu_r,
-                      dt,
-                      laws.vdw && laws.vdw_floor ? reach : 0.0,
-                      domain.floor};
 
   const int planned_threads = omp_get_max_threads();
   ForceStats total;
@@ -619,28 +631,8 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
     const double closing_started = omp_get_wtime();
     add_seam_terms<kParts.relative_rolling>(in, pipe_.seam, pipe_.seam_roll, threads, run_begin,
                                             run_end);
-    // Raw pointers and local copies: the byte stores to floor_touching may
-    // alias anything, and would otherwise make the compiler reload every
-    // vector's data pointer and every setting after each of them.
-    const ClosingPass<TermSums> closing{pipe_.sums.data(),
-                                        p.mass.data(),
-                                        p.radius.data(),
-                                        p.inertia.data(),
-                                        pipe_.kick_v.data(),
-                                        pipe_.kick_w.data(),
-                                        list.built_at().data(),
-                                        p.position.data(),
-                                        p.velocity.data(),
-                                        p.omega.data(),
-                                        p.force.data(),
-                                        p.torque.data(),
-                                        g,
-                                        mu_r,
-                                        dt,
-                                        list.move_limit2(),
-                                        domain,
-                                        laws.rolling && !kParts.relative_rolling,
-                                        begin_next};
+    const ClosingPass<TermSums> closing =
+        closing_pass(p, list, domain, !kParts.relative_rolling, begin_next);
     double drift_speed2_own = 0.0;
     moved = closing_phase<kParts.jkr>(in, closing, own.floor_chunk, list.floor_touching.data(),
                                       list.floor_shear.data(), run_begin, run_end, counts,
@@ -652,11 +644,7 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
     // Integer sums and a max: the same whatever the order.
 #pragma omp critical(finepack_force_stats)
     {
-      total.contacts += counts.contacts;
-      total.floor_contacts += counts.floor_contacts;
-      total.vdw_pairs += counts.vdw_pairs;
-      total.clamped += counts.clamped;
-      total.sliding += counts.sliding;
+      add_counts(total, counts);
       drift_speed2 = std::max(drift_speed2, drift_speed2_own);
     }
   }
@@ -688,6 +676,35 @@ void ForceField::refresh_kick_factors(const Particles& p, const VerletList& list
     pipe_.min_radius = std::min(pipe_.min_radius, p.radius[i]);
   }
   pipe_.kick_for_build = list.builds();
+}
+
+// What the closing pass reads and writes, as raw pointers and local copies:
+// the byte stores to floor_touching may alias anything, and through the
+// containers the compiler would reload every data pointer and every
+// setting after each of them. rolling_abs: absolute rolling friction
+// applies (when rolling is on).
+ClosingPass<TermSums> ForceField::closing_pass(Particles& p, const VerletList& list,
+                                               const Domain& domain, bool rolling_abs,
+                                               bool begin_next) {
+  return {pipe_.sums.data(),
+          p.mass.data(),
+          p.radius.data(),
+          p.inertia.data(),
+          pipe_.kick_v.data(),
+          pipe_.kick_w.data(),
+          list.built_at().data(),
+          p.position.data(),
+          p.velocity.data(),
+          p.omega.data(),
+          p.force.data(),
+          p.torque.data(),
+          s_.laws.gravity ? s_.gravity : 0.0,
+          s_.material.rolling_friction,
+          s_.dt,
+          list.move_limit2(),
+          domain,
+          s_.laws.rolling && rolling_abs,
+          begin_next};
 }
 
 }  // namespace finepack
