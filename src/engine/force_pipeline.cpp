@@ -53,7 +53,7 @@ namespace {
 
 // Rows per block: fewer make the kernel's loops short and its fixed costs
 // per block large; more make a block's packed arrays outgrow the core's
-// caches (docs/PERFORMANCE.md, "Design choices").
+// caches (docs/PERFORMANCE.md, "Design choices that matter for speed").
 constexpr std::size_t kBlockRows = 256;
 
 constexpr double kUnknownBound = std::numeric_limits<double>::infinity();
