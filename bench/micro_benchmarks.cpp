@@ -69,7 +69,17 @@ void BM_ContactKernel(benchmark::State& state) {
     b.cwx[q] = 0.0, b.cwy[q] = 2.5e-6 * (q % 2), b.cwz[q] = 0.0;
     b.shear_x[q] = 0.0, b.shear_y[q] = 1e-9 * (q % 4), b.shear_z[q] = 1e-9;
   }
-  const ContactConstants c{1.1e7, 1e-6, 0.23, 0.3, true, 1e-7, 0.0, 2e-9, 0.0};
+  const ContactConstants c{.modulus = 1.1e7,
+                           .gamma = 1e-6,
+                           .slip = 0.23,
+                           .mu = 0.3,
+                           .tangential = true,
+                           .dt = 1e-7,
+                           .reach = 0.0,
+                           .h_min = 2e-9,
+                           .hamaker = 0.0,
+                           .e_star = 0.55e7,
+                           .w = 0.0};
   KernelCounts counts;
   for (auto _ : state) {
     benchmark::DoNotOptimize(contact_kernel<ContactParts{}, false>(b, n, c, counts));

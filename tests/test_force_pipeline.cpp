@@ -114,6 +114,19 @@ TEST_P(PipelineAgreesWithReference, ForcesKickAndHistory) {
       }
     }
     ASSERT_GT(stretched, 0u);
+    // The outputs' records see them as contacts (force distributions,
+    // contacts.csv), and no pair that never touched.
+    Particles copy = a;
+    VerletList list_copy = list_a;
+    std::size_t in_tension = 0, records = 0;
+    const PairVisitor count = [&](const PairRecord& r) {
+      ++records;
+      in_tension += r.in_contact() && r.overlap < 0.0;
+      EXPECT_TRUE(r.in_contact() || r.with_floor());
+    };
+    ForceField(f).compute(copy, domain, list_copy, 0.0, &count);
+    EXPECT_GT(in_tension, 0u);
+    EXPECT_GT(records, in_tension);
   }
 
   EXPECT_EQ(got.contacts, ref.contacts);

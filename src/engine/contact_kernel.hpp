@@ -114,7 +114,10 @@ struct PackedPairs {
       ri[a] = rj[a] = 1.0;
       dvx[a] = dvy[a] = dvz[a] = cwx[a] = cwy[a] = cwz[a] = shear_x[a] = shear_y[a] = shear_z[a] =
           0.0;
-      entry[a] = 0;  // a valid entry, for the kernel's look at last step's contact flag
+      // An entry of this block (the first pair's; 0 when none): the kernel
+      // reads last step's contact flag of the entry, and another thread may
+      // be writing the flags of entries outside this block.
+      entry[a] = pairs > 0 ? entry[0] : 0;
     }
     return padded;
   }

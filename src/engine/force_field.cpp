@@ -39,9 +39,10 @@ class ReferencePass {
   ForceStats record(const PairVisitor& visit) {
     for (std::size_t i = 0; i < p_.size(); ++i) {
       for (std::uint32_t k = list_.row_begin(i); k < list_.row_end(i); ++k) {
-        if (const auto t = pair(i, k)) {
+        // JKR's reach holds pairs that never touched: those interact with nothing.
+        if (const auto t = pair(i, k); t && (!kJkr || t->touching)) {
           visit({static_cast<std::uint32_t>(i), list_.partner(k), t->overlap, t->fn * t->n, t->ft,
-                 t->n * -t->f_vdw});
+                 t->n * -t->f_vdw, t->touching});
         }
       }
       Vec3 shear = list_.floor_shear[i];
@@ -49,7 +50,7 @@ class ReferencePass {
       contact::FloorTerms fl;
       if (floor(i, shear, touching, fl) && (fl.touching || norm2(fl.vdw_force) > 0.0)) {
         visit({static_cast<std::uint32_t>(i), PairRecord::kFloor, fl.overlap, fl.normal_force,
-               fl.tangential_force, fl.vdw_force});
+               fl.tangential_force, fl.vdw_force, fl.touching});
       }
     }
     return stats_;
@@ -105,8 +106,9 @@ class ReferencePass {
       forget(k);
       return std::nullopt;
     }
+    // JKR holds the spheres' adhesion: no Hamaker term beside it (as the stepping path).
     const contact::PairTerms t = contact::pair_terms<kJkr>(
-        c_, s_.laws.vdw, d, ri, rj, p_.velocity[i] - p_.velocity[j],
+        c_, s_.laws.vdw && !kJkr, d, ri, rj, p_.velocity[i] - p_.velocity[j],
         ri * p_.omega[i] + rj * p_.omega[j], list_.shear[k], list_.touching[k] != 0);
     if (t.touching) {
       ++stats_.contacts;

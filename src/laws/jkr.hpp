@@ -49,13 +49,14 @@ inline double jkr_contact_radius(double e_star, double r_eff, double w, double o
       overlap > jkr_break_overlap(e_star, r_eff, w) ? overlap : jkr_break_overlap(e_star, r_eff, w);
   const double p3 = r_eff * delta / 3.0;               // P / 3
   const double half_q = r_eff * r_eff * c * c / 16.0;  // -Q / 2 > 0
-  const double disc = half_q * half_q + p3 * p3 * p3;  // >= 0 for delta >= delta_f
+  const double disc = half_q * half_q + p3 * p3 * p3;  // > 0 above the stable branch's end
   const double u = std::cbrt(half_q + std::sqrt(disc > 0.0 ? disc : 0.0));
   const double m = 2.0 * half_q / (u * u + p3 + p3 * p3 / (u * u));  // the cubic's real root
   const double s = std::sqrt(2.0 * m);
   const double inner = 2.0 * r_eff * c / s - s * s;
   const double x = 0.5 * (s + std::sqrt(inner > 0.0 ? inner : 0.0));
-  return x * x;
+  // Without adhesion (w = 0: s = 0 and inner 0/0) Hertz's radius.
+  return s > 0.0 ? x * x : std::sqrt(r_eff * (overlap > 0.0 ? overlap : 0.0));
 }
 
 // The elastic force at contact radius a (N; negative pulls the spheres

@@ -20,7 +20,8 @@ struct MaterialParams {
   double min_separation = 2e-9;    // h_min, m
   double vdw_cutoff = 0.0;         // h_cut, m (resolved, > 0 when vdW is on)
   double work_of_adhesion = 0.06;  // w, J/m^2 (JKR)
-  double jkr_reach = 0.0;          // m, -delta_f of the largest pair or the floor (resolved, JKR)
+  double jkr_reach =
+      0.0;  // m, -delta_b (JKR's break overlap) of the largest pair or the floor (resolved, JKR)
 
   // E = Y / (1 - sigma^2), the modulus of eq. 5.
   [[nodiscard]] double contact_modulus() const {

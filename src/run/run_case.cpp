@@ -118,7 +118,6 @@ class RunLoop {
         vtu_(dir),
         pe_initial_(resume ? resume->run.pe_initial : sim.energy().potential_gravity),
         rest_(config.run, pe_initial_, resume ? resume->run.rest_hits : 0),
-        progress_(!options.quiet && config.output.progress, config.run.end_time),
         health_{config.run.max_overlap_fraction, 10.0 * prep.time_step.impact_speed, sim.dt(),
                 prep.time_step.safe_dt},
         wall_before_(resume ? resume->run.wall_time : 0.0) {
@@ -138,7 +137,9 @@ class RunLoop {
       snapshot();
       if (trace_) trace_->write(0, 0.0, sim.particles());
     }
-    wall_start_ = std::chrono::steady_clock::now();  // the stepping's time, not the first files'
+    // The stepping's time and rate, not the first files'.
+    progress_.emplace(!options.quiet && config.output.progress, config.run.end_time);
+    wall_start_ = std::chrono::steady_clock::now();
   }
 
   // Steps to end_time or to rest; returns whether at rest. Throws
@@ -171,7 +172,7 @@ class RunLoop {
       if (energy_due) energy_log_->write(sim_.time(), e, sim_.last_stats());
       if (trace_ && s % every_.trace == 0) trace_->write(s, sim_.time(), sim_.particles());
       if (every_.vtu && s % every_.vtu == 0 && s < every_.total) snapshot();
-      progress_.update(sim_.time(), s, e.kinetic(), sim_.last_stats().contacts);
+      progress_->update(sim_.time(), s, e.kinetic(), sim_.last_stats().contacts);
       if (settle_due && rest_.check(sim_.time(), e)) return true;
       const bool stop =
           StopSignals::requested() || (options_.stop_after_steps && s == options_.stop_after_steps);
@@ -183,7 +184,7 @@ class RunLoop {
         if (wall_due) last_wall_checkpoint = wall_elapsed();
       }
       if (stop) {
-        progress_.finish();
+        progress_->finish();
         throw RunInterrupted(
             fmt::format("stopped at step {} (t = {:.6g} s); the state is saved: continue "
                         "with `finepack run --resume {}`",
@@ -200,7 +201,7 @@ class RunLoop {
   // and checkpoint (the final state can be continued too, with a longer
   // end_time).
   void finish(const Energy& e) {
-    progress_.finish();
+    progress_->finish();
     if (sim_.steps() % every_.energy != 0) energy_log_->write(sim_.time(), e, sim_.last_stats());
     snapshot();
     save();
@@ -228,7 +229,7 @@ class RunLoop {
   // and write no summary (the run did not finish). The last good checkpoint
   // stays as it was.
   [[noreturn]] void fail(const std::string& why) {
-    progress_.finish();
+    progress_->finish();
     write_particle_csv(dir_ / "failed_state.csv", sim_.particles());
     nlohmann::json f{{"error", why}, {"step", sim_.steps()}, {"time_s", sim_.time()}};
     write_file_atomically(dir_ / "failure.json", f.dump(2) + "\n");
@@ -246,7 +247,7 @@ class RunLoop {
   std::optional<TraceLog> trace_;
   const double pe_initial_;
   RestCriterion rest_;
-  Progress progress_;
+  std::optional<Progress> progress_;
   const HealthLimits health_;
   const double wall_before_;
   std::chrono::steady_clock::time_point wall_start_;

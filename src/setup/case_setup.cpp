@@ -107,7 +107,7 @@ ForceSettings resolve_forces(const CaseConfig& c, double r_min, double r_max) {
   f.material.jkr_reach = 0.0;
   if (c.laws.normal_law == NormalLaw::kJkr) {
     const double r_eff =
-        c.domain.floor ? r_max : 0.5 * r_max;  // the largest R*: |delta_f| grows with it
+        c.domain.floor ? r_max : 0.5 * r_max;  // the largest R*: |delta_b| grows with it
     f.material.jkr_reach = -laws::jkr_break_overlap(laws::jkr_modulus(c.material.contact_modulus()),
                                                     r_eff, c.material.work_of_adhesion);
   }

@@ -8,7 +8,6 @@
 #include <limits>
 
 #include "core/vec3.hpp"
-#include "laws/hertz.hpp"
 
 namespace finepack {
 
@@ -21,8 +20,9 @@ struct PairRecord {
   Vec3 normal_force;      // N, Hertz + damping, on i
   Vec3 tangential_force;  // N, Mindlin-Deresiewicz, on i
   Vec3 vdw_force;         // N, Hamaker, on i
+  bool touching = false;  // in contact: overlapping, or a JKR contact held in tension
 
-  [[nodiscard]] bool in_contact() const { return laws::touching(overlap); }
+  [[nodiscard]] bool in_contact() const { return touching; }
   [[nodiscard]] bool with_floor() const { return j == kFloor; }
 };
 
