@@ -176,51 +176,21 @@ ParamSpec cells(std::string key, std::string help, Access<std::array<int, 3>> at
           [at](const CaseConfig& c) { return nlohmann::json(cref(at, c)); }};
 }
 
-// The rows of name and material, docs/PHYSICS.md section 6.
-void material_rows(std::vector<ParamSpec>& t) {
+// The case's name and the spheres' material, docs/PHYSICS.md section 6.
+void name_and_material_rows(std::vector<ParamSpec>& t) {
   using C = CaseConfig;
   t.push_back(text("name", "case name, used in summaries and plots",
                    [](C& c) -> std::string& { return c.name; }));
-
-  // Material, docs/PHYSICS.md section 6.
-  t.push_back(number(
-      "material.youngs_modulus", "Pa", "Young's modulus Y",
-      [](C& c) -> double& { return c.material.youngs_modulus; }, Bound::kPositive));
-  t.push_back(number(
-      "material.poisson_ratio", "-", "Poisson's ratio sigma, in (-1, 0.5)",
-      [](C& c) -> double& { return c.material.poisson_ratio; }, Bound::kPoisson));
   t.push_back(number(
       "material.density", "kg/m^3", "particle density rho",
       [](C& c) -> double& { return c.material.density; }, Bound::kPositive));
-  t.push_back(number(
-      "material.friction", "-", "sliding friction mu (eq. 6)",
-      [](C& c) -> double& { return c.material.friction; }, Bound::kNonNegative));
-  t.push_back(number(
-      "material.rolling_friction", "-", "rolling friction mu_r (eq. 11)",
-      [](C& c) -> double& { return c.material.rolling_friction; }, Bound::kNonNegative));
-  t.push_back(number(
-      "material.damping", "s", "normal damping gamma (eq. 5)",
-      [](C& c) -> double& { return c.material.damping; }, Bound::kNonNegative));
-  t.push_back(number(
-      "material.hamaker", "J", "Hamaker constant H_a (eq. 10)",
-      [](C& c) -> double& { return c.material.hamaker; }, Bound::kNonNegative));
-  t.push_back(number(
-      "material.work_of_adhesion", "J/m^2", "JKR: work of adhesion w (twice the surface energy)",
-      [](C& c) -> double& { return c.material.work_of_adhesion; }, Bound::kPositive));
-  t.push_back(number(
-      "material.min_separation", "m", "minimum separation h_min of the vdW force",
-      [](C& c) -> double& { return c.material.min_separation; }, Bound::kPositive));
-  t.push_back(number_or_auto(
-      "material.vdw_cutoff", "m",
-      "vdW cut-off gap h_cut; \"auto\": where the force falls below 1e-3 of the smallest weight",
-      [](C& c) -> std::optional<double>& { return c.vdw_cutoff; }));
 }
 
-// The rows of the laws and the parts of the contact model, docs/PHYSICS.md sections 2-5.
-void law_rows(std::vector<ParamSpec>& t) {
+// Each part of the contact model registers its own rows, its switches and
+// its parameters (docs/ARCHITECTURE.md, "Contact models from parts").
+// The normal contact (docs/PHYSICS.md section 2): Hertz or JKR, with damping.
+void normal_rows(std::vector<ParamSpec>& t) {
   using C = CaseConfig;
-
-  // Laws, docs/PHYSICS.md sections 2-5.
   t.push_back(boolean("forces.normal", "Hertz normal contact force (eq. 5)",
                       [](C& c) -> bool& { return c.laws.normal; }));
   t.push_back({"forces.normal_law", "",
@@ -236,8 +206,52 @@ void law_rows(std::vector<ParamSpec>& t) {
                }});
   t.push_back(boolean("forces.damping", "viscous part of the normal force",
                       [](C& c) -> bool& { return c.laws.damping; }));
+  t.push_back(number(
+      "material.youngs_modulus", "Pa", "Young's modulus Y",
+      [](C& c) -> double& { return c.material.youngs_modulus; }, Bound::kPositive));
+  t.push_back(number(
+      "material.poisson_ratio", "-", "Poisson's ratio sigma, in (-1, 0.5)",
+      [](C& c) -> double& { return c.material.poisson_ratio; }, Bound::kPoisson));
+  t.push_back(number(
+      "material.damping", "s", "normal damping gamma (eq. 5)",
+      [](C& c) -> double& { return c.material.damping; }, Bound::kNonNegative));
+  t.push_back(number(
+      "material.work_of_adhesion", "J/m^2", "JKR: work of adhesion w (twice the surface energy)",
+      [](C& c) -> double& { return c.material.work_of_adhesion; }, Bound::kPositive));
+}
+
+// The tangential contact, Mindlin-Deresiewicz (docs/PHYSICS.md section 3).
+void tangential_rows(std::vector<ParamSpec>& t) {
+  using C = CaseConfig;
   t.push_back(boolean("forces.tangential", "Mindlin-Deresiewicz friction (eqs. 6-9)",
                       [](C& c) -> bool& { return c.laws.tangential; }));
+  t.push_back(number(
+      "material.friction", "-", "sliding friction mu (eq. 6)",
+      [](C& c) -> double& { return c.material.friction; }, Bound::kNonNegative));
+}
+
+// Cohesion at a distance, Hamaker's van der Waals force (docs/PHYSICS.md section 4).
+void cohesion_rows(std::vector<ParamSpec>& t) {
+  using C = CaseConfig;
+  t.push_back(boolean("forces.vdw", "Hamaker van der Waals force between spheres (eq. 10)",
+                      [](C& c) -> bool& { return c.laws.vdw; }));
+  t.push_back(boolean("forces.vdw_floor", "Hamaker force between spheres and the floor",
+                      [](C& c) -> bool& { return c.laws.vdw_floor; }));
+  t.push_back(number(
+      "material.hamaker", "J", "Hamaker constant H_a (eq. 10)",
+      [](C& c) -> double& { return c.material.hamaker; }, Bound::kNonNegative));
+  t.push_back(number(
+      "material.min_separation", "m", "minimum separation h_min of the vdW force",
+      [](C& c) -> double& { return c.material.min_separation; }, Bound::kPositive));
+  t.push_back(number_or_auto(
+      "material.vdw_cutoff", "m",
+      "vdW cut-off gap h_cut; \"auto\": where the force falls below 1e-3 of the smallest weight",
+      [](C& c) -> std::optional<double>& { return c.vdw_cutoff; }));
+}
+
+// Rolling friction (docs/PHYSICS.md section 5).
+void rolling_rows(std::vector<ParamSpec>& t) {
+  using C = CaseConfig;
   t.push_back(boolean("forces.rolling", "rolling friction torque (eq. 11)",
                       [](C& c) -> bool& { return c.laws.rolling; }));
   t.push_back(
@@ -252,10 +266,14 @@ void law_rows(std::vector<ParamSpec>& t) {
          return nlohmann::json(c.laws.rolling_mode == RollingMode::kAbsolute ? "absolute"
                                                                              : "relative");
        }});
-  t.push_back(boolean("forces.vdw", "Hamaker van der Waals force between spheres (eq. 10)",
-                      [](C& c) -> bool& { return c.laws.vdw; }));
-  t.push_back(boolean("forces.vdw_floor", "Hamaker force between spheres and the floor",
-                      [](C& c) -> bool& { return c.laws.vdw_floor; }));
+  t.push_back(number(
+      "material.rolling_friction", "-", "rolling friction mu_r (eq. 11)",
+      [](C& c) -> double& { return c.material.rolling_friction; }, Bound::kNonNegative));
+}
+
+// Gravity (docs/PHYSICS.md section 1).
+void gravity_rows(std::vector<ParamSpec>& t) {
+  using C = CaseConfig;
   t.push_back(
       boolean("forces.gravity", "gravity along -z", [](C& c) -> bool& { return c.laws.gravity; }));
 }
@@ -442,8 +460,12 @@ void output_rows(std::vector<ParamSpec>& t) {
 
 std::vector<ParamSpec> make_table() {
   std::vector<ParamSpec> t;
-  material_rows(t);
-  law_rows(t);
+  name_and_material_rows(t);
+  normal_rows(t);
+  tangential_rows(t);
+  cohesion_rows(t);
+  rolling_rows(t);
+  gravity_rows(t);
   size_rows(t);
   insertion_rows(t);
   run_rows(t);
