@@ -3,12 +3,12 @@
 // line. Each pass is one cache line moving between the cores, the price of
 // every line that the two threads of a step share (the partners' state
 // beside the cut, the seam terms, the handoff flags: docs/PERFORMANCE.md,
-// "Two threads on the settled bed"). On this project's 2-core machine it
-// takes 180-220 ns (runs differ), as long as a load from memory: the two
-// cores share no cache that a line could move through quickly.
+// "Two threads on the settled bed", has this machine's number). Where the
+// two cores share no cache that a line could move through quickly, it
+// takes as long as a load from memory.
 //
 // Run it on a quiet machine: where another program keeps a core busy, a
-// pass also waits for the scheduler (960 ns seen here during a build).
+// pass also waits for the scheduler, several times as long.
 //
 //   build-bench/bench/finepack_core_handoff [passes]
 #include <pthread.h>
