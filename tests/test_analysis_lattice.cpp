@@ -117,6 +117,37 @@ TEST(AnalysisPorosity, SimpleCubicBoxPorosityIsExact) {
   EXPECT_NEAR(phi.slab_lo, 3.0 * kD, 1e-12 * kD);
   EXPECT_NEAR(phi.slab_hi, (layers - 3.0) * kD, 1e-12 * kD);
   EXPECT_NEAR(phi.bulk, 1.0 - std::numbers::pi / 6.0, 1e-12);
+  // One stack per column, every top at layers * d: the surface is there,
+  // and below it the crystal's value again.
+  EXPECT_NEAR(phi.h_surface, layers * kD, 1e-12 * kD);
+  EXPECT_NEAR(phi.below_surface, 1.0 - std::numbers::pi / 6.0, 1e-12);
+  EXPECT_NEAR(phi.depth, layers, 1e-12);
+}
+
+TEST(AnalysisPorosity, SurfaceIsTheMeanColumnTop) {
+  // A simple cubic bed of 6 layers, 4 x 4 columns, with one sphere missing
+  // from the top layer: the mean of the 16 columns' tops is 6 d - d/16.
+  const Packing p = simple_cubic(4, 6);
+  Particles holed;
+  for (std::size_t s = 0; s + 1 < p.particles.size(); ++s) {
+    holed.add(kR, kDensity, p.particles.position[s]);
+  }
+  const Porosity phi = porosity(holed, p.domain);
+  const double h = 6.0 * kD - kD / 16.0;
+  EXPECT_NEAR(phi.h_surface, h, 1e-12 * kD);
+  // Below it: the 80 spheres of the lower layers whole, the 15 of the top
+  // layer less a cap of height d/16 each (pi c^2 (3R - c) / 3).
+  const double sphere = std::numbers::pi / 6.0 * kD * kD * kD;
+  const double c = kD / 16.0;
+  const double cap = std::numbers::pi * c * c * (3.0 * kR - c) / 3.0;
+  const double solid = 80.0 * sphere + 15.0 * (sphere - cap);
+  EXPECT_NEAR(phi.below_surface, 1.0 - solid / (p.domain.area() * h), 1e-12);
+  EXPECT_NEAR(phi.depth, h / kD, 1e-12);
+  // A sphere on top of another column lifts that column's top by d: the
+  // mean is back at 6 d.
+  Particles more = holed;
+  more.add(kR, kDensity, {0.5 * kD, 0.5 * kD, kR + 6.0 * kD});
+  EXPECT_NEAR(porosity(more, p.domain).h_surface, 6.0 * kD, 1e-12 * kD);
 }
 
 TEST(AnalysisPorosity, FccBulkPorosityInAlignedSlab) {

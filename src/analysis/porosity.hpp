@@ -9,6 +9,14 @@
 // biased by the ordering against the wall and by the voids between the top
 // particles. Sphere volumes are cut exactly at the slab faces
 // (sphere_slab.hpp), so a slab inside a crystal gives its exact value.
+//
+// Porosity below the surface, our [choice] too: the same ratio between the
+// base and the surface height h_s, the mean of the columns' tops. The box
+// is cut into square columns about one mean diameter wide; a column's top
+// is the highest particle top, z_i + R_i, among the spheres whose centres
+// lie in it (the base for an empty column). A shallow bed's box porosity
+// is mostly its rough top; below h_s that top's voids count only where
+// they reach below the mean.
 #pragma once
 
 #include "boundary/domain.hpp"
@@ -24,6 +32,9 @@ struct Porosity {
   double slab_lo = 0.0;     // m
   double slab_hi = 0.0;     // m
   bool bulk_valid = false;  // false when the slab is empty (packing too thin for the margin)
+  double h_surface = 0.0;   // m, the mean of the columns' tops
+  double below_surface = 0.0;  // porosity in [base, h_surface]
+  double depth = 0.0;          // (h_surface - base) over the smallest diameter
 };
 
 inline constexpr double kBulkMarginDiameters = 3.0;  // [choice], docs/PHYSICS.md section 8

@@ -26,6 +26,9 @@ nlohmann::json analyze_state(const Particles& p, const Domain& domain, const Pai
   s["porosity_bulk"] = por.bulk_valid ? nlohmann::json(por.bulk) : nlohmann::json(nullptr);
   s["packing_height_m"] = por.h_top;
   s["bulk_slab_m"] = {por.slab_lo, por.slab_hi};
+  s["porosity_below_surface"] = por.below_surface;
+  s["surface_height_m"] = por.h_surface;
+  s["bed_depth_small_diameters"] = por.depth;
 
   const double unit = rdf_length_unit(p);
   const double half_box = 0.499 * std::min(domain.lx, domain.ly) / unit;

@@ -288,6 +288,9 @@ nlohmann::json run_summary(const CaseConfig& config, const PreparedCase& prep,
                 {"particle_steps_per_s", "1/s"},
                 {"porosity", "-"},
                 {"peak_memory_stepping_bytes", "B"},
+                {"porosity_below_surface", "-"},
+                {"surface_height_m", "m"},
+                {"bed_depth_small_diameters", "-"},
                 {"coordination_number", "-"},
                 {"vdw_cutoff_m", "m"}};
   return s;
