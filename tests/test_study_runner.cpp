@@ -71,7 +71,7 @@ TEST(StudyRunner, AnInterruptedCaseRunsAgain) {
 }
 
 // Ctrl-C during a case: the study stops with the case's checkpoint in its
-// .partial folder; the next session continues it and gets the same numbers
+// .partial folder; the next invocation continues it and gets the same numbers
 // as an uninterrupted run.
 TEST(StudyRunner, AnInterruptedCaseContinuesFromItsCheckpoint) {
   const fs::path reference = fresh_dir("uninterrupted"), dir = fresh_dir("checkpoint");

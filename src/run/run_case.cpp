@@ -194,7 +194,7 @@ class RunLoop {
     return false;
   }
 
-  // The wall time of the run so far, earlier sessions of a resumed run included (s).
+  // The wall time of the run so far, earlier invocations of a resumed run included (s).
   [[nodiscard]] double wall_time() const { return wall_before_ + wall_elapsed(); }
 
   // Ends the progress line; logs the final energy, takes the last snapshot

@@ -2,7 +2,7 @@
 // ends, with cases done and the estimated time left. The estimate scales the
 // remaining cases' cost (particle-steps up to their end time, an upper bound
 // since runs stop once at rest) by the wall time per cost unit measured on
-// the cases finished so far in this session.
+// the cases this invocation has finished so far.
 #pragma once
 
 #include <chrono>
@@ -15,7 +15,7 @@ namespace finepack {
 
 class StudyProgress {
  public:
-  // total: cases in the study; done: already finished before this session;
+  // total: cases in the study; done: already finished before this invocation;
   // pending_cost: summed cost of the cases to run; jobs: cases run at once.
   StudyProgress(std::size_t total, std::size_t done, double pending_cost, int jobs, bool quiet);
 
@@ -29,7 +29,7 @@ class StudyProgress {
   void closing(const std::string& study, std::size_t ran, std::size_t failed, bool interrupted,
                const std::string& table) const;
 
-  // "12 min" etc.; empty before the first case of this session has finished.
+  // "12 min" etc.; empty before this invocation has finished its first case.
   [[nodiscard]] std::string eta() const;
   [[nodiscard]] std::size_t done() const { return done_; }
 

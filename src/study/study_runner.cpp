@@ -79,7 +79,7 @@ bool can_continue(const PlannedCase& p, const fs::path& partial) {
 }
 
 // Runs one case into <name>.partial (continuing its checkpoint when an
-// earlier session was interrupted), then renames it into place.
+// earlier invocation was interrupted), then renames it into place.
 json run_into_place(const PlannedCase& p, const fs::path& study_dir, const RunOptions& base) {
   const fs::path final_dir = study_dir / p.name;
   const fs::path partial = study_dir / (p.name + ".partial");
@@ -175,7 +175,7 @@ StudyReport run_study(const Study& study, const StudyOptions& options) {
         progress.finished(p.name, p.cost, wall, summary);
       } catch (const RunInterrupted&) {
         // The case saved a checkpoint in its .partial folder; the next
-        // session continues it.
+        // invocation continues it.
         stopping = true;
         std::lock_guard lock(mutex);
         report.interrupted = true;

@@ -41,7 +41,7 @@ struct StudyOptions {
 struct StudyReport {
   std::size_t total = 0;    // cases selected to run
   std::size_t skipped = 0;  // already finished
-  std::size_t ran = 0;      // finished in this session
+  std::size_t ran = 0;      // finished by this invocation
   std::vector<std::string> failed;
   bool interrupted = false;  // SIGINT/SIGTERM: the running cases saved checkpoints
 };
