@@ -63,8 +63,8 @@ void StudyProgress::closing(const std::string& study, std::size_t ran, std::size
     return;
   }
   if (quiet_ && failed == 0) return;
-  fmt::print(stderr, "study {}: {} of {} cases finished ({} by this invocation){}; table in {}\n", study,
-             done_, total_, ran,
+  fmt::print(stderr, "study {}: {} of {} cases finished ({} by this invocation){}; table in {}\n",
+             study, done_, total_, ran,
              failed == 0 ? "" : fmt::format(", {} FAILED (run the study again to retry)", failed),
              table);
 }
