@@ -141,18 +141,21 @@ inline PairTerms pair_terms(const ContactConstants& c, bool vdw, const Vec3& d, 
   const double r_eff = laws::effective_radius(ri, rj, r, inv.inv_r_touch);
   out.touching = in_contact<kJkr>(c, out.overlap, r_eff, was_touching);
 
-  // The normal law, and Mindlin's stages 1-2: the contact point's velocity
-  // of i relative to j is v_ij - (R_i w_i + R_j w_j) x n.
+  // The normal law, then Mindlin's (laws/mindlin.hpp): the contact point's
+  // velocity of i relative to j is v_ij - (R_i w_i + R_j w_j) x n.
   const Vec3 u = dv - cross(cw, n);
   const double vn = dot(u, n);
   const NormalTerms normal = normal_terms<kJkr>(c, out.touching, out.overlap, r_eff, vn);
   out.fn = normal.force;
   out.load = normal.load;
   out.clamped = normal.clamped;
-  const double sn = dot(shear, n);
-  const Vec3 turned = (shear - sn * n) * laws::keep_length(sn * sn * inv.inv_old2, old2);
-  const Vec3 advanced = turned + (u - vn * n) * c.dt;
-  const double shear_max = c.slip * normal.slip_overlap;
+  Vec3 next_shear = laws::rotate_into_plane(shear, n, inv.inv_old2);
+  bool sliding = false;
+  out.ft = laws::advance_and_force(next_shear, u - vn * n, c.dt, c.slip * normal.slip_overlap, c.mu,
+                                   normal.load, sliding);
+  const bool keep_shear = out.touching && c.tangential;
+  out.sliding = keep_shear && sliding;
+  out.shear = keep_shear ? next_shear : Vec3{};
   double f_normal = normal.force;
   if (vdw) {
     out.in_vdw = laws::in_vdw_range(-out.overlap, c.reach);
@@ -161,15 +164,6 @@ inline PairTerms pair_terms(const ContactConstants& c, bool vdw, const Vec3& d, 
                            : 0.0;
     f_normal -= out.f_vdw;
   }
-
-  // Mindlin's stages 3-4.
-  const bool keep_shear = out.touching && c.tangential;
-  const double len2 = norm2(advanced);
-  const laws::ShearCap cap = laws::cap_shear(len2, shear_max);
-  out.sliding = keep_shear && laws::sliding(len2, shear_max);
-  const Vec3 capped = advanced * cap.scale;
-  out.ft = capped * laws::mindlin_factor(c.mu, normal.load, cap);
-  out.shear = keep_shear ? capped : Vec3{};
   out.force = f_normal * n + out.ft;
   out.arm = cross(out.ft, n);  // ft x n = (-n) x ft, docs/PHYSICS.md eq. 12
   return out;
@@ -211,15 +205,9 @@ inline FloorTerms floor_interaction(const FloorInput& in, const Vec3& x, const V
     const NormalTerms normal = normal_terms<kJkr>(c, true, out.overlap, r, vn);
     Vec3 ft{};
     if (c.tangential) {
-      const double old2 = norm2(shear);
-      const Vec3 turned = laws::rotate_into_plane(shear, up, old2 > 0.0 ? 1.0 / old2 : 1.0);
-      const Vec3 advanced = turned + (u - vn * up) * c.dt;
-      const double shear_max = c.slip * normal.slip_overlap;
-      const double len2 = norm2(advanced);
-      const laws::ShearCap cap = laws::cap_shear(len2, shear_max);
-      out.sliding = laws::sliding(len2, shear_max);
-      shear = advanced * cap.scale;
-      ft = shear * laws::mindlin_factor(c.mu, normal.load, cap);
+      shear = laws::rotate_into_plane(shear, up);
+      ft = laws::advance_and_force(shear, u - vn * up, c.dt, c.slip * normal.slip_overlap, c.mu,
+                                   normal.load, out.sliding);
     }
     touching = 1;
     out.touching = true;
