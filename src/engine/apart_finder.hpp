@@ -135,18 +135,10 @@ inline SplitCounts find_and_split(const EntryArrays& e, std::uint32_t base, std:
   SplitCounts counts;
   std::uint32_t k = base;
   for (; k + 4 <= end; k += 4) {
-    const std::uint32_t i0 = row_of[k], i1 = row_of[k + 1], i2 = row_of[k + 2], i3 = row_of[k + 3];
-    const std::uint32_t j0 = partner[k], j1 = partner[k + 1], j2 = partner[k + 2],
-                        j3 = partner[k + 3];
-    const Vec3Lanes xi = gather(x, i0, i1, i2, i3), xj = gather(x, j0, j1, j2, j3);
-    const __m256d dx = nearest_image_select(_mm256_sub_pd(xi.x, xj.x), image_x);
-    const __m256d dy = nearest_image_select(_mm256_sub_pd(xi.y, xj.y), image_y);
-    const __m256d dz = _mm256_sub_pd(xi.z, xj.z);
-    const __m256d ri = gather(radius, i0, i1, i2, i3), rj = gather(radius, j0, j1, j2, j3);
+    const FourEntries f = four_entries(row_of, partner, k, x, radius, image_x, image_y);
+    const __m256d dx = f.dx, dy = f.dy, dz = f.dz, ri = f.ri, rj = f.rj, r2 = f.r2;
     const __m256d touch = _mm256_add_pd(ri, rj);
     const __m256d cut = _mm256_add_pd(touch, reach);
-    const __m256d r2 = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)),
-                                     _mm256_mul_pd(dz, dz));
     const unsigned in = static_cast<unsigned>(
         _mm256_movemask_pd(_mm256_cmp_pd(r2, _mm256_mul_pd(cut, cut), _CMP_LT_OQ)));
     const unsigned clear = static_cast<unsigned>(_mm256_movemask_pd(

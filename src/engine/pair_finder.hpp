@@ -211,6 +211,33 @@ inline void store_motion(const PackedInputs& out, const Vec3* v, const Vec3* w,
   store(out.shear_z, s.z);
 }
 
+// Entries k .. k + 3: their rows and partners, the separations x_i - x_j
+// (nearest image), the radii and the squared distances, one lane per entry.
+// Both four-wide first passes (find_in_range here, find_and_split in
+// apart_finder.hpp) start from it.
+struct FourEntries {
+  std::array<std::uint32_t, 4> i, j;
+  __m256d dx, dy, dz, ri, rj, r2;
+};
+
+[[gnu::always_inline]] inline FourEntries four_entries(
+    const std::uint32_t* row_of, const std::uint32_t* partner, std::uint32_t k, const Vec3* x,
+    const double* radius, const ImageLanes& image_x, const ImageLanes& image_y) {
+  FourEntries f;
+  f.i = {row_of[k], row_of[k + 1], row_of[k + 2], row_of[k + 3]};
+  f.j = {partner[k], partner[k + 1], partner[k + 2], partner[k + 3]};
+  const Vec3Lanes xi = gather(x, f.i[0], f.i[1], f.i[2], f.i[3]);
+  const Vec3Lanes xj = gather(x, f.j[0], f.j[1], f.j[2], f.j[3]);
+  f.dx = nearest_image_select(_mm256_sub_pd(xi.x, xj.x), image_x);
+  f.dy = nearest_image_select(_mm256_sub_pd(xi.y, xj.y), image_y);
+  f.dz = _mm256_sub_pd(xi.z, xj.z);
+  f.ri = gather(radius, f.i[0], f.i[1], f.i[2], f.i[3]);
+  f.rj = gather(radius, f.j[0], f.j[1], f.j[2], f.j[3]);
+  f.r2 = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(f.dx, f.dx), _mm256_mul_pd(f.dy, f.dy)),
+                       _mm256_mul_pd(f.dz, f.dz));
+  return f;
+}
+
 // find_in_range_scalar, four entries at a time; the last entries of the
 // block that do not fill four go through the scalar loop. Each packed array
 // gets one store of four lanes per four entries, starting at the next
@@ -233,17 +260,9 @@ std::uint32_t find_in_range(const EntryArrays& e, std::uint32_t base, std::uint3
   std::uint32_t pairs = 0;
   std::uint32_t k = base;
   for (; k + 4 <= end; k += 4) {
-    const std::uint32_t i0 = row_of[k], i1 = row_of[k + 1], i2 = row_of[k + 2], i3 = row_of[k + 3];
-    const std::uint32_t j0 = partner[k], j1 = partner[k + 1], j2 = partner[k + 2],
-                        j3 = partner[k + 3];
-    const Vec3Lanes xi = gather(x, i0, i1, i2, i3), xj = gather(x, j0, j1, j2, j3);
-    const __m256d dx = nearest_image_select(_mm256_sub_pd(xi.x, xj.x), image_x);
-    const __m256d dy = nearest_image_select(_mm256_sub_pd(xi.y, xj.y), image_y);
-    const __m256d dz = _mm256_sub_pd(xi.z, xj.z);
-    const __m256d ri = gather(radius, i0, i1, i2, i3), rj = gather(radius, j0, j1, j2, j3);
+    const FourEntries f = four_entries(row_of, partner, k, x, radius, image_x, image_y);
+    const __m256d dx = f.dx, dy = f.dy, dz = f.dz, ri = f.ri, rj = f.rj, r2 = f.r2;
     const __m256d cut = _mm256_add_pd(_mm256_add_pd(ri, rj), reach);
-    const __m256d r2 = _mm256_add_pd(_mm256_add_pd(_mm256_mul_pd(dx, dx), _mm256_mul_pd(dy, dy)),
-                                     _mm256_mul_pd(dz, dz));
     const int in = _mm256_movemask_pd(_mm256_cmp_pd(r2, _mm256_mul_pd(cut, cut), _CMP_LT_OQ));
     const __m256i index = table.index[in];
     store_compacted(out.dx + pairs, dx, index);
@@ -252,8 +271,7 @@ std::uint32_t find_in_range(const EntryArrays& e, std::uint32_t base, std::uint3
     if constexpr (kPackAll) {
       // The entries' histories: k .. k + 3, 96 contiguous bytes.
       store_motion(
-          out, v, w, {i0, i1, i2, i3}, {j0, j1, j2, j3}, ri, rj,
-          [&] { return load_consecutive(shear + k); },
+          out, v, w, f.i, f.j, ri, rj, [&] { return load_consecutive(shear + k); },
           [&](double* to, __m256d lanes) { store_compacted(to + pairs, lanes, index); });
     }
     const __m128i entries =
