@@ -3,10 +3,12 @@
 # decomposition gives the bits of a one-process run: particles.csv,
 # energy.csv, contacts.csv, the analysis CSVs and summary.json's numbers
 # for 1 x 2 threads and 1, 2 (2 x 2 threads), 3 (an uneven 3 x 1 cut) and 4
-# (2 x 2 columns) processes, at rest and mid-fall; that a checkpoint written by 2 processes
-# resumes on 3 and one written by 3 resumes without mpirun to the same
-# bits; that a process count the box cannot hold is refused (exit 2); and
-# that a case file one process cannot read ends the job with its message.
+# (2 x 2 columns) processes, at rest and mid-fall; that a checkpoint
+# written by 2 processes resumes on 3 and one written by 3 resumes without
+# mpirun to the same bits; that a job whose process dies ends with a
+# message and its last checkpoint resumes to the same bits; that a process
+# count the box cannot hold is refused (exit 2); and that a case file one
+# process cannot read ends the job with its message.
 # Usage: mpi_check.sh FINEPACK_BIN SOURCE_DIR
 set -euo pipefail
 bin=$1; src=$2
@@ -85,6 +87,33 @@ same_as_reference "$dir/c2" "checkpoint of 2 processes resumed on 3"
 interrupt 3 "$dir/c3"
 "$bin" run --resume "$dir/c3" --quiet --threads 1
 same_as_reference "$dir/c3" "checkpoint of 3 processes resumed on 1"
+
+# A process that dies (SIGKILL to process 1, once the periodic checkpoint
+# of t = 5 ms is written): the job ends with mpirun's message instead of the others
+# waiting, and the last checkpoint resumes to the same bits.
+run="$dir/killed"
+"${mpi[@]}" -np 2 "$bin" run "$case_file" --quiet --threads 1 --out "$run" >"$dir/killed.log" 2>&1 &
+pid=$!
+for _ in $(seq 600); do [[ -f "$run/checkpoint.bin" ]] && break; sleep 0.05; done
+victim=
+for p in $(pgrep -P "$pid"); do
+  tr '\0' '\n' <"/proc/$p/environ" | grep -qx OMPI_COMM_WORLD_RANK=1 && victim=$p
+done
+[[ -n "$victim" ]] || { echo "FAIL: process 1 of the job not found"; exit 1; }
+kill -KILL "$victim"
+set +e
+timeout 60 tail --pid="$pid" -f /dev/null
+waited=$?
+wait "$pid"
+status=$?
+set -e
+if [[ $waited -ne 0 || $status -eq 0 ]] || ! grep -q "exited on signal 9" "$dir/killed.log"; then
+  cat "$dir/killed.log"
+  echo "FAIL: the job did not end with a message when a process died (status $status)"
+  exit 1
+fi
+"${mpi[@]}" -np 2 "$bin" run --resume "$run" --quiet --threads 1
+same_as_reference "$run" "the last checkpoint of a job whose process died, resumed"
 
 # 7 processes: 7 columns of 47 um, narrower than the range (60 um).
 set +e
