@@ -7,8 +7,10 @@
 # written by 2 processes resumes on 3 and one written by 3 resumes without
 # mpirun to the same bits; that a job whose process dies ends with a
 # message and its last checkpoint resumes to the same bits; that a process
-# count the box cannot hold is refused (exit 2); and that a case file one
-# process cannot read ends the job with its message.
+# count the box cannot hold is refused (exit 2); that a case file one
+# process cannot read ends the job with its message; and that a study
+# running each case over 2 processes gives the same bits, also when
+# interrupted and continued.
 # Usage: mpi_check.sh FINEPACK_BIN SOURCE_DIR
 set -euo pipefail
 bin=$1; src=$2
@@ -141,3 +143,70 @@ if [[ $status -eq 0 || $status -eq 124 ]] || ! grep -q "nonexistent/case.toml" <
   exit 1
 fi
 echo "ok: a case file one process cannot read ends the job"
+
+# A study whose cases run over 2 processes each (--processes 2): the same
+# bits as the cases run in the study's own process, and SIGTERM to the
+# study stops the running case with a checkpoint that the next invocation
+# continues.
+cat >"$dir/sweep.toml" <<TOML
+name = "sweep"
+base = "$(realpath "$case_file")"
+[sweep]
+"particles.diameter" = [50e-6, 60e-6]
+name = "d{particles.diameter}"
+TOML
+"$bin" study "$dir/sweep.toml" --quiet --threads 1 --out "$dir/study1"
+"$bin" study "$dir/sweep.toml" --quiet --processes 2 --out "$dir/study2" &
+pid=$!
+for _ in $(seq 600); do
+  f="$dir/study2/d5e-05.partial/energy.csv"
+  [[ -f "$f" && $(wc -l <"$f") -gt 30 ]] && break
+  sleep 0.05
+done
+kill -TERM "$pid"
+set +e
+wait "$pid"
+status=$?
+set -e
+if [[ $status -ne 130 || ! -f "$dir/study2/d5e-05.partial/checkpoint.bin" ]]; then
+  echo "FAIL: SIGTERM did not stop the study's case over processes with a checkpoint ($status)"
+  exit 1
+fi
+"$bin" study "$dir/sweep.toml" --quiet --processes 2 --out "$dir/study2"
+for c in d5e-05 d6e-05; do
+  for f in particles.csv energy.csv contacts.csv; do
+    if ! cmp -s "$dir/study1/$c/$f" "$dir/study2/$c/$f"; then
+      echo "FAIL (study over 2 processes, interrupted and continued): $c/$f differs"
+      exit 1
+    fi
+  done
+  grep -q '"count": 2' "$dir/study2/$c/summary.json" ||
+    { echo "FAIL: $c of the study did not run over 2 processes"; exit 1; }
+done
+grep -q '"resumed": true' "$dir/study2/d5e-05/summary.json" ||
+  { echo "FAIL: the interrupted case of the study did not continue from its checkpoint"; exit 1; }
+echo "ok: a study over 2 processes a case, interrupted and continued"
+
+# --processes without a usable mpirun: refused before any case runs.
+set +e
+out=$(PATH=/nonexistent "$bin" study "$dir/sweep.toml" --quiet --processes 2 --out "$dir/s3" 2>&1)
+status=$?
+set -e
+if [[ $status -ne 2 ]] || ! grep -q "not on PATH" <<<"$out"; then
+  echo "$out"
+  echo "FAIL: a study over processes without mpirun was not refused with exit 2 ($status)"
+  exit 1
+fi
+if [[ $(id -u) -eq 0 ]]; then
+  set +e
+  out=$(env -u OMPI_ALLOW_RUN_AS_ROOT "$bin" study "$dir/sweep.toml" --quiet --processes 2 \
+    --out "$dir/s4" 2>&1)
+  status=$?
+  set -e
+  if [[ $status -ne 2 ]] || ! grep -q "OMPI_ALLOW_RUN_AS_ROOT=1" <<<"$out"; then
+    echo "$out"
+    echo "FAIL: a study over processes as root without OpenMPI's permissions was not refused"
+    exit 1
+  fi
+fi
+echo "ok: a study over processes without a usable mpirun is refused"

@@ -5,6 +5,7 @@
 
 #include <cstdlib>
 
+#include "study/child_program.hpp"
 #include "study/plot_launcher.hpp"
 #include "study/study_runner.hpp"
 #include "study_fixtures.hpp"

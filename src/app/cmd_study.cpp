@@ -7,6 +7,7 @@
 
 #include "app/commands.hpp"
 #include "config/config_error.hpp"
+#include "study/child_program.hpp"
 #include "study/paper_study.hpp"
 #include "study/plot_launcher.hpp"
 #include "study/study_file.hpp"
@@ -23,6 +24,7 @@ struct StudyArgs {
   std::string out_dir;
   int jobs = 1;
   int threads = 0;
+  int processes = 1;
   int seeds = 0;  // 0: the study file's (1 for the paper)
   std::vector<std::string> overrides;
   std::vector<std::string> only;
@@ -71,6 +73,7 @@ int command_study(const StudyArgs& a, bool scale_given) {
   o.out_dir = a.out_dir.empty() ? fs::path("runs") / study.name : fs::path(a.out_dir);
   o.jobs = a.jobs;
   o.threads = a.threads;
+  o.processes = a.processes;
   o.quiet = a.quiet;
   o.extra = extra;
   o.only = a.only;
@@ -121,6 +124,10 @@ void add_study_commands(CLI::App& app, int& status) {
   s->add_option("--threads", study->threads,
                 "threads per case (default: all cores with --jobs 1, else 1)")
       ->check(CLI::NonNegativeNumber);
+  s->add_option("--processes", study->processes,
+                "processes per case: above 1, each case runs under mpirun -np N, one thread "
+                "each unless --threads (the same results)")
+      ->check(CLI::PositiveNumber);
   s->add_option("--seeds", study->seeds,
                 "insertion seeds per case: the case's own seed s, then s+1 ... (cases "
                 "<name>.s2 ...); default: the study file's `seeds`, else 1")

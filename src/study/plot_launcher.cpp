@@ -1,27 +1,18 @@
 #include "study/plot_launcher.hpp"
 
 #include <fmt/format.h>
-#include <spawn.h>
-#include <sys/wait.h>
 
-#include <cerrno>
 #include <cstdlib>
-#include <cstring>
 
 #include "config/config_error.hpp"
-
-extern char** environ;
+#include "study/child_program.hpp"
 
 namespace finepack {
 namespace {
 
 namespace fs = std::filesystem;
 
-fs::path executable_dir() {
-  std::error_code ec;
-  const fs::path exe = fs::read_symlink("/proc/self/exe", ec);
-  return ec ? fs::path() : exe.parent_path();
-}
+fs::path executable_dir() { return this_executable().parent_path(); }
 
 }  // namespace
 
@@ -51,25 +42,6 @@ fs::path find_plot_script() {
 std::string plot_interpreter() {
   if (const char* env = std::getenv("FINEPACK_PYTHON"); env && *env) return env;
   return "/usr/bin/python3";
-}
-
-int run_program(const std::vector<std::string>& argv) {
-  std::vector<char*> args;
-  for (const std::string& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-  args.push_back(nullptr);
-  pid_t pid = 0;
-  if (const int err = posix_spawn(&pid, args[0], nullptr, nullptr, args.data(), environ);
-      err != 0) {
-    fmt::print(stderr, "finepack: cannot start {}: {}\n", argv[0], std::strerror(err));
-    return 127;
-  }
-  int status = 0;
-  while (waitpid(pid, &status, 0) < 0) {
-    if (errno != EINTR) return 127;
-  }
-  if (WIFEXITED(status)) return WEXITSTATUS(status);
-  if (WIFSIGNALED(status)) return 128 + WTERMSIG(status);
-  return 1;
 }
 
 }  // namespace finepack

@@ -21,8 +21,4 @@ std::filesystem::path find_plot_script();
 // e.g. from pyenv or a venv, may not).
 std::string plot_interpreter();
 
-// Runs argv[0] with the arguments and waits: its exit status, 128 + signal
-// when it was killed, 127 when it could not start.
-int run_program(const std::vector<std::string>& argv);
-
 }  // namespace finepack

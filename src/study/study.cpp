@@ -35,14 +35,18 @@ std::string toml_string(const std::string& text) {
 
 }  // namespace
 
-CaseConfig resolve_study_case(const Study& study, const StudyCase& c,
-                              const std::vector<Override>& extra) {
+std::vector<Override> study_case_overrides(const StudyCase& c, const std::vector<Override>& extra) {
   std::vector<Override> all = c.overrides;
   all.insert(all.end(), extra.begin(), extra.end());
   // Last, so that summaries and plots always carry the folder's name.
   all.push_back({"name", toml_string(c.name)});
+  return all;
+}
+
+CaseConfig resolve_study_case(const Study& study, const StudyCase& c,
+                              const std::vector<Override>& extra) {
   try {
-    return load_case(study.base_file, all);
+    return load_case(study.base_file, study_case_overrides(c, extra));
   } catch (const ConfigError& e) {
     throw ConfigError(fmt::format("study '{}', case '{}': {}", study.name, c.name, e.what()));
   }

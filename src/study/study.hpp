@@ -37,8 +37,11 @@ inline const std::string& group_of(const StudyCase& c) {
   return c.group.empty() ? c.name : c.group;
 }
 
-// The case's configuration: the base file, then the case's overrides, then
-// `extra` (the command line's --set, which win), then name = the case name.
+// What the case sets over the base file, in the order applied: the case's
+// overrides, then `extra` (the command line's --set, which win), then
+// name = the case name.
+std::vector<Override> study_case_overrides(const StudyCase& c, const std::vector<Override>& extra);
+// The case's configuration: the base file with study_case_overrides.
 CaseConfig resolve_study_case(const Study& study, const StudyCase& c,
                               const std::vector<Override>& extra = {});
 

@@ -36,7 +36,7 @@ std::string StudyProgress::eta() const {
 }
 
 void StudyProgress::opening(const std::string& study, const std::string& dir, std::size_t to_run,
-                            int threads_per_case) const {
+                            int threads_per_case, int processes_per_case) const {
   if (quiet_) return;
   fmt::print(stderr, "study {}: {} case{} in {}: {} finished, {} to run", study, total_,
              total_ == 1 ? "" : "s", dir, done_, to_run);
@@ -47,9 +47,12 @@ void StudyProgress::opening(const std::string& study, const std::string& dir, st
   const std::string threads = threads_per_case > 0 ? fmt::format("{} thread{}", threads_per_case,
                                                                  threads_per_case > 1 ? "s" : "")
                                                    : std::string("all cores");
+  const std::string processes =
+      processes_per_case > 1 ? fmt::format("{} processes x ", processes_per_case) : "";
   fmt::print(stderr,
-             " ({} at a time, {} each); at most {:.3g} particle-steps (runs stop once at rest)\n",
-             jobs_, threads, pending_cost_);
+             " ({} at a time, {}{} each); at most {:.3g} particle-steps (runs stop once at "
+             "rest)\n",
+             jobs_, processes, threads, pending_cost_);
 }
 
 void StudyProgress::closing(const std::string& study, std::size_t ran, std::size_t failed,

@@ -21,7 +21,7 @@ class StudyProgress {
 
   // The first line: what is finished, what will run and how.
   void opening(const std::string& study, const std::string& dir, std::size_t to_run,
-               int threads_per_case) const;
+               int threads_per_case, int processes_per_case) const;
   void started(const std::string& name, std::size_t position);
   void finished(const std::string& name, double cost, double wall_s, const nlohmann::json& summary);
   void failed(const std::string& name, double cost, const std::string& why);

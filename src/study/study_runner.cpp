@@ -18,6 +18,7 @@
 #include "run/checkpoint.hpp"
 #include "run/run_case.hpp"
 #include "setup/case_setup.hpp"
+#include "study/case_over_processes.hpp"
 #include "study/study_manifest.hpp"
 #include "study/study_progress.hpp"
 #include "study/study_table.hpp"
@@ -31,13 +32,15 @@ using nlohmann::json;
 struct PlannedCase {
   std::string name;
   CaseConfig config;
+  std::vector<Override> overrides;  // over the study's base file, making `config`
   double cost = 0.0;  // particle-steps up to end_time: an upper bound, runs stop once at rest
   bool finished = false;
   bool selected = true;
 };
 
 PlannedCase plan(const Study& study, const StudyCase& c, const StudyOptions& options) {
-  PlannedCase p{c.name, resolve_study_case(study, c, options.extra)};
+  PlannedCase p{c.name, resolve_study_case(study, c, options.extra),
+                study_case_overrides(c, options.extra)};
   try {
     const PreparedCase prep =
         prepare_case(p.config);  // sizes, lattice, safe dt: fails before any run
@@ -78,25 +81,45 @@ bool can_continue(const PlannedCase& p, const fs::path& partial) {
   }
 }
 
+// The case run in this process, or over processes when `launch` is given
+// (its overrides, folder and resume filled in here); its summary.
+json run_case_here_or_over(const PlannedCase& p, const fs::path& dir, bool resume,
+                           const RunOptions& base, std::optional<CaseLaunch> launch) {
+  if (launch) {
+    launch->overrides = p.overrides;
+    launch->out_dir = dir;
+    launch->resume = resume;
+    json summary = run_case_over_processes(*launch);
+    // The case file and overrides travelled as text: the run must be the
+    // case the study planned.
+    const std::string diff =
+        config_difference(summary.value("config", json::object()), config_to_json(p.config));
+    if (!diff.empty())
+      throw std::runtime_error("the run under mpirun was not the planned case: " + diff);
+    return summary;
+  }
+  RunOptions o = base;
+  o.out_dir = dir;
+  o.overwrite = true;
+  return (resume ? resume_run(dir, o) : run_case(p.config, o)).summary;
+}
+
 // Runs one case into <name>.partial (continuing its checkpoint when an
 // earlier invocation was interrupted), then renames it into place.
-json run_into_place(const PlannedCase& p, const fs::path& study_dir, const RunOptions& base) {
+json run_into_place(const PlannedCase& p, const fs::path& study_dir, const RunOptions& base,
+                    const std::optional<CaseLaunch>& launch) {
   const fs::path final_dir = study_dir / p.name;
   const fs::path partial = study_dir / (p.name + ".partial");
-  RunOptions o = base;
-  o.out_dir = partial;
-  o.overwrite = true;
-  RunResult r;
-  if (can_continue(p, partial)) {
+  const bool resume = can_continue(p, partial);
+  if (resume) {
     if (!base.quiet) fmt::print(stderr, "study: {} continues from its checkpoint\n", p.name);
-    r = resume_run(partial, o);
   } else {
     fs::remove_all(partial);  // nothing to continue from
-    r = run_case(p.config, o);
   }
+  json summary = run_case_here_or_over(p, partial, resume, base, launch);
   fs::remove_all(final_dir);  // a folder without summary.json holds no finished run
   fs::rename(partial, final_dir);
-  return r.summary;
+  return summary;
 }
 
 }  // namespace
@@ -115,6 +138,7 @@ std::string config_difference(const json& stored, const json& wanted) {
 
 StudyReport run_study(const Study& study, const StudyOptions& options) {
   check_case_names(study);
+  if (options.processes > 1) check_mpirun_usable();
   const Study selection = select_cases(study, options.only);
   std::set<std::string> selected;
   for (const StudyCase& c : selection.cases) selected.insert(c.name);
@@ -153,8 +177,19 @@ StudyReport run_study(const Study& study, const StudyOptions& options) {
   // One case at a time may show its own progress line; several would garble it.
   run_options.quiet = options.quiet || jobs > 1;
   run_options.stop_after_steps = options.stop_after_steps;
+  std::optional<CaseLaunch> launch;
+  if (options.processes > 1) {
+    launch.emplace();
+    launch->processes = options.processes;
+    launch->share_cores = jobs > 1;
+    // One thread a process unless told: the processes share the cores.
+    launch->threads = options.threads > 0 ? options.threads : 1;
+    launch->quiet = run_options.quiet;
+    launch->base_file = study.base_file;
+  }
   StudyProgress progress(report.total, report.skipped, pending_cost, jobs, options.quiet);
-  progress.opening(study.name, options.out_dir.string(), queue.size(), run_options.threads);
+  progress.opening(study.name, options.out_dir.string(), queue.size(),
+                   launch ? launch->threads : run_options.threads, options.processes);
   std::mutex mutex;  // guards report and the table
   std::atomic<std::size_t> next{0};
   std::atomic<bool> stopping{false};  // Ctrl-C: start no further case
@@ -164,7 +199,7 @@ StudyReport run_study(const Study& study, const StudyOptions& options) {
       progress.started(p.name, report.skipped + k);
       const auto t0 = std::chrono::steady_clock::now();
       try {
-        const json summary = run_into_place(p, options.out_dir, run_options);
+        const json summary = run_into_place(p, options.out_dir, run_options, launch);
         const double wall =
             std::chrono::duration<double>(std::chrono::steady_clock::now() - t0).count();
         std::lock_guard lock(mutex);

@@ -29,7 +29,10 @@ struct StudyOptions {
   // the cores better than threading one small bed (results do not depend on
   // the thread count, bit for bit).
   int jobs = 1;
-  int threads = 0;              // per case; 0: all cores when jobs == 1, else 1
+  int threads = 0;  // per case; 0: all cores when jobs == 1, else 1
+  // Processes per case: above 1, each case runs as `mpirun -np processes
+  // finepack run` (the same results, bit for bit), `threads` each.
+  int processes = 1;
   bool quiet = false;           // no progress lines (errors still)
   std::vector<Override> extra;  // --set for every case, applied last
   // Run only the cases whose names contain one of these (all when empty);
