@@ -116,24 +116,26 @@ Packets send_and_receive(const Packets& out) {
   for (std::size_t r = 0; r < n; ++r) send_counts[r] = static_cast<long long>(out[r].size());
   MPI_Alltoall(send_counts.data(), 1, MPI_LONG_LONG, recv_counts.data(), 1, MPI_LONG_LONG,
                MPI_COMM_WORLD);
-  std::vector<std::size_t> in_sizes(n);
-  for (std::size_t r = 0; r < n; ++r) in_sizes[r] = static_cast<std::size_t>(recv_counts[r]);
-  return send_and_receive(out, in_sizes);
+  Packets in(n);
+  for (std::size_t r = 0; r < n; ++r) in[r].resize(static_cast<std::size_t>(recv_counts[r]));
+  send_and_receive_into(out, in);
+  return in;
 }
 
-Packets send_and_receive(const Packets& out, const std::vector<std::size_t>& in_sizes) {
-  if (g_size == 1) return out;
+void send_and_receive_into(const Packets& out, Packets& in) {
+  if (g_size == 1) {
+    in = out;
+    return;
+  }
   const auto n = static_cast<std::size_t>(g_size);
   // Point to point: counts may pass 2^31 bytes in all, which alltoallv's
   // int displacements cannot address.
-  Packets in(n);
   std::vector<MPI_Request> requests;
   requests.reserve(2 * n);
   for (std::size_t r = 0; r < n; ++r) {
-    in[r].resize(in_sizes[r]);
-    if (in_sizes[r] > 0) {
+    if (!in[r].empty()) {
       requests.emplace_back();
-      MPI_Irecv(in[r].data(), static_cast<int>(in_sizes[r]), MPI_BYTE, static_cast<int>(r), 7,
+      MPI_Irecv(in[r].data(), static_cast<int>(in[r].size()), MPI_BYTE, static_cast<int>(r), 7,
                 MPI_COMM_WORLD, &requests.back());
     }
   }
@@ -145,11 +147,14 @@ Packets send_and_receive(const Packets& out, const std::vector<std::size_t>& in_
     }
   }
   MPI_Waitall(static_cast<int>(requests.size()), requests.data(), MPI_STATUSES_IGNORE);
-  return in;
 }
 
 Packets gather_to_root(std::span<const std::byte> mine) {
-  if (g_size == 1) return {std::vector<std::byte>(mine.begin(), mine.end())};
+  return gather_to_root(std::vector<std::byte>(mine.begin(), mine.end()));
+}
+
+Packets gather_to_root(std::vector<std::byte>&& mine) {
+  if (g_size == 1) return {std::move(mine)};
   const auto n = static_cast<std::size_t>(g_size);
   long long count = static_cast<long long>(mine.size());
   std::vector<long long> counts(n);
@@ -157,7 +162,7 @@ Packets gather_to_root(std::span<const std::byte> mine) {
   Packets in;
   if (g_rank == 0) {
     in.resize(n);
-    in[0].assign(mine.begin(), mine.end());
+    in[0] = std::move(mine);
     std::vector<MPI_Request> requests;
     for (std::size_t r = 1; r < n; ++r) {
       in[r].resize(static_cast<std::size_t>(counts[r]));

@@ -44,12 +44,16 @@ void barrier();
 // Bytes to each process (`out[r]` to process r) -> bytes from each.
 using Packets = std::vector<std::vector<std::byte>>;
 [[nodiscard]] Packets send_and_receive(const Packets& out);
-// The same when each process knows how many bytes each other sends it
-// (`in_sizes`), as in the per-step exchange of the copies: no count first.
-[[nodiscard]] Packets send_and_receive(const Packets& out,
-                                       const std::vector<std::size_t>& in_sizes);
+// The same when each process knows how many bytes each other sends it, as
+// in the per-step exchange of the copies: no count first, and `in` (one
+// packet per process, sized to what it will receive) is filled in place,
+// so that a step allocates nothing.
+void send_and_receive_into(const Packets& out, Packets& in);
 // Every process's bytes, in rank order, on the root (empty elsewhere).
 [[nodiscard]] Packets gather_to_root(std::span<const std::byte> mine);
+// The same, the root's own bytes moved into place rather than copied (a
+// whole state's gather, where a copy would be the root's peak).
+[[nodiscard]] Packets gather_to_root(std::vector<std::byte>&& mine);
 
 // Appends and reads plain values as bytes (the packets' contents).
 class ByteWriter {
@@ -74,6 +78,12 @@ class ByteReader {
     std::memcpy(&v, in_.data() + at_, sizeof(T));
     at_ += sizeof(T);
     return v;
+  }
+  // The next `bytes` bytes as they are, read past.
+  std::span<const std::byte> take(std::size_t bytes) {
+    const std::span<const std::byte> out = in_.subspan(at_, bytes);
+    at_ += bytes;
+    return out;
   }
   [[nodiscard]] bool done() const { return at_ >= in_.size(); }
 

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <chrono>
 #include <cmath>
+#include <cstring>
 #include <limits>
 #include <stdexcept>
 
@@ -302,17 +303,17 @@ void Partition::update_copies(Particles& particles) {
   };
   const auto processes = static_cast<std::size_t>(layout_.processes());
   out_.resize(processes);
-  in_sizes_.resize(processes);
+  in_.resize(processes);
   for (std::size_t r = 0; r < processes; ++r) {
     out_[r].resize(send_[r].size() * sizeof(Motion));
     auto* m = reinterpret_cast<Motion*>(out_[r].data());
     for (const std::uint32_t k : send_[r])
       *m++ = Motion{particles.position[k], particles.velocity[k], particles.omega[k]};
-    in_sizes_[r] = recv_[r].size() * sizeof(Motion);
+    in_[r].resize(recv_[r].size() * sizeof(Motion));
   }
-  const Packets in = send_and_receive(out_, in_sizes_);
+  send_and_receive_into(out_, in_);
   for (std::size_t r = 0; r < processes; ++r) {
-    const auto* m = reinterpret_cast<const Motion*>(in[r].data());
+    const auto* m = reinterpret_cast<const Motion*>(in_[r].data());
     for (const std::uint32_t k : recv_[r]) {
       particles.position[k] = m->x;
       particles.velocity[k] = m->v;
@@ -383,30 +384,42 @@ std::optional<WholeState> Partition::gather(const Particles& p, const VerletList
     for (std::uint32_t e = list.row_begin(k); e < list.row_end(k); ++e)
       w.put(Entry{p.tag[list.partner(e)], list.shear[e], list.touching[e]});
   }
-  const Packets all = gather_to_root(mine);
+  const Packets all = gather_to_root(std::move(mine));
   if (!is_root()) return std::nullopt;
 
-  struct Held {
-    Row row;
-    std::vector<Entry> entries;
+  // Each particle's row where it lies in the packets, in the one-process
+  // order: the whole state is built straight from the packets, which are
+  // its only other copy on the root.
+  struct Place {
+    std::uint64_t key;
+    const std::byte* row;
   };
-  std::vector<Held> held;
+  std::vector<Place> places;
+  std::size_t entries = 0;
   for (const auto& packet : all) {
     ByteReader r(packet);
     while (!r.done()) {
-      Held h{r.get<Row>(), {}};
-      for (std::uint32_t e = 0; e < h.row.entries; ++e) h.entries.push_back(r.get<Entry>());
-      held.push_back(std::move(h));
+      const std::byte* at = r.take(0).data();
+      const Row row = r.get<Row>();
+      places.push_back({row.key, at});
+      r.take(row.entries * sizeof(Entry));
+      entries += row.entries;
     }
   }
-  std::sort(held.begin(), held.end(),
-            [](const Held& a, const Held& b) { return a.row.key < b.row.key; });
+  std::sort(places.begin(), places.end(),
+            [](const Place& a, const Place& b) { return a.key < b.key; });
+  const auto row_at = [](const Place& place) {
+    Row row;
+    std::memcpy(&row, place.row, sizeof row);
+    return row;
+  };
   WholeState whole;
-  const std::size_t n = held.size();
+  const std::size_t n = places.size();
   std::vector<std::uint32_t> slot_of_tag(n, UINT32_MAX);
   for (std::size_t k = 0; k < n; ++k) {
-    if (held[k].row.t.tag >= n) throw std::logic_error("particle tags are not dense");
-    slot_of_tag[held[k].row.t.tag] = static_cast<std::uint32_t>(k);
+    const std::uint32_t tag = row_at(places[k]).t.tag;
+    if (tag >= n) throw std::logic_error("particle tags are not dense");
+    slot_of_tag[tag] = static_cast<std::uint32_t>(k);
   }
   whole.particles.reserve(n);
   VerletListState& st = whole.list;
@@ -414,20 +427,28 @@ std::optional<WholeState> Partition::gather(const Particles& p, const VerletList
   st.built_at.resize(n);
   st.floor_shear.resize(n);
   st.floor_touching.resize(n);
+  st.partner.reserve(entries);
+  st.shear.reserve(entries);
+  st.touching.reserve(entries);
+  std::vector<std::pair<std::uint32_t, Entry>> row_entries;
   for (std::size_t k = 0; k < n; ++k) {
-    const Held& h = held[k];
-    append(whole.particles, h.row.t);
-    st.built_at[k] = h.row.built_at;
-    st.floor_shear[k] = h.row.t.floor_shear;
-    st.floor_touching[k] = h.row.t.floor_touching;
-    std::vector<std::pair<std::uint32_t, const Entry*>> row;
-    for (const Entry& e : h.entries) row.emplace_back(slot_of_tag[e.partner_tag], &e);
-    std::sort(row.begin(), row.end(),
+    const Row row = row_at(places[k]);
+    append(whole.particles, row.t);
+    st.built_at[k] = row.built_at;
+    st.floor_shear[k] = row.t.floor_shear;
+    st.floor_touching[k] = row.t.floor_touching;
+    ByteReader r(std::span(places[k].row + sizeof(Row), row.entries * sizeof(Entry)));
+    row_entries.clear();
+    for (std::uint32_t e = 0; e < row.entries; ++e) {
+      const Entry entry = r.get<Entry>();
+      row_entries.emplace_back(slot_of_tag[entry.partner_tag], entry);
+    }
+    std::sort(row_entries.begin(), row_entries.end(),
               [](const auto& a, const auto& b) { return a.first < b.first; });
-    for (const auto& [slot, e] : row) {
+    for (const auto& [slot, e] : row_entries) {
       st.partner.push_back(slot);
-      st.shear.push_back(e->shear);
-      st.touching.push_back(e->touching);
+      st.shear.push_back(e.shear);
+      st.touching.push_back(e.touching);
     }
     st.row_start[k + 1] = static_cast<std::uint32_t>(st.partner.size());
   }

@@ -131,8 +131,7 @@ class Partition {
   // the copy slots it fills here (in the order it sends them).
   std::vector<std::vector<std::uint32_t>> send_, recv_;
   // The per-step exchange's buffers, kept from step to step.
-  std::vector<std::vector<std::byte>> out_;
-  std::vector<std::size_t> in_sizes_;
+  std::vector<std::vector<std::byte>> out_, in_;
   double exchange_s_ = 0.0, wait_s_ = 0.0;
 };
 
