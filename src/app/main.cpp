@@ -1,5 +1,8 @@
 // finepack command line: run | info | analyze | params.
 #include <fmt/format.h>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 #include <CLI/CLI.hpp>
 #include <cstdio>
@@ -23,10 +26,23 @@ int failed(const std::string& what, int status) {
   return status;
 }
 
+// Large blocks straight from the kernel and back to it when freed. glibc
+// otherwise raises its threshold to the largest block freed so far, and
+// later blocks of tens of MB (a rebuild's buffers, the energy sums'
+// packets, a gather's) come from the heap, where they stay resident once
+// freed: on 2 processes a 1,012,500-sphere bed held 11 % more at the end of
+// its stepping that way, and one process 4 % more at its peak.
+void return_large_blocks() {
+#if defined(__GLIBC__)
+  mallopt(M_MMAP_THRESHOLD, 1 << 20);
+#endif
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
   using namespace finepack;
+  return_large_blocks();
   parallel::start_if_launched(argc, argv);
   CLI::App app{"finepack: DEM packing of fine cohesive powders (Jia et al., Powder Technol. 2012)"};
   app.require_subcommand(1);

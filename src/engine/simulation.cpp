@@ -135,11 +135,11 @@ Simulation::Simulation(Particles all, Domain domain, ForceSettings forces,
     for (const Vec3& v : all.velocity) v2_max = std::max(v2_max, norm2(v));
     list_.set_skin(neighbor_.skin.choose(std::sqrt(v2_max), field_.settings().dt));
   }
-  particles_ = partition_->select(all, range());
   double z_lo = std::numeric_limits<double>::infinity(), z_hi = -z_lo;
   for (const Vec3& x : all.position) z_lo = std::min(z_lo, x.z), z_hi = std::max(z_hi, x.z);
   if (all.size() == 0) z_lo = z_hi = 0.0;
-  all = Particles{};
+  partition_->select(all, range());
+  particles_ = std::move(all);
   ShareFrame frame;
   frame.max_radius = max_radius_;
   frame.z_lo = z_lo;

@@ -123,17 +123,17 @@ std::size_t Partition::owned_count() const {
   return static_cast<std::size_t>(std::count(owned_.begin(), owned_.end(), std::uint8_t{1}));
 }
 
-Particles Partition::select(const Particles& all, double range) {
-  Particles share;
+void Partition::select(Particles& all, double range) {
+  std::vector<std::uint8_t> kept(all.size(), 0);
   owned_.clear();
   for (std::size_t k = 0; k < all.size(); ++k) {
     const Vec3& x = all.position[k];
     const bool own = layout_.owner(x) == rank_;
     if (!own && !layout_.near(rank_, x, range)) continue;
-    share.append(all, k);
+    kept[k] = 1;
     owned_.push_back(own ? 1 : 0);
   }
-  return share;
+  all.keep(kept);
 }
 
 ShareFrame Partition::redistribute(Particles& particles, VerletList& list, double range,

@@ -75,9 +75,11 @@ class Partition {
   [[nodiscard]] std::size_t owned_count() const;
   [[nodiscard]] std::size_t copy_count() const { return owned_.size() - owned_count(); }
 
-  // The share of a whole run's particles (every process holds them all at
-  // the start): the owned ones and copies of those within `range`.
-  [[nodiscard]] Particles select(const Particles& all, double range);
+  // Makes a whole run's particles (every process holds them all at the
+  // start) this process's share: the owned ones and copies of those within
+  // `range`, in their order. In place, so that the start holds the whole
+  // state and the share no longer than one array at a time.
+  void select(Particles& all, double range);
   // The share of a whole saved state (a checkpoint, by any number of
   // processes): particles as select() by their positions at the list's
   // last build, and the list's rows restricted to them.

@@ -11,7 +11,30 @@ void apply_order(Array& a, const std::vector<std::uint32_t>& order) {
   for (std::size_t k = 0; k < order.size(); ++k) a[k] = old[order[k]];
 }
 
+template <class Array>
+void keep_in(Array& a, const std::vector<std::uint8_t>& kept) {
+  std::size_t m = 0;
+  for (std::size_t k = 0; k < kept.size(); ++k) {
+    if (kept[k]) a[m++] = a[k];
+  }
+  a.resize(m);
+  a.shrink_to_fit();
+}
+
 }  // namespace
+
+void Particles::keep(const std::vector<std::uint8_t>& kept) {
+  keep_in(tag, kept);
+  keep_in(user_id, kept);
+  keep_in(radius, kept);
+  keep_in(mass, kept);
+  keep_in(inertia, kept);
+  keep_in(position, kept);
+  keep_in(velocity, kept);
+  keep_in(omega, kept);
+  keep_in(force, kept);
+  keep_in(torque, kept);
+}
 
 void Particles::permute(const std::vector<std::uint32_t>& order) {
   apply_order(tag, order);

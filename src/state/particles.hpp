@@ -101,6 +101,9 @@ struct Particles {
   // Re-orders every array so that new slot k holds old slot order[k], in
   // the arrays' own storage.
   void permute(const std::vector<std::uint32_t>& order);
+  // Keeps the spheres whose `kept` is nonzero, in their order, and gives
+  // the rest's memory back, one array at a time.
+  void keep(const std::vector<std::uint8_t>& kept);
 };
 
 }  // namespace finepack
