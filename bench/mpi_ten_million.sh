@@ -4,7 +4,7 @@
 # 38.8 mm square, a 1.7 GB particle list), STEPS steps of 1e-7 s with the
 # peers' physics, then the throughput, the cost per particle-step and each
 # process's particles, copies, exchange and wait time and memory, from
-# summary.json. About 6 minutes and 13 GB on the root here (most of it the
+# summary.json. About 5 minutes and 8 GB on the root here (most of it the
 # set-up and the end-of-run files, not the stepping).
 #
 # Usage: bench/mpi_ten_million.sh [STEPS] [PROCESSES]   (default 200 2)
