@@ -17,11 +17,13 @@
 namespace finepack {
 namespace {
 
-// The slots in increasing tag (a piece of a run over several processes
-// holds some of the tags).
-std::vector<std::size_t> tag_order(const Particles& p) {
-  std::vector<std::size_t> slot(p.size());
-  std::iota(slot.begin(), slot.end(), std::size_t{0});
+// The slots written (all, or those `selected`) in increasing tag (a piece
+// of a run over several processes holds some of the tags).
+std::vector<std::size_t> tag_order(const Particles& p, std::span<const std::uint8_t> selected) {
+  std::vector<std::size_t> slot;
+  for (std::size_t k = 0; k < p.size(); ++k) {
+    if (selected.empty() || selected[k]) slot.push_back(k);
+  }
   std::sort(slot.begin(), slot.end(),
             [&p](std::size_t a, std::size_t b) { return p.tag[a] < p.tag[b]; });
   return slot;
@@ -83,9 +85,12 @@ void binary_values(AtomicFileWriter& out, const Array& a, std::size_t n) {
 }  // namespace
 
 void write_vtu(const std::filesystem::path& file, const Particles& p,
-               const std::vector<int>& coordination, VtuFormat format) {
-  const std::vector<std::size_t> order = tag_order(p);
-  const std::size_t n = p.size();
+               const std::vector<int>& coordination, VtuFormat format,
+               std::span<const std::uint8_t> selected) {
+  if (!selected.empty() && selected.size() != p.size())
+    throw std::invalid_argument("write_vtu: one selection flag per particle");
+  const std::vector<std::size_t> order = tag_order(p, selected);
+  const std::size_t n = order.size();
   auto vector = [&order](const HotArray<Vec3>& v) {
     return [&v, &order](std::size_t k, double* out) {
       const Vec3& x = v[order[k]];
@@ -103,7 +108,7 @@ void write_vtu(const std::filesystem::path& file, const Particles& p,
        {}},
       {"velocity", "Float64", 3, vector(p.velocity), {}},
       {"omega", "Float64", 3, vector(p.omega), {}}};
-  if (coordination.size() == n) {
+  if (coordination.size() == p.size()) {
     point_data.push_back(
         {"coordination", "Int32", 1, {}, [&](std::size_t k) { return coordination[order[k]]; }});
   }

@@ -2,7 +2,9 @@
 // snapshot, and a .pvd collection that lists them with their times.
 #pragma once
 
+#include <cstdint>
 #include <filesystem>
+#include <span>
 #include <string>
 #include <vector>
 
@@ -15,10 +17,12 @@ namespace finepack {
 enum class VtuFormat { kAscii, kBinary };
 
 // Writes the particles as points with point data radius (m), diameter (m),
-// velocity (m/s), omega (rad/s), coordination (-) and id. Rows in tag order.
-// Any set of tags: a piece of a snapshot holds some.
+// velocity (m/s), omega (rad/s), coordination (-, one per particle) and id.
+// Rows in tag order. Any set of tags: a piece of a snapshot holds some, the
+// particles whose `selected` flag is set (all when it is empty).
 void write_vtu(const std::filesystem::path& file, const Particles& particles,
-               const std::vector<int>& coordination, VtuFormat format = VtuFormat::kAscii);
+               const std::vector<int>& coordination, VtuFormat format = VtuFormat::kAscii,
+               std::span<const std::uint8_t> selected = {});
 
 // A snapshot in pieces (one per process of a run over several): the .pvtu
 // that names the piece files, each a .vtu of write_vtu's arrays.

@@ -7,6 +7,7 @@
 #include <cmath>
 #include <cstring>
 #include <limits>
+#include <queue>
 #include <stdexcept>
 
 #include "parallel/comm.hpp"
@@ -348,14 +349,32 @@ std::array<double, 3> Partition::sum_in_order(const std::vector<std::array<doubl
     if (owned_[k]) w.put(Keyed{key_[k], terms[q++]});
   }
   std::array<double, 3> sums{0.0, 0.0, 0.0};
-  const Packets all = gather_to_root(mine);
+  const Packets all = gather_to_root(std::move(mine));
   if (is_root()) {
-    std::vector<Keyed> keyed;
-    unpack_all(all, keyed);
-    std::sort(keyed.begin(), keyed.end(),
-              [](const Keyed& a, const Keyed& b) { return a.key < b.key; });
-    for (const Keyed& k : keyed) {
+    // Each process's slots are in key order (a rebuild sorts them so), so
+    // its packet is too: the packets are merged where they lie, with no
+    // table of all the terms beside them.
+    const auto at = [&all](std::size_t r, std::size_t i) {
+      Keyed k;
+      std::memcpy(&k, all[r].data() + i * sizeof(Keyed), sizeof k);
+      return k;
+    };
+    using Next = std::pair<std::uint64_t, std::size_t>;  // key, process
+    std::priority_queue<Next, std::vector<Next>, std::greater<>> next;
+    std::vector<std::size_t> read(all.size(), 0);
+    for (std::size_t r = 0; r < all.size(); ++r) {
+      if (!all[r].empty()) next.emplace(at(r, 0).key, r);
+    }
+    while (!next.empty()) {
+      const std::size_t r = next.top().second;
+      next.pop();
+      const Keyed k = at(r, read[r]++);
       for (int c = 0; c < 3; ++c) sums[c] += k.terms[c];
+      if (read[r] * sizeof(Keyed) < all[r].size()) {
+        const std::uint64_t key = at(r, read[r]).key;
+        if (key <= k.key) throw std::logic_error("a process's slots are not in key order");
+        next.emplace(key, r);
+      }
     }
   }
   for (double& s : sums) s = from_root(s);

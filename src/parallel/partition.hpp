@@ -70,6 +70,8 @@ class Partition {
 
   [[nodiscard]] const Layout& layout() const { return layout_; }
   [[nodiscard]] bool owns(std::size_t slot) const { return owned_[slot] != 0; }
+  // Per slot, 1 where the slot is owned (0: a copy).
+  [[nodiscard]] const std::vector<std::uint8_t>& owned() const { return owned_; }
   // Per slot, whether owned (a list rebuild re-orders it with the slots).
   [[nodiscard]] std::vector<std::uint8_t>& owned_mutable() { return owned_; }
   [[nodiscard]] std::size_t owned_count() const;

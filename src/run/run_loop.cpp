@@ -194,16 +194,9 @@ void RunLoop::snapshot() {
   // are all here (the copies reach 1.01 of the interaction range).
   const std::string stem = fmt::format("particles_{:04d}", snapshots_taken_++);
   const std::string piece = fmt::format("{}_{}.vtu", stem, parallel::rank());
-  const Particles& p = sim_.particles();
-  const std::vector<int> z = coordination_numbers(p, sim_.domain());
-  Particles owned;
-  std::vector<int> owned_z;
-  for (std::size_t k = 0; k < p.size(); ++k) {
-    if (!sim_.partition()->owns(k)) continue;
-    owned.append(p, k);
-    owned_z.push_back(z[k]);
-  }
-  write_vtu(options_.dir / piece, owned, owned_z, snapshot_format(config_));
+  write_vtu(options_.dir / piece, sim_.particles(),
+            coordination_numbers(sim_.particles(), sim_.domain()), snapshot_format(config_),
+            sim_.partition()->owned());
   parallel::barrier();  // every piece on disk before the root names them
   if (!vtu_) return;
   std::vector<std::string> pieces;

@@ -66,23 +66,6 @@ struct Particles {
     return slot;
   }
 
-  // Appends a copy of sphere k of `from`, its tag and id included; returns
-  // its slot.
-  std::size_t append(const Particles& from, std::size_t k) {
-    const std::size_t i = size();
-    tag.push_back(from.tag[k]);
-    user_id.push_back(from.user_id[k]);
-    radius.push_back(from.radius[k]);
-    mass.push_back(from.mass[k]);
-    inertia.push_back(from.inertia[k]);
-    position.push_back(from.position[k]);
-    velocity.push_back(from.velocity[k]);
-    omega.push_back(from.omega[k]);
-    force.push_back(from.force[k]);
-    torque.push_back(from.torque[k]);
-    return i;
-  }
-
   // Room for n spheres in every array, so that adding them one by one
   // does not leave up to twice their memory held by the growth.
   void reserve(std::size_t n) {
