@@ -5,15 +5,17 @@ seeds, and their difference with its standard error (the two errors added
 in quadrature: the two studies' runs are independent). A difference is
 marked "*" when it exceeds twice its error.
 
-Usage: control_report.py STUDY_DIR CONTROL_DIR [OUT.md]
+Usage: control_report.py STUDY_DIR CONTROL_DIR [--out OUT.md] [--only NAME ...]
 
 Reads study.csv of both folders (finepack study); cases are matched by
-their group (the case name without its seed suffix). For the paper's cases
-without van der Waals attraction:
+their group (the case name without its seed suffix); --only keeps the
+cases whose names contain one of the NAMEs. For the paper's cases without
+van der Waals attraction:
 
     finepack study examples/study_no_vdw.toml --jobs 2 --out runs/no_vdw
     scripts/control_report.py runs/paper-full-5seeds runs/no_vdw
 """
+import argparse
 import math
 import os
 import sys
@@ -32,9 +34,10 @@ def difference(a, b):
     return mean(b) - mean(a), math.hypot(stderr(a), stderr(b))
 
 
-def main(study_dir, control_dir, out_path):
+def main(study_dir, control_dir, out_path, only):
     study, control = Study(study_dir), Study(control_dir)
-    cases = [g for g in study.runs if g in control.runs]
+    cases = [g for g in study.runs
+             if g in control.runs and (not only or any(o in g for o in only))]
     if not cases:
         sys.exit(f"{study_dir} and {control_dir} share no case")
     lines = [f"Control {os.path.basename(os.path.normpath(control_dir))} against "
@@ -61,6 +64,10 @@ def main(study_dir, control_dir, out_path):
 
 
 if __name__ == "__main__":
-    if len(sys.argv) not in (3, 4):
-        sys.exit(__doc__)
-    main(sys.argv[1], sys.argv[2], sys.argv[3] if len(sys.argv) == 4 else None)
+    parser = argparse.ArgumentParser(description="a control study beside the study it controls")
+    parser.add_argument("study_dir")
+    parser.add_argument("control_dir")
+    parser.add_argument("--out", help="also write the table to this markdown file")
+    parser.add_argument("--only", nargs="+", default=[], help="cases whose names contain one")
+    a = parser.parse_args()
+    main(a.study_dir, a.control_dir, a.out, a.only)
