@@ -95,6 +95,26 @@ TEST(AnalysisForceDistribution, PerParticleResultants) {
   EXPECT_NEAR(s.particle_zv[3], 0.05 * w1 / c.w[3], 1e-12);
 }
 
+// Under JKR the recorded normal force holds the adhesive term, which
+// counts as cohesion (z_v) and not as contact force (z_c).
+TEST(AnalysisForceDistribution, JkrAdhesionIsCohesionNotContact) {
+  Particles particles;
+  particles.add(25e-6, 2500, {0, 0, 25e-6});
+  particles.add(25e-6, 2500, {0, 0, 75e-6});
+  const double w = particles.mass[0] * kG;
+  // On 0 from 1: elastic repulsion 5 w down the line (-z), adhesion 3 w
+  // toward 1 (+z), friction 1 w along x; the recorded normal force is net.
+  PairRecord r = record(0, 1, 1e-9, {0, 0, -5 * w + 3 * w}, {w, 0, 0}, {0, 0, 0});
+  r.adhesion_force = {0, 0, 3 * w};
+  const ForceSamples s = force_samples(particles, {r}, kG);
+  ASSERT_EQ(s.contact_zc.size(), 2u);
+  ASSERT_EQ(s.contact_zv.size(), 2u);
+  EXPECT_DOUBLE_EQ(s.contact_zc[0], std::hypot(5.0, 1.0));
+  EXPECT_DOUBLE_EQ(s.contact_zv[0], 3.0);
+  EXPECT_DOUBLE_EQ(s.particle_zc[0], std::hypot(5.0, 1.0));
+  EXPECT_DOUBLE_EQ(s.particle_zv[1], 3.0);
+}
+
 TEST(AnalysisForceDistribution, RejectsBadInput) {
   const Case c = small_case();
   EXPECT_THROW((void)force_samples(c.particles, c.pairs, 0.0), std::invalid_argument);

@@ -10,6 +10,14 @@ void require_positive(double gravity) {
   if (!(gravity > 0.0)) throw std::invalid_argument("force_samples: gravity must be positive");
 }
 
+// A record's contact force (repulsion, damping and friction) and its
+// cohesion (Hamaker's force, or JKR's adhesive term, which the recorded
+// normal force includes): the two forces z_c and z_v measure.
+Vec3 contact_force(const PairRecord& p) {
+  return p.normal_force - p.adhesion_force + p.tangential_force;
+}
+Vec3 cohesion(const PairRecord& p) { return p.vdw_force + p.adhesion_force; }
+
 // The per-contact samples of one record, in a fixed order: z_c on i, z_c on
 // j, z_v on i, z_v on j (the sides and kinds that apply). Also adds the
 // record's forces to the resultants when given (the force on j is minus the
@@ -27,11 +35,11 @@ void record_samples(const Particles& particles, double gravity, const PairRecord
   const double weight_i = particles.mass[p.i] * gravity;
   const double weight_j = floor ? 0.0 : particles.mass[p.j] * gravity;
   if (p.in_contact()) {
-    const double magnitude = norm(p.normal_force + p.tangential_force);
+    const double magnitude = norm(contact_force(p));
     on_contact(magnitude / weight_i);
     if (!floor) on_contact(magnitude / weight_j);
   }
-  const double vdw = norm(p.vdw_force);
+  const double vdw = norm(cohesion(p));
   if (vdw > 0.0) {
     on_vdw(vdw / weight_i);
     if (!floor) on_vdw(vdw / weight_j);
@@ -44,14 +52,14 @@ void add_resultants(const PairRecord& p, std::size_t count, std::vector<Vec3>& c
                     std::vector<Vec3>& vdw_sum) {
   const bool floor = p.with_floor();
   if (p.in_contact()) {
-    const Vec3 f = p.normal_force + p.tangential_force;
+    const Vec3 f = contact_force(p);
     contact_sum[p.i] += f;
     if (!floor) contact_sum[p.j] -= f;
   }
-  if (norm(p.vdw_force) > 0.0) {
+  if (const Vec3 c = cohesion(p); norm(c) > 0.0) {
     if (vdw_sum.empty()) vdw_sum.resize(count);
-    vdw_sum[p.i] += p.vdw_force;
-    if (!floor) vdw_sum[p.j] -= p.vdw_force;
+    vdw_sum[p.i] += c;
+    if (!floor) vdw_sum[p.j] -= c;
   }
 }
 

@@ -1,6 +1,8 @@
 // Force distributions of a packing (docs/PHYSICS.md section 8): the contact force
 // z_c = |F_n + F_t| / (m g) and the van der Waals force z_v = |F_vdw| / (m g),
 // each over the weight of the particle it acts on, as probability densities.
+// Under JKR the cohesion is JKR's adhesive term (PairRecord::adhesion_force):
+// z_v measures it, and z_c the normal force without it plus the friction.
 // The paper does not say whether it counts per contact or per particle
 // ([choice]), so both are produced:
 //

@@ -59,11 +59,18 @@ inline double jkr_contact_radius(double e_star, double r_eff, double w, double o
   return s > 0.0 ? x * x : std::sqrt(r_eff * (overlap > 0.0 ? overlap : 0.0));
 }
 
+// The adhesive term of the force at contact radius a, sqrt(8 pi w E* a^3)
+// (N, its magnitude: it pulls the spheres together).
+inline double jkr_adhesive_force(double e_star, double w, double a) {
+  const double a3 = a * a * a;
+  return std::sqrt(8.0 * std::numbers::pi * w * e_star * a3);
+}
+
 // The elastic force at contact radius a (N; negative pulls the spheres
 // together).
 inline double jkr_elastic_force(double e_star, double r_eff, double w, double a) {
   const double a3 = a * a * a;
-  return 4.0 * e_star * a3 / (3.0 * r_eff) - std::sqrt(8.0 * std::numbers::pi * w * e_star * a3);
+  return 4.0 * e_star * a3 / (3.0 * r_eff) - jkr_adhesive_force(e_star, w, a);
 }
 
 // The contact radius under a load P (N, positive pressing), JKR's closed

@@ -21,6 +21,9 @@ struct PairRecord {
   Vec3 tangential_force;  // N, Mindlin-Deresiewicz, on i
   Vec3 vdw_force;         // N, Hamaker, on i
   bool touching = false;  // in contact: overlapping, or a JKR contact held in tension
+  // N, on i: JKR's adhesive term, sqrt(8 pi w E* a^3) pulling i toward j
+  // (the floor: down), which normal_force includes; zero for Hertz.
+  Vec3 adhesion_force;
 
   [[nodiscard]] bool in_contact() const { return touching; }
   [[nodiscard]] bool with_floor() const { return j == kFloor; }
