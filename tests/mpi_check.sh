@@ -21,6 +21,22 @@ mpi=(mpirun --oversubscribe)
 case_file="$src/examples/small.toml"
 python=$(command -p -v python3)
 
+# expect_refusal STATUS PATTERN WHAT COMMAND...: COMMAND must exit with
+# STATUS and say PATTERN; WHAT names the failure otherwise.
+expect_refusal() {
+  local want=$1 pattern=$2 what=$3 out status
+  shift 3
+  set +e
+  out=$("$@" 2>&1)
+  status=$?
+  set -e
+  if [[ $status -ne $want ]] || ! grep -q -- "$pattern" <<<"$out"; then
+    echo "$out"
+    echo "FAIL: $what (exit $status, $want wanted)"
+    exit 1
+  fi
+}
+
 # same_as_reference RUN_DIR LABEL
 same_as_reference() {
   local f
@@ -118,15 +134,8 @@ fi
 same_as_reference "$run" "the last checkpoint of a job whose process died, resumed"
 
 # 7 processes: 7 columns of 47 um, narrower than the range (60 um).
-set +e
-out=$("${mpi[@]}" -np 7 "$bin" run "$case_file" --quiet --out "$dir/p7" 2>&1)
-status=$?
-set -e
-if [[ $status -ne 2 ]] || ! grep -q "cannot share this box" <<<"$out"; then
-  echo "$out"
-  echo "FAIL: 7 processes were not refused with exit 2 (got $status)"
-  exit 1
-fi
+expect_refusal 2 "cannot share this box" "7 processes were not refused" \
+  "${mpi[@]}" -np 7 "$bin" run "$case_file" --quiet --out "$dir/p7"
 echo "ok: 7 processes refused"
 
 # A case file that one process cannot read: the job ends, with its message,
@@ -188,25 +197,12 @@ grep -q '"resumed": true' "$dir/study2/d5e-05/summary.json" ||
 echo "ok: a study over 2 processes a case, interrupted and continued"
 
 # --processes without a usable mpirun: refused before any case runs.
-set +e
-out=$(PATH=/nonexistent "$bin" study "$dir/sweep.toml" --quiet --processes 2 --out "$dir/s3" 2>&1)
-status=$?
-set -e
-if [[ $status -ne 2 ]] || ! grep -q "not on PATH" <<<"$out"; then
-  echo "$out"
-  echo "FAIL: a study over processes without mpirun was not refused with exit 2 ($status)"
-  exit 1
-fi
+expect_refusal 2 "not on PATH" "a study over processes without mpirun was not refused" \
+  env PATH=/nonexistent "$bin" study "$dir/sweep.toml" --quiet --processes 2 --out "$dir/s3"
 if [[ $(id -u) -eq 0 ]]; then
-  set +e
-  out=$(env -u OMPI_ALLOW_RUN_AS_ROOT "$bin" study "$dir/sweep.toml" --quiet --processes 2 \
-    --out "$dir/s4" 2>&1)
-  status=$?
-  set -e
-  if [[ $status -ne 2 ]] || ! grep -q "OMPI_ALLOW_RUN_AS_ROOT=1" <<<"$out"; then
-    echo "$out"
-    echo "FAIL: a study over processes as root without OpenMPI's permissions was not refused"
-    exit 1
-  fi
+  expect_refusal 2 "OMPI_ALLOW_RUN_AS_ROOT=1" \
+    "a study over processes as root without OpenMPI's permissions was not refused" \
+    env -u OMPI_ALLOW_RUN_AS_ROOT "$bin" study "$dir/sweep.toml" --quiet --processes 2 \
+    --out "$dir/s4"
 fi
 echo "ok: a study over processes without a usable mpirun is refused"

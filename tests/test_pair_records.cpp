@@ -12,6 +12,18 @@
 namespace finepack {
 namespace {
 
+// Two spheres of radius r at rest, one above the other, overlapping by
+// `overlap`, without gravity or a floor.
+Simulation two_spheres(const ForceSettings& forces, double r, double overlap) {
+  Particles p;
+  p.add(r, 2500.0, {100e-6, 100e-6, 100e-6});
+  p.add(r, 2500.0, {100e-6, 100e-6, 100e-6 + 2.0 * r - overlap});
+  Domain domain;
+  domain.lx = domain.ly = 400e-6;
+  domain.floor = false;
+  return Simulation(p, domain, forces, {});
+}
+
 // Two spheres at rest pressed together under JKR: the record's adhesion is
 // JKR's adhesive term at the contact radius of the overlap, pulling each
 // toward the other, and the normal force less it is the elastic repulsion.
@@ -24,13 +36,7 @@ TEST(PairRecords, JkrAdhesiveTermAtTheContactRadius) {
   const double e_star = laws::jkr_modulus(f.material.contact_modulus());
   const double w = f.material.work_of_adhesion;
   f.material.jkr_reach = -laws::jkr_break_overlap(e_star, r / 2.0, w);
-  Particles p;
-  p.add(r, 2500.0, {100e-6, 100e-6, 100e-6});
-  p.add(r, 2500.0, {100e-6, 100e-6, 100e-6 + 2.0 * r - overlap});
-  Domain domain;
-  domain.lx = domain.ly = 400e-6;
-  domain.floor = false;
-  Simulation sim(p, domain, f, {});
+  Simulation sim = two_spheres(f, r, overlap);
   const std::vector<PairRecord> records = sim.pair_records();
   ASSERT_EQ(records.size(), 1u);
   const PairRecord& rec = records[0];
@@ -52,13 +58,7 @@ TEST(PairRecords, JkrAdhesiveTermAtTheContactRadius) {
 TEST(PairRecords, HertzHasNoAdhesiveTerm) {
   ForceSettings f = testing::paper_forces(5e-8);
   f.laws.gravity = false;
-  Particles p;
-  p.add(25e-6, 2500.0, {100e-6, 100e-6, 100e-6});
-  p.add(25e-6, 2500.0, {100e-6, 100e-6, 149.9e-6});
-  Domain domain;
-  domain.lx = domain.ly = 400e-6;
-  domain.floor = false;
-  Simulation sim(p, domain, f, {});
+  Simulation sim = two_spheres(f, 25e-6, 100e-9);
   const std::vector<PairRecord> records = sim.pair_records();
   ASSERT_EQ(records.size(), 1u);
   EXPECT_EQ(norm(records[0].adhesion_force), 0.0);
