@@ -22,13 +22,8 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 rounds=${1:-3}
 with_peers=true
 [ "${2:-}" = "--no-peers" ] && with_peers=false
-peers=${PEERS_DIR:-"$here/../shared/peers"}
-source "$here/bench/finepack_binary.sh"
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-py=/usr/bin/python3
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-read -r lx ly <<<"$($py "$here/bench/lammps_data_to_csv.py" "$peers/mono50_settled.data" "$work/bed_1.csv")"
+source "$here/bench/peer_bed.sh"
+read -r lx ly <<<"$(settled_bed "$work/bed_1.csv")"
 $py "$here/bench/tile_bed.py" "$work/bed_1.csv" "$lx" "$ly" 15 "$work/bed_15.csv" >"$work/box_15"
 echo "$lx $ly" >"$work/box_1"
 out="$here/bench/mpi_scaling.csv"

@@ -14,13 +14,8 @@ set -euo pipefail
 here=$(cd "$(dirname "$0")/.." && pwd)
 steps=${1:-200}
 np=${2:-2}
-peers=${PEERS_DIR:-"$here/../shared/peers"}
-source "$here/bench/finepack_binary.sh"
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
-py=/usr/bin/python3
-export OMPI_ALLOW_RUN_AS_ROOT=1 OMPI_ALLOW_RUN_AS_ROOT_CONFIRM=1
-read -r lx ly <<<"$($py "$here/bench/lammps_data_to_csv.py" "$peers/mono50_settled.data" "$work/bed_1.csv")"
+source "$here/bench/peer_bed.sh"
+read -r lx ly <<<"$(settled_bed "$work/bed_1.csv")"
 read -r bx by <<<"$($py "$here/bench/tile_bed.py" "$work/bed_1.csv" "$lx" "$ly" 47 "$work/bed.csv")"
 rm "$work/bed_1.csv"
 mpirun --oversubscribe -np "$np" "$built" run "$here/bench/peer_physics.toml" --quiet --overwrite \

@@ -24,15 +24,12 @@ here=$(cd "$(dirname "$0")/.." && pwd)
 rounds=${1:-5}
 with_peers=true
 [ "${2:-}" = "--no-peers" ] && with_peers=false
-peers=${PEERS_DIR:-"$here/../shared/peers"}
-source "$here/bench/finepack_binary.sh"
-work=$(mktemp -d)
-trap 'rm -rf "$work"' EXIT
+source "$here/bench/peer_bed.sh"
 # Each timing runs its own fresh copy of the binary: on this VM one file of
 # the binary can run, reproducibly, 17% slower than a byte-identical copy of
 # itself (docs/PERFORMANCE.md), so the median is taken over several copies.
 bin="$work/finepack"
-box=$(/usr/bin/python3 "$here/bench/lammps_data_to_csv.py" "$peers/mono50_settled.data" "$work/settled.csv")
+box=$(settled_bed "$work/settled.csv")
 read -r lx ly <<<"$box"
 results="$here/bench/results.txt"
 : > "$results"
