@@ -3,11 +3,9 @@
 #include <fmt/format.h>
 #include <fmt/os.h>
 
-#include <algorithm>
 #include <cstdint>
 #include <fstream>
 #include <functional>
-#include <numeric>
 #include <span>
 #include <stdexcept>
 #include <string_view>
@@ -21,11 +19,9 @@ namespace {
 // of a run over several processes holds some of the tags).
 std::vector<std::size_t> tag_order(const Particles& p, std::span<const std::uint8_t> selected) {
   std::vector<std::size_t> slot;
-  for (std::size_t k = 0; k < p.size(); ++k) {
-    if (selected.empty() || selected[k]) slot.push_back(k);
+  for (const std::uint32_t k : p.slots_by_tag()) {
+    if (k != UINT32_MAX && (selected.empty() || selected[k])) slot.push_back(k);
   }
-  std::sort(slot.begin(), slot.end(),
-            [&p](std::size_t a, std::size_t b) { return p.tag[a] < p.tag[b]; });
   return slot;
 }
 
