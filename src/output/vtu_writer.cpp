@@ -208,13 +208,13 @@ void write_pvtu(const std::filesystem::path& file, const std::vector<std::string
   write_file_atomically(file, x);
 }
 
-std::string PvdSeries::next_stem() const {
-  return fmt::format("{}_{:04d}", stem_, entries_.size());
+std::string PvdSeries::snapshot_stem(std::size_t n, const std::string& stem) {
+  return fmt::format("{}_{:04d}", stem, n);
 }
 
 void PvdSeries::write(double time, const Particles& particles,
                       const std::vector<int>& coordination) {
-  const std::string name = next_stem() + ".vtu";
+  const std::string name = snapshot_stem(entries_.size(), stem_) + ".vtu";
   write_vtu(dir_ / name, particles, coordination, format_);
   add(time, name);
 }

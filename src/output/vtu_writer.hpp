@@ -33,13 +33,15 @@ void write_pvtu(const std::filesystem::path& file, const std::vector<std::string
 // the series is readable even if the run stops early.
 class PvdSeries {
  public:
+  static constexpr const char* kStem = "particles";
   explicit PvdSeries(std::filesystem::path dir, VtuFormat format = VtuFormat::kAscii,
-                     std::string stem = "particles")
+                     std::string stem = kStem)
       : dir_(std::move(dir)), format_(format), stem_(std::move(stem)) {}
   // Writes snapshot number n at time t (s) and updates the collection.
   void write(double time, const Particles& particles, const std::vector<int>& coordination);
-  // The name, without extension, that the next snapshot takes.
-  [[nodiscard]] std::string next_stem() const;
+  // The name, without extension, of snapshot n of a series named `stem`
+  // (the processes of a run over several name their pieces from it).
+  [[nodiscard]] static std::string snapshot_stem(std::size_t n, const std::string& stem = kStem);
   // Lists a snapshot written otherwise (a .pvtu of pieces) and updates the
   // collection.
   void add(double time, const std::string& file);

@@ -192,7 +192,7 @@ void RunLoop::snapshot() {
   // In pieces: each process writes its own particles, the root the .pvtu
   // naming them. A particle's neighbours within the coordination's reach
   // are all here (the copies reach 1.01 of the interaction range).
-  const std::string stem = fmt::format("particles_{:04d}", snapshots_taken_++);
+  const std::string stem = PvdSeries::snapshot_stem(snapshots_taken_++);
   const std::string piece = fmt::format("{}_{}.vtu", stem, parallel::rank());
   write_vtu(options_.dir / piece, sim_.particles(),
             coordination_numbers(sim_.particles(), sim_.domain()), snapshot_format(config_),
