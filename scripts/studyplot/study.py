@@ -134,9 +134,25 @@ def by_x(members, x_key):
     return sorted(groups.items(), key=lambda item: item[0])
 
 
-def first_seeds(members, x_key):
-    """One case per x: the first seed of each (the curves of Figs. 7-12)."""
-    return [cases[0] for _, cases in by_x(members, x_key)]
+def seed_mean_curve(seeds, curve):
+    """The mean curve over a case's seeds and its standard error, pointwise.
+    curve(case) gives (x, y) or None. The seeds' curves are read on the first
+    one's x (linear interpolation, 0 outside a curve's range), since a bin's
+    position can move with the seed (the Gaussian RDF's unit, the smallest
+    radius present). Returns (x, mean, error, n) or None."""
+    curves = [c for c in (curve(case) for case in seeds) if c is not None]
+    if not curves:
+        return None
+    x = np.asarray(curves[0][0], dtype=float)
+    ys = np.array([np.interp(x, np.asarray(cx, dtype=float), np.asarray(cy, dtype=float),
+                             left=0.0, right=0.0) for cx, cy in curves])
+    error = (ys.std(axis=0, ddof=1) / np.sqrt(len(ys)) if len(ys) > 1 else np.zeros_like(x))
+    return x, ys.mean(axis=0), error, len(ys)
+
+
+def seeds_phrase(n):
+    """A figure title's note on how many seeds its curves average."""
+    return f"; mean over {n} seeds, band +- standard error" if n > 1 else ""
 
 
 def mean_and_error(values):
