@@ -26,6 +26,10 @@ each verdict comes from a statistic across them:
   family changes from 50 to 100 um (0.019 in porosity, 0.28 in Z); a
   resolved but smaller trend is said so.
 
+The bimodal trends are judged for the paper's beds (cases bi50-...) and,
+under their own name, for the control at equal bed depth (eq50-...,
+examples/study_equal_depth.toml).
+
 With one seed per case there is no interval: the verdict then follows rho
 alone (beyond +-0.7) and says "one seed".
 """
@@ -250,48 +254,51 @@ def main(folder, out_path):
 
     fractions = [0.2, 0.4, 0.5, 0.6, 0.8]
     ratios = ["2-8", "4-6", "5-5", "6-4", "8-2"]
-    for d2, label in (("60", "1:1.2"), ("80", "1:1.6"), ("100", "1:2")):
-        names = [f"bi50-{d2}_{r}" for r in ratios]
-        if not s.has(*names):
-            continue
-        if d2 == "60":
-            # "Neither changes much": the paper gives no scale, so "much" is
-            # taken as half of what the monosized family changes from 50 to
-            # 100 um (0.038 in porosity, 0.56 in Z, five seeds): the range
-            # over the ratios must stay below 0.019 and 0.28.
-            for key, text, digits in MEASURES:
-                if key == "porosity_below_surface":
-                    continue
-                samples = [s.values(n, key) for n in names]
-                verdict, stat = ordering(fractions, samples, +1, rng)
-                means = [mean(v) for v in samples]
-                span = max(means) - min(means)
-                small = span < (0.28 if key == "coordination_number" else 0.019)
-                note = " (a resolved trend, but small)" if small and not verdict.startswith(
-                    "unresolved") else ""
-                add(f"bimodal {label}: neither changes much with the ratio", text,
-                    (("holds" + note) if small else "does not hold", f"range {span:.4f}; {stat}"),
-                    series(names, key, digits))
-        else:
-            judge(f"bimodal {label}: more small spheres, lower porosity", fractions, names,
-                  {"porosity": -1, "porosity_bulk": -1, "porosity_below_surface": -1})
-            judge(f"bimodal {label}: more small spheres, higher coordination", fractions, names,
-                  {"coordination_number": +1})
-        # Beyond the paper's measures: Z per species and by volume (the
-        # number mean mixes the species' shares with their coordination),
-        # and the bed depth that sets how much the rough top weighs.
-        if d2 != "60":
-            for key, text in (("coordination_small", "Z of a small sphere"),
-                              ("coordination_large", "Z of a large sphere"),
-                              ("coordination_volume_weighted", "Z by volume")):
-                samples = [s.values(n, key) for n in names]
-                if all(samples):
-                    add(f"bimodal {label}: more small spheres, higher coordination (beyond the "
-                        "paper's measure)", text, ordering(fractions, samples, +1, rng),
-                        series(names, key, 2))
-        if all(s.values(n, "bed_depth_small_diameters") for n in names):
-            lines.append(f"| bimodal {label}: for reading | bed depth (small diameters) | - | - | "
-                         f"{series(names, 'bed_depth_small_diameters', 2)} |")
+    # The paper's beds (bi...), and the control at equal bed depth (eq...,
+    # examples/study_equal_depth.toml), judged alike.
+    for prefix, family in (("bi", "bimodal"), ("eq", "bimodal at equal depth")):
+        for d2, label in (("60", "1:1.2"), ("80", "1:1.6"), ("100", "1:2")):
+            names = [f"{prefix}50-{d2}_{r}" for r in ratios]
+            if not s.has(*names):
+                continue
+            if d2 == "60":
+                # "Neither changes much": the paper gives no scale, so "much" is
+                # taken as half of what the monosized family changes from 50 to
+                # 100 um (0.038 in porosity, 0.56 in Z, five seeds): the range
+                # over the ratios must stay below 0.019 and 0.28.
+                for key, text, digits in MEASURES:
+                    if key == "porosity_below_surface":
+                        continue
+                    samples = [s.values(n, key) for n in names]
+                    verdict, stat = ordering(fractions, samples, +1, rng)
+                    means = [mean(v) for v in samples]
+                    span = max(means) - min(means)
+                    small = span < (0.28 if key == "coordination_number" else 0.019)
+                    note = " (a resolved trend, but small)" if small and not verdict.startswith(
+                        "unresolved") else ""
+                    add(f"{family} {label}: neither changes much with the ratio", text,
+                        (("holds" + note) if small else "does not hold", f"range {span:.4f}; {stat}"),
+                        series(names, key, digits))
+            else:
+                judge(f"{family} {label}: more small spheres, lower porosity", fractions, names,
+                      {"porosity": -1, "porosity_bulk": -1, "porosity_below_surface": -1})
+                judge(f"{family} {label}: more small spheres, higher coordination", fractions, names,
+                      {"coordination_number": +1})
+            # Beyond the paper's measures: Z per species and by volume (the
+            # number mean mixes the species' shares with their coordination),
+            # and the bed depth that sets how much the rough top weighs.
+            if d2 != "60":
+                for key, text in (("coordination_small", "Z of a small sphere"),
+                                  ("coordination_large", "Z of a large sphere"),
+                                  ("coordination_volume_weighted", "Z by volume")):
+                    samples = [s.values(n, key) for n in names]
+                    if all(samples):
+                        add(f"{family} {label}: more small spheres, higher coordination (beyond the "
+                            "paper's measure)", text, ordering(fractions, samples, +1, rng),
+                            series(names, key, 2))
+            if all(s.values(n, "bed_depth_small_diameters") for n in names):
+                lines.append(f"| {family} {label}: for reading | bed depth (small diameters) | - | - | "
+                             f"{series(names, 'bed_depth_small_diameters', 2)} |")
 
     names = [f"bi50-100_{r}" for r in ratios]
     if s.has(*names):

@@ -108,3 +108,26 @@ def test_one_seed_finds_the_shoulder_and_says_so(tmp_path, capsys):
     v = verdicts(tmp_path, capsys)
     assert v[("monosized RDF: a peak at r = sqrt(3) d only for 100 um",
               "g(1.73d) over the line 1.62d-1.90d")] == "holds (one seed)"
+
+
+def test_the_equal_depth_control_is_judged_as_its_own_family(tmp_path, capsys):
+    """eq50-... cases (examples/study_equal_depth.toml) get the bimodal
+    verdicts under their own name, beside the paper's bi50-... ones."""
+    rng = random.Random(5)
+    rows = []
+    for prefix, slope in (("bi", +0.02), ("eq", -0.02)):  # box porosity against the fines
+        for f, ratio in zip([0.2, 0.4, 0.5, 0.6, 0.8], ["2-8", "4-6", "5-5", "6-4", "8-2"]):
+            for k in range(3):
+                group = f"{prefix}50-80_{ratio}"
+                p = 0.45 + slope * f + rng.gauss(0, 0.001)
+                rows.append({"case": group + (f".s{k + 1}" if k else ""), "group": group, "seed": k,
+                             "porosity": p, "porosity_bulk": p, "porosity_below_surface": p,
+                             "coordination_number": 5.0})
+    write_rows(tmp_path / "study.csv", rows)
+    report.main(str(tmp_path), None)
+    out = capsys.readouterr().out
+    verdict = {tuple(r.split(" | ")[:2]): r.split(" | ")[2] for r in out.splitlines()
+               if r.startswith("| bimodal")}
+    trend = "1:1.6: more small spheres, lower porosity"
+    assert verdict[(f"| bimodal {trend}", "box porosity")] == "opposite"
+    assert verdict[(f"| bimodal at equal depth {trend}", "box porosity")] == "holds"
