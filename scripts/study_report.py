@@ -26,6 +26,10 @@ each verdict comes from a statistic across them:
   family changes from 50 to 100 um (0.019 in porosity, 0.28 in Z); a
   resolved but smaller trend is said so.
 
+After the verdicts, a table of the bimodal beds' neighbours by kind (a
+small sphere's small and large neighbours, a large sphere's), from each
+run's summary.json.
+
 The bimodal trends are judged for the paper's beds (cases bi50-...) and,
 under their own name, for the control at equal bed depth (eq50-...,
 examples/study_equal_depth.toml).
@@ -34,6 +38,7 @@ With one seed per case there is no interval: the verdict then follows rho
 alone (beyond +-0.7) and says "one seed".
 """
 import csv
+import json
 import math
 import os
 import random
@@ -198,6 +203,34 @@ MEASURES = [("porosity", "box porosity", 3), ("porosity_bulk", "bulk porosity", 
             ("coordination_number", "Z", 2)]
 
 
+def neighbour_kinds(s):
+    """A table of each bimodal case's neighbours by kind: a small sphere's
+    small and large neighbours, a large sphere's (summary.json's
+    coordination_by_species), mean +- standard error over the seeds."""
+    kinds = [("small", "small"), ("small", "large"), ("large", "small"), ("large", "large")]
+    rows = []
+    for group in s.runs:
+        by_kind = [[] for _ in kinds]
+        for r in s.runs[group]:
+            path = os.path.join(s.folder, r["case"], "summary.json")
+            if not os.path.exists(path):
+                continue
+            with open(path) as f:
+                species = json.load(f).get("coordination_by_species")
+            if not species:
+                continue
+            for values, (sphere, neighbour) in zip(by_kind, kinds):
+                values.append(species[sphere][f"{neighbour}_neighbours"])
+        if by_kind[0]:
+            rows.append(f"| {group} | {len(by_kind[0])} | " +
+                        " | ".join(fmt_me(v, 2) for v in by_kind) + " |")
+    if not rows:
+        return []
+    return ["", "Neighbours by kind (bimodal beds; mean +- standard error over the seeds):", "",
+            "| case | seeds | small's small | small's large | large's small | large's large |",
+            "|---|---:|---:|---:|---:|---:|"] + rows
+
+
 def main(folder, out_path):
     s = Study(folder)
     rng = random.Random(1)
@@ -351,6 +384,7 @@ def main(folder, out_path):
 
     lines.append("")
     lines.append("Rows: " + ", ".join(f"{n} {v}" for v, n in sorted(tally.items())) + ".")
+    lines += neighbour_kinds(s)
     text = "\n".join(lines) + "\n"
     if out_path:
         open(out_path, "w").write(text)

@@ -3,6 +3,7 @@ ordering beyond the seed spread holds (or is opposite), one within it is
 unresolved; a shoulder that only the largest size has is found there."""
 
 import csv
+import json
 import importlib.util
 import math
 import random
@@ -131,3 +132,17 @@ def test_the_equal_depth_control_is_judged_as_its_own_family(tmp_path, capsys):
     trend = "1:1.6: more small spheres, lower porosity"
     assert verdict[(f"| bimodal {trend}", "box porosity")] == "opposite"
     assert verdict[(f"| bimodal at equal depth {trend}", "box porosity")] == "holds"
+
+
+def test_neighbours_by_kind_average_the_seeds_summaries(tmp_path):
+    rows = []
+    for k, small_small in enumerate([2.0, 3.0]):
+        case = "bi50-100_8-2" + (".s2" if k else "")
+        (tmp_path / case).mkdir()
+        species = {"small": {"small_neighbours": small_small, "large_neighbours": 1.0},
+                   "large": {"small_neighbours": 5.0, "large_neighbours": 2.5}}
+        (tmp_path / case / "summary.json").write_text(json.dumps({"coordination_by_species": species}))
+        rows.append({"case": case, "group": "bi50-100_8-2", "seed": k, "porosity": 0.5})
+    write_rows(tmp_path / "study.csv", rows)
+    table = report.neighbour_kinds(report.Study(str(tmp_path)))
+    assert table[-1] == "| bi50-100_8-2 | 2 | 2.50 +- 0.50 | 1.00 +- 0.00 | 5.00 +- 0.00 | 2.50 +- 0.00 |"
