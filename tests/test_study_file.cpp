@@ -1,7 +1,11 @@
 // Study files: listed cases, sweeps, common overrides, and their errors.
 #include <gtest/gtest.h>
 
+#include <filesystem>
+
 #include "config/config_error.hpp"
+#include "setup/case_setup.hpp"
+#include "study/study.hpp"
 #include "study/study_file.hpp"
 
 namespace finepack {
@@ -146,6 +150,26 @@ TEST(StudyFile, SeedsKey) {
           << e.what();
     }
   }
+}
+
+// Every study file in examples/ loads, and each of its cases resolves to a
+// configuration that sets up (sizes, lattice, time step): a key renamed or
+// a bound tightened breaks the example here, not in a user's long run.
+TEST(StudyFile, EveryExampleStudyPreparesEachCase) {
+  namespace fs = std::filesystem;
+  int studies = 0;
+  for (const fs::directory_entry& e :
+       fs::directory_iterator(fs::path(FINEPACK_SOURCE_DIR) / "examples")) {
+    const std::string name = e.path().filename().string();
+    if (!name.starts_with("study_") || e.path().extension() != ".toml") continue;
+    ++studies;
+    const Study study = load_study_file(e.path());
+    EXPECT_FALSE(study.cases.empty()) << name;
+    for (const StudyCase& c : study.cases) {
+      EXPECT_NO_THROW((void)prepare_case(resolve_study_case(study, c))) << name << ": " << c.name;
+    }
+  }
+  EXPECT_GE(studies, 6);
 }
 
 }  // namespace
