@@ -45,35 +45,53 @@ def bond_number(case):
     return c["material.hamaker"] / (4.0 * math.pi * c["material.density"] * g * h * h * d * d)
 
 
+def _series(points):
+    """The points split into series: one per source folder (when there are
+    several) and family, the monosized family also per diameter when a
+    diameter has several Bond numbers (a sweep of the Hamaker constant),
+    so that sizes at equal Bo can be told apart."""
+    bond_numbers = {}
+    for bo, c in points:
+        if c.distribution == "monosized":
+            bond_numbers.setdefault((c.source, c.config["particles.diameter"]), set()).add(round(bo, 6))
+    sources = {c.source for _, c in points}
+    series = {}
+    for bo, c in points:
+        family = c.distribution if c.distribution in _MARKERS else "other"
+        label = family
+        if family == "monosized" and len(bond_numbers[(c.source, c.config["particles.diameter"])]) > 1:
+            label = f"monosized {c.config['particles.diameter'] * 1e6:g} \u00b5m"
+        if len(sources) > 1:
+            label = f"{c.source}: {label}"
+        series.setdefault((family, label), []).append((bo, c))
+    return series
+
+
 def plot_bond(cases, out_dir, formats, written):
     points = [(bond_number(c), c) for c in cases]
     points = [(bo, c) for bo, c in points if math.isfinite(bo)]
     if len(points) < 2:
         return
     fig, (ax_e, ax_z) = plt.subplots(1, 2, figsize=(10, 4))
-    for k, family in enumerate(("monosized", "bimodal", "gaussian", "other")):
-        members = [(bo, c) for bo, c in points
-                   if (c.distribution if c.distribution in _MARKERS else "other") == family]
-        if not members:
-            continue
+    for k, ((family, label), members) in enumerate(_series(points).items()):
         # A case's seeds: one point, mean +- standard error.
         groups = {}
         for bo, c in members:
-            groups.setdefault(c.group, []).append((bo, c))
+            groups.setdefault((c.source, c.group), []).append((bo, c))
         bo = [g[0][0] for g in groups.values()]
         for ax, key in ((ax_e, "porosity"), (ax_z, "coordination_number")):
             stats = [study.mean_and_error([c.summary.get(key, float("nan")) for _, c in g])
                      for g in groups.values()]
             ax.errorbar(bo, [m for m, _ in stats], yerr=[e for _, e in stats],
-                        fmt=_MARKERS.get(family, "x"), color=f"C{k}", capsize=3, ls="none",
-                        label=family)
+                        fmt=_MARKERS.get(family, "x"), color=f"C{k % 10}", capsize=3, ls="none",
+                        label=label)
     for ax, label in ((ax_e, "porosity (box)"), (ax_z, "coordination number")):
         ax.set_xscale("log")
         ax.set_xlabel("Bond number Bo (vdW at contact / weight, mean d)")
         ax.set_ylabel(label)
         ax.grid(alpha=0.3, which="both")
-        ax.legend(fontsize=8)
+        ax.legend(fontsize=7)
     fig.suptitle("Every case against the Bond number: one curve would mean cohesion over "
-                 "weight sets the packing", fontsize=11)
+                 "weight sets the packing\n(mean +- standard error over the seeds)", fontsize=10)
     fig.tight_layout()
     save(fig, out_dir, "fig13_bond_number", formats, written)

@@ -21,6 +21,7 @@ class Case:
         self.name = name
         self.group = group or name  # the case it repeats with another seed
         self.folder = folder
+        self.source = os.path.basename(os.path.dirname(os.path.normpath(folder)))  # the study folder
         self.summary = summary
         self.config = summary.get("config", {})
 

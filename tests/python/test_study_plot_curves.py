@@ -1,5 +1,6 @@
-"""The figures' seed means (scripts/studyplot): the mean curve and its
-standard error over a case's seeds, read on the first seed's bins."""
+"""The figures' helpers (scripts/studyplot): the mean curve and its
+standard error over a case's seeds, read on the first seed's bins; the
+Bond-number figure's series."""
 
 import sys
 
@@ -9,7 +10,7 @@ import pytest
 from conftest import ROOT
 
 sys.path.insert(0, str(ROOT / "scripts"))
-from studyplot import study  # noqa: E402
+from studyplot import bond, study  # noqa: E402
 
 
 def test_mean_and_error_on_shared_bins():
@@ -37,3 +38,20 @@ def test_one_seed_has_no_error_and_no_seed_no_curve():
     x, mean, error, n = study.seed_mean_curve(["a"], {"a": ([1.0], [5.0])}.get)
     assert (n, mean[0], error[0]) == (1, 5.0, 0.0)
     assert study.seed_mean_curve(["a"], {"a": None}.get) is None
+
+
+def _case(source, name, diameter, hamaker):
+    c = study.Case(name, f"/runs/{source}/{name}",
+                   {"config": {"particles.distribution": "monosized", "particles.diameter": diameter,
+                               "material.hamaker": hamaker, "material.min_separation": 2e-9,
+                               "material.density": 2500.0}})
+    return bond.bond_number(c), c
+
+
+def test_bond_series_split_a_hamaker_sweep_by_size_and_the_folders_apart():
+    sweep = [_case("bond", f"d{d}_A{a}", d, a) for d in (50e-6, 100e-6) for a in (2e-20, 6.5e-20)]
+    labels = sorted(label for _, label in bond._series(sweep))
+    assert labels == ["monosized 100 \u00b5m", "monosized 50 \u00b5m"]
+    paper = [_case("paper", f"mono{d}", d * 1e-6, 6.5e-20) for d in (50, 100)]
+    labels = sorted(label for _, label in bond._series(sweep + paper))
+    assert labels == ["bond: monosized 100 \u00b5m", "bond: monosized 50 \u00b5m", "paper: monosized"]
