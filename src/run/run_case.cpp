@@ -182,8 +182,11 @@ RunResult run_impl(const CaseConfig& config, const RunOptions& options, const Ch
                "finepack: {} steps, t = {:.4g} s{}, {:.1f} s wall, {:.3g} particle-steps/s\n",
                sim.steps(), sim.time(), loop.settled() ? " (settled)" : "", loop.wall_time(),
                s["particle_steps_per_s"].get<double>());
+    // The bulk porosity is null when the bed is too thin for its slab.
+    const nlohmann::json& bulk = s["porosity_bulk"];
     fmt::print(stderr, "finepack: porosity {:.4f}, bulk {}, coordination {:.3f}; outputs in {}\n",
-               s["porosity"].get<double>(), s["porosity_bulk"].dump(),
+               s["porosity"].get<double>(),
+               bulk.is_number() ? fmt::format("{:.4f}", bulk.get<double>()) : "- (bed too thin)",
                s["coordination_number"].get<double>(), dir.string());
   }
   return result;
