@@ -83,6 +83,7 @@ struct NormalTerms {
   double load;          // N, >= 0: the normal load that friction and rolling resistance scale with
   double slip_overlap;  // m: Mindlin's shear_max is slip_ratio times this
   bool clamped;         // Hertz: damping would have made the force attractive
+  double adhesion;      // N, JKR's adhesive term sqrt(8 pi w E* a^3) inside `force` (0 for Hertz)
 };
 
 // vn: the normal relative velocity of the contact point (negative approaching).
@@ -99,26 +100,29 @@ inline NormalTerms normal_terms(const ContactConstants& c, bool touching, double
     const double a = touching ? laws::jkr_contact_radius(c.e_star, r_eff, c.w, overlap) : 0.0;
     const double elastic = touching ? laws::jkr_elastic_force(c.e_star, r_eff, c.w, a) : 0.0;
     const double load = std::fabs(elastic + 2.0 * laws::jkr_pull_off_force(r_eff, c.w));
-    return {elastic - c.gamma * c.modulus * a * vn, touching ? load : 0.0, a * a / r_eff, false};
+    const double adhesion = touching ? laws::jkr_adhesive_force(c.e_star, c.w, a) : 0.0;
+    return {elastic - c.gamma * c.modulus * a * vn, touching ? load : 0.0, a * a / r_eff, false,
+            adhesion};
   } else {
     const double ov = touching ? overlap : 0.0;
     const double raw = laws::hertz_force(c.modulus, r_eff, ov, vn, c.gamma);
     const double force = laws::clamp_repulsive(raw);
-    return {force, force, ov, touching && raw < 0.0};
+    return {force, force, ov, touching && raw < 0.0, 0.0};
   }
 }
 
 // A sphere pair in range (touching or inside the vdW cut-off).
 struct PairTerms {
-  Vec3 n;          // unit normal, from j to i
-  double overlap;  // m, R_i + R_j - r (negative: apart)
-  double fn;       // N, the normal contact force along n (0 apart; JKR's may be negative)
-  double load;     // N, the normal load of friction and rolling (|Fn| for Hertz)
-  double f_vdw;    // N, the Hamaker attraction's magnitude (0 out of its range)
-  Vec3 ft;         // N, tangential force on i
-  Vec3 force;      // N, the whole force on i (on j: -force)
-  Vec3 arm;        // torque on i is R_i arm, on j R_j arm
-  Vec3 shear;      // the new tangential displacement (0 apart)
+  Vec3 n;           // unit normal, from j to i
+  double overlap;   // m, R_i + R_j - r (negative: apart)
+  double fn;        // N, the normal contact force along n (0 apart; JKR's may be negative)
+  double load;      // N, the normal load of friction and rolling (|Fn| for Hertz)
+  double f_vdw;     // N, the Hamaker attraction's magnitude (0 out of its range)
+  double adhesion;  // N, JKR's adhesive term inside fn (0 for Hertz and apart)
+  Vec3 ft;          // N, tangential force on i
+  Vec3 force;       // N, the whole force on i (on j: -force)
+  Vec3 arm;         // torque on i is R_i arm, on j R_j arm
+  Vec3 shear;       // the new tangential displacement (0 apart)
   bool touching, in_vdw, clamped, sliding;
 };
 
@@ -149,6 +153,7 @@ inline PairTerms pair_terms(const ContactConstants& c, bool vdw, const Vec3& d, 
   out.fn = normal.force;
   out.load = normal.load;
   out.clamped = normal.clamped;
+  out.adhesion = normal.adhesion;
   Vec3 next_shear = laws::rotate_into_plane(shear, n, inv.inv_old2);
   bool sliding = false;
   out.ft = laws::advance_and_force(next_shear, u - vn * n, c.dt, c.slip * normal.slip_overlap, c.mu,
@@ -177,6 +182,7 @@ struct FloorTerms {
   double fn = 0.0;       // N, the normal load, for the sphere's rolling friction
   double overlap = 0.0;  // m, -gap
   Vec3 normal_force, tangential_force, vdw_force;  // N, for pair records
+  double adhesion = 0.0;  // N, JKR's adhesive term inside normal_force (pulls down)
   bool touching = false, in_vdw_range = false, clamped = false, sliding = false;
 };
 
@@ -217,6 +223,7 @@ inline FloorTerms floor_interaction(const FloorInput& in, const Vec3& x, const V
     out.torque = r * cross(ft, up);
     out.fn = normal.load;
     out.clamped = normal.clamped;
+    out.adhesion = normal.adhesion;
     if (in.relative_roll) {  // the floor does not spin: w_rel = w
       out.torque -= r * laws::relative_rolling_per_radius(in.mu_r, normal.load, in.dt, w, r,
                                                           inertia, 0.0, 0.0);

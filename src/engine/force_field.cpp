@@ -6,7 +6,6 @@
 #include <vector>
 
 #include "engine/contact_terms.hpp"
-#include "laws/jkr.hpp"
 #include "laws/rolling.hpp"
 
 namespace finepack {
@@ -44,10 +43,8 @@ class ReferencePass {
       for (std::uint32_t k = list_.row_begin(i); k < list_.row_end(i); ++k) {
         // JKR's reach holds pairs that never touched: those interact with nothing.
         if (const auto t = pair(i, k); t && (!kJkr || t->touching)) {
-          const std::uint32_t j = list_.partner(k);
-          const double r_eff = p_.radius[i] * p_.radius[j] / (p_.radius[i] + p_.radius[j]);
-          visit({static_cast<std::uint32_t>(i), j, t->overlap, t->fn * t->n, t->ft,
-                 t->n * -t->f_vdw, t->touching, t->n * -adhesion(t->touching, t->overlap, r_eff)});
+          visit({static_cast<std::uint32_t>(i), list_.partner(k), t->overlap, t->fn * t->n, t->ft,
+                 t->n * -t->f_vdw, t->touching, t->n * -t->adhesion});
         }
       }
       Vec3 shear = list_.floor_shear[i];
@@ -55,8 +52,7 @@ class ReferencePass {
       contact::FloorTerms fl;
       if (floor(i, shear, touching, fl) && (fl.touching || norm2(fl.vdw_force) > 0.0)) {
         visit({static_cast<std::uint32_t>(i), PairRecord::kFloor, fl.overlap, fl.normal_force,
-               fl.tangential_force, fl.vdw_force, fl.touching,
-               Vec3{0.0, 0.0, -adhesion(fl.touching, fl.overlap, p_.radius[i])}});
+               fl.tangential_force, fl.vdw_force, fl.touching, Vec3{0.0, 0.0, -fl.adhesion}});
       }
     }
     return stats_;
@@ -100,15 +96,6 @@ class ReferencePass {
     Vec3 force, torque;  // N, N m
     double fn = 0.0;     // sum of the normal loads, N
   };
-
-  // The magnitude of JKR's adhesive term, sqrt(8 pi w E* a^3), inside a
-  // contact's normal force (0 for Hertz, and apart): the records name it
-  // for the force distributions, which count it as cohesion.
-  [[nodiscard]] double adhesion(bool touching, double overlap, double r_eff) const {
-    if (!kJkr || !touching) return 0.0;
-    return laws::jkr_adhesive_force(c_.e_star, c_.w,
-                                    laws::jkr_contact_radius(c_.e_star, r_eff, c_.w, overlap));
-  }
 
   // Entry k of row i: its terms if the pair is in range, counted; out of
   // range its history is forgotten (in the forces' pass).
