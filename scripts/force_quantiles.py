@@ -18,13 +18,13 @@ import os
 import sys
 
 sys.path.insert(0, os.path.dirname(os.path.abspath(__file__)))
-from study_report import Study, fmt_me, quantile_from_density, read_csv  # noqa: E402
+from study_report import (Study, density_points, fmt_me, quantile_from_density,  # noqa: E402
+                          read_csv)
 
 
 def largest_bin_share(rows, series, basis):
     """The largest bin's share of the samples (density x width)."""
-    pts = [(float(r["z"]), float(r["density"])) for r in rows
-           if r["series"] == series and r["basis"] == basis]
+    pts = density_points(rows, series, basis)
     if len(pts) < 2:
         return float("nan")
     width = pts[1][0] - pts[0][0]

@@ -184,9 +184,14 @@ def excess_over_line(r, g, at, left, right):
     return g_mean_near(r, g, at) - line
 
 
+def density_points(rows, series, basis):
+    """forces.csv's (z, density) bins of one series and basis."""
+    return [(float(r["z"]), float(r["density"])) for r in rows
+            if r["series"] == series and r["basis"] == basis]
+
+
 def quantile_from_density(rows, series, basis, q):
-    pts = [(float(r["z"]), float(r["density"])) for r in rows
-           if r["series"] == series and r["basis"] == basis]
+    pts = density_points(rows, series, basis)
     if len(pts) < 2:
         return float("nan")
     width = pts[1][0] - pts[0][0]
