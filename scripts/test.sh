@@ -11,6 +11,8 @@ build=${BUILD_DIR:-"$here/build"}
 # does not fails here, with the lines it would change.
 (cd "$here" && find src tests bench fuzz python -name '*.cpp' -o -name '*.hpp' | sort |
    xargs clang-format --dry-run --Werror) || { echo "test.sh: run clang-format -i on the files above" >&2; exit 1; }
+# Each folder of src/ includes only the layers below it (docs/ARCHITECTURE.md).
+"$(command -p -v python3)" "$here/scripts/check_layers.py" "$here"
 ctest --test-dir "$build" --output-on-failure -j2 --timeout 900
 # The benchmarks are commands, not tests, but they must keep building (a
 # change of the engine's array types once broke them unnoticed).

@@ -138,6 +138,24 @@ expect_refusal 2 "cannot share this box" "7 processes were not refused" \
   "${mpi[@]}" -np 7 "$bin" run "$case_file" --quiet --out "$dir/p7"
 echo "ok: 7 processes refused"
 
+# More processes x threads than cores: the run says so at its start (one
+# process with too many threads, and more processes than cores).
+cores=$(nproc)
+over_check() {
+  local what=$1 out
+  shift
+  out=$("$@" 2>&1) || { echo "$out"; echo "FAIL: $what did not run"; exit 1; }
+  grep -q "oversubscribed" <<<"$out" || { echo "$out"; echo "FAIL: $what was not called oversubscribed"; exit 1; }
+}
+over_check "one process of $((cores + 1)) threads" \
+  "$bin" run "$case_file" --threads $((cores + 1)) --out "$dir/over1" --set run.end_time=2e-6 --set output.progress=false
+if [ $((cores + 1)) -le 6 ]; then
+  over_check "$((cores + 1)) processes" \
+    "${mpi[@]}" -np $((cores + 1)) "$bin" run "$case_file" --threads 1 --out "$dir/over$((cores + 1))" \
+    --set run.end_time=2e-6 --set output.progress=false
+fi
+echo "ok: oversubscription said"
+
 # A case file that one process cannot read: the job ends, with its message,
 # instead of the others waiting for it.
 set +e

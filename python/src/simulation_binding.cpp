@@ -18,6 +18,7 @@
 #include "run/checkpoint.hpp"
 #include "run/run_case.hpp"
 #include "run/run_loop.hpp"
+#include "run/thread_policy.hpp"
 #include "setup/case_setup.hpp"
 
 namespace finepack::python {
@@ -169,7 +170,13 @@ class PySimulation {
   };
 
   void apply_threads(std::size_t n) const {
-    omp_set_num_threads(run_threads(config_, threads_, n, available_threads));
+    const int threads = run_threads(config_, threads_, n, available_threads);
+    omp_set_num_threads(threads);
+    if (const std::string warning = oversubscription_warning(1, threads, machine_cores());
+        !warning.empty()) {
+      py::module_::import("warnings")
+          .attr("warn")(warning, py::module_::import("builtins").attr("RuntimeWarning"), 2);
+    }
   }
 
   // Calls f(args) from the stepping, with the interpreter's lock taken back

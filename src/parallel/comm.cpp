@@ -44,6 +44,16 @@ bool started() { return g_started; }
 int rank() { return g_rank; }
 int size() { return g_size; }
 
+int size_on_this_machine() {
+  if (g_size == 1) return 1;
+  MPI_Comm local = MPI_COMM_NULL;
+  MPI_Comm_split_type(MPI_COMM_WORLD, MPI_COMM_TYPE_SHARED, g_rank, MPI_INFO_NULL, &local);
+  int count = 1;
+  MPI_Comm_size(local, &count);
+  MPI_Comm_free(&local);
+  return count;
+}
+
 double max_of(double local) {
   if (g_size == 1) return local;
   double out = 0.0;

@@ -27,6 +27,8 @@ void start_if_launched(int& argc, char**& argv);
 [[nodiscard]] int rank();
 [[nodiscard]] int size();
 [[nodiscard]] inline bool is_root() { return rank() == 0; }
+// How many of the run's processes share this machine (1 without mpirun).
+[[nodiscard]] int size_on_this_machine();
 
 [[nodiscard]] double max_of(double local);
 [[nodiscard]] std::array<double, 2> max_of(std::array<double, 2> local);

@@ -23,6 +23,7 @@
 #include "run/checkpoint.hpp"
 #include "run/run_loop.hpp"
 #include "run/stop_signals.hpp"
+#include "run/thread_policy.hpp"
 #include "setup/case_setup.hpp"
 
 namespace finepack {
@@ -140,6 +141,13 @@ RunResult run_impl(const CaseConfig& config, const RunOptions& options, const Ch
   if (talk && several) {
     fmt::print(stderr, "finepack: {} processes x {} threads\n", parallel::size(),
                omp_get_max_threads());
+  }
+  // Collective: every process asks how many share its machine.
+  const int here = parallel::size_on_this_machine();
+  if (const std::string warning =
+          oversubscription_warning(here, omp_get_max_threads(), machine_cores());
+      !warning.empty() && !options.quiet && parallel::is_root()) {
+    fmt::print(stderr, "finepack: warning: {}\n", warning);
   }
   if (talk) {
     fmt::print(stderr,
@@ -291,17 +299,6 @@ void prepare_out_dir(const fs::path& dir, bool overwrite) {
     throw ConfigError(
         fmt::format("cannot create output folder '{}': {}", dir.string(), ec.message()));
   fs::remove(dir / "summary.json");  // a stale summary must not describe this run
-}
-
-int run_threads(const CaseConfig& config, int requested, std::size_t n, int available) {
-  constexpr std::size_t kParticlesPerThread = 2000;
-  const int threads = requested > 0 ? requested : config.run.threads;
-  if (threads > 0) return threads;
-  return n < kParticlesPerThread ? 1 : available;
-}
-
-void use_threads(const CaseConfig& config, int requested, std::size_t n) {
-  omp_set_num_threads(run_threads(config, requested, n, omp_get_max_threads()));
 }
 
 nlohmann::json write_final_outputs(const CaseConfig& config, const PreparedCase& prep,

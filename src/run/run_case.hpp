@@ -41,14 +41,6 @@ RunResult run_case(const CaseConfig& config, const RunOptions& options);
 // `overwrite`, creates it, removes a stale summary (throws ConfigError).
 void prepare_out_dir(const std::filesystem::path& dir, bool overwrite);
 
-// The OpenMP thread count of a run of n spheres: `requested`, else the
-// config's run.threads; automatic (0) means one thread below a few thousand
-// spheres, where a step is too short for the threads' start-up and
-// barriers to pay off, else all `available`.
-int run_threads(const CaseConfig& config, int requested, std::size_t n, int available);
-// Sets it for this process, all its threads available.
-void use_threads(const CaseConfig& config, int requested, std::size_t n);
-
 class RunLoop;
 struct PreparedCase;
 // The files of a run's end in `dir`: particles.csv, the analysis files and

@@ -174,3 +174,13 @@ def test_resume_and_write_keep_other_runs_folders(small_case, cli, tmp_path):
     with pytest.raises(finepack.ConfigError):
         finepack.Simulation(small_case.with_values({"run.dt": 1e-3}), out=tmp_path / "bad")
     assert not (tmp_path / "bad").exists()
+
+
+def test_more_threads_than_cores_warns(small_case):
+    cores = os.sysconf("SC_NPROCESSORS_ONLN")
+    with pytest.warns(RuntimeWarning, match="oversubscribed"):
+        finepack.Simulation(small_case, threads=cores + 1)
+    import warnings
+    with warnings.catch_warnings():
+        warnings.simplefilter("error")
+        finepack.Simulation(small_case, threads=1)
