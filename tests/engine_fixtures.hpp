@@ -32,7 +32,7 @@ inline Particles random_gas(int nx, int ny, int nz, double spacing, double r_lo,
 inline ForceSettings paper_forces(double dt) {
   ForceSettings f;
   f.dt = dt;
-  f.material.vdw_cutoff = 4e-7;
+  f.reaches.cutoff = 4e-7;
   return f;
 }
 

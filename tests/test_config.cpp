@@ -80,7 +80,7 @@ TEST(Config, AutoTimeStepIsSafeAndExplained) {
 
 TEST(Config, AutoCutoffMakesTheForceAThousandthOfTheWeight) {
   const PreparedCase p = prepare_case(load_case(""));
-  const double h = p.forces.material.vdw_cutoff;
+  const double h = p.forces.reaches.cutoff;
   const double r = 25e-6, weight = 4.0 / 3.0 * 3.14159265358979 * r * r * r * 2500 * 9.81;
   const double plane = 2 * 6.5e-20 * r * r * r / (3 * h * h * (h + 2 * r) * (h + 2 * r));
   EXPECT_NEAR(plane / weight, 1e-3, 1e-9);

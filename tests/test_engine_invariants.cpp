@@ -58,13 +58,14 @@ TEST(EngineInvariants, MomentumConservedWithAllLawsButGravity) {
 // (shifted, h_min-clamped) Hamaker potential.
 double conservative_energy(const Simulation& sim) {
   const Particles& p = sim.particles();
-  const MaterialParams& m = sim.force_settings().material;
+  const laws::Material& m = sim.force_settings().material();
+  const double cutoff = sim.force_settings().reaches.cutoff;
   const bool vdw = sim.force_settings().laws.vdw;
   const Energy e = sim.energy();
   double u = e.kinetic();
   auto vdw_potential = [&](double ri, double rj, double h) {
     // W(h) - W(h_cut) above h_min; continued linearly with the constant force below.
-    const double w_cut = laws::hamaker_energy_sphere_sphere(m.hamaker, ri, rj, m.vdw_cutoff);
+    const double w_cut = laws::hamaker_energy_sphere_sphere(m.hamaker, ri, rj, cutoff);
     if (h >= m.min_separation)
       return laws::hamaker_energy_sphere_sphere(m.hamaker, ri, rj, h) - w_cut;
     const double f = laws::hamaker_sphere_sphere(m.hamaker, ri, rj, m.min_separation);
@@ -79,7 +80,7 @@ double conservative_energy(const Simulation& sim) {
         u += laws::hertz_energy(m.contact_modulus(),
                                 p.radius[i] * p.radius[j] / (p.radius[i] + p.radius[j]), -gap);
       }
-      if (vdw && gap < m.vdw_cutoff) u += vdw_potential(p.radius[i], p.radius[j], gap);
+      if (vdw && gap < cutoff) u += vdw_potential(p.radius[i], p.radius[j], gap);
     }
   }
   return u;
@@ -111,7 +112,7 @@ TEST(EngineInvariants, EnergyConservedWithVanDerWaals) {
   f.laws.damping = false;
   f.laws.tangential = false;
   f.laws.rolling = false;
-  f.material.vdw_cutoff = 2e-6;  // long range, so the jump of F at the cut-off is tiny
+  f.reaches.cutoff = 2e-6;  // long range, so the jump of F at the cut-off is tiny
   Simulation sim = dense_gas(f);
   const double e0 = conservative_energy(sim);
   for (int s = 0; s < 5000; ++s) sim.step();
@@ -139,7 +140,8 @@ TEST(EngineInvariants, DampingAndFrictionOnlyRemoveEnergy) {
 // Runs an nx x ny x nz gas for `steps` steps on 1, 2 and 3 threads (3 on two
 // cores: an uneven split of its blocks of 256 rows) and expects the same
 // bits from each.
-void expect_bit_identical_for_1_2_3_threads(RollingMode mode, int nx, int ny, int nz, int steps) {
+void expect_bit_identical_for_1_2_3_threads(const std::string& mode, int nx, int ny, int nz,
+                                            int steps) {
   ForceSettings f = paper_forces(5e-8);
   f.laws.gravity = false;
   f.laws.rolling_mode = mode;
@@ -168,8 +170,8 @@ void expect_bit_identical_for_1_2_3_threads(RollingMode mode, int nx, int ny, in
 
 TEST(EngineInvariants, BitIdenticalForOneAndTwoThreads) {
   // Both rolling modes: relative rolling has its own terms on the partner.
-  for (const RollingMode mode : {RollingMode::kAbsolute, RollingMode::kRelative}) {
-    SCOPED_TRACE(mode == RollingMode::kAbsolute ? "absolute rolling" : "relative rolling");
+  for (const std::string mode : {"absolute", "relative"}) {
+    SCOPED_TRACE(mode + " rolling");
     expect_bit_identical_for_1_2_3_threads(mode, 10, 10, 9, 2000);
   }
 }
@@ -178,7 +180,7 @@ TEST(EngineInvariants, BitIdenticalForOneAndTwoThreadsInABoxOfSeveralCellTiles) 
   // 26 x 52 um = 1.35 mm across: with cells of under 84 um (a diameter of
   // 52 um, the skin and the vdW range) more than 16 cells, so the cells are
   // numbered in tiles and a sphere's partners lie in other tiles too.
-  expect_bit_identical_for_1_2_3_threads(RollingMode::kAbsolute, 26, 26, 2, 1000);
+  expect_bit_identical_for_1_2_3_threads("absolute", 26, 26, 2, 1000);
 }
 
 TEST(EngineInvariants, TheStorageOrderOfAStateDoesNotChangeItsTrajectory) {

@@ -27,12 +27,13 @@
 namespace finepack {
 namespace {
 
-constexpr ContactParts kHamaker{false, true, false};
+using HertzHamaker = model::ContactModel<laws::Hertz, laws::Hamaker, laws::AbsoluteRolling>;
+using Uniform = UniformConstants<HertzHamaker>;
 
 struct Variant {
   std::string name;
   bool vdw;
-  RollingMode rolling;
+  std::string rolling;
   bool tangential;
   bool damping;
   bool jkr = false;
@@ -61,9 +62,9 @@ TEST_P(PipelineAgreesWithReference, ForcesKickAndHistory) {
   f.laws.tangential = var.tangential;
   f.laws.damping = var.damping;
   if (var.jkr) {
-    f.laws.normal_law = NormalLaw::kJkr;
-    f.material.jkr_reach = -laws::jkr_break_overlap(laws::jkr_modulus(f.material.contact_modulus()),
-                                                    25.9e-6, f.material.work_of_adhesion);
+    f.laws.normal_law = "jkr";
+    f.reaches.normal = -laws::jkr_break_overlap(laws::jkr_modulus(f.material().contact_modulus()),
+                                                25.9e-6, f.material().work_of_adhesion);
   }
   const double spacing = 52e-6;
   Domain domain;
@@ -152,24 +153,23 @@ TEST_P(PipelineAgreesWithReference, ForcesKickAndHistory) {
 
 INSTANTIATE_TEST_SUITE_P(
     Laws, PipelineAgreesWithReference,
-    ::testing::Values(Variant{"paper", true, RollingMode::kAbsolute, true, true},
-                      Variant{"no_vdw", false, RollingMode::kAbsolute, true, true},
-                      Variant{"relative_rolling", true, RollingMode::kRelative, true, true},
-                      Variant{"relative_no_vdw", false, RollingMode::kRelative, true, true},
-                      Variant{"no_tangential", true, RollingMode::kAbsolute, false, true},
-                      Variant{"no_damping", false, RollingMode::kAbsolute, true, false},
-                      Variant{"jkr", false, RollingMode::kAbsolute, true, true, true},
-                      Variant{"jkr_relative_rolling", false, RollingMode::kRelative, true, true,
-                              true}),
+    ::testing::Values(Variant{"paper", true, "absolute", true, true},
+                      Variant{"no_vdw", false, "absolute", true, true},
+                      Variant{"relative_rolling", true, "relative", true, true},
+                      Variant{"relative_no_vdw", false, "relative", true, true},
+                      Variant{"no_tangential", true, "absolute", false, true},
+                      Variant{"no_damping", false, "absolute", true, false},
+                      Variant{"jkr", false, "absolute", true, true, true},
+                      Variant{"jkr_relative_rolling", false, "relative", true, true, true}),
     [](const ::testing::TestParamInfo<Variant>& info) { return info.param.name; });
 
 // The kernel as the pipeline calls it on one block: the series pass, then
 // the exact pass if any pair's tilt reached laws::kTiltSeries.
-void run_block(PackedPairs& pk, std::size_t pairs, const ContactConstants& c) {
+void run_block(PackedPairs& pk, std::size_t pairs, const Uniform& c) {
   const std::size_t padded = pk.pad(pairs);
   KernelCounts counts;
-  if (contact_kernel<kHamaker, false>(pk, padded, c, counts) > 0)
-    contact_kernel<kHamaker, true>(pk, padded, c, counts);
+  if (contact_kernel<HertzHamaker, false>(pk, padded, c, counts) > 0)
+    contact_kernel<HertzHamaker, true>(pk, padded, c, counts);
 }
 
 // A touching pair of 25 um spheres with history of tilt c (the squared
@@ -195,8 +195,8 @@ TEST(ContactKernel, APairsResultDoesNotDependOnTheOtherPairsOfItsBlock) {
   // get the same bits whether or not a steeply tilted pair shares its block
   // (which makes the kernel run its exact pass).
   ForceSettings f = testing::paper_forces(5e-8);
-  const MaterialParams& m = f.material;
-  const ContactConstants c = contact_constants(m, f.laws, f.dt, 4e-7);
+  f.reaches.cutoff = 4e-7;
+  const Uniform c{HertzHamaker::constants(f.materials.pair(0, 0), f.laws, f.reaches, f.dt)};
   constexpr std::size_t kGentle = 15;
   std::mt19937_64 rng(5);
   PackedPairs alone, beside_steep;
@@ -404,15 +404,15 @@ TEST(ApartPairs, SplitBlockGivesTheFullKernelsTermsAndHistories) {
   const VerletList& list = gas.list;
   const std::uint32_t entries = gas.entries;
   ForceSettings f = testing::paper_forces(5e-8);
-  const MaterialParams& m = f.material;
-  const ContactConstants c = contact_constants(m, f.laws, f.dt, GasWithHistories::kReach);
+  f.reaches.cutoff = GasWithHistories::kReach;
+  const Uniform c{HertzHamaker::constants(f.materials.pair(0, 0), f.laws, f.reaches, f.dt)};
 
   VerletList list_full = list, list_split = list;
   auto entry_arrays = [&](VerletList& l) { return gas.entry_arrays(l); };
   auto kernel_and_terms = [&](PackedPairs& pk, std::uint32_t pairs, KernelCounts& counts) {
     const std::size_t padded = pk.pad(pairs);
-    if (contact_kernel<kHamaker, false>(pk, padded, c, counts) > 0)
-      contact_kernel<kHamaker, true>(pk, padded, c, counts);
+    if (contact_kernel<HertzHamaker, false>(pk, padded, c, counts) > 0)
+      contact_kernel<HertzHamaker, true>(pk, padded, c, counts);
     pair_terms(pk.fx.data(), pk.fy.data(), pk.fz.data(), pk.ax.data(), pk.ay.data(), pk.az.data(),
                pk.fn.data(), pk.ri.data(), pk.rj.data(), padded, pk.terms.data());
   };
@@ -435,7 +435,7 @@ TEST(ApartPairs, SplitBlockGivesTheFullKernelsTermsAndHistories) {
   ASSERT_EQ(contact_count + apart_count, pairs);
   KernelCounts contact_counts;
   kernel_and_terms(contact, contact_count, contact_counts);
-  const std::size_t apart_in_vdw = apart_kernel(apart, apart.pad(apart_count), c);
+  const std::size_t apart_in_vdw = apart_kernel<HertzHamaker>(apart, apart.pad(apart_count), c);
   write_back_history(contact, contact_count, list_split.shear.data(), list_split.touching.data());
 
   // Both kinds, and contacts apart now whose history must be forgotten.

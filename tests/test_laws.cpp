@@ -63,8 +63,9 @@ TEST(HertzLaw, DampingNeverMakesContactAttractive) {
 }
 
 TEST(MindlinLaw, SlipRatioMatchesEq9) {
-  MaterialParams m;
-  EXPECT_NEAR(m.slip_ratio(), 0.3 * 1.7 / 1.4, 1e-15);
+  laws::Material m;
+  EXPECT_NEAR(m.slip_ratio(m.friction), 0.3 * 1.7 / 1.4, 1e-15);
+  EXPECT_EQ(laws::same_material_pair(m).slip_ratio, m.slip_ratio(m.friction));
 }
 
 TEST(MindlinLaw, SticksBelowXiMaxAndMatchesEq6) {

@@ -31,11 +31,11 @@ TEST(PairRecords, JkrAdhesiveTermAtTheContactRadius) {
   ForceSettings f = testing::paper_forces(5e-8);
   f.laws.vdw = false;
   f.laws.gravity = false;
-  f.laws.normal_law = NormalLaw::kJkr;
+  f.laws.normal_law = "jkr";
   const double r = 25e-6, overlap = 40e-9;
-  const double e_star = laws::jkr_modulus(f.material.contact_modulus());
-  const double w = f.material.work_of_adhesion;
-  f.material.jkr_reach = -laws::jkr_break_overlap(e_star, r / 2.0, w);
+  const double e_star = laws::jkr_modulus(f.material().contact_modulus());
+  const double w = f.material().work_of_adhesion;
+  f.reaches.normal = -laws::jkr_break_overlap(e_star, r / 2.0, w);
   Simulation sim = two_spheres(f, r, overlap);
   const std::vector<PairRecord> records = sim.pair_records();
   ASSERT_EQ(records.size(), 1u);

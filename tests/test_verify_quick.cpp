@@ -10,6 +10,7 @@
 
 #include "file_fixtures.hpp"
 #include "laws/hamaker.hpp"
+#include "laws/hertz.hpp"
 #include "setup/time_step.hpp"
 #include "verify/report.hpp"
 #include "verify/suite.hpp"
@@ -62,10 +63,11 @@ TEST(VerifyTheory, AgreesWithTheEngineLaws) {
     const double d = laws::hamaker_sphere_plane(6.5e-20, 25e-6, h);
     EXPECT_NEAR(c, d, 1e-9 * d) << h;
   }
-  const MaterialParams mat;
+  const laws::Material mat;
   const verify::theory::Collision pair = verify::theory::sphere_sphere(25e-6, 25e-6, mat.density);
   // hertz_collision_time uses Johnson's rounded 2.868.
-  const double t_engine = hertz_collision_time(mat.contact_modulus(), pair.r_eff, pair.m_eff, 0.1);
+  const double t_engine =
+      laws::hertz_collision_time(mat.contact_modulus(), pair.r_eff, pair.m_eff, 0.1);
   const double t_theory = verify::theory::hertz_duration(mat.contact_modulus(), pair, 0.1);
   EXPECT_NEAR(t_engine, t_theory, 2e-4 * t_theory);
 }

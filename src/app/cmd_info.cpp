@@ -34,12 +34,14 @@ int command_info(const InfoArgs& args) {
                    ? "auto: force below 1e-3 of the smallest weight"
                    : "set");
   }
-  if (info.contains("jkr_reach_m")) {
-    fmt::print(
-        "JKR: work of adhesion {:.4g} J/m^2; contacts hold down to an overlap of -{:.4g} m (the "
-        "largest)\n",
-        info["jkr_work_of_adhesion_J_m2"].get<double>(), info["jkr_reach_m"].get<double>());
+  fmt::print("normal law: {}", info["normal_law"].get<std::string>());
+  if (info.contains("work_of_adhesion_J_m2"))
+    fmt::print(", work of adhesion {:.4g} J/m^2", info["work_of_adhesion_J_m2"].get<double>());
+  if (info.contains("normal_reach_m")) {
+    fmt::print("; contacts hold down to an overlap of -{:.4g} m (the largest)",
+               info["normal_reach_m"].get<double>());
   }
+  fmt::print("\n");
   const nlohmann::json& skin = info["skin"];
   if (skin["automatic"].get<bool>()) {
     fmt::print(

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "laws/material.hpp"
+#include "laws/switches.hpp"
 
 namespace finepack {
 
@@ -81,9 +82,9 @@ struct OutputConfig {
 struct CaseConfig {
   std::string name = "mono50";
   std::string source;  // file it was read from, for messages
-  MaterialParams material;
+  laws::Material material;
   std::optional<double> vdw_cutoff;  // m; empty = "auto"
-  LawSwitches laws;
+  laws::LawSwitches laws;
   ParticleConfig particles;
   InsertionConfig insertion;
   DomainConfig domain;

@@ -7,11 +7,12 @@
 #include <limits>
 
 #include "config/config_error.hpp"
+#include "model/parts.hpp"
 
 namespace finepack {
 namespace {
 
-enum class Bound { kAny, kPositive, kNonNegative, kPoisson };
+using laws::Bound;
 
 std::string type_name(const toml::node& n) {
   switch (n.type()) {
@@ -176,48 +177,66 @@ ParamSpec cells(std::string key, std::string help, Access<std::array<int, 3>> at
           [at](const CaseConfig& c) { return nlohmann::json(cref(at, c)); }};
 }
 
-// The case's name and the spheres' material, docs/PHYSICS.md section 6.
+// A choice among a list of parts, by name (model/parts.hpp); the help
+// ends with each part's name and summary.
+template <class Parts>
+ParamSpec part_choice(std::string key, std::string help, Access<std::string> at) {
+  std::vector<std::string> names, described;
+  Parts::for_each([&]<class P>() {
+    names.emplace_back(P::kName);
+    described.push_back(fmt::format("\"{}\" ({})", P::kName, P::kSummary));
+  });
+  return text(std::move(key), fmt::format("{}: {}", help, fmt::join(described, ", ")), at, names);
+}
+
+// A material constant of the spheres' material, `material.KEY`.
+ParamSpec material_row(const laws::MaterialKey& k) {
+  double laws::Material::*const field = k.field;
+  const Bound bound = k.bound;
+  return {"material." + std::string(k.key), std::string(k.unit), std::string(k.help),
+          [field, bound](CaseConfig& c, const toml::node& n) {
+            const double v = as_number(n);
+            check_bound(v, bound);
+            c.material.*field = v;
+          },
+          [field](const CaseConfig& c) { return nlohmann::json(c.material.*field); }};
+}
+
+// The rows of the material constants that the parts of a list read (a
+// constant several parts read, once).
+template <class Parts>
+void part_material_rows(std::vector<ParamSpec>& t) {
+  Parts::for_each([&]<class P>() {
+    for (const laws::MaterialKey& k : P::kKeys) {
+      const std::string key = "material." + std::string(k.key);
+      if (std::none_of(t.begin(), t.end(), [&](const ParamSpec& p) { return p.key == key; }))
+        t.push_back(material_row(k));
+    }
+  });
+}
+
+// The case's name and the constants every material has, docs/PHYSICS.md section 6.
 void name_and_material_rows(std::vector<ParamSpec>& t) {
   using C = CaseConfig;
   t.push_back(text("name", "case name, used in summaries and plots",
                    [](C& c) -> std::string& { return c.name; }));
-  t.push_back(number(
-      "material.density", "kg/m^3", "particle density rho",
-      [](C& c) -> double& { return c.material.density; }, Bound::kPositive));
+  for (const laws::MaterialKey& k : laws::kMaterialKeys) t.push_back(material_row(k));
 }
 
-// Each part of the contact model registers its own rows, its switches and
-// its parameters (docs/ARCHITECTURE.md, "Contact models from parts").
-// The normal contact (docs/PHYSICS.md section 2): Hertz or JKR, with damping.
+// Each part of the contact model registers its own rows: its switches, its
+// choice among the parts of its kind, and the material constants the parts
+// read (docs/ARCHITECTURE.md, "Contact models from parts").
+// The normal contact (docs/PHYSICS.md section 2), with damping.
 void normal_rows(std::vector<ParamSpec>& t) {
   using C = CaseConfig;
-  t.push_back(boolean("forces.normal", "Hertz normal contact force (eq. 5)",
+  t.push_back(boolean("forces.normal", "the normal contact force (eq. 5)",
                       [](C& c) -> bool& { return c.laws.normal; }));
-  t.push_back({"forces.normal_law", "",
-               "\"hertz\" (the paper, eq. 5) or \"jkr\" (JKR adhesion, work of adhesion w)",
-               [](C& c, const toml::node& n) {
-                 const auto s = n.value<std::string>();
-                 if (!n.is_string() || (*s != "hertz" && *s != "jkr"))
-                   throw ConfigError("must be \"hertz\" or \"jkr\"");
-                 c.laws.normal_law = *s == "hertz" ? NormalLaw::kHertz : NormalLaw::kJkr;
-               },
-               [](const C& c) {
-                 return nlohmann::json(c.laws.normal_law == NormalLaw::kHertz ? "hertz" : "jkr");
-               }});
+  t.push_back(
+      part_choice<model::NormalParts>("forces.normal_law", "the normal law",
+                                      [](C& c) -> std::string& { return c.laws.normal_law; }));
   t.push_back(boolean("forces.damping", "viscous part of the normal force",
                       [](C& c) -> bool& { return c.laws.damping; }));
-  t.push_back(number(
-      "material.youngs_modulus", "Pa", "Young's modulus Y",
-      [](C& c) -> double& { return c.material.youngs_modulus; }, Bound::kPositive));
-  t.push_back(number(
-      "material.poisson_ratio", "-", "Poisson's ratio sigma, in (-1, 0.5)",
-      [](C& c) -> double& { return c.material.poisson_ratio; }, Bound::kPoisson));
-  t.push_back(number(
-      "material.damping", "s", "normal damping gamma (eq. 5)",
-      [](C& c) -> double& { return c.material.damping; }, Bound::kNonNegative));
-  t.push_back(number(
-      "material.work_of_adhesion", "J/m^2", "JKR: work of adhesion w (twice the surface energy)",
-      [](C& c) -> double& { return c.material.work_of_adhesion; }, Bound::kPositive));
+  part_material_rows<model::NormalParts>(t);
 }
 
 // The tangential contact, Mindlin-Deresiewicz (docs/PHYSICS.md section 3).
@@ -225,9 +244,7 @@ void tangential_rows(std::vector<ParamSpec>& t) {
   using C = CaseConfig;
   t.push_back(boolean("forces.tangential", "Mindlin-Deresiewicz friction (eqs. 6-9)",
                       [](C& c) -> bool& { return c.laws.tangential; }));
-  t.push_back(number(
-      "material.friction", "-", "sliding friction mu (eq. 6)",
-      [](C& c) -> double& { return c.material.friction; }, Bound::kNonNegative));
+  part_material_rows<model::PartList<model::TangentialPart>>(t);
 }
 
 // Cohesion at a distance, Hamaker's van der Waals force (docs/PHYSICS.md section 4).
@@ -237,12 +254,7 @@ void cohesion_rows(std::vector<ParamSpec>& t) {
                       [](C& c) -> bool& { return c.laws.vdw; }));
   t.push_back(boolean("forces.vdw_floor", "Hamaker force between spheres and the floor",
                       [](C& c) -> bool& { return c.laws.vdw_floor; }));
-  t.push_back(number(
-      "material.hamaker", "J", "Hamaker constant H_a (eq. 10)",
-      [](C& c) -> double& { return c.material.hamaker; }, Bound::kNonNegative));
-  t.push_back(number(
-      "material.min_separation", "m", "minimum separation h_min of the vdW force",
-      [](C& c) -> double& { return c.material.min_separation; }, Bound::kPositive));
+  part_material_rows<model::CohesionParts>(t);
   t.push_back(number_or_auto(
       "material.vdw_cutoff", "m",
       "vdW cut-off gap h_cut; \"auto\": where the force falls below 1e-3 of the smallest weight",
@@ -255,20 +267,9 @@ void rolling_rows(std::vector<ParamSpec>& t) {
   t.push_back(boolean("forces.rolling", "rolling friction torque (eq. 11)",
                       [](C& c) -> bool& { return c.laws.rolling; }));
   t.push_back(
-      {"forces.rolling_mode", "", "\"absolute\" (the paper: w_i) or \"relative\" (w_i - w_j)",
-       [](C& c, const toml::node& n) {
-         const auto s = n.value<std::string>();
-         if (!n.is_string() || (*s != "absolute" && *s != "relative"))
-           throw ConfigError("must be \"absolute\" or \"relative\"");
-         c.laws.rolling_mode = *s == "absolute" ? RollingMode::kAbsolute : RollingMode::kRelative;
-       },
-       [](const C& c) {
-         return nlohmann::json(c.laws.rolling_mode == RollingMode::kAbsolute ? "absolute"
-                                                                             : "relative");
-       }});
-  t.push_back(number(
-      "material.rolling_friction", "-", "rolling friction mu_r (eq. 11)",
-      [](C& c) -> double& { return c.material.rolling_friction; }, Bound::kNonNegative));
+      part_choice<model::RollingParts>("forces.rolling_mode", "the spin rolling friction opposes",
+                                       [](C& c) -> std::string& { return c.laws.rolling_mode; }));
+  part_material_rows<model::RollingParts>(t);
 }
 
 // Gravity (docs/PHYSICS.md section 1).

@@ -10,8 +10,8 @@
 //
 // Here they are split off in the finder's first pass (apart_finder.hpp)
 // and get a kernel of their own, with the full kernel's arithmetic for what they need, so the
-// same bits: the normal from the same reciprocals (laws/pair_frame.hpp, with
-// no history) and the same Hamaker law. The full kernel's terms for such a pair
+// same bits: the pair evaluator's frame (with no history) and the cohesion
+// part's attraction. The full kernel's terms for such a pair
 // differ from these only in zeros' signs (its tangential force is +-0), and
 // adding +-0 to a particle's sums, which start at +0, changes no bit.
 //
@@ -28,6 +28,7 @@
 #include <vector>
 
 #include "engine/contact_kernel.hpp"
+#include "model/pair_evaluator.hpp"
 
 namespace finepack {
 
@@ -70,39 +71,39 @@ struct ApartPairs {
   std::vector<std::uint32_t> index_storage_;
 };
 
-// The Hamaker force of apart pairs (count a multiple of kKernelPad: see
-// pad()) into their terms records; returns how many are inside the cut-off
-// (the kernel's vdw_pairs). The arithmetic of contact_kernel for a pair that
-// does not touch and has no history, step for step.
-inline std::size_t apart_kernel(ApartPairs& b, std::size_t count, const ContactConstants& c) {
+// The cohesion part's force on apart pairs (count a multiple of
+// kKernelPad: see pad()) into their terms records; returns how many are
+// inside its range (the kernel's vdw_pairs). The pair evaluator's frame and
+// attraction, as contact_kernel computes them for a pair that does not
+// touch and has no history.
+template <class Model, class Consts>
+inline std::size_t apart_kernel(ApartPairs& b, std::size_t count, const Consts& constants) {
+  using Eval = model::PairEvaluator<Model>;
+  const Consts consts = constants;
   const double* __restrict dx = b.dx.data();
   const double* __restrict dy = b.dy.data();
   const double* __restrict dz = b.dz.data();
   const double* __restrict rad_i = b.ri.data();
   const double* __restrict rad_j = b.rj.data();
   double* __restrict terms = b.terms.data();
-  std::size_t vdw_pairs = 0;
-#pragma omp simd reduction(+ : vdw_pairs)
+  std::size_t attracting = 0;
+#pragma omp simd reduction(+ : attracting)
   for (std::size_t q = 0; q < count; ++q) {
+    const auto& c = consts.at(q);
     const double ri = rad_i[q], rj = rad_j[q];
-    const double touch = ri + rj;
-    const double r = std::sqrt(dx[q] * dx[q] + dy[q] * dy[q] + dz[q] * dz[q]);
-    const double inv_r = laws::pair_reciprocals(r, touch, 0.0).inv_r;  // no history
-    const double overlap = touch - r;
-    const bool in_vdw = laws::in_vdw_range(-overlap, c.reach);
-    const double f_normal = 0.0 - (in_vdw ? laws::hamaker_sphere_sphere(
-                                                c.hamaker, ri, rj, laws::vdw_gap(-overlap, c.h_min))
-                                          : 0.0);
+    const model::Frame<double> f = Eval::frame(c, Vec3{dx[q], dy[q], dz[q]}, ri, rj, 0.0, false);
+    const laws::Attraction<double> pull = Model::Cohesion::pair(c.cohesion, ri, rj, -f.overlap);
+    const double f_normal = 0.0 - pull.force;
     double* const record = terms + kTermDoubles * q;
-    record[0] = f_normal * (dx[q] * inv_r);
-    record[1] = f_normal * (dy[q] * inv_r);
-    record[2] = f_normal * (dz[q] * inv_r);
+    record[0] = f_normal * f.n.x;
+    record[1] = f_normal * f.n.y;
+    record[2] = f_normal * f.n.z;
     for (int z = 3; z < 8; ++z) record[z] = 0.0;
     for (int z = 0; z < 3; ++z) record[8 + z] = -record[z];  // on j
     for (int z = 11; z < 16; ++z) record[z] = 0.0;
-    vdw_pairs += in_vdw ? 1 : 0;
+    attracting += pull.in_range ? 1 : 0;
   }
-  return vdw_pairs;
+  return attracting;
 }
 
 }  // namespace finepack

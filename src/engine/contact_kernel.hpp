@@ -1,14 +1,14 @@
-// The branch-free sphere-sphere kernel of the stepping path: the laws of
-// src/laws (Hertz with damping and the clamp, Mindlin-Deresiewicz with the
-// history turned into the tangent plane, Hamaker; docs/PHYSICS.md sections
-// 2-4) for a packed block of pairs in range, one pair per SIMD lane.
+// The branch-free sphere-sphere kernel of the stepping path: the contact
+// model's pair evaluator (model/pair_evaluator.hpp: its normal, cohesion
+// and tangential parts; docs/PHYSICS.md sections 2-4) for a packed block of
+// pairs in range, one pair per SIMD lane.
 //
 // Everything a pair needs is copied first into contiguous arrays
 // (PackedPairs), so every load is unit-stride and the loops vectorise
-// without gathers; the laws are branch-free inline functions, so each loop
-// vectorises through them. The per-pair reference, ForceField::compute,
-// calls the same functions in the same order: each pair's terms are the same
-// bits on both paths (tests/test_force_pipeline.cpp).
+// without gathers; the evaluator's stages are branch-free inline functions
+// over lanes, so each loop vectorises through them. The per-pair reference,
+// ForceField::compute, runs the same stages one pair at a time: each pair's
+// terms are the same bits on both paths (tests/test_force_pipeline.cpp).
 #pragma once
 
 #include <cmath>
@@ -18,12 +18,8 @@
 #include <span>
 #include <vector>
 
-#include "engine/contact_terms.hpp"
 #include "engine/pair_terms.hpp"
-#include "laws/hamaker.hpp"
-#include "laws/hertz.hpp"
-#include "laws/mindlin.hpp"
-#include "laws/pair_frame.hpp"
+#include "model/pair_evaluator.hpp"
 
 namespace finepack {
 
@@ -84,6 +80,11 @@ struct PackedPairs {
   // owns, else 0 (kernels with kCounted): a pair across two processes'
   // columns is on both, and counted by one (parallel/partition.hpp).
   std::span<std::uint64_t> counted;
+  // With a normal part that holds contacts past touching: whether the pair
+  // was in contact last step, copied from the list's flags by entry before
+  // the kernel (a gather of bytes in the kernel's first loop would keep it
+  // from vectorising).
+  std::span<std::uint64_t> was_contact;
 
   PackedPairs() = default;
   PackedPairs(PackedPairs&&) = default;  // the views stay on the moved buffer
@@ -105,6 +106,8 @@ struct PackedPairs {
     touching = touching_storage_;
     counted_storage_.assign(capacity_, 0);
     counted = counted_storage_;
+    was_contact_storage_.assign(capacity_, 0);
+    was_contact = was_contact_storage_;
     entry_storage_.assign(capacity_, 0);
     entry = entry_storage_;
   }
@@ -132,7 +135,7 @@ struct PackedPairs {
  private:
   std::size_t capacity_ = 0;
   std::vector<double> storage_;
-  std::vector<std::uint64_t> touching_storage_, counted_storage_;
+  std::vector<std::uint64_t> touching_storage_, counted_storage_, was_contact_storage_;
   std::vector<std::uint32_t> entry_storage_;
 };
 
@@ -141,23 +144,40 @@ struct KernelCounts {
   double max_overlap_ratio = 0.0;
 };
 
-// The kernel runs four loops over the block, one per stage below, each
-// short enough for the core to overlap the long chains (square root,
-// division, square root ...) of several iterations: as one loop of some 250
-// instructions per 4 pairs, one iteration fills the reorder window and the
-// chains of successive pairs run one after another. What passes from one
-// stage to the next is stored as doubles in PackedPairs' arrays, so the
-// arithmetic, in the same order, gives the same results bit for bit as one
-// pair at a time (contact::pair_terms).
+// The constants the kernel's stages read for pair q: one set for every
+// pair (one material), or per pair, by the pair of materials its two
+// spheres are made of (a table built once per step from the run's pairs of
+// materials; `type` is packed beside the pairs).
+template <class Model>
+struct UniformConstants {
+  typename Model::Constants c;
+  [[nodiscard]] const typename Model::Constants& at(std::size_t /*q*/) const { return c; }
+};
+template <class Model>
+struct ConstantsByPairType {
+  const typename Model::Constants* table;
+  const std::uint32_t* type;
+  [[nodiscard]] const typename Model::Constants& at(std::size_t q) const { return table[type[q]]; }
+};
+
+// The kernel runs four loops over the block, one per stage of the pair
+// evaluator, each short enough for the core to overlap the long chains
+// (square root, division, square root ...) of several iterations: as one
+// loop of some 250 instructions per 4 pairs, one iteration fills the
+// reorder window and the chains of successive pairs run one after another.
+// What passes from one stage to the next is stored as doubles in
+// PackedPairs' arrays, so the arithmetic, in the same order, gives the same
+// results bit for bit as one pair at a time (PairEvaluator::pair).
 namespace kernel {
 
 // Stage 1, the frame: the normal, the separation, R*, the reciprocals, and
-// whether each pair is in contact (with JKR, `touching_before` holds last
-// step's flags by entry: the contact's hysteresis).
-template <bool kJkr, bool kCounted = false>
-inline void frame(PackedPairs& b, std::size_t count, const ContactConstants& c,
-                  const std::uint8_t* touching_before, std::size_t& contacts_out,
-                  double& max_ratio_out) {
+// whether each pair is in contact (with a normal part that holds contacts
+// past touching, b.was_contact holds last step's flags).
+template <class Model, bool kCounted, class Consts>
+inline void frame(PackedPairs& b, std::size_t count, const Consts& consts,
+                  std::size_t& contacts_out, double& max_ratio_out) {
+  using Eval = model::PairEvaluator<Model>;
+  constexpr bool kHistory = Model::Normal::kHoldsPastTouching;
   const double* __restrict dx = b.dx.data();
   const double* __restrict dy = b.dy.data();
   const double* __restrict dz = b.dz.data();
@@ -166,7 +186,7 @@ inline void frame(PackedPairs& b, std::size_t count, const ContactConstants& c,
   const double* __restrict shear_x_of = b.shear_x.data();
   const double* __restrict shear_y_of = b.shear_y.data();
   const double* __restrict shear_z_of = b.shear_z.data();
-  const std::uint32_t* __restrict entry_of = b.entry.data();
+  const std::uint64_t* __restrict was_contact_of = b.was_contact.data();
   std::uint64_t* __restrict touching_out = b.touching.data();
   const std::uint64_t* __restrict counted_of = b.counted.data();
   double* __restrict n_x = b.nx.data();
@@ -180,22 +200,18 @@ inline void frame(PackedPairs& b, std::size_t count, const ContactConstants& c,
 #pragma omp simd reduction(+ : contacts) reduction(max : max_ratio)
   for (std::size_t q = 0; q < count; ++q) {
     const double ri = rad_i[q], rj = rad_j[q];
-    const double touch = ri + rj;
-    const double r = std::sqrt(dx[q] * dx[q] + dy[q] * dy[q] + dz[q] * dz[q]);
     const double shear_x = shear_x_of[q], shear_y = shear_y_of[q], shear_z = shear_z_of[q];
-    const laws::PairReciprocals inv =
-        laws::pair_reciprocals(r, touch, shear_x * shear_x + shear_y * shear_y + shear_z * shear_z);
-    n_x[q] = dx[q] * inv.inv_r, n_y[q] = dy[q] * inv.inv_r, n_z[q] = dz[q] * inv.inv_r;
-    const double overlap = touch - r;
-    const double r_eff = laws::effective_radius(ri, rj, r, inv.inv_r_touch);
-    const bool was_touching = kJkr && touching_before[entry_of[q]] != 0;
-    const bool is_touching = contact::in_contact<kJkr>(c, overlap, r_eff, was_touching);
-    const double ov = laws::touching(overlap) ? overlap : 0.0;
-    r_eff_of[q] = r_eff;
-    r_of[q] = r;
-    inv_old2_of[q] = inv.inv_old2;
-    touching_out[q] = is_touching ? 1 : 0;
-    contacts += (is_touching ? 1 : 0) & (kCounted ? counted_of[q] : 1);
+    const bool was_contact = kHistory && was_contact_of[q] != 0;
+    const model::Frame<double> f =
+        Eval::frame(consts.at(q), Vec3{dx[q], dy[q], dz[q]}, ri, rj,
+                    shear_x * shear_x + shear_y * shear_y + shear_z * shear_z, was_contact);
+    n_x[q] = f.n.x, n_y[q] = f.n.y, n_z[q] = f.n.z;
+    const double ov = laws::touching(f.overlap) ? f.overlap : 0.0;
+    r_eff_of[q] = f.r_eff;
+    r_of[q] = f.r;
+    inv_old2_of[q] = f.inv_old2;
+    touching_out[q] = f.contact ? 1 : 0;
+    contacts += (f.contact ? 1 : 0) & (kCounted ? counted_of[q] : 1);
     const double ratio = ov / (ri < rj ? ri : rj);  // std::min would take addresses
     max_ratio = max_ratio > ratio ? max_ratio : ratio;
   }
@@ -203,16 +219,17 @@ inline void frame(PackedPairs& b, std::size_t count, const ContactConstants& c,
   max_ratio_out = max_ratio;
 }
 
-// Stage 2: the normal law (and Hamaker's attraction), and Mindlin's stages
-// 1 and 2 (laws/mindlin.hpp): the shear turned into the tangent plane and
-// advanced. The series-only pass (kExactTilt false) counts, in `steep`, the
-// contacts that need the exact form. With kCounted, only the pairs marked
-// in b.counted count.
-template <ContactParts kParts, bool kExactTilt, bool kCounted = false>
-inline void normal_and_turn(PackedPairs& b, std::size_t count, const ContactConstants& c,
-                            std::size_t& vdw_pairs_out, std::size_t& clamped_out,
+// Stage 2: the normal part (and the cohesion part's attraction), and
+// Mindlin's stages 1 and 2 (laws/mindlin.hpp): the shear turned into the
+// tangent plane and advanced. The series-only pass (kExactTilt false)
+// counts, in `steep`, the contacts that need the exact form. With kCounted,
+// only the pairs marked in b.counted count.
+template <class Model, bool kExactTilt, bool kCounted, class Consts>
+inline void normal_and_turn(PackedPairs& b, std::size_t count, const Consts& consts,
+                            std::size_t& attracting_out, std::size_t& clamped_out,
                             std::size_t& steep_out) {
-  constexpr bool kJkr = kParts.jkr;
+  using Eval = model::PairEvaluator<Model>;
+  constexpr bool kHistory = Model::Normal::kHoldsPastTouching;
   const std::uint64_t* __restrict counted_of = b.counted.data();
   const double* __restrict rad_i = b.ri.data();
   const double* __restrict rad_j = b.rj.data();
@@ -238,64 +255,46 @@ inline void normal_and_turn(PackedPairs& b, std::size_t count, const ContactCons
   double* __restrict new_shear_z_of = b.new_shear_z.data();
   double* __restrict shear_max_of = b.shear_max.data();
   double* __restrict f_normal_of = b.f_normal.data();
-  const double slip = c.slip, dt = c.dt;
-  std::size_t vdw_pairs = 0, clamped = 0, steep = 0;
-#pragma omp simd reduction(+ : vdw_pairs, clamped, steep)
+  std::size_t attracting = 0, clamped = 0, steep = 0;
+#pragma omp simd reduction(+ : attracting, clamped, steep)
   for (std::size_t q = 0; q < count; ++q) {
     const double ri = rad_i[q], rj = rad_j[q];
-    const double touch = ri + rj;
-    const double r = r_of[q];
-    const double nx = n_x[q], ny = n_y[q], nz = n_z[q];
     const double shear_x = shear_x_of[q], shear_y = shear_y_of[q], shear_z = shear_z_of[q];
-    const double old2 = shear_x * shear_x + shear_y * shear_y + shear_z * shear_z;
-    const double overlap = touch - r;
-    const bool is_touching = kJkr ? touching_of[q] != 0 : laws::touching(overlap);
-
-    // Contact-point velocity of i relative to j: v_ij - (R_i w_i + R_j w_j) x n.
-    const double ux = dvx[q] - (cwy[q] * nz - cwz[q] * ny);
-    const double uy = dvy[q] - (cwz[q] * nx - cwx[q] * nz);
-    const double uz = dvz[q] - (cwx[q] * ny - cwy[q] * nx);
-    const double vn = ux * nx + uy * ny + uz * nz;
-
-    const contact::NormalTerms normal =
-        contact::normal_terms<kJkr>(c, is_touching, overlap, r_eff_of[q], vn);
-
-    const double sn = shear_x * nx + shear_y * ny + shear_z * nz;
-    const double tx = shear_x - sn * nx, ty = shear_y - sn * ny, tz = shear_z - sn * nz;
-    const double c_tilt = sn * sn * inv_old2_of[q];
-    double keep;
-    if constexpr (kExactTilt) {
-      keep = laws::keep_length(c_tilt, old2);
-    } else {
-      keep = old2 > 0.0 ? laws::keep_length_series(c_tilt) : 0.0;
-      steep += c_tilt >= laws::kTiltSeries ? 1 : 0;
-    }
-    new_shear_x_of[q] = tx * keep + (ux - vn * nx) * dt;
-    new_shear_y_of[q] = ty * keep + (uy - vn * ny) * dt;
-    new_shear_z_of[q] = tz * keep + (uz - vn * nz) * dt;
-    shear_max_of[q] = slip * normal.slip_overlap;
-    fn_out[q] = normal.load;
-
-    double f_normal = normal.force;
-    if constexpr (kParts.hamaker) {
-      const bool in_vdw = laws::in_vdw_range(-overlap, c.reach);
-      f_normal -=
-          in_vdw ? laws::hamaker_sphere_sphere(c.hamaker, ri, rj, laws::vdw_gap(-overlap, c.h_min))
-                 : 0.0;
-      vdw_pairs += (in_vdw ? 1 : 0) & (kCounted ? counted_of[q] : 1);
-    }
-    f_normal_of[q] = f_normal;
-    clamped += (normal.clamped ? 1 : 0) & (kCounted ? counted_of[q] : 1);
+    // The frame as stage 1 left it (a temporary: a named local whose
+    // address the call takes would become a per-lane array in memory, and
+    // the loop would not vectorise).
+    const double r = r_of[q];
+    const model::Loads<double> loads = Eval::template normal_and_turn<kExactTilt>(
+        consts.at(q),
+        model::Frame<double>{{n_x[q], n_y[q], n_z[q]},
+                             r,
+                             (ri + rj) - r,
+                             r_eff_of[q],
+                             inv_old2_of[q],
+                             kHistory ? touching_of[q] != 0 : laws::touching((ri + rj) - r)},
+        ri, rj, Vec3{dvx[q], dvy[q], dvz[q]}, Vec3{cwx[q], cwy[q], cwz[q]},
+        Vec3{shear_x, shear_y, shear_z}, shear_x * shear_x + shear_y * shear_y + shear_z * shear_z);
+    new_shear_x_of[q] = loads.shear.x;
+    new_shear_y_of[q] = loads.shear.y;
+    new_shear_z_of[q] = loads.shear.z;
+    shear_max_of[q] = loads.shear_max;
+    fn_out[q] = loads.load;
+    f_normal_of[q] = loads.net_normal;
+    if constexpr (!kExactTilt) steep += loads.steep ? 1 : 0;
+    if constexpr (Model::Cohesion::kActsAtDistance)
+      attracting += (loads.attracts ? 1 : 0) & (kCounted ? counted_of[q] : 1);
+    clamped += (loads.clamped ? 1 : 0) & (kCounted ? counted_of[q] : 1);
   }
-  vdw_pairs_out = vdw_pairs;
+  attracting_out = attracting;
   clamped_out = clamped;
   steep_out = steep;
 }
 
 // Stage 3, Mindlin's cap at shear_max; counts the sliding contacts (with
 // kCounted, those marked in b.counted).
-template <bool kCounted = false>
+template <class Model, bool kCounted>
 inline std::size_t cap(PackedPairs& b, std::size_t count, bool tangential) {
+  using Eval = model::PairEvaluator<Model>;
   const std::uint64_t* __restrict counted_of = b.counted.data();
   const double* __restrict new_shear_x_of = b.new_shear_x.data();
   const double* __restrict new_shear_y_of = b.new_shear_y.data();
@@ -308,24 +307,22 @@ inline std::size_t cap(PackedPairs& b, std::size_t count, bool tangential) {
   std::size_t sliding = 0;
 #pragma omp simd reduction(+ : sliding)
   for (std::size_t q = 0; q < count; ++q) {
-    const double shear_x = new_shear_x_of[q], shear_y = new_shear_y_of[q],
-                 shear_z = new_shear_z_of[q];
-    const double shear_max = shear_max_of[q];
-    const bool keep_shear = (touching_of[q] != 0) & tangential;
-    const double len2 = shear_x * shear_x + shear_y * shear_y + shear_z * shear_z;
-    const laws::ShearCap cap = laws::cap_shear(len2, shear_max);
-    cap_scale_of[q] = cap.scale;
-    slack_of[q] = cap.slack;
-    inv_len_of[q] = cap.inv_len;
-    sliding +=
-        ((keep_shear & laws::sliding(len2, shear_max)) ? 1 : 0) & (kCounted ? counted_of[q] : 1);
+    const model::Cap<double> c =
+        Eval::cap(Vec3{new_shear_x_of[q], new_shear_y_of[q], new_shear_z_of[q]}, shear_max_of[q],
+                  (touching_of[q] != 0) & tangential);
+    cap_scale_of[q] = c.cap.scale;
+    slack_of[q] = c.cap.slack;
+    inv_len_of[q] = c.cap.inv_len;
+    sliding += (c.sliding ? 1 : 0) & (kCounted ? counted_of[q] : 1);
   }
   return sliding;
 }
 
 // Stage 4, Mindlin's force (eq. 6), and the pair's outputs: the force on i,
 // the torque arm, the new shear.
-inline void tangential_and_outputs(PackedPairs& b, std::size_t count, double mu, bool tangential) {
+template <class Model, class Consts>
+inline void outputs(PackedPairs& b, std::size_t count, const Consts& consts, bool tangential) {
+  using Eval = model::PairEvaluator<Model>;
   const double* __restrict cap_scale_of = b.cap_scale.data();
   const double* __restrict slack_of = b.slack.data();
   const double* __restrict inv_len_of = b.inv_len.data();
@@ -346,25 +343,20 @@ inline void tangential_and_outputs(PackedPairs& b, std::size_t count, double mu,
   double* __restrict az = b.az.data();
 #pragma omp simd
   for (std::size_t q = 0; q < count; ++q) {
-    const double cap_scale = cap_scale_of[q];
-    const double shear_x = new_shear_x_of[q] * cap_scale, shear_y = new_shear_y_of[q] * cap_scale,
-                 shear_z = new_shear_z_of[q] * cap_scale;
-    const double nx = n_x[q], ny = n_y[q], nz = n_z[q];
-    const double ft_scale =
-        laws::mindlin_factor(mu, fn_of[q], {cap_scale, slack_of[q], inv_len_of[q]});
-    const double ftx = shear_x * ft_scale, fty = shear_y * ft_scale, ftz = shear_z * ft_scale;
-    const bool keep_shear = (touching_of[q] != 0) & tangential;
-    new_shear_x_of[q] = keep_shear ? shear_x : 0.0;
-    new_shear_y_of[q] = keep_shear ? shear_y : 0.0;
-    new_shear_z_of[q] = keep_shear ? shear_z : 0.0;
-
-    const double f_normal = f_normal_of[q];
-    fx[q] = f_normal * nx + ftx;
-    fy[q] = f_normal * ny + fty;
-    fz[q] = f_normal * nz + ftz;
-    ax[q] = fty * nz - ftz * ny;  // ft x n = (-n) x ft, docs/PHYSICS.md eq. 12
-    ay[q] = ftz * nx - ftx * nz;
-    az[q] = ftx * ny - fty * nx;
+    const auto& c = consts.at(q);
+    const model::Outputs<double> o =
+        Eval::outputs(c, Vec3{new_shear_x_of[q], new_shear_y_of[q], new_shear_z_of[q]},
+                      {cap_scale_of[q], slack_of[q], inv_len_of[q]}, fn_of[q], f_normal_of[q],
+                      Vec3{n_x[q], n_y[q], n_z[q]}, (touching_of[q] != 0) & tangential);
+    new_shear_x_of[q] = o.shear.x;
+    new_shear_y_of[q] = o.shear.y;
+    new_shear_z_of[q] = o.shear.z;
+    fx[q] = o.force.x;
+    fy[q] = o.force.y;
+    fz[q] = o.force.z;
+    ax[q] = o.arm.x;
+    ay[q] = o.arm.y;
+    az[q] = o.arm.z;
   }
 }
 
@@ -374,21 +366,26 @@ inline void tangential_and_outputs(PackedPairs& b, std::size_t count, double mu,
 // kKernelPad). Returns the number of pairs whose tilt reached kTiltSeries
 // (always 0 with kExactTilt); the caller then runs the block again with
 // kExactTilt, which gives those pairs the exact form and the others the same
-// series, and keeps only that run's outputs and counts. With JKR,
-// `touching_before` is the list's contact flags of last step, by entry.
-// With kCounted, the counts take only the pairs marked in b.counted.
-template <ContactParts kParts, bool kExactTilt, bool kCounted = false>
-inline std::size_t contact_kernel(PackedPairs& b, std::size_t count,
-                                  const ContactConstants& constants, KernelCounts& counts,
-                                  const std::uint8_t* touching_before = nullptr) {
-  const ContactConstants c = constants;  // a local: no store in the loops can change it
+// series, and keeps only that run's outputs and counts. With a normal part
+// that holds contacts past touching, `contact_before` is the list's contact
+// flags of last step, by entry. With kCounted, the counts take only the
+// pairs marked in b.counted.
+template <class Model, bool kExactTilt, bool kCounted = false, class Consts>
+inline std::size_t contact_kernel(PackedPairs& b, std::size_t count, const Consts& constants,
+                                  KernelCounts& counts,
+                                  const std::uint8_t* contact_before = nullptr) {
+  const Consts consts = constants;  // a local: no store in the loops can change it
   std::size_t steep = 0;
-  kernel::frame<kParts.jkr, kCounted>(b, count, c, touching_before, counts.contacts,
-                                      counts.max_overlap_ratio);
-  kernel::normal_and_turn<kParts, kExactTilt, kCounted>(b, count, c, counts.vdw_pairs,
-                                                        counts.clamped, steep);
-  counts.sliding = kernel::cap<kCounted>(b, count, c.tangential);
-  kernel::tangential_and_outputs(b, count, c.mu, c.tangential);
+  if constexpr (Model::Normal::kHoldsPastTouching) {
+    for (std::size_t q = 0; q < count; ++q) b.was_contact[q] = contact_before[b.entry[q]];
+  }
+  kernel::frame<Model, kCounted>(b, count, consts, counts.contacts, counts.max_overlap_ratio);
+  kernel::normal_and_turn<Model, kExactTilt, kCounted>(b, count, consts, counts.vdw_pairs,
+                                                       counts.clamped, steep);
+  // The switch, the same for every pair: a local, read once.
+  const bool tangential = consts.at(0).tangential.tangential;
+  counts.sliding = kernel::cap<Model, kCounted>(b, count, tangential);
+  kernel::outputs<Model>(b, count, consts, tangential);
   return steep;
 }
 

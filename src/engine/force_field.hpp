@@ -16,7 +16,9 @@
 #include "engine/pair_phase_handoff.hpp"
 #include "engine/row_shares.hpp"
 #include "engine/seam_buffer.hpp"
-#include "laws/material.hpp"
+#include "laws/switches.hpp"
+#include "model/contact_model.hpp"
+#include "model/materials.hpp"
 #include "neighbor/verlet_list.hpp"
 #include "state/pair_record.hpp"
 #include "state/particles.hpp"
@@ -24,10 +26,15 @@
 namespace finepack {
 
 struct ForceSettings {
-  MaterialParams material;
-  LawSwitches laws;
-  double gravity = 9.81;  // m/s^2, along -z
-  double dt = 1e-7;       // s
+  laws::LawSwitches laws;
+  model::MaterialSet materials;
+  model::Reaches reaches;  // resolved at set-up (setup/case_setup.cpp)
+  double gravity = 9.81;   // m/s^2, along -z
+  double dt = 1e-7;        // s
+
+  // The first material's constants (a case of one material has no other).
+  [[nodiscard]] laws::Material& material() { return materials.materials[0]; }
+  [[nodiscard]] const laws::Material& material() const { return materials.materials[0]; }
 };
 
 struct ForceStats {
@@ -90,18 +97,21 @@ class ForceField {
   void count_rows(const std::uint8_t* rows) { counted_ = rows; }
 
   [[nodiscard]] const ForceSettings& settings() const { return s_; }
-  // The range beyond touching within which pairs interact (the vdW cut-off,
-  // or the break overlap of JKR contacts).
-  [[nodiscard]] double reach() const;
+  // The distance beyond touching within which pairs interact (the largest
+  // part's reach: Hamaker's cut-off, or JKR's break overlap).
+  [[nodiscard]] double reach() const { return s_.reaches.reach(); }
 
  private:
-  template <ContactParts kParts>
+  template <class Model>
   ForceStats pipeline(Particles& particles, const Domain& domain, VerletList& list, NextStep next,
                       StepEnd* end);
   void size_pipeline(std::size_t particles);
   void refresh_kick_factors(const Particles& particles, const VerletList& list);
+  // rolling_abs: absolute rolling friction applies (when rolling is on),
+  // with coefficient mu_r.
   ClosingPass<TermSums> closing_pass(Particles& particles, const VerletList& list,
-                                     const Domain& domain, bool rolling_abs, bool begin_next);
+                                     const Domain& domain, bool rolling_abs, double mu_r,
+                                     bool begin_next);
 
   ForceSettings s_;
   const std::uint8_t* counted_ = nullptr;

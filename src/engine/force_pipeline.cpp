@@ -41,12 +41,12 @@
 #include "engine/apart_pairs.hpp"
 #include "engine/closing_pass.hpp"
 #include "engine/contact_kernel.hpp"
-#include "engine/contact_terms.hpp"
 #include "engine/force_field.hpp"
 #include "engine/pair_finder.hpp"
 #include "engine/pair_phase_handoff.hpp"
 #include "engine/pair_terms.hpp"
 #include "engine/seam_buffer.hpp"
+#include "model/pair_evaluator.hpp"
 
 namespace finepack {
 namespace {
@@ -259,11 +259,13 @@ void add_counts(ForceStats& total, const ForceStats& counts) {
 }
 
 // What every thread of a step reads, set once per step.
+template <class Model>
 struct StepInputs {
   EntryArrays entries;
   VerletList& list;
-  ContactConstants constants;
-  contact::FloorInput floor_in;
+  typename Model::Constants constants;       // a sphere pair's
+  typename Model::Constants wall_constants;  // a sphere and the floor
+  bool floor_attracts;                       // the cohesion part acts on the floor
   const RowShares& shares;
   const std::uint32_t *row_of, *partner;
   const Vec3 *x, *v, *w;
@@ -289,24 +291,24 @@ struct ThreadScratch {
   FloorChunk& floor_chunk;
 };
 
-// The inputs of a step: s the force settings, reach the field's; shares,
-// sums and chunk_floor_gap the stepping path's scratch.
-StepInputs step_inputs(const ForceSettings& s, double reach, Particles& p, const Domain& domain,
-                       VerletList& list, const RowShares& shares, TermSums* sums,
-                       double* chunk_floor_gap, bool relative_rolling,
-                       const std::uint8_t* counted) {
-  const MaterialParams& m = s.material;
-  const LawSwitches& laws = s.laws;
-  const ContactConstants constants = contact_constants(m, laws, s.dt, reach);
+// The inputs of a step: s the force settings; shares, sums and
+// chunk_floor_gap the stepping path's scratch.
+template <class Model>
+StepInputs<Model> step_inputs(const ForceSettings& s, Particles& p, const Domain& domain,
+                              VerletList& list, const RowShares& shares, TermSums* sums,
+                              double* chunk_floor_gap, const std::uint8_t* counted) {
+  const double reach = s.reaches.reach();
+  const auto constants = Model::constants(s.materials.pair(0, 0), s.laws, s.reaches, s.dt);
   const EntryArrays entries{list.rows(),       list.partners(),     p.position.data(),
                             p.velocity.data(), p.omega.data(),      p.radius.data(),
                             domain.lx,         domain.ly,           reach,
                             list.shear.data(), list.touching.data()};
-  const bool floor_vdw = laws.vdw && laws.vdw_floor;
+  const bool floor_attracts = Model::Cohesion::kActsAtDistance && s.laws.vdw_floor;
   return {entries,
           list,
           constants,
-          {constants, floor_vdw, relative_rolling, m.rolling_friction, s.dt},
+          Model::constants(s.materials.pair(0, s.materials.floor), s.laws, s.reaches, s.dt),
+          floor_attracts,
           shares,
           list.rows(),
           list.partners(),
@@ -318,9 +320,9 @@ StepInputs step_inputs(const ForceSettings& s, double reach, Particles& p, const
           sums,
           chunk_floor_gap,
           p.size(),
-          m.rolling_friction,
+          constants.rolling.mu_r,
           s.dt,
-          floor_vdw ? reach : 0.0,
+          floor_attracts ? s.reaches.cutoff : 0.0,
           domain.floor,
           counted};
 }
@@ -330,7 +332,8 @@ StepInputs step_inputs(const ForceSettings& s, double reach, Particles& p, const
 // closing pass); only in a block with a sphere below its radius. The
 // chunks' lowest gaps are kept for the closing pass: no sphere moves
 // before it reaches them.
-inline void floor_overlaps(const StepInputs& in, std::size_t first, std::size_t last,
+template <class Model>
+inline void floor_overlaps(const StepInputs<Model>& in, std::size_t first, std::size_t last,
                            double& max_overlap_ratio) {
   double block_gap = std::numeric_limits<double>::infinity();
   for (std::size_t chunk = first; chunk < last; chunk += FloorChunk::kSize) {
@@ -353,13 +356,14 @@ inline void floor_overlaps(const StepInputs& in, std::size_t first, std::size_t 
 // write the histories back and add each pair's terms to the sums (or to the
 // seam buffer for a later thread's particle); then the floor's overlaps,
 // for the health check. Counts go to `counts`.
-template <ContactParts kParts>
-void pair_phase(const StepInputs& inputs, ThreadScratch& own, std::size_t run_begin,
+template <class Model>
+void pair_phase(const StepInputs<Model>& inputs, ThreadScratch& own, std::size_t run_begin,
                 std::size_t run_end, ForceStats& counts) {
   // Local copies, here and in the closing phase: the loops' stores may alias
   // anything reached through a reference, and would make the compiler reload
   // every pointer and setting after each of them.
-  const StepInputs in = inputs;
+  const StepInputs<Model> in = inputs;
+  const UniformConstants<Model> constants{in.constants};
   VerletList& list = in.list;
   const std::size_t blocks = (run_end - run_begin + kBlockRows - 1) / kBlockRows;
   if (own.mostly_in_range.size() < blocks) own.mostly_in_range.resize(blocks, 1);
@@ -377,10 +381,11 @@ void pair_phase(const StepInputs& inputs, ThreadScratch& own, std::size_t run_be
     PackedPairs& pk = own.packed;
     ApartPairs& apart = own.apart;
     pk.reserve_for(entries_end - base + kKernelPad);
-    // The split serves Hamaker's pairs apart; JKR's apart pairs carry a
-    // contact flag, and relative rolling sums pairs in scalars.
-    const bool split =
-        kParts.hamaker && !kParts.jkr && !kParts.relative_rolling && !own.mostly_in_range[b];
+    // The split serves a cohesion part's pairs apart; a normal part that
+    // holds contacts past touching gives apart pairs a contact flag, and a
+    // per-contact rolling part sums pairs in scalars.
+    const bool split = Model::Cohesion::kActsAtDistance && !Model::Normal::kHoldsPastTouching &&
+                       !Model::Rolling::kPerContact && !own.mostly_in_range[b];
     std::uint32_t pairs = 0, contact_pairs = 0, apart_pairs = 0;
     if (own.mostly_in_range[b]) {
       contact_pairs = pairs = find_and_pack<true>(in.entries, base, entries_end, pk);
@@ -400,15 +405,13 @@ void pair_phase(const StepInputs& inputs, ThreadScratch& own, std::size_t run_be
     if (in.counted) {  // a share: count the pairs of owned rows
       for (std::uint32_t q = 0; q < contact_pairs; ++q)
         pk.counted[q] = in.counted[in.row_of[pk.entry[q]]];
-      if (contact_kernel<kParts, false, true>(pk, padded, in.constants, block, touching_before) >
-          0) {
-        contact_kernel<kParts, true, true>(pk, padded, in.constants, block, touching_before);
+      if (contact_kernel<Model, false, true>(pk, padded, constants, block, touching_before) > 0) {
+        contact_kernel<Model, true, true>(pk, padded, constants, block, touching_before);
       }
-    } else if (contact_kernel<kParts, false>(pk, padded, in.constants, block, touching_before) >
-               0) {
-      contact_kernel<kParts, true>(pk, padded, in.constants, block, touching_before);
+    } else if (contact_kernel<Model, false>(pk, padded, constants, block, touching_before) > 0) {
+      contact_kernel<Model, true>(pk, padded, constants, block, touching_before);
     }
-    if (split) counts.vdw_pairs += apart_kernel(apart, apart.pad(apart_pairs), in.constants);
+    if (split) counts.vdw_pairs += apart_kernel<Model>(apart, apart.pad(apart_pairs), constants);
     counts.contacts += block.contacts;
     counts.vdw_pairs += block.vdw_pairs;
     counts.clamped += block.clamped;
@@ -423,7 +426,7 @@ void pair_phase(const StepInputs& inputs, ThreadScratch& own, std::size_t run_be
     if (run_end < in.n) own.seam.reserve_more(pairs);
     const SumTargets<TermSums> targets{in.row_of, in.partner, in.radius,
                                        run_end,   in.sums,    own.seam};
-    if constexpr (kParts.relative_rolling) {
+    if constexpr (Model::Rolling::kPerContact) {
       add_pair_sums_relative(pk, pairs, targets, RelativeRolling{in.mu_r, in.dt, in.w, in.inertia},
                              own.seam_roll);
     } else {
@@ -445,8 +448,8 @@ void pair_phase(const StepInputs& inputs, ThreadScratch& own, std::size_t run_be
 // [first, last) (their pairs are done), where they belong in the sweep:
 // after the run's own terms, which have higher entries, the nearest
 // thread's first.
-template <bool kRelativeRoll>
-void add_seam_terms(const StepInputs& in, const std::vector<SeamBuffer>& seams,
+template <bool kRelativeRoll, class Model>
+void add_seam_terms(const StepInputs<Model>& in, const std::vector<SeamBuffer>& seams,
                     const std::vector<std::vector<Vec3>>& seam_rolls, int threads,
                     std::size_t first, std::size_t last) {
   for (int from = threads - 1; from >= 0; --from) {
@@ -471,13 +474,14 @@ void add_seam_terms(const StepInputs& in, const std::vector<SeamBuffer>& seams,
 // one sweep over the particles, in chunks whose floor terms come first,
 // then the rest four particles at a time (closing_pass.hpp). Returns whether
 // a particle moved beyond the list's limit; raises `drift_speed2`.
-template <bool kJkr>
-bool closing_phase(const StepInputs& inputs, const ClosingPass<TermSums>& closing_pass,
+template <class Model>
+bool closing_phase(const StepInputs<Model>& inputs, const ClosingPass<TermSums>& closing_pass,
                    FloorChunk& floor_terms, std::uint8_t* floor_touching, Vec3* floor_shear,
                    std::size_t first, std::size_t last, ForceStats& counts, double& drift_speed2) {
-  const StepInputs in = inputs;
+  using Eval = model::PairEvaluator<Model>;
+  constexpr Vec3 kUp{0.0, 0.0, 1.0};  // the floor's normal
+  const StepInputs<Model> in = inputs;
   const ClosingPass<TermSums> closing = closing_pass;
-  const contact::FloorInput floor_in = in.floor_in;
   bool moved = false;
   const Vec3 *const x = in.x, *const v = in.v, *const w = in.w;
   const double *const radius = in.radius, *const inertia = in.inertia;
@@ -510,19 +514,20 @@ bool closing_phase(const StepInputs& inputs, const ClosingPass<TermSums>& closin
     const FloorChunk& chunk_floor = near_floor ? floor_terms : kNoFloorTerms;
     for (std::uint32_t c = 0; c < count; ++c) {
       const std::size_t q = on_floor[c], j = chunk + q;
-      const contact::FloorTerms fl = contact::floor_interaction<kJkr>(
-          floor_in, x[j], v[j], w[j], radius[j], inertia[j], floor_shear[j], floor_touching[j]);
+      const model::WallTerms fl =
+          Eval::wall(in.wall_constants, kUp, x[j].z - radius[j], v[j], w[j], radius[j], inertia[j],
+                     in.dt, floor_shear[j], floor_touching[j], in.floor_attracts);
       floor_terms.fx[q] = fl.force.x, floor_terms.fy[q] = fl.force.y,
       floor_terms.fz[q] = fl.force.z;
       floor_terms.tx[q] = fl.torque.x, floor_terms.ty[q] = fl.torque.y,
       floor_terms.tz[q] = fl.torque.z;
-      floor_terms.fn[q] = fl.fn;
-      if (fl.touching && (in.counted == nullptr || in.counted[j])) {
+      floor_terms.fn[q] = fl.load;
+      if (fl.contact && (in.counted == nullptr || in.counted[j])) {
         ++counts.floor_contacts;
         counts.clamped += fl.clamped;
         counts.sliding += fl.sliding;
       }
-      if (fl.in_vdw_range) ++counts.vdw_pairs;
+      if (fl.attracts) ++counts.vdw_pairs;
     }
     std::size_t j = chunk;
 #if defined(__AVX2__)
@@ -568,34 +573,20 @@ void ForceField::release_stepping_scratch() {
 
 ForceStats ForceField::compute_and_kick(Particles& particles, const Domain& domain,
                                         VerletList& list, NextStep next, StepEnd* end) {
-  const bool relative = s_.laws.rolling && s_.laws.rolling_mode == RollingMode::kRelative;
-  const bool jkr = s_.laws.normal_law == NormalLaw::kJkr;
-  // One instantiation per combination of the parts (contact_terms.hpp).
-  auto run = [&]<ContactParts kParts>() {
-    return pipeline<kParts>(particles, domain, list, next, end);
-  };
-  if (jkr) {
-    return relative ? run.operator()<ContactParts{true, false, true}>()
-                    : run.operator()<ContactParts{true, false, false}>();
-  }
-  if (s_.laws.vdw) {
-    return relative ? run.operator()<ContactParts{false, true, true}>()
-                    : run.operator()<ContactParts{false, true, false}>();
-  }
-  return relative ? run.operator()<ContactParts{false, false, true}>()
-                  : run.operator()<ContactParts{false, false, false}>();
+  // One instantiation per contact model (model/contact_model.hpp).
+  return model::with_model(
+      s_.laws, [&]<class Model>() { return pipeline<Model>(particles, domain, list, next, end); });
 }
 
-template <ContactParts kParts>
+template <class Model>
 ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& list, NextStep next,
                                 StepEnd* end) {
   const std::size_t n = p.size();
   size_pipeline(n);
   refresh_kick_factors(p, list);
 
-  const StepInputs in =
-      step_inputs(s_, reach(), p, domain, list, pipe_.shares, pipe_.sums.data(),
-                  pipe_.chunk_floor_gap.data(), kParts.relative_rolling, counted_);
+  const StepInputs<Model> in = step_inputs<Model>(
+      s_, p, domain, list, pipe_.shares, pipe_.sums.data(), pipe_.chunk_floor_gap.data(), counted_);
   const double dt = s_.dt;
 
   const int planned_threads = omp_get_max_threads();
@@ -628,7 +619,7 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
                       pipe_.seam_roll[t], pipe_.mostly_in_range[t], pipe_.floor_chunk[t]};
     own.seam.clear();
     own.seam_roll.clear();
-    pair_phase<kParts>(in, own, run_begin, run_end, counts);
+    pair_phase<Model>(in, own, run_begin, run_end, counts);
     SeamBuffer::publish();
     const double pairs_time = omp_get_wtime() - pairs_started;
 
@@ -643,14 +634,14 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
     const bool begin_next = wait_for_all ? may_begin_next() : next.begin;
 
     const double closing_started = omp_get_wtime();
-    add_seam_terms<kParts.relative_rolling>(in, pipe_.seam, pipe_.seam_roll, threads, run_begin,
-                                            run_end);
-    const ClosingPass<TermSums> closing =
-        closing_pass(p, list, domain, !kParts.relative_rolling, begin_next);
+    add_seam_terms<Model::Rolling::kPerContact>(in, pipe_.seam, pipe_.seam_roll, threads, run_begin,
+                                                run_end);
+    const ClosingPass<TermSums> closing = closing_pass(
+        p, list, domain, !Model::Rolling::kPerContact, in.constants.rolling.mu_r, begin_next);
     double drift_speed2_own = 0.0;
-    moved = closing_phase<kParts.jkr>(in, closing, own.floor_chunk, list.floor_touching.data(),
-                                      list.floor_shear.data(), run_begin, run_end, counts,
-                                      drift_speed2_own) ||
+    moved = closing_phase<Model>(in, closing, own.floor_chunk, list.floor_touching.data(),
+                                 list.floor_shear.data(), run_begin, run_end, counts,
+                                 drift_speed2_own) ||
             moved;
     // Both phases in one: the same cut serves both.
     pipe_.shares.record(thread, pairs_time + (omp_get_wtime() - closing_started));
@@ -698,7 +689,7 @@ void ForceField::refresh_kick_factors(const Particles& p, const VerletList& list
 // setting after each of them. rolling_abs: absolute rolling friction
 // applies (when rolling is on).
 ClosingPass<TermSums> ForceField::closing_pass(Particles& p, const VerletList& list,
-                                               const Domain& domain, bool rolling_abs,
+                                               const Domain& domain, bool rolling_abs, double mu_r,
                                                bool begin_next) {
   return {pipe_.sums.data(),
           p.mass.data(),
@@ -713,7 +704,7 @@ ClosingPass<TermSums> ForceField::closing_pass(Particles& p, const VerletList& l
           p.force.data(),
           p.torque.data(),
           s_.laws.gravity ? s_.gravity : 0.0,
-          s_.material.rolling_friction,
+          mu_r,
           s_.dt,
           list.move_limit2(),
           domain,

@@ -114,7 +114,7 @@ Energy Simulation::energy() const {
 
 double Simulation::largest_range(double max_radius, const ForceSettings& forces,
                                  const NeighborSettings& neighbor) {
-  return 2.0 * max_radius + ForceField(forces).reach() + neighbor.skin.max_skin;
+  return interaction_range(max_radius, forces.reaches.reach(), neighbor.skin.max_skin);
 }
 
 Simulation::Simulation(Particles all, Domain domain, ForceSettings forces,

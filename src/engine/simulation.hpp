@@ -129,7 +129,9 @@ class Simulation {
   void rebuild_share();
   // The share's statistics of the step just taken, as a whole run's.
   [[nodiscard]] ForceStats whole_stats(const ForceStats& share) const;
-  [[nodiscard]] double range() const { return 2.0 * max_radius_ + list_.reach() + list_.skin(); }
+  [[nodiscard]] double range() const {
+    return interaction_range(max_radius_, list_.reach(), list_.skin());
+  }
 
   Particles particles_;
   Domain domain_;

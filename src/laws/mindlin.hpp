@@ -6,18 +6,22 @@
 //
 // One step of the law, in stages (the stepping kernel runs each stage over
 // a block of pairs in a loop of its own, the reference path one after the
-// other for one contact):
+// other for one contact; model/pair_evaluator.hpp):
 //   1. turn the shear s into the tangent plane of the current normal n,
 //      keeping its length: s' = (s - (s.n) n) keep_length(c), c = (s.n)^2 / |s|^2;
 //   2. advance it: s'' = s' + v_t dt;
 //   3. cap it at shear_max = slip_ratio xi_n (cap_shear): beyond, the
 //      contact slides and |s| stops growing;
 //   4. the force, eq. 6: Ft = -mu |Fn| [1 - (1 - |s|/shear_max)^{3/2}] s/|s|.
+// Every stage is written over lanes L (core/lanes.hpp) with masks M.
 #pragma once
 
 #include <cmath>
 
+#include "core/lanes.hpp"
 #include "core/vec3.hpp"
+#include "laws/part.hpp"
+#include "laws/switches.hpp"
 
 namespace finepack::laws {
 
@@ -29,44 +33,63 @@ inline constexpr double kTiltSeries = 1e-4;
 // (v_t dt / R)^2: 1e-11 in a packing, 1e-7 in a 0.1 m/s impact). Below
 // kTiltSeries the series to c^3 is exact to rounding (error 35/128 c^4 <
 // 3e-17). Which form a contact gets depends on its own c only.
-inline double keep_length_series(double c) { return 1.0 + c * (0.5 + c * (0.375 + c * 0.3125)); }
-inline double keep_length_exact(double c) {
-  return c < 1.0 ? 1.0 / std::sqrt(c < 1.0 ? 1.0 - c : 1.0) : 0.0;
+template <class L>
+inline L keep_length_series(L c) {
+  return 1.0 + c * (0.5 + c * (0.375 + c * 0.3125));
+}
+template <class L>
+inline L keep_length_exact(L c) {
+  const auto below_one = lanes::less(c, lanes::broadcast(1.0, c));
+  return lanes::select(
+      below_one, 1.0 / lanes::sqrt(lanes::select(below_one, 1.0 - c, lanes::broadcast(1.0, c))),
+      L{});
 }
 // old2 = |shear|^2; no history (old2 = 0) keeps nothing.
-inline double keep_length(double c, double old2) {
-  return old2 > 0.0 ? (c < kTiltSeries ? keep_length_series(c) : keep_length_exact(c)) : 0.0;
+template <class L>
+inline L keep_length(L c, L old2) {
+  return lanes::select(lanes::less(L{}, old2),
+                       lanes::select(lanes::less(c, lanes::broadcast(kTiltSeries, c)),
+                                     keep_length_series(c), keep_length_exact(c)),
+                       L{});
 }
 
 // Stage 3: for the advanced shear (|shear|^2 = len2), the factor that caps it
 // (shear_max / |shear| beyond shear_max, else 1), and what stage 4 needs of the
 // capped shear: slack = 1 - |shear| / shear_max and inv_len = 1 / |shear| (0 for shear = 0
 // or shear_max = 0). One division serves 1/|shear| and 1/shear_max.
-struct ShearCap {
-  double scale, slack, inv_len;
+template <class L>
+struct ShearCapT {
+  L scale, slack, inv_len;
 };
-inline ShearCap cap_shear(double len2, double shear_max) {
-  const double len = std::sqrt(len2);
-  const double len_xi_max = len * shear_max;
-  const double inv_div = 1.0 / (len_xi_max > 0.0 ? len_xi_max : 1.0);
-  const double inv = len_xi_max > 0.0 ? inv_div : 0.0;  // 1 / (|shear| shear_max)
-  const bool capped = len2 > shear_max * shear_max;
-  return {capped ? shear_max * shear_max * inv : 1.0, capped ? 0.0 : 1.0 - len2 * inv,
-          capped ? len * inv : shear_max * inv};
+using ShearCap = ShearCapT<double>;
+template <class L>
+inline ShearCapT<L> cap_shear(L len2, L shear_max) {
+  const L one = lanes::broadcast(1.0, len2);
+  const L len = lanes::sqrt(len2);
+  const L len_xi_max = len * shear_max;
+  const auto positive = lanes::less(L{}, len_xi_max);
+  const L inv_div = 1.0 / lanes::select(positive, len_xi_max, one);
+  const L inv = lanes::select(positive, inv_div, L{});  // 1 / (|shear| shear_max)
+  const auto capped = lanes::less(shear_max * shear_max, len2);
+  return {lanes::select(capped, shear_max * shear_max * inv, one),
+          lanes::select(capped, L{}, 1.0 - len2 * inv),
+          lanes::select(capped, len * inv, shear_max * inv)};
 }
 
 // The contact slides: the advanced |shear| reached shear_max (to rounding).
-inline bool sliding(double len2, double shear_max) {
-  return len2 >= shear_max * shear_max * (1.0 - 1e-12);
+template <class L>
+inline auto sliding(L len2, L shear_max) {
+  return lanes::at_least(len2, shear_max * shear_max * (1.0 - 1e-12));
 }
 
 // Stage 4: Ft = shear mindlin_factor, shear the capped displacement.
-inline double mindlin_factor(double mu, double fn, const ShearCap& cap) {
-  const double mobilised = 1.0 - cap.slack * std::sqrt(cap.slack);  // 1 - s^{3/2} without pow
+template <class L>
+inline L mindlin_factor(double mu, L fn, const ShearCapT<L>& cap) {
+  const L mobilised = 1.0 - cap.slack * lanes::sqrt(cap.slack);  // 1 - s^{3/2} without pow
   return -mu * fn * mobilised * cap.inv_len;
 }
 
-// The stages for one contact, on vectors (the reference path and the floor).
+// The stages for one contact on vectors, for the checks.
 // inv_old2: 1 / |shear|^2 (any value where shear = 0).
 inline Vec3 rotate_into_plane(const Vec3& shear, const Vec3& n, double inv_old2) {
   const double sn = dot(shear, n);
@@ -76,18 +99,6 @@ inline Vec3 rotate_into_plane(const Vec3& shear, const Vec3& n, double inv_old2)
 inline Vec3 rotate_into_plane(const Vec3& shear, const Vec3& n) {
   const double old2 = norm2(shear);
   return rotate_into_plane(shear, n, old2 > 0.0 ? 1.0 / old2 : 0.0);
-}
-
-// Stages 2-4 for one contact: advances `shear` (rotated) by v_t dt, caps it,
-// returns the force.
-inline Vec3 advance_and_force(Vec3& shear, const Vec3& v_t, double dt, double shear_max, double mu,
-                              double fn, bool& is_sliding) {
-  const Vec3 advanced = shear + v_t * dt;
-  const double len2 = norm2(advanced);
-  const ShearCap cap = cap_shear(len2, shear_max);
-  is_sliding = sliding(len2, shear_max);
-  shear = advanced * cap.scale;
-  return shear * mindlin_factor(mu, fn, cap);
 }
 
 // One step of the history alone: rotate, advance, cap.
@@ -102,5 +113,23 @@ inline Vec3 mindlin_force(double mu, double fn, const Vec3& shear, double shear_
   const ShearCap cap = cap_shear(norm2(shear), shear_max);
   return shear * cap.scale * mindlin_factor(mu, fn, cap);
 }
+
+// The part: Mindlin-Deresiewicz friction. Its history is the shear.
+struct Mindlin {
+  static constexpr std::string_view kName = "mindlin";
+  static constexpr std::string_view kSummary = "Mindlin-Deresiewicz friction (eqs. 6-9)";
+  static constexpr std::array kKeys{MaterialKey{"friction", "-", "sliding friction mu (eq. 6)",
+                                                &Material::friction, Bound::kNonNegative}};
+
+  struct Constants {
+    double slip;      // shear_max / xi_n
+    double mu;        // sliding friction, or 0 with forces.tangential off
+    bool tangential;  // keep a tangential shear
+    double dt;        // s, the time over which the shear advances (0: evaluate only)
+  };
+  static Constants constants(const MaterialPair& m, const LawSwitches& on, double history_dt) {
+    return {m.slip_ratio, on.tangential ? m.friction : 0.0, on.tangential, history_dt};
+  }
+};
 
 }  // namespace finepack::laws

@@ -7,6 +7,8 @@
 
 #include "core/lanes.hpp"
 #include "core/vec3.hpp"
+#include "laws/part.hpp"
+#include "laws/switches.hpp"
 
 namespace finepack::laws {
 
@@ -51,5 +53,34 @@ inline Vec3 relative_rolling_per_radius(double mu_r, double fn, double dt, const
   const double scale = spin_change > w ? w / spin_change : 1.0;
   return w_rel * (per_radius * scale / w);
 }
+
+inline constexpr MaterialKey kRollingFrictionKey{"rolling_friction", "-",
+                                                 "rolling friction mu_r (eq. 11)",
+                                                 &Material::rolling_friction, Bound::kNonNegative};
+
+// The parts. Absolute: on each sphere, from its spin and the sum of its
+// contacts' loads (the closing pass); relative: per contact, from the
+// pair's relative spin (with the pair's terms).
+struct AbsoluteRolling {
+  static constexpr std::string_view kName = "absolute";
+  static constexpr std::string_view kSummary = "the paper: w_i";
+  static constexpr bool kPerContact = false;
+  static constexpr std::array kKeys{kRollingFrictionKey};
+  struct Constants {
+    double mu_r;  // rolling friction
+  };
+  static Constants constants(const MaterialPair& m) { return {m.rolling_friction}; }
+};
+
+struct RelativeRolling {
+  static constexpr std::string_view kName = "relative";
+  static constexpr std::string_view kSummary = "w_i - w_j";
+  static constexpr bool kPerContact = true;
+  static constexpr std::array kKeys{kRollingFrictionKey};
+  struct Constants {
+    double mu_r;  // rolling friction
+  };
+  static Constants constants(const MaterialPair& m) { return {m.rolling_friction}; }
+};
 
 }  // namespace finepack::laws

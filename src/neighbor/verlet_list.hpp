@@ -69,6 +69,15 @@ struct ShareFrame {
   std::vector<std::uint8_t>* owned = nullptr;
 };
 
+// The largest centre distance at which two spheres of radius max_radius
+// interact, within a Verlet list of this skin: 2 R_max + reach + skin (m),
+// reach the distance beyond touching within which pairs interact. The one
+// formula of the range: for the list, the box's size check and the
+// processes' columns.
+inline double interaction_range(double max_radius, double reach, double skin) {
+  return 2.0 * max_radius + reach + skin;
+}
+
 class VerletList {
  public:
   // reach: extra interaction range beyond touching (the vdW cut-off);

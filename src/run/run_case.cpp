@@ -62,7 +62,7 @@ nlohmann::json run_summary(const CaseConfig& config, const PreparedCase& prep,
   s["sliding_contacts"] = sim.last_stats().sliding;
   s["neighbor_rebuilds"] = sim.rebuilds();
   s["history_lost"] = sim.history_lost();
-  s["vdw_cutoff_m"] = sim.force_settings().material.vdw_cutoff;
+  s["vdw_cutoff_m"] = sim.force_settings().reaches.cutoff;
   s["size_distribution"] = prep.size_description;
   s["threads"] = omp_get_max_threads();
   s["peak_memory_stepping_bytes"] = memory_stepping;
@@ -155,7 +155,7 @@ RunResult run_impl(const CaseConfig& config, const RunOptions& options, const Ch
                prep.size_description, prep.domain.lx, prep.domain.ly, prep.forces.dt,
                config.run.end_time);
     if (config.laws.vdw)
-      fmt::print(stderr, "finepack: vdW cut-off {:.4g} m\n", prep.forces.material.vdw_cutoff);
+      fmt::print(stderr, "finepack: vdW cut-off {:.4g} m\n", prep.forces.reaches.cutoff);
     if (resume)
       fmt::print(stderr, "finepack: resuming at step {} (t = {:.6g} s)\n", resume->state.steps,
                  static_cast<double>(resume->state.steps) * prep.forces.dt);

@@ -1,5 +1,6 @@
 #include "setup/case_info.hpp"
 
+#include <cctype>
 #include <cmath>
 #include <numbers>
 #include <set>
@@ -8,11 +9,39 @@
 #include <vector>
 
 #include "laws/hamaker.hpp"
-#include "laws/jkr.hpp"
+#include "model/parts.hpp"
 #include "setup/case_setup.hpp"
 
 namespace finepack {
 namespace {
+
+// The adhesion the Bond number compares with the weight (N), for
+// effective radius r_eff: an adhesive normal law's pull-off force, else
+// Hamaker's attraction at contact (whether or not forces.vdw is on: the
+// powder's Bond number).
+double adhesion_at_contact(const ForceSettings& f, double r_eff) {
+  const laws::MaterialPair pair = f.materials.pair(0, 0);
+  return model::NormalParts::visit(f.laws.normal_law, [&]<class N>() {
+    if constexpr (N::kAdhesive) {
+      return N::pull_off(N::constants(pair, f.laws), r_eff);
+    } else {
+      return laws::Hamaker::contact_force(laws::Hamaker::constants(pair, f.reaches.cutoff), r_eff);
+    }
+  });
+}
+
+// The name of the adhesion adhesion_at_contact gives.
+std::string adhesion_name(const ForceSettings& f) {
+  return model::NormalParts::visit(f.laws.normal_law, [&]<class N>() -> std::string {
+    if constexpr (N::kAdhesive) {
+      std::string name(N::kName);
+      for (char& ch : name) ch = static_cast<char>(std::toupper(static_cast<unsigned char>(ch)));
+      return name + " pull-off force";
+    } else {
+      return "vdW at contact";
+    }
+  });
+}
 
 // Each distinct size (smallest, mean, largest) with its mass, weight and
 // Bond numbers (adhesion over weight: a pair of equal spheres, R* = R/2,
@@ -27,12 +56,7 @@ nlohmann::json sizes(const PreparedCase& prep, const CaseConfig& c) {
     radii.emplace_back("largest d", prep.r_max);
   }
   const double g = c.laws.gravity ? c.domain.gravity : 0.0;
-  const bool jkr = c.laws.normal_law == NormalLaw::kJkr;
-  auto adhesion = [&](double r_eff) {
-    return jkr ? laws::jkr_pull_off_force(r_eff, c.material.work_of_adhesion)
-               : laws::hamaker_force_near_contact(c.material.hamaker, r_eff,
-                                                  c.material.min_separation);
-  };
+  auto adhesion = [&](double r_eff) { return adhesion_at_contact(prep.forces, r_eff); };
   nlohmann::json out = nlohmann::json::array();
   std::set<double> shown;
   for (const auto& [label, r] : radii) {
@@ -66,17 +90,17 @@ nlohmann::json case_info(const CaseConfig& c) {
   info["size_distribution"] = prep.size_description;
   info["box_m"] = {prep.domain.lx, prep.domain.ly};
   info["floor"] = prep.domain.floor;
-  info["bond_adhesion"] =
-      c.laws.normal_law == NormalLaw::kJkr ? "JKR pull-off force" : "vdW at contact";
+  info["bond_adhesion"] = adhesion_name(prep.forces);
   info["sizes"] = sizes(prep, c);
   if (c.laws.vdw) {
-    info["vdw_cutoff_m"] = prep.forces.material.vdw_cutoff;
+    info["vdw_cutoff_m"] = prep.forces.reaches.cutoff;
     info["vdw_cutoff_automatic"] = !c.vdw_cutoff;
   }
-  if (c.laws.normal_law == NormalLaw::kJkr) {
-    info["jkr_work_of_adhesion_J_m2"] = c.material.work_of_adhesion;
-    info["jkr_reach_m"] = prep.forces.material.jkr_reach;
-  }
+  info["normal_law"] = c.laws.normal_law;
+  if (prep.forces.reaches.normal > 0.0) info["normal_reach_m"] = prep.forces.reaches.normal;
+  model::NormalParts::visit(c.laws.normal_law, [&]<class N>() {
+    if constexpr (N::kAdhesive) info["work_of_adhesion_J_m2"] = c.material.work_of_adhesion;
+  });
   const SkinPolicy& skin = prep.neighbor.skin;
   info["skin"] = {
       {"automatic", skin.automatic}, {"min_m", skin.min_skin}, {"max_m", skin.max_skin}};

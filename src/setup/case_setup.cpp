@@ -12,7 +12,7 @@
 #include "insertion/lattice.hpp"
 #include "insertion/particle_csv.hpp"
 #include "laws/hamaker.hpp"
-#include "laws/jkr.hpp"
+#include "model/parts.hpp"
 
 namespace finepack {
 namespace {
@@ -69,48 +69,48 @@ SizeDistribution size_distribution(const CaseConfig& config) {
   return d;
 }
 
-// The force settings of the case with its ranges resolved: the vdW cut-off
-// (given, or where the attraction falls to a small fraction of the smallest
-// weight) and JKR's reach (the break overlap of the largest pair, or of the
-// largest sphere on the floor).
+// The force settings of the case with its reaches resolved: the vdW
+// cut-off (given, or where the attraction falls to a small fraction of the
+// smallest weight) and the normal part's reach (JKR's: the break overlap of
+// the largest pair, or of the largest sphere on the floor).
 ForceSettings resolve_forces(const CaseConfig& c, double r_min, double r_max) {
-  if (c.laws.normal_law == NormalLaw::kJkr && c.laws.vdw) {
-    throw ConfigError(
-        fmt::format("{}: forces.normal_law = \"jkr\" already holds the spheres' adhesion; "
-                    "set forces.vdw = false (Hamaker's attraction would count it twice)",
-                    c.source));
-  }
-  if (c.laws.normal_law == NormalLaw::kJkr && !c.laws.normal) {
-    throw ConfigError(
-        fmt::format("{}: forces.normal_law = \"jkr\" needs forces.normal = true", c.source));
-  }
   ForceSettings f;
-  f.material = c.material;
   f.laws = c.laws;
+  f.material() = c.material;
   f.gravity = c.domain.gravity;
+  model::NormalParts::visit(c.laws.normal_law, [&]<class N>() {
+    if (N::kAdhesive && c.laws.vdw) {
+      throw ConfigError(
+          fmt::format("{}: forces.normal_law = \"{}\" already holds the spheres' adhesion; "
+                      "set forces.vdw = false (Hamaker's attraction would count it twice)",
+                      c.source, N::kName));
+    }
+    if (N::kAdhesive && !c.laws.normal) {
+      throw ConfigError(fmt::format("{}: forces.normal_law = \"{}\" needs forces.normal = true",
+                                    c.source, N::kName));
+    }
+  });
   const double g = c.laws.gravity ? c.domain.gravity : 0.0;
+  const laws::Material& m = c.material;
   if (c.laws.vdw) {
-    const double m_min = 4.0 / 3.0 * std::numbers::pi * std::pow(r_min, 3) * c.material.density;
+    const double m_min = 4.0 / 3.0 * std::numbers::pi * std::pow(r_min, 3) * m.density;
     // Reference force: the smallest weight, or without gravity the smallest
     // contact adhesion.
-    const double reference = g > 0.0
-                                 ? m_min * g
-                                 : laws::hamaker_force_near_contact(c.material.hamaker, 0.5 * r_min,
-                                                                    c.material.min_separation);
-    f.material.vdw_cutoff =
-        c.vdw_cutoff
-            ? *c.vdw_cutoff
-            : auto_vdw_cutoff(c.material, r_max, c.domain.floor && c.laws.vdw_floor, reference);
-  } else {
-    f.material.vdw_cutoff = 0.0;
+    const double reference =
+        g > 0.0 ? m_min * g
+                : laws::hamaker_force_near_contact(m.hamaker, 0.5 * r_min, m.min_separation);
+    f.reaches.cutoff = c.vdw_cutoff
+                           ? *c.vdw_cutoff
+                           : auto_vdw_cutoff(m.hamaker, m.min_separation, r_max,
+                                             c.domain.floor && c.laws.vdw_floor, reference);
   }
-  f.material.jkr_reach = 0.0;
-  if (c.laws.normal_law == NormalLaw::kJkr) {
-    const double r_eff =
-        c.domain.floor ? r_max : 0.5 * r_max;  // the largest R*: |delta_b| grows with it
-    f.material.jkr_reach = -laws::jkr_break_overlap(laws::jkr_modulus(c.material.contact_modulus()),
-                                                    r_eff, c.material.work_of_adhesion);
-  }
+  // The largest R*, where a reach grows with it: a sphere on the floor, or
+  // two of the largest.
+  const double r_eff = c.domain.floor ? r_max : 0.5 * r_max;
+  model::with_model(f.laws, [&]<class Model>() {
+    const auto constants = Model::constants(f.materials.pair(0, 0), f.laws, f.reaches, 0.0);
+    f.reaches.normal = Model::Normal::reach(constants.normal, r_eff);
+  });
   return f;
 }
 
@@ -173,7 +173,7 @@ PreparedCase prepare_case(const CaseConfig& c) {
     v_max = std::max(v_max, norm(out.particles.velocity[i]));
   }
   TimeStepInputs ts{out.r_min, out.r_max, v_max + std::sqrt(2.0 * g * z_top), c.domain.floor};
-  out.time_step = safe_time_step(f.material, c.laws, ts);
+  out.time_step = safe_time_step(f.materials, c.laws, f.reaches, ts);
   if (c.run.dt) {
     f.dt = *c.run.dt;
     if (f.dt > out.time_step.safe_dt && !c.run.force_dt) {
@@ -194,8 +194,7 @@ PreparedCase prepare_case(const CaseConfig& c) {
   out.neighbor.sort_particles = c.neighbor.sort;
 
   // The minimum image must be the only image within the interaction range.
-  const double range =
-      2.0 * out.r_max + f.material.vdw_cutoff + f.material.jkr_reach + out.neighbor.skin.max_skin;
+  const double range = interaction_range(out.r_max, f.reaches.reach(), out.neighbor.skin.max_skin);
   if (out.domain.lx < 2.0 * range || out.domain.ly < 2.0 * range) {
     throw ConfigError(
         fmt::format("{}: the periodic box {:.4g} x {:.4g} m is too small for spheres of {:.4g} m: "

@@ -54,7 +54,8 @@ struct Totals {
 // where the force is held constant (docs/PHYSICS.md section 4).
 Totals totals(const Simulation& sim) {
   const Particles& p = sim.particles();
-  const MaterialParams& m = sim.force_settings().material;
+  const laws::Material& m = sim.force_settings().material();
+  const double cutoff = sim.force_settings().reaches.cutoff;
   const bool vdw = sim.force_settings().laws.vdw;
   const VerletList& list = sim.neighbors();
   Totals t;
@@ -70,8 +71,8 @@ Totals totals(const Simulation& sim) {
         t.energy += theory::hertz_energy(m.contact_modulus(), ri * rj / (ri + rj), -gap);
         ++t.contacts;
       }
-      if (vdw && gap < m.vdw_cutoff) {
-        const double w_cut = theory::hamaker_energy_spheres(m.hamaker, ri, rj, m.vdw_cutoff);
+      if (vdw && gap < cutoff) {
+        const double w_cut = theory::hamaker_energy_spheres(m.hamaker, ri, rj, cutoff);
         const double h = std::max(gap, m.min_separation);
         double u = theory::hamaker_energy_spheres(m.hamaker, ri, rj, h) - w_cut;
         if (gap < m.min_separation) {
@@ -94,7 +95,7 @@ void run_gas(const Context& ctx, bool vdw, CheckTable& table) {
   const CaseConfig config = load_case_text(gas_case(cells, vdw, speed), "<verify:conservation>");
   PreparedCase prep = prepare_case(config);
   Simulation sim(std::move(prep.particles), prep.domain, prep.forces, prep.neighbor);
-  const MaterialParams& mat = sim.force_settings().material;
+  const laws::Material& mat = sim.force_settings().material();
   // Collision time at the rms speed of the jitter (a pair of 50 um spheres).
   const theory::Collision pair = theory::sphere_sphere(25e-6, 25e-6, mat.density);
   const double t_c = theory::hertz_duration(mat.contact_modulus(), pair, speed);

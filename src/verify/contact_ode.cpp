@@ -148,7 +148,7 @@ double vdw_time_to_contact(const NormalModel& m, double h0) {
   return t1 + t2;
 }
 
-ObliqueRebound ode_oblique_floor(const MaterialParams& mat, bool damping, double r, double vn,
+ObliqueRebound ode_oblique_floor(const laws::Material& mat, bool damping, double r, double vn,
                                  double vt, int steps) {
   const double modulus = mat.youngs_modulus / (1.0 - mat.poisson_ratio * mat.poisson_ratio);
   const double mass = theory::sphere_mass(r, mat.density);

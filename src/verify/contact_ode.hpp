@@ -67,7 +67,7 @@ struct ObliqueRebound {
   double slip = 0.0;           // tangential velocity of the contact point, vt - R omega
   double impulse_ratio = 0.0;  // |tangential impulse| / normal impulse
 };
-ObliqueRebound ode_oblique_floor(const MaterialParams& mat, bool damping, double r, double vn,
+ObliqueRebound ode_oblique_floor(const laws::Material& mat, bool damping, double r, double vn,
                                  double vt, int steps = 20000);
 
 }  // namespace finepack::verify

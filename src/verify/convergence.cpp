@@ -29,7 +29,7 @@ struct Study {
 
 // The gap at the end of the run over the Hertz peak overlap (dimensionless).
 double separation(const ImpactResult& r, const Impact& imp) {
-  const MaterialParams mat = paper_material();
+  const laws::Material mat = paper_material();
   return r.separation /
          theory::hertz_max_overlap(mat.contact_modulus(),
                                    theory::sphere_sphere(imp.r1, imp.r2, mat.density), imp.speed);
@@ -41,7 +41,7 @@ double slip(const ImpactResult& r, const Impact& imp) {
 
 void run_study(const Context& ctx, std::size_t index, const Study& s, CheckTable& table,
                CsvOut& csv) {
-  const MaterialParams mat = paper_material();
+  const laws::Material mat = paper_material();
   const Impact& imp = s.impact;
   const theory::Collision c = imp.floor() ? theory::sphere_floor(imp.r1, mat.density)
                                           : theory::sphere_sphere(imp.r1, imp.r2, mat.density);
@@ -92,7 +92,7 @@ void run(const Context& ctx, CheckTable& table) {
   oblique.lead = 0.2;
   Impact oblique_mid = oblique;
   oblique_mid.lead_steps = 0.5;  // the touch falls in the middle of a step
-  const MaterialParams mat = paper_material();
+  const laws::Material mat = paper_material();
   NormalModel normal;
   normal.modulus = mat.contact_modulus();
   normal.gamma = mat.damping;

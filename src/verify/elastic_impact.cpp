@@ -18,7 +18,7 @@ constexpr double kOverlapTol = 1e-3;
 constexpr double kRestitutionTol = 2e-4;
 
 void run(const Context& ctx, CheckTable& table) {
-  const MaterialParams mat = paper_material();
+  const laws::Material mat = paper_material();
   std::vector<Impact> impacts;
   const std::vector<double> speeds =
       ctx.quick ? std::vector<double>{0.01, 1.0} : std::vector<double>{0.01, 0.1, 1.0};

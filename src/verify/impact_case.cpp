@@ -6,7 +6,7 @@
 
 namespace finepack::verify {
 
-MaterialParams paper_material() { return MaterialParams{}; }
+laws::Material paper_material() { return laws::Material{}; }
 
 namespace {
 
@@ -15,7 +15,7 @@ double box_side(const Impact& imp) { return 20.0 * std::max(imp.r1, imp.r2); }
 }  // namespace
 
 ListCase impact_case(const std::string& name, const Impact& imp, double dt) {
-  const MaterialParams mat = paper_material();
+  const laws::Material mat = paper_material();
   const theory::Collision c = imp.floor() ? theory::sphere_floor(imp.r1, mat.density)
                                           : theory::sphere_sphere(imp.r1, imp.r2, mat.density);
   const double t_c = theory::hertz_duration(mat.contact_modulus(), c, imp.speed);

@@ -41,6 +41,6 @@ struct ImpactResult {
 ImpactResult measure_impact(const TracedRun& run, const Impact& imp);
 
 // The paper's material (docs/PHYSICS.md section 6), which every case uses.
-MaterialParams paper_material();
+laws::Material paper_material();
 
 }  // namespace finepack::verify

@@ -22,7 +22,7 @@ double velocity_tolerance(double tan_in) { return std::min(1e-2, 0.1 * tan_in); 
 constexpr double kImpulseTol = 2e-3;  // relative, on J_t / (mu J_n) in gross sliding
 
 void run(const Context& ctx, CheckTable& table) {
-  const MaterialParams mat = paper_material();
+  const laws::Material mat = paper_material();
   const double mu = mat.friction;
   // Gross sliding throughout needs the contact point still slipping when the
   // normal impulse (1 + e) m vn is spent: vt > (7/2) mu (1 + e) vn, e = 1.

@@ -18,7 +18,7 @@ constexpr double kEngineTol = 5e-3;  // absolute, on e (explained in kDoc)
 constexpr double kSeriesTol = 1e-4;  // absolute, reference against the series at low speed
 
 NormalModel model(double r1, double r2, bool clamp) {
-  const MaterialParams mat = paper_material();
+  const laws::Material mat = paper_material();
   NormalModel m;
   m.modulus = mat.contact_modulus();
   m.gamma = mat.damping;

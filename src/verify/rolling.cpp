@@ -40,7 +40,7 @@ struct Expected {
 };
 
 Expected expected(const Scenario& s, double dt) {
-  const MaterialParams mat = paper_material();
+  const laws::Material mat = paper_material();
   const double m = theory::sphere_mass(kRadius, mat.density);
   const double inertia = 0.4 * m * kRadius * kRadius;
   Expected e;

@@ -22,7 +22,7 @@ constexpr double kCaptureTol = 2e-2;
 constexpr double kEnergyTol = 1e-2;
 
 NormalModel model(bool floor) {
-  const MaterialParams mat = paper_material();
+  const laws::Material mat = paper_material();
   NormalModel m;
   m.modulus = mat.contact_modulus();
   m.gamma = mat.damping;

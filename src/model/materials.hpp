@@ -1,0 +1,46 @@
+// The run's materials: each sphere's (Particles::material indexes them),
+// the walls' (the floor's), and the pair table that overrides the mixing
+// rules for named pairs (docs/PHYSICS.md section 6). A pair's constants are
+// mixed once per pair of materials (laws::mix_materials), never per contact.
+#pragma once
+
+#include <cstddef>
+#include <cstdint>
+#include <string>
+#include <vector>
+
+#include "laws/material.hpp"
+
+namespace finepack::model {
+
+struct PairTableEntry {
+  std::uint16_t a = 0, b = 0;  // material indices, either order
+  laws::PairOverrides values;
+};
+
+struct MaterialSet {
+  std::vector<std::string> names{"default"};
+  std::vector<laws::Material> materials{laws::Material{}};
+  std::vector<PairTableEntry> pair_table;
+  std::uint16_t floor = 0;  // the floor's material
+
+  [[nodiscard]] std::size_t size() const { return materials.size(); }
+
+  // The constants of materials a and b together.
+  [[nodiscard]] laws::MaterialPair pair(std::size_t a, std::size_t b) const {
+    laws::PairOverrides o;
+    for (const PairTableEntry& e : pair_table) {
+      if ((e.a == a && e.b == b) || (e.a == b && e.b == a)) o = e.values;
+    }
+    return laws::mix_materials(materials[a], materials[b], o);
+  }
+
+  // The index of the material named `name`, or size() for none.
+  [[nodiscard]] std::size_t find(const std::string& name) const {
+    for (std::size_t k = 0; k < names.size(); ++k)
+      if (names[k] == name) return k;
+    return names.size();
+  }
+};
+
+}  // namespace finepack::model
