@@ -83,9 +83,10 @@ void add_verify_command(CLI::App& app, int& status) {
       ->capture_default_str();
   cmd->add_option("--markdown", args->markdown,
                   "write the report here (docs/VERIFICATION.md), plots beside it in verification/");
+  std::vector<std::string> ids;
+  for (const verify::Family& f : verify::all_families()) ids.push_back(f.id);
   cmd->add_option("--only", args->only,
-                  "run only these test families: elastic_impact restitution oblique_impact "
-                  "rolling van_der_waals conservation convergence");
+                  fmt::format("run only these test families: {}", fmt::join(ids, " ")));
   cmd->add_flag("--no-plots", args->no_plots, "skip the plots (no python needed)");
   cmd->callback([args, &status] { status = command_verify(*args); });
 }

@@ -28,33 +28,25 @@ inline double abs(double a) { return std::fabs(a); }
 inline double select(bool mask, double yes, double no) { return mask ? yes : no; }
 inline double broadcast(double a, double /*like*/) { return a; }
 
-// The cube root of x >= 0 (finite, normal or zero), within 1 ulp or so:
-// fdlibm's (and musl's) method, a first guess from the exponent bits, a
-// polynomial to 23 bits and one Newton step, without its branches for
-// subnormal, infinite and negative x. Written with integer operations that
-// GCC vectorises (the exponent's division by 3 as a multiplication), so
-// that a law with a cube root (JKR's) vectorises with it; std::cbrt is a
-// library call that keeps the loop around it scalar.
+// The cube root of x >= 0 (finite, normal or zero), within 5 ulp: x y^2
+// with y = x^(-1/3) by four Newton steps y (4 - x y^3) / 3 from a first
+// guess made of the exponent bits (the magic constant sets the guess's
+// error, at most 3.4 %; each step squares it). Multiplications only, no
+// division, and integer operations that GCC vectorises (the exponent's
+// division by 3 as a multiplication), so that a law with cube roots (JKR's)
+// vectorises and stays cheap; std::cbrt is a library call that keeps the
+// loop around it scalar.
 namespace cube_root {
-inline constexpr std::uint64_t kThirdOfExponent = 715094163;  // (1023 - 1023/3 - 0.033) 2^20
-inline constexpr std::uint64_t kDivideBy3 = 0xAAAAAAABull;    // (h * this) >> 33 == h / 3
-inline constexpr double kP0 = 1.87595182427177009643, kP1 = -1.88497979543377169875,
-                        kP2 = 1.621429720105354466140, kP3 = -0.758397934778766047437,
-                        kP4 = 0.145996192886612446982;
+inline constexpr std::uint64_t kMagic = 0x553ef1aa;         // (4/3) (1023 - 0.0449) 2^20
+inline constexpr std::uint64_t kDivideBy3 = 0xAAAAAAABull;  // (h * this) >> 33 == h / 3
 }  // namespace cube_root
 
 inline double cbrt(double x) {
   using namespace cube_root;
   const std::uint64_t high = std::bit_cast<std::uint64_t>(x) >> 32;
-  double t = std::bit_cast<double>((((high * kDivideBy3) >> 33) + kThirdOfExponent) << 32);
-  const double r = (t * t) * (t / x);  // t^3 / x, near 1
-  t = t * ((kP0 + r * (kP1 + r * kP2)) + ((r * r) * r) * (kP3 + r * kP4));
-  // Rounded to 21 bits, so that t * t below is exact.
-  t = std::bit_cast<double>((std::bit_cast<std::uint64_t>(t) + 0x80000000ull) &
-                            0xffffffffc0000000ull);
-  const double s = t * t;
-  const double q = (x / s - t) / (t + t + x / s);  // one Newton step
-  return x > 0.0 ? t + t * q : 0.0;
+  double y = std::bit_cast<double>((kMagic - ((high * kDivideBy3) >> 33)) << 32);
+  for (int step = 0; step < 4; ++step) y = y * (4.0 - x * (y * y * y)) * (1.0 / 3.0);
+  return x * y * y;  // 0 for x = 0
 }
 
 #if defined(__AVX2__)
@@ -75,18 +67,12 @@ inline __m256d broadcast(double a, __m256d /*like*/) { return _mm256_set1_pd(a);
 inline __m256d cbrt(__m256d x) {
   using namespace cube_root;
   const __m256i high = _mm256_srli_epi64(_mm256_castpd_si256(x), 32);
-  const __m256i third = _mm256_add_epi64(
-      _mm256_srli_epi64(_mm256_mul_epu32(high, _mm256_set1_epi64x(kDivideBy3)), 33),
-      _mm256_set1_epi64x(kThirdOfExponent));
-  __m256d t = _mm256_castsi256_pd(_mm256_slli_epi64(third, 32));
-  const __m256d r = (t * t) * (t / x);
-  t = t * ((kP0 + r * (kP1 + r * kP2)) + ((r * r) * r) * (kP3 + r * kP4));
-  t = _mm256_castsi256_pd(
-      _mm256_and_si256(_mm256_add_epi64(_mm256_castpd_si256(t), _mm256_set1_epi64x(0x80000000)),
-                       _mm256_set1_epi64x(static_cast<long long>(0xffffffffc0000000ull))));
-  const __m256d s = t * t;
-  const __m256d q = (x / s - t) / (t + t + x / s);
-  return select(_mm256_cmp_pd(x, _mm256_setzero_pd(), _CMP_GT_OQ), t + t * q, _mm256_setzero_pd());
+  const __m256i guess = _mm256_sub_epi64(
+      _mm256_set1_epi64x(kMagic),
+      _mm256_srli_epi64(_mm256_mul_epu32(high, _mm256_set1_epi64x(kDivideBy3)), 33));
+  __m256d y = _mm256_castsi256_pd(_mm256_slli_epi64(guess, 32));
+  for (int step = 0; step < 4; ++step) y = y * (4.0 - x * (y * y * y)) * (1.0 / 3.0);
+  return x * y * y;
 }
 #endif
 

@@ -29,11 +29,45 @@ namespace finepack::laws {
 // E* of a pair, from its modulus E of eq. 5 (E = Y/(1-sigma^2) for one material).
 inline double jkr_modulus(double modulus) { return 0.5 * modulus; }
 
-// delta_b < 0: the overlap below which a JKR contact breaks.
-template <class L>
-inline L jkr_break_overlap(double e_star, L r_eff, double w) {
+// What the law's arithmetic needs of a pair's E* and w, computed once per
+// pair of materials (never per contact): w > 0.
+struct JkrCoefficients {
+  double e_star;         // E*, Pa
+  double w;              // work of adhesion, J/m^2
+  double c;              // sqrt(2 pi w / E*), of the overlap's equation
+  double break_cube;     // 3 pi^2 w^2 / (64 E*^2): delta_b^3 = -break_cube R*
+  double break_coef;     // its cube root: delta_b = -break_coef R*^(1/3)
+  double half_q_coef;    // c^2 / 16
+  double sqrt_adhesive;  // sqrt(8 pi w E*)
+};
+inline JkrCoefficients jkr_coefficients(double e_star, double w) {
   const double pi = std::numbers::pi;
-  return -lanes::cbrt(3.0 * pi * pi * w * w * r_eff / (64.0 * e_star * e_star));
+  const double c = std::sqrt(2.0 * pi * w / e_star);
+  const double break_cube = 3.0 * pi * pi * w * w / (64.0 * e_star * e_star);
+  return {e_star,
+          w,
+          c,
+          break_cube,
+          lanes::cbrt(break_cube),
+          c * c / 16.0,
+          std::sqrt(8.0 * pi * w * e_star)};
+}
+
+// delta_b < 0: the overlap below which a JKR contact breaks,
+// -(3 pi^2 w^2 R* / (64 E*^2))^(1/3).
+template <class L>
+inline L jkr_break_overlap(const JkrCoefficients& k, L r_eff) {
+  return -k.break_coef * lanes::cbrt(r_eff);
+}
+inline double jkr_break_overlap(double e_star, double r_eff, double w) {
+  return jkr_break_overlap(jkr_coefficients(e_star, w), r_eff);
+}
+// Whether overlap < 0 is above delta_b, without the cube root: -delta <
+// -delta_b if and only if (-delta)^3 < break_cube R*.
+template <class L>
+inline auto jkr_above_break(const JkrCoefficients& k, L r_eff, L overlap) {
+  const L gap = -overlap;
+  return lanes::less(gap * gap * gap, k.break_cube * r_eff);
 }
 
 // The pull-off force, 3/2 pi w R* (N, a magnitude).
@@ -42,45 +76,72 @@ inline L jkr_pull_off_force(L r_eff, double w) {
   return 1.5 * std::numbers::pi * w * r_eff;
 }
 
-// The contact radius at overlap delta >= delta_b (the stable branch's a;
-// below delta_b it is taken at delta_b). Closed form: with x = sqrt(a),
-// x^4 - R* c x - R* delta = 0, c = sqrt(2 pi w / E*), a quartic whose
-// resolvent cubic m^3 + R* delta m - (R* c)^2 / 8 = 0 has one real root for
-// delta above the end of the stable branch (Cardano, in the form without
-// cancellation); then x = (s + sqrt(2 R* c / s - s^2)) / 2, s = sqrt(2 m).
-// For w -> 0 it tends to Hertz's sqrt(R* delta).
+// The contact at overlap delta: x = sqrt(a), a the contact radius (m), and
+// a^2/R* (m; = delta + c x, the overlap Hertz would have at the contact
+// radius a), for delta above the end of the stable branch (a contact's
+// delta is above delta_b, further up). Closed form: x^4 - R* c x - R* delta
+// = 0, c = sqrt(2 pi w / E*), a quartic whose resolvent cubic m^3 + R*
+// delta m - (R* c)^2 / 8 = 0 has one real root for delta above the stable
+// branch's end (Cardano, in the form without cancellation, m = 2 h u^2 /
+// (u^4 + p u^2 + p^2) with h = -Q/2 and p = P/3); then x = (s + sqrt(2 R* c
+// / s - s^2)) / 2, s = sqrt(2 m). One division, three square roots and a
+// cube root, each a vector operation (core/lanes.hpp); a^2/R* from the
+// quartic itself rather than a division by R*.
 template <class L>
-inline L jkr_contact_radius(double e_star, L r_eff, double w, L overlap) {
-  const double c = std::sqrt(2.0 * std::numbers::pi * w / e_star);
-  const L break_overlap = jkr_break_overlap(e_star, r_eff, w);
-  const L delta = lanes::select(lanes::less(break_overlap, overlap), overlap, break_overlap);
-  const L p3 = r_eff * delta / 3.0;               // P / 3
-  const L half_q = r_eff * r_eff * c * c / 16.0;  // -Q / 2 > 0
-  const L disc = half_q * half_q + p3 * p3 * p3;  // > 0 above the stable branch's end
+struct JkrContact {
+  L x, a, a2_over_r;
+};
+template <class L>
+inline JkrContact<L> jkr_contact(const JkrCoefficients& k, L r_eff, L delta) {
+  const L p3 = r_eff * delta * (1.0 / 3.0);        // P / 3
+  const L half_q = r_eff * r_eff * k.half_q_coef;  // -Q / 2 > 0
+  const L disc = half_q * half_q + p3 * p3 * p3;   // > 0 above the stable branch's end
   const L u = lanes::cbrt(half_q + lanes::sqrt(lanes::select(lanes::less(L{}, disc), disc, L{})));
-  const L m = 2.0 * half_q / (u * u + p3 + p3 * p3 / (u * u));  // the cubic's real root
-  const L s = lanes::sqrt(2.0 * m);
-  const L inner = 2.0 * r_eff * c / s - s * s;
+  const L uu = u * u;
+  // m = num / den; s = sqrt(2 m) = g / den and 1 / s = den / g with g =
+  // sqrt(2 num den): one division for both.
+  const L num = 2.0 * half_q * uu, den = uu * uu + p3 * uu + p3 * p3;
+  const L g = lanes::sqrt(2.0 * num * den);
+  const L inv = 1.0 / (g * den);
+  const L s = g * g * inv;
+  const L inner = 2.0 * k.c * r_eff * (den * den * inv) - s * s;
   const L x = 0.5 * (s + lanes::sqrt(lanes::select(lanes::less(L{}, inner), inner, L{})));
-  // Without adhesion (w = 0: s = 0 and inner 0/0) Hertz's radius.
-  return lanes::select(lanes::less(L{}, s), x * x,
-                       lanes::sqrt(r_eff * lanes::select(lanes::less(L{}, overlap), overlap, L{})));
+  return {x, x * x, delta + k.c * x};
 }
 
-// The adhesive term of the force at contact radius a, sqrt(8 pi w E* a^3)
-// (N, its magnitude: it pulls the spheres together).
+// The contact radius at overlap delta >= delta_b (the stable branch's a;
+// below delta_b it is taken at delta_b).
 template <class L>
-inline L jkr_adhesive_force(double e_star, double w, L a) {
-  const L a3 = a * a * a;
-  return lanes::sqrt(8.0 * std::numbers::pi * w * e_star * a3);
+inline L jkr_contact_radius(const JkrCoefficients& k, L r_eff, L overlap) {
+  const L break_overlap = jkr_break_overlap(k, r_eff);
+  return jkr_contact(k, r_eff,
+                     lanes::select(lanes::less(break_overlap, overlap), overlap, break_overlap))
+      .a;
+}
+inline double jkr_contact_radius(double e_star, double r_eff, double w, double overlap) {
+  return jkr_contact_radius(jkr_coefficients(e_star, w), r_eff, overlap);
 }
 
-// The elastic force at contact radius a (N; negative pulls the spheres
+// The adhesive term of the force at contact radius a = x^2, sqrt(8 pi w E*
+// a^3) = sqrt(8 pi w E*) a x (N, its magnitude: it pulls the spheres
 // together).
 template <class L>
-inline L jkr_elastic_force(double e_star, L r_eff, double w, L a) {
-  const L a3 = a * a * a;
-  return 4.0 * e_star * a3 / (3.0 * r_eff) - jkr_adhesive_force(e_star, w, a);
+inline L jkr_adhesive_force(const JkrCoefficients& k, L a, L x) {
+  return k.sqrt_adhesive * a * x;
+}
+inline double jkr_adhesive_force(double e_star, double w, double a) {
+  return jkr_adhesive_force(jkr_coefficients(e_star, w), a, std::sqrt(a));
+}
+
+// The elastic force of the contact (N; negative pulls the spheres
+// together): 4 E* a^3 / (3 R*) = (4/3) E* a (a^2/R*), less the adhesive term.
+template <class L>
+inline L jkr_elastic_force(const JkrCoefficients& k, const JkrContact<L>& at) {
+  return (4.0 / 3.0) * k.e_star * at.a * at.a2_over_r - jkr_adhesive_force(k, at.a, at.x);
+}
+inline double jkr_elastic_force(double e_star, double r_eff, double w, double a) {
+  const double x = std::sqrt(a);
+  return jkr_elastic_force(jkr_coefficients(e_star, w), JkrContact<double>{x, a, a * a / r_eff});
 }
 
 // The contact radius under a load P (N, positive pressing), JKR's closed
@@ -115,33 +176,29 @@ struct Jkr {
   struct Constants {
     double modulus;  // E of the pair, Pa (eq. 5's; damping scales with E a)
     double gamma;    // damping time, s (0: forces.damping off)
-    double e_star;   // E* = E / 2, Pa
-    double w;        // work of adhesion, J/m^2
+    JkrCoefficients k;
   };
   static Constants constants(const MaterialPair& m, const LawSwitches& on) {
-    return {on.normal ? m.modulus : 0.0, on.damping ? m.damping : 0.0, jkr_modulus(m.modulus),
-            m.work_of_adhesion};
+    return {on.normal ? m.modulus : 0.0, on.damping ? m.damping : 0.0,
+            jkr_coefficients(jkr_modulus(m.modulus), m.work_of_adhesion)};
   }
   // -delta_b: a held contact breaks this far beyond touching.
-  static double reach(const Constants& c, double r_eff) {
-    return -jkr_break_overlap(c.e_star, r_eff, c.w);
-  }
+  static double reach(const Constants& c, double r_eff) { return -jkr_break_overlap(c.k, r_eff); }
   static double pull_off(const Constants& c, double r_eff) {
-    return jkr_pull_off_force(r_eff, c.w);
+    return jkr_pull_off_force(r_eff, c.k.w);
   }
   // Hertz's collision time, and the period of the contact at zero load (a
   // settled or captured pair vibrates about it).
   static void time_scales(const Constants& c, const PairScale& p, TimeScales& out) {
     Hertz::time_scales({c.modulus, c.gamma}, p, out);
-    const double k = jkr_stiffness_at_zero_load(c.e_star, p.r_eff, c.w);
+    const double k = jkr_stiffness_at_zero_load(c.k.e_star, p.r_eff, c.k.w);
     out.push_back(
         {"JKR contact period at zero load", 2.0 * std::numbers::pi * std::sqrt(p.m_eff / k), 50.0});
   }
 
   template <class L, class M>
   static M in_contact(const Constants& c, L overlap, L r_eff, M was_touching) {
-    const M held =
-        lanes::both(was_touching, lanes::less(jkr_break_overlap(c.e_star, r_eff, c.w), overlap));
+    const M held = lanes::both(was_touching, jkr_above_break(c.k, r_eff, overlap));
     return lanes::either(touching(overlap), held);
   }
   // The elastic force at the contact radius a (laws/jkr.hpp) with the
@@ -151,12 +208,14 @@ struct Jkr {
   // overlap Hertz would have at the contact radius a).
   template <class L, class M>
   static NormalTerms<L, M> terms(const Constants& c, M touching, L overlap, L r_eff, L vn) {
-    const L a = lanes::select(touching, jkr_contact_radius(c.e_star, r_eff, c.w, overlap), L{});
-    const L elastic = lanes::select(touching, jkr_elastic_force(c.e_star, r_eff, c.w, a), L{});
-    const L load = lanes::abs(elastic + 2.0 * jkr_pull_off_force(r_eff, c.w));
-    const L adhesion = lanes::select(touching, jkr_adhesive_force(c.e_star, c.w, a), L{});
-    return {elastic - c.gamma * c.modulus * a * vn, lanes::select(touching, load, L{}),
-            a * a / r_eff, M{}, adhesion};
+    // In contact the overlap is above delta_b (in_contact): no clamp.
+    const JkrContact<L> raw = jkr_contact(c.k, r_eff, overlap);
+    const JkrContact<L> at{lanes::select(touching, raw.x, L{}), lanes::select(touching, raw.a, L{}),
+                           lanes::select(touching, raw.a2_over_r, L{})};
+    const L elastic = jkr_elastic_force(c.k, at);
+    const L load = lanes::abs(elastic + 2.0 * jkr_pull_off_force(r_eff, c.k.w));
+    return {elastic - c.gamma * c.modulus * at.a * vn, lanes::select(touching, load, L{}),
+            at.a2_over_r, M{}, jkr_adhesive_force(c.k, at.a, at.x)};
   }
 };
 
