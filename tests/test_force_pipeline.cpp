@@ -36,7 +36,7 @@ struct Variant {
   std::string rolling;
   bool tangential;
   bool damping;
-  bool jkr = false;
+  std::string normal_law = "hertz";
 };
 
 // The first index at which two vector series differ in any bit (the size
@@ -61,8 +61,8 @@ TEST_P(PipelineAgreesWithReference, ForcesKickAndHistory) {
   f.laws.rolling_mode = var.rolling;
   f.laws.tangential = var.tangential;
   f.laws.damping = var.damping;
-  if (var.jkr) {
-    f.laws.normal_law = "jkr";
+  f.laws.normal_law = var.normal_law;
+  if (var.normal_law == "jkr") {
     f.reaches.normal = -laws::jkr_break_overlap(laws::jkr_modulus(f.material().contact_modulus()),
                                                 25.9e-6, f.material().work_of_adhesion);
   }
@@ -104,7 +104,7 @@ TEST_P(PipelineAgreesWithReference, ForcesKickAndHistory) {
   if (var.vdw) {
     ASSERT_GT(ref.vdw_pairs, ref.contacts);
   }
-  if (var.jkr) {  // contacts held in tension, past touching: the hysteresis runs
+  if (var.normal_law == "jkr") {  // contacts held in tension, past touching: the hysteresis runs
     std::size_t stretched = 0;
     for (std::size_t i = 0; i < a.size(); ++i) {
       for (std::uint32_t k = list_a.row_begin(i); k < list_a.row_end(i); ++k) {
@@ -159,8 +159,10 @@ INSTANTIATE_TEST_SUITE_P(
                       Variant{"relative_no_vdw", false, "relative", true, true},
                       Variant{"no_tangential", true, "absolute", false, true},
                       Variant{"no_damping", false, "absolute", true, false},
-                      Variant{"jkr", false, "absolute", true, true, true},
-                      Variant{"jkr_relative_rolling", false, "relative", true, true, true}),
+                      Variant{"jkr", false, "absolute", true, true, "jkr"},
+                      Variant{"jkr_relative_rolling", false, "relative", true, true, "jkr"},
+                      Variant{"dmt", false, "absolute", true, true, "dmt"},
+                      Variant{"dmt_relative_rolling", false, "relative", true, true, "dmt"}),
     [](const ::testing::TestParamInfo<Variant>& info) { return info.param.name; });
 
 // The kernel as the pipeline calls it on one block: the series pass, then

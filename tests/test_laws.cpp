@@ -3,8 +3,10 @@
 
 #include <algorithm>
 #include <cmath>
+#include <limits>
 #include <numbers>
 
+#include "laws/dmt.hpp"
 #include "laws/hamaker.hpp"
 #include "laws/hertz.hpp"
 #include "laws/jkr.hpp"
@@ -231,6 +233,63 @@ TEST(JkrLaw, WeakAdhesionIsHertz) {
     EXPECT_NEAR(a, std::sqrt(kJkrR * delta), 1e-4 * a) << delta;
     const double hertz = laws::hertz_force(modulus, kJkrR, delta, 0.0, 0.0);
     EXPECT_NEAR(laws::jkr_elastic_force(kJkrE, kJkrR, 1e-12, a), hertz, 1e-3 * hertz) << delta;
+  }
+}
+
+// The cube root the laws use (core/lanes.hpp) against the library's, over
+// the decades a law meets (1e-60 to 1e60) and at zero; and four lanes give
+// the bits of one at a time.
+TEST(Lanes, CubeRootIsWithinFiveUlps) {
+  double worst = 0.0;
+  for (int k = -6000; k <= 6000; ++k) {
+    const double x = std::pow(10.0, k / 100.0) * (1.0 + 0.37 * std::sin(k));
+    const double exact = std::cbrt(x);
+    worst = std::max(worst, std::fabs(lanes::cbrt(x) - exact) / exact);
+  }
+  EXPECT_LT(worst, 5.0 * std::numeric_limits<double>::epsilon());
+  EXPECT_EQ(lanes::cbrt(0.0), 0.0);
+  EXPECT_EQ(lanes::cbrt(27.0), 3.0);
+#if defined(__AVX2__)
+  const __m256d four = _mm256_setr_pd(1e-20, 0.3, 8.0, 7.7e13);
+  alignas(32) double lanes_out[4];
+  _mm256_store_pd(lanes_out, lanes::cbrt(four));
+  const double in[4] = {1e-20, 0.3, 8.0, 7.7e13};
+  for (int q = 0; q < 4; ++q) EXPECT_EQ(lanes_out[q], lanes::cbrt(in[q])) << q;
+#endif
+}
+
+// DMT (laws/dmt.hpp): Hertz less a constant pull of 2 pi w R* in contact.
+TEST(DmtLaw, ForceIsHertzLessTheConstantPull) {
+  const double modulus = 2.0 * kJkrE, pull = 2.0 * std::numbers::pi * kJkrW * kJkrR;
+  const laws::Dmt::Constants c{modulus, 0.0, kJkrW};
+  for (double delta : {1e-10, 1e-8, 2e-7, 1e-6}) {
+    const laws::NormalTerms<double> t = laws::Dmt::terms(c, true, delta, kJkrR, 0.0);
+    const double hertz = 4.0 / 3.0 * kJkrE * std::sqrt(kJkrR) * std::pow(delta, 1.5);
+    EXPECT_NEAR(t.force, hertz - pull, 1e-12 * (hertz + pull)) << delta;
+    EXPECT_NEAR(t.load, hertz + pull, 1e-12 * (hertz + pull)) << delta;  // |F_e + 2 F_po|
+    EXPECT_EQ(t.adhesion, pull);
+    EXPECT_EQ(t.slip_overlap, delta);
+  }
+  EXPECT_NEAR(laws::dmt_force(modulus, kJkrR, kJkrW, 0.0), -pull, 1e-15 * pull);
+  // Apart, nothing; and it acts only while touching (no reach, no hysteresis).
+  const laws::NormalTerms<double> apart = laws::Dmt::terms(c, false, -1e-9, kJkrR, 0.0);
+  EXPECT_EQ(apart.force, 0.0);
+  EXPECT_EQ(apart.load, 0.0);
+  EXPECT_FALSE(laws::Dmt::in_contact(c, -1e-12, kJkrR, true));
+  EXPECT_EQ(laws::Dmt::reach(c, kJkrR), 0.0);
+  EXPECT_EQ(laws::Dmt::pull_off(c, kJkrR), pull);
+}
+
+TEST(DmtLaw, WithoutAdhesionIsHertzBitForBit) {
+  const double modulus = 2.0 * kJkrE;
+  for (double vn : {-0.1, 0.0, 0.3}) {
+    const laws::NormalTerms<double> dmt =
+        laws::Dmt::terms(laws::Dmt::Constants{modulus, 1e-6, 0.0}, true, 3e-7, kJkrR, vn);
+    const laws::NormalTerms<double> hertz =
+        laws::Hertz::terms(laws::Hertz::Constants{modulus, 1e-6}, true, 3e-7, kJkrR, vn);
+    EXPECT_EQ(dmt.force, hertz.force) << vn;
+    EXPECT_EQ(dmt.load, hertz.load) << vn;
+    EXPECT_EQ(dmt.clamped, hertz.clamped) << vn;
   }
 }
 

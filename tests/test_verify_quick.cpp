@@ -20,9 +20,9 @@ namespace finepack {
 namespace {
 
 // Every family of the suite, by id.
-const std::vector<std::string> kFamilies{
-    "elastic_impact", "restitution",  "oblique_impact", "rolling",
-    "van_der_waals",  "conservation", "convergence",    "jkr"};
+const std::vector<std::string> kFamilies{"elastic_impact", "restitution",   "oblique_impact",
+                                         "rolling",        "van_der_waals", "conservation",
+                                         "convergence",    "jkr",           "dmt"};
 
 class VerifyQuick : public ::testing::TestWithParam<std::string> {};
 

@@ -46,7 +46,7 @@ inline double cbrt(double x) {
   const std::uint64_t high = std::bit_cast<std::uint64_t>(x) >> 32;
   double y = std::bit_cast<double>((kMagic - ((high * kDivideBy3) >> 33)) << 32);
   for (int step = 0; step < 4; ++step) y = y * (4.0 - x * (y * y * y)) * (1.0 / 3.0);
-  return x * y * y;  // 0 for x = 0
+  return x > 0.0 ? x * y * y : 0.0;  // at x = 0 the steps overflow
 }
 
 #if defined(__AVX2__)
@@ -72,7 +72,7 @@ inline __m256d cbrt(__m256d x) {
       _mm256_srli_epi64(_mm256_mul_epu32(high, _mm256_set1_epi64x(kDivideBy3)), 33));
   __m256d y = _mm256_castsi256_pd(_mm256_slli_epi64(guess, 32));
   for (int step = 0; step < 4; ++step) y = y * (4.0 - x * (y * y * y)) * (1.0 / 3.0);
-  return x * y * y;
+  return select(_mm256_cmp_pd(x, _mm256_setzero_pd(), _CMP_GT_OQ), x * y * y, _mm256_setzero_pd());
 }
 #endif
 

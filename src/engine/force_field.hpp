@@ -70,7 +70,7 @@ class ForceField {
                      double history_dt, const PairVisitor* visit = nullptr);
 
   // The stepping path: the same forces as compute() with history advancing
-  // by settings().dt (equal to rounding; a test checks it), evaluated in
+  // by settings().dt (the same bits; a test checks it), evaluated in
   // blocks of rows by a branch-free kernel over the pairs in range, each
   // pair's terms added to both particles' sums, followed by a pass over the
   // particles that adds gravity and the floor and applies the closing half

@@ -34,5 +34,6 @@ Family van_der_waals_family();
 Family conservation_family();
 Family convergence_family();
 Family jkr_family();
+Family dmt_family();
 
 }  // namespace finepack::verify
