@@ -36,6 +36,39 @@ inline ForceSettings paper_forces(double dt) {
   return f;
 }
 
+// Three materials that differ in every constant a part reads: the paper's,
+// a stiffer, denser, more attracting one (the spheres of odd tag) and a
+// third for the floor only, with a pair table for the first two's
+// friction. For the tests of runs of several materials.
+inline void use_three_materials(ForceSettings& f, Particles& p) {
+  laws::Material second = f.material();
+  second.density = 7800.0;
+  second.youngs_modulus = 3e7;
+  second.poisson_ratio = 0.27;
+  second.damping = 2e-6;
+  second.friction = 0.2;
+  second.rolling_friction = 0.004;
+  second.hamaker = 1.5e-19;
+  second.min_separation = 1e-9;
+  second.work_of_adhesion = 0.1;
+  laws::Material floor = second;
+  floor.youngs_modulus = 5e7;
+  floor.friction = 0.5;
+  floor.rolling_friction = 0.02;
+  f.materials.names = {"paper", "dense", "plate"};
+  f.materials.materials = {f.material(), second, floor};
+  f.materials.pair_table = {{0, 1, {0.25, std::nullopt, std::nullopt}}};
+  f.materials.floor = 2;
+  f.materials.sphere_materials = {0, 1};
+  for (std::size_t i = 0; i < p.size(); ++i) {
+    p.material[i] = static_cast<std::uint16_t>(p.tag[i] % 2);
+    if (p.material[i] == 1) {
+      p.mass[i] *= second.density / 2500.0;
+      p.inertia[i] *= second.density / 2500.0;
+    }
+  }
+}
+
 inline Vec3 total_momentum(const Particles& p) {
   Vec3 m{};
   for (std::size_t i = 0; i < p.size(); ++i) m += p.mass[i] * p.velocity[i];

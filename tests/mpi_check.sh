@@ -37,16 +37,16 @@ expect_refusal() {
   fi
 }
 
-# same_as_reference RUN_DIR LABEL
+# same_as_reference RUN_DIR LABEL [REFERENCE_DIR]   (default: $dir/ref)
 same_as_reference() {
-  local f
+  local f ref=${3:-$dir/ref}
   for f in particles.csv energy.csv contacts.csv rdf.csv coordination.csv; do
-    if ! cmp -s "$dir/ref/$f" "$1/$f"; then
+    if ! cmp -s "$ref/$f" "$1/$f"; then
       echo "FAIL ($2): $f differs from the one-process run's"
       exit 1
     fi
   done
-  "$python" - "$dir/ref/summary.json" "$1/summary.json" "$2" <<'PY'
+  "$python" - "$ref/summary.json" "$1/summary.json" "$2" <<'PY'
 import json, sys
 # What may differ: the machine's timings, memory, the process layout, and
 # whether the run was resumed.
@@ -67,6 +67,18 @@ for layout in "1 1" "2 1" "2 2" "3 1" "4 1"; do
   read -r np threads <<<"$layout"
   "${mpi[@]}" -np "$np" "$bin" run "$case_file" --quiet --threads "$threads" --out "$dir/p$np.$threads"
   same_as_reference "$dir/p$np.$threads" "$np processes x $threads threads"
+done
+
+# Two materials (examples/two_materials.toml: each pair of materials its
+# constants, the floor of the second), as the bed forms (some 900 contacts,
+# 340 on the floor): the bits of one process.
+two=("$src/examples/two_materials.toml" --quiet --set run.end_time=0.015)
+"$bin" run "${two[@]}" --threads 1 --out "$dir/two_ref"
+"$bin" run "${two[@]}" --threads 2 --out "$dir/two_t2"
+same_as_reference "$dir/two_t2" "two materials, 1 process x 2 threads" "$dir/two_ref"
+for np in 2 3; do
+  "${mpi[@]}" -np "$np" "$bin" run "${two[@]}" --threads 1 --out "$dir/two_p$np"
+  same_as_reference "$dir/two_p$np" "two materials, $np processes" "$dir/two_ref"
 done
 
 # Mid-fall (t = 6 ms), where some contacts slide: each pair across two

@@ -141,7 +141,7 @@ TEST(EngineInvariants, DampingAndFrictionOnlyRemoveEnergy) {
 // cores: an uneven split of its blocks of 256 rows) and expects the same
 // bits from each.
 void expect_bit_identical_for_1_2_3_threads(const std::string& mode, int nx, int ny, int nz,
-                                            int steps) {
+                                            int steps, bool materials = false) {
   ForceSettings f = paper_forces(5e-8);
   f.laws.gravity = false;
   f.laws.rolling_mode = mode;
@@ -150,8 +150,10 @@ void expect_bit_identical_for_1_2_3_threads(const std::string& mode, int nx, int
   for (int threads : {1, 2, 3}) {
     omp_set_num_threads(threads);
     const double spacing = 52e-6;
-    Simulation sim(random_gas(nx, ny, nz, spacing, 24e-6, 25.9e-6, 0.3, 7),
-                   periodic_box(nx * spacing, ny * spacing, false), f, {});
+    Particles gas = random_gas(nx, ny, nz, spacing, 24e-6, 25.9e-6, 0.3, 7);
+    ForceSettings forces = f;
+    if (materials) testing::use_three_materials(forces, gas);
+    Simulation sim(std::move(gas), periodic_box(nx * spacing, ny * spacing, false), forces, {});
     for (int s = 0; s < steps; ++s) sim.step();
     std::vector<Vec3> x(sim.particles().size()), w(sim.particles().size());
     for (std::size_t k = 0; k < x.size(); ++k) {
@@ -173,6 +175,15 @@ TEST(EngineInvariants, BitIdenticalForOneAndTwoThreads) {
   for (const std::string mode : {"absolute", "relative"}) {
     SCOPED_TRACE(mode + " rolling");
     expect_bit_identical_for_1_2_3_threads(mode, 10, 10, 9, 2000);
+  }
+}
+
+TEST(EngineInvariants, BitIdenticalForOneTwoAndThreeThreadsWithThreeMaterials) {
+  // Each pair its constants: the pairs' table and the rolling loads
+  // weighted by their mu_r.
+  for (const std::string mode : {"absolute", "relative"}) {
+    SCOPED_TRACE(mode + " rolling");
+    expect_bit_identical_for_1_2_3_threads(mode, 10, 10, 9, 1000, true);
   }
 }
 

@@ -23,6 +23,7 @@
 #include "engine_fixtures.hpp"
 #include "integrate/velocity_verlet.hpp"
 #include "laws/jkr.hpp"
+#include "model/constants_table.hpp"
 
 namespace finepack {
 namespace {
@@ -37,6 +38,7 @@ struct Variant {
   bool tangential;
   bool damping;
   std::string normal_law = "hertz";
+  bool materials = false;  // three materials (engine_fixtures.hpp): each pair its constants
 };
 
 // The first index at which two vector series differ in any bit (the size
@@ -70,7 +72,18 @@ TEST_P(PipelineAgreesWithReference, ForcesKickAndHistory) {
   Domain domain;
   domain.lx = domain.ly = 6 * spacing;
   domain.floor = true;
-  Simulation sim(testing::random_gas(6, 6, 6, spacing, 24e-6, 25.9e-6, 0.3, 11), domain, f, {});
+  Particles gas = testing::random_gas(6, 6, 6, spacing, 24e-6, 25.9e-6, 0.3, 11);
+  if (var.materials) {
+    testing::use_three_materials(f, gas);
+    ASSERT_TRUE(model::several_constants(f.materials, f.laws));
+    if (var.normal_law == "jkr") {  // the largest pair's reach, of the most adhesive pair
+      f.reaches.normal = -laws::jkr_break_overlap(
+          laws::jkr_modulus(
+              laws::mix_materials(f.materials.materials[1], f.materials.materials[2]).modulus),
+          25.9e-6, std::sqrt(0.1 * 0.1));
+    }
+  }
+  Simulation sim(std::move(gas), domain, f, {});
   for (int s = 0; s < 1500; ++s) sim.step();
 
   Particles a = sim.particles();
@@ -162,7 +175,11 @@ INSTANTIATE_TEST_SUITE_P(
                       Variant{"jkr", false, "absolute", true, true, "jkr"},
                       Variant{"jkr_relative_rolling", false, "relative", true, true, "jkr"},
                       Variant{"dmt", false, "absolute", true, true, "dmt"},
-                      Variant{"dmt_relative_rolling", false, "relative", true, true, "dmt"}),
+                      Variant{"dmt_relative_rolling", false, "relative", true, true, "dmt"},
+                      Variant{"materials", true, "absolute", true, true, "hertz", true},
+                      Variant{"materials_relative", true, "relative", true, true, "hertz", true},
+                      Variant{"materials_jkr", false, "absolute", true, true, "jkr", true},
+                      Variant{"materials_dmt", false, "relative", true, true, "dmt", true}),
     [](const ::testing::TestParamInfo<Variant>& info) { return info.param.name; });
 
 // The kernel as the pipeline calls it on one block: the series pass, then

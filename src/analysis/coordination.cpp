@@ -29,6 +29,38 @@ void for_each_neighbour_pair(const Particles& particles, const Domain& domain,
   });
 }
 
+// Spheres in `groups` groups (group_of(i)): how many of each, the
+// neighbour pairs of each pair of groups, the mean neighbours of group b a
+// sphere of group a has.
+struct GroupCounts {
+  std::vector<std::size_t> count;
+  std::vector<std::vector<std::size_t>> pairs;
+  std::vector<std::vector<double>> mean_neighbours;
+};
+template <class GroupOf>
+GroupCounts group_counts(const Particles& particles, const Domain& domain, std::size_t groups,
+                         GroupOf group_of, double contact_factor) {
+  GroupCounts g;
+  g.count.assign(groups, 0);
+  g.pairs.assign(groups, std::vector<std::size_t>(groups, 0));
+  g.mean_neighbours.assign(groups, std::vector<double>(groups, 0.0));
+  for (std::size_t i = 0; i < particles.size(); ++i)
+    ++g.count[group_of(static_cast<std::uint32_t>(i))];
+  for_each_neighbour_pair(particles, domain, contact_factor, [&](std::uint32_t i, std::uint32_t j) {
+    const std::size_t a = group_of(i), b = group_of(j);
+    ++g.pairs[std::min(a, b)][std::max(a, b)];
+    g.mean_neighbours[a][b] += 1.0;
+    g.mean_neighbours[b][a] += 1.0;
+  });
+  for (std::size_t a = 0; a < groups; ++a) {
+    for (std::size_t b = a + 1; b < groups; ++b) g.pairs[b][a] = g.pairs[a][b];
+    for (std::size_t b = 0; b < groups; ++b)
+      g.mean_neighbours[a][b] =
+          g.count[a] > 0 ? g.mean_neighbours[a][b] / static_cast<double>(g.count[a]) : 0.0;
+  }
+  return g;
+}
+
 }  // namespace
 
 std::vector<int> coordination_numbers(const Particles& particles, const Domain& domain,
@@ -61,24 +93,25 @@ std::optional<SpeciesCoordination> species_coordination(const Particles& particl
   for (const double r : particles.radius) {
     if (r != r_small && r != r_large) return std::nullopt;  // more than two sizes
   }
+  const GroupCounts g = group_counts(
+      particles, domain, 2,
+      [&](std::uint32_t i) -> std::size_t { return particles.radius[i] == r_small ? 0 : 1; },
+      contact_factor);
   SpeciesCoordination s;
   s.diameter = {2.0 * r_small, 2.0 * r_large};
-  auto species = [&](std::uint32_t i) { return particles.radius[i] == r_small ? 0 : 1; };
-  for (std::size_t i = 0; i < particles.size(); ++i)
-    ++s.count[species(static_cast<std::uint32_t>(i))];
-  std::array<std::array<double, 2>, 2> neighbours{};  // [of species a][among species b], summed
-  for_each_neighbour_pair(particles, domain, contact_factor, [&](std::uint32_t i, std::uint32_t j) {
-    const int a = species(i), b = species(j);
-    ++s.pairs[a + b];
-    neighbours[a][b] += 1.0;
-    neighbours[b][a] += 1.0;
-  });
-  for (int a = 0; a < 2; ++a) {
-    for (int b = 0; b < 2; ++b) {
-      s.mean_neighbours[a][b] = s.count[a] > 0 ? neighbours[a][b] / s.count[a] : 0.0;
-    }
-  }
+  s.count = {g.count[0], g.count[1]};
+  s.pairs = {g.pairs[0][0], g.pairs[0][1], g.pairs[1][1]};
+  for (int a = 0; a < 2; ++a)
+    for (int b = 0; b < 2; ++b) s.mean_neighbours[a][b] = g.mean_neighbours[a][b];
   return s;
+}
+
+MaterialCoordination material_coordination(const Particles& particles, const Domain& domain,
+                                           std::size_t materials, double contact_factor) {
+  const GroupCounts g = group_counts(
+      particles, domain, materials,
+      [&](std::uint32_t i) -> std::size_t { return particles.material[i]; }, contact_factor);
+  return {g.count, g.pairs, g.mean_neighbours};
 }
 
 double mean_coordination(const std::vector<int>& numbers) {

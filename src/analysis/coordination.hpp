@@ -46,6 +46,19 @@ struct SpeciesCoordination {
 [[nodiscard]] std::optional<SpeciesCoordination> species_coordination(
     const Particles& particles, const Domain& domain, double contact_factor = kCoordinationFactor);
 
+// The same by material (Particles::material, `materials` of them): how many
+// spheres of each, the neighbour pairs of each pair of materials
+// (pairs[a][b] = pairs[b][a]) and the mean neighbours of material b that a
+// sphere of material a has.
+struct MaterialCoordination {
+  std::vector<std::size_t> count;
+  std::vector<std::vector<std::size_t>> pairs;
+  std::vector<std::vector<double>> mean_neighbours;  // [of material a][of material b]
+};
+[[nodiscard]] MaterialCoordination material_coordination(
+    const Particles& particles, const Domain& domain, std::size_t materials,
+    double contact_factor = kCoordinationFactor);
+
 // Distribution of the coordination number: count[k] particles have exactly k
 // neighbours, k = 0 .. max.
 struct CoordinationHistogram {

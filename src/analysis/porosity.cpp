@@ -48,6 +48,18 @@ double slab_porosity(const Particles& particles, const Domain& domain, double z_
   return 1.0 - solid / (domain.area() * (z_hi - z_lo));
 }
 
+std::vector<double> slab_solid_fractions(const Particles& particles, const Domain& domain,
+                                         double z_lo, double z_hi, std::size_t materials) {
+  std::vector<double> solid(materials, 0.0);
+  if (!(z_hi > z_lo)) return std::vector<double>(materials, kNaN);
+  for (std::size_t i = 0; i < particles.size(); ++i) {
+    solid[particles.material[i]] +=
+        sphere_slab_volume(particles.radius[i], particles.position[i].z, z_lo, z_hi);
+  }
+  for (double& v : solid) v /= domain.area() * (z_hi - z_lo);
+  return solid;
+}
+
 Porosity porosity(const Particles& particles, const Domain& domain, double margin_diameters) {
   Porosity p;
   const std::size_t count = particles.size();

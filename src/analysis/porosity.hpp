@@ -19,6 +19,9 @@
 // they reach below the mean.
 #pragma once
 
+#include <cstddef>
+#include <vector>
+
 #include "boundary/domain.hpp"
 #include "state/particles.hpp"
 
@@ -47,5 +50,13 @@ inline constexpr double kBulkMarginDiameters = 3.0;  // [choice], docs/PHYSICS.m
 // Porosity inside an explicit slab [z_lo, z_hi]; NaN when z_hi <= z_lo.
 [[nodiscard]] double slab_porosity(const Particles& particles, const Domain& domain, double z_lo,
                                    double z_hi);
+
+// Per material (Particles::material, `materials` of them), the share of the
+// slab [z_lo, z_hi] its spheres fill (sphere volumes cut at the faces):
+// the materials' solid fractions, which add up to 1 - porosity. NaN when
+// z_hi <= z_lo.
+[[nodiscard]] std::vector<double> slab_solid_fractions(const Particles& particles,
+                                                       const Domain& domain, double z_lo,
+                                                       double z_hi, std::size_t materials);
 
 }  // namespace finepack

@@ -9,6 +9,7 @@
 #include "files/atomic_file.hpp"
 #include "insertion/particle_csv.hpp"
 #include "run/run_case.hpp"
+#include "setup/case_setup.hpp"
 
 namespace finepack {
 namespace fs = std::filesystem;
@@ -53,7 +54,7 @@ int command_analyze(const AnalyzeArgs& args) {
   domain.floor = c.domain.floor;
   Particles p;
   try {
-    p = read_particle_csv(csv, c.material.density);
+    p = read_particle_csv(csv, c.material.density, particle_list_options(c));
   } catch (const ParticleCsvError& e) {
     throw ConfigError(e.what());
   }

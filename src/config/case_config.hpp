@@ -42,7 +42,8 @@ struct InsertionConfig {
 struct DomainConfig {
   std::vector<double> box;  // [lx, ly], m; required for list insertion
   bool floor = true;
-  double gravity = 9.81;  // m/s^2
+  std::string floor_material;  // a [[materials]] name; empty: the spheres' (the first)
+  double gravity = 9.81;       // m/s^2
 };
 
 struct RunConfig {
@@ -79,11 +80,33 @@ struct OutputConfig {
   double bulk_margin = 3.0;  // mean diameters from floor and top
 };
 
+// One [[materials]] entry (docs/CONFIG.md, "Several materials"): a named
+// material, its constants, its share of a lattice's spheres and their sizes.
+struct MaterialEntry {
+  std::string name;
+  laws::Material constants;
+  std::vector<std::string> keys;  // the constants the entry gives
+  double fraction = -1.0;         // number fraction of the lattice's spheres; < 0: not given
+  std::optional<ParticleConfig> particles;  // its spheres' sizes (else [particles])
+  std::string where;                        // file:line of the entry, for messages
+};
+
+// One [[material_pairs]] entry: constants of two materials together that
+// the mixing rules would otherwise set.
+struct MaterialPairEntry {
+  std::string first, second;
+  laws::PairOverrides values;
+  std::string where;
+};
+
 struct CaseConfig {
   std::string name = "mono50";
-  std::string source;  // file it was read from, for messages
-  laws::Material material;
-  std::optional<double> vdw_cutoff;  // m; empty = "auto"
+  std::string source;                             // file it was read from, for messages
+  laws::Material material;                        // [material]: the one material of a case
+  std::vector<std::string> material_keys;         // the [material] keys the case sets
+  std::vector<MaterialEntry> materials;           // [[materials]]: several, in place of [material]
+  std::vector<MaterialPairEntry> material_pairs;  // [[material_pairs]]
+  std::optional<double> vdw_cutoff;               // m; empty = "auto"
   laws::LawSwitches laws;
   ParticleConfig particles;
   InsertionConfig insertion;

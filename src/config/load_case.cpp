@@ -3,11 +3,14 @@
 #include <fmt/format.h>
 #include <toml++/toml.h>
 
+#include <algorithm>
+#include <cmath>
 #include <nlohmann/json.hpp>
 
 #include "config/config_error.hpp"
 #include "config/param_table.hpp"
 #include "files/whole_file.hpp"
+#include "model/contact_model.hpp"
 
 namespace finepack {
 namespace {
@@ -18,12 +21,141 @@ std::string where(const std::string& origin, const toml::node& n) {
   return origin;
 }
 
+// The [[materials]] entries (docs/CONFIG.md, "Several materials").
+void read_materials(const toml::node& node, const std::string& origin, CaseConfig& config) {
+  const toml::array* entries = node.as_array();
+  if (!entries || !entries->is_array_of_tables()) {
+    throw ConfigError(fmt::format(
+        "{}: 'materials' must be an array of tables: one [[materials]] section per material",
+        where(origin, node)));
+  }
+  std::vector<std::string> allowed;  // the constants first: of equals, a constant is suggested
+  for (const laws::MaterialKey& k : all_material_keys()) allowed.emplace_back(k.key);
+  for (const char* own : {"name", "fraction", "particles"}) allowed.emplace_back(own);
+  for (std::size_t e = 0; e < entries->size(); ++e) {
+    const toml::table& t = *entries->get(e)->as_table();
+    MaterialEntry m;
+    m.where = where(origin, t);
+    const auto fail = [&](const toml::node& at, const std::string& what) {
+      throw ConfigError(fmt::format("{}: materials[{}]{}: {}", where(origin, at), e,
+                                    m.name.empty() ? "" : " '" + m.name + "'", what));
+    };
+    if (const auto name = t["name"].value<std::string>(); name && t["name"].is_string()) {
+      m.name = *name;
+    }
+    for (const auto& [k, value] : t) {
+      const std::string key(k.str());
+      if (key == "name") {
+        if (!value.is_string() || m.name.empty()) fail(value, "'name' must be a non-empty string");
+      } else if (key == "fraction") {
+        try {
+          m.fraction = read_number(value, laws::Bound::kNonNegative);
+        } catch (const ConfigError& err) {
+          fail(value, fmt::format("'fraction' {}", err.what()));
+        }
+      } else if (key == "particles") {
+        const toml::table* sizes = value.as_table();
+        if (!sizes) fail(value, "'particles' must be a table ([materials.particles])");
+        CaseConfig own;
+        for (const auto& [sk, sv] : *sizes) {
+          const std::string full = "particles." + std::string(sk.str());
+          const ParamSpec* spec = find_param(full);
+          if (!spec) {
+            fail(sv, fmt::format("unknown key 'particles.{}'; did you mean '{}'?", sk.str(),
+                                 nearest_param(full)));
+          }
+          try {
+            spec->read(own, sv);
+          } catch (const ConfigError& err) {
+            fail(sv, fmt::format("'{}' {}", full, err.what()));
+          }
+        }
+        m.particles = own.particles;
+      } else {
+        const auto& keys = all_material_keys();
+        const auto spec = std::find_if(keys.begin(), keys.end(),
+                                       [&](const laws::MaterialKey& mk) { return mk.key == key; });
+        if (spec == keys.end()) {
+          fail(value, fmt::format("unknown key '{}'; did you mean '{}'?", key,
+                                  nearest_name(key, allowed)));
+        }
+        try {
+          read_material_key(*spec, m.constants, value);
+        } catch (const ConfigError& err) {
+          fail(value, fmt::format("'{}' {}", key, err.what()));
+        }
+        m.keys.push_back(key);
+      }
+    }
+    if (m.name.empty()) fail(t, "every material needs a 'name'");
+    for (const MaterialEntry& other : config.materials) {
+      if (other.name == m.name) fail(t, fmt::format("a second material named '{}'", m.name));
+    }
+    config.materials.push_back(std::move(m));
+  }
+}
+
+// The [[material_pairs]] entries: `materials = ["a", "b"]` and what the
+// mixing rules would otherwise give the pair.
+void read_material_pairs(const toml::node& node, const std::string& origin, CaseConfig& config) {
+  const toml::array* entries = node.as_array();
+  if (!entries || !entries->is_array_of_tables()) {
+    throw ConfigError(fmt::format(
+        "{}: 'material_pairs' must be an array of tables: one [[material_pairs]] per pair",
+        where(origin, node)));
+  }
+  for (std::size_t e = 0; e < entries->size(); ++e) {
+    const toml::table& t = *entries->get(e)->as_table();
+    MaterialPairEntry pair;
+    pair.where = where(origin, t);
+    const auto fail = [&](const toml::node& at, const std::string& what) {
+      throw ConfigError(fmt::format("{}: material_pairs[{}]: {}", where(origin, at), e, what));
+    };
+    for (const auto& [k, value] : t) {
+      const std::string key(k.str());
+      if (key == "materials") {
+        const toml::array* names = value.as_array();
+        if (!names || names->size() != 2 || !names->get(0)->is_string() ||
+            !names->get(1)->is_string())
+          fail(value, "'materials' must name two materials, [\"a\", \"b\"]");
+        pair.first = *names->get(0)->value<std::string>();
+        pair.second = *names->get(1)->value<std::string>();
+        continue;
+      }
+      std::optional<double>* slot = key == "friction"           ? &pair.values.friction
+                                    : key == "rolling_friction" ? &pair.values.rolling_friction
+                                    : key == "damping"          ? &pair.values.damping
+                                                                : nullptr;
+      if (!slot) {
+        fail(value, fmt::format("unknown key '{}'; a pair sets 'materials' and any of 'friction', "
+                                "'rolling_friction', 'damping'",
+                                key));
+      }
+      try {
+        *slot = read_number(value, laws::Bound::kNonNegative);
+      } catch (const ConfigError& err) {
+        fail(value, fmt::format("'{}' {}", key, err.what()));
+      }
+    }
+    if (pair.first.empty()) fail(t, "a pair needs 'materials = [\"a\", \"b\"]'");
+    config.material_pairs.push_back(std::move(pair));
+  }
+}
+
 // Applies every leaf of the table, recursing into sub-tables.
 void apply_table(const toml::table& table, const std::string& prefix, const std::string& origin,
                  CaseConfig& config) {
   for (const auto& [k, node] : table) {
     const std::string key =
         prefix.empty() ? std::string(k.str()) : prefix + "." + std::string(k.str());
+    if (key == "materials") {
+      read_materials(node, origin, config);
+      continue;
+    }
+    if (key == "material_pairs") {
+      read_material_pairs(node, origin, config);
+      continue;
+    }
     if (const toml::table* sub = node.as_table(); sub && !find_param(key)) {
       apply_table(*sub, key, origin, config);
       continue;
@@ -42,7 +174,40 @@ void apply_table(const toml::table& table, const std::string& prefix, const std:
   }
 }
 
+// `materials.NAME.KEY = value`: the key of the [[materials]] entry NAME.
+void insert_material_override(toml::table& root, const Override& o) {
+  const std::string_view rest =
+      std::string_view(o.key).substr(std::string_view("materials.").size());
+  const std::size_t dot = rest.rfind('.');
+  if (dot == std::string_view::npos || dot == 0) {
+    throw ConfigError(
+        fmt::format("{}: '{}': a material's key is materials.NAME.KEY", o.origin, o.key));
+  }
+  const std::string name(rest.substr(0, dot)), key(rest.substr(dot + 1));
+  toml::array* entries = root["materials"].as_array();
+  if (entries) {
+    for (toml::node& e : *entries) {
+      toml::table* t = e.as_table();
+      if (!t || (*t)["name"].value<std::string>() != name) continue;
+      toml::table value_table;
+      try {
+        value_table = toml::parse("v = " + o.value);
+      } catch (const toml::parse_error&) {
+        value_table = toml::table{{"v", o.value}};
+      }
+      t->insert_or_assign(key, *value_table.get("v"));
+      return;
+    }
+  }
+  throw ConfigError(
+      fmt::format("{}: '{}': the case has no material named '{}'", o.origin, o.key, name));
+}
+
 void insert_override(toml::table& root, const Override& o) {
+  if (o.key.starts_with("materials.")) {
+    insert_material_override(root, o);
+    return;
+  }
   if (!find_param(o.key)) {
     throw ConfigError(fmt::format("{}: unknown key '{}'; did you mean '{}'?", o.origin, o.key,
                                   nearest_param(o.key)));
@@ -64,6 +229,66 @@ void insert_override(toml::table& root, const Override& o) {
   t->insert_or_assign(std::string(rest), *value_table.get("v"));
 }
 
+// Several materials: names that exist, constants the chosen parts read,
+// fractions that add up.
+void check_materials(const CaseConfig& c, const std::string& origin) {
+  const auto named = [&](const std::string& name) {
+    return std::any_of(c.materials.begin(), c.materials.end(),
+                       [&](const MaterialEntry& m) { return m.name == name; });
+  };
+  if (c.materials.empty()) {
+    if (!c.material_pairs.empty()) {
+      throw ConfigError(fmt::format("{}: [[material_pairs]] needs [[materials]] to name",
+                                    c.material_pairs[0].where));
+    }
+    if (!c.domain.floor_material.empty()) {
+      throw ConfigError(fmt::format(
+          "{}: 'domain.floor_material' = \"{}\" names no material: define it in [[materials]]",
+          origin, c.domain.floor_material));
+    }
+    return;
+  }
+  if (!c.material_keys.empty()) {
+    throw ConfigError(fmt::format(
+        "{}: [material] ('material.{}') and [[materials]] cannot be used together: give each "
+        "[[materials]] entry its own constants",
+        origin, c.material_keys.front()));
+  }
+  for (const MaterialPairEntry& p : c.material_pairs) {
+    for (const std::string& name : {p.first, p.second}) {
+      if (!named(name)) {
+        throw ConfigError(fmt::format(
+            "{}: material_pairs names '{}', which no [[materials]] entry is", p.where, name));
+      }
+    }
+  }
+  if (!c.domain.floor_material.empty() && !named(c.domain.floor_material)) {
+    throw ConfigError(fmt::format("{}: 'domain.floor_material' = \"{}\" is no [[materials]] name",
+                                  origin, c.domain.floor_material));
+  }
+  const std::vector<laws::MaterialKey> needed = model::material_keys_read(c.laws);
+  for (const MaterialEntry& m : c.materials) {
+    for (const laws::MaterialKey& k : needed) {
+      if (std::find(m.keys.begin(), m.keys.end(), k.key) != m.keys.end()) continue;
+      throw ConfigError(fmt::format(
+          "{}: material '{}' does not give '{}' ({}, {}), which the contact model chosen "
+          "(forces.normal_law = \"{}\", forces.vdw = {}) reads",
+          m.where, m.name, k.key, k.help, k.unit, c.laws.normal_law, c.laws.vdw));
+    }
+  }
+  if (c.insertion.method == "lattice") {
+    double sum = 0.0;
+    for (const MaterialEntry& m : c.materials) sum += m.fraction > 0.0 ? m.fraction : 0.0;
+    const bool one_unset = c.materials.size() == 1 && c.materials[0].fraction < 0.0;
+    if (!one_unset && std::fabs(sum - 1.0) > 1e-9) {
+      throw ConfigError(fmt::format(
+          "{}: the materials' fractions (of the lattice's spheres, by number) add up to {}, "
+          "not 1; give each material whose spheres the lattice holds its 'fraction'",
+          origin, sum));
+    }
+  }
+}
+
 void check_consistency(const CaseConfig& c, const std::string& origin) {
   auto fail = [&](const std::string& msg) {
     throw ConfigError(fmt::format("{}: {}", origin, msg));
@@ -83,16 +308,61 @@ void check_consistency(const CaseConfig& c, const std::string& origin) {
   }
   if (c.vdw_cutoff && *c.vdw_cutoff <= c.material.min_separation)
     fail("'material.vdw_cutoff' must be larger than 'material.min_separation'");
+  check_materials(c, origin);
 }
 
+// resolved: a config written by config_to_json, which shows every
+// [material] key beside [[materials]] (their defaults, unused).
 CaseConfig finish(toml::table root, const std::string& origin,
-                  const std::vector<Override>& overrides) {
+                  const std::vector<Override>& overrides, bool resolved = false) {
   for (const Override& o : overrides) insert_override(root, o);
   CaseConfig config;
   config.source = origin;
   apply_table(root, "", origin, config);
+  if (resolved && !config.materials.empty()) config.material_keys.clear();
   check_consistency(config, origin);
   return config;
+}
+
+// A JSON value as TOML (the arrays of tables of config_to_json).
+toml::table json_object_to_toml(const nlohmann::json& j);
+toml::array json_array_to_toml(const nlohmann::json& j) {
+  toml::array a;
+  for (const nlohmann::json& v : j) {
+    if (v.is_object()) {
+      a.push_back(json_object_to_toml(v));
+    } else if (v.is_array()) {
+      a.push_back(json_array_to_toml(v));
+    } else if (v.is_string()) {
+      a.push_back(v.get<std::string>());
+    } else if (v.is_boolean()) {
+      a.push_back(v.get<bool>());
+    } else if (v.is_number_integer()) {
+      a.push_back(v.get<std::int64_t>());
+    } else {
+      a.push_back(v.get<double>());
+    }
+  }
+  return a;
+}
+toml::table json_object_to_toml(const nlohmann::json& j) {
+  toml::table t;
+  for (const auto& [k, v] : j.items()) {
+    if (v.is_object()) {
+      t.insert(k, json_object_to_toml(v));
+    } else if (v.is_array()) {
+      t.insert(k, json_array_to_toml(v));
+    } else if (v.is_string()) {
+      t.insert(k, v.get<std::string>());
+    } else if (v.is_boolean()) {
+      t.insert(k, v.get<bool>());
+    } else if (v.is_number_integer()) {
+      t.insert(k, v.get<std::int64_t>());
+    } else {
+      t.insert(k, v.get<double>());
+    }
+  }
+  return t;
 }
 
 }  // namespace
@@ -124,9 +394,15 @@ CaseConfig config_from_json(const std::string& json_text, const std::string& ori
     throw ConfigError(fmt::format("{}: not valid JSON: {}", origin, e.what()));
   }
   std::vector<Override> overrides;
-  for (const auto& [key, value] : j.items()) overrides.push_back({key, value.dump(), origin});
-  CaseConfig c = finish(toml::table{}, origin, overrides);
-  return c;
+  toml::table root;
+  for (const auto& [key, value] : j.items()) {
+    if (key == "materials" || key == "material_pairs") {
+      root.insert(key, json_array_to_toml(value));
+    } else {
+      overrides.push_back({key, value.dump(), origin});
+    }
+  }
+  return finish(std::move(root), origin, overrides, true);
 }
 
 CaseConfig load_case(const std::string& path, const std::vector<Override>& overrides) {

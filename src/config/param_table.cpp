@@ -193,13 +193,16 @@ ParamSpec part_choice(std::string key, std::string help, Access<std::string> at)
 ParamSpec material_row(const laws::MaterialKey& k) {
   double laws::Material::*const field = k.field;
   const Bound bound = k.bound;
-  return {"material." + std::string(k.key), std::string(k.unit), std::string(k.help),
-          [field, bound](CaseConfig& c, const toml::node& n) {
-            const double v = as_number(n);
-            check_bound(v, bound);
-            c.material.*field = v;
-          },
-          [field](const CaseConfig& c) { return nlohmann::json(c.material.*field); }};
+  return {
+      "material." + std::string(k.key), std::string(k.unit), std::string(k.help),
+      [field, bound, key = std::string(k.key)](CaseConfig& c, const toml::node& n) {
+        const double v = as_number(n);
+        check_bound(v, bound);
+        c.material.*field = v;
+        if (std::find(c.material_keys.begin(), c.material_keys.end(), key) == c.material_keys.end())
+          c.material_keys.push_back(key);
+      },
+      [field](const CaseConfig& c) { return nlohmann::json(c.material.*field); }};
 }
 
 // The rows of the material constants that the parts of a list read (a
@@ -367,6 +370,9 @@ void insertion_rows(std::vector<ParamSpec>& t) {
       [](C& c) -> std::vector<double>& { return c.domain.box; }, Bound::kPositive, 2));
   t.push_back(
       boolean("domain.floor", "flat floor at z = 0", [](C& c) -> bool& { return c.domain.floor; }));
+  t.push_back(text("domain.floor_material",
+                   "the floor's material, a [[materials]] name (empty: the spheres' first)",
+                   [](C& c) -> std::string& { return c.domain.floor_material; }));
   t.push_back(number(
       "domain.gravity", "m/s^2", "gravitational acceleration along -z",
       [](C& c) -> double& { return c.domain.gravity; }, Bound::kNonNegative));
@@ -501,6 +507,37 @@ std::size_t edit_distance(std::string_view a, std::string_view b) {
 
 }  // namespace
 
+const std::vector<laws::MaterialKey>& all_material_keys() {
+  static const std::vector<laws::MaterialKey> keys = [] {
+    std::vector<laws::MaterialKey> out(laws::kMaterialKeys.begin(), laws::kMaterialKeys.end());
+    const auto add = [&]<class P>() {
+      for (const laws::MaterialKey& k : P::kKeys) {
+        if (std::none_of(out.begin(), out.end(),
+                         [&](const laws::MaterialKey& have) { return have.key == k.key; }))
+          out.push_back(k);
+      }
+    };
+    model::NormalParts::for_each(add);
+    add.template operator()<model::TangentialPart>();
+    model::CohesionParts::for_each(add);
+    model::RollingParts::for_each(add);
+    return out;
+  }();
+  return keys;
+}
+
+void read_material_key(const laws::MaterialKey& k, laws::Material& into, const toml::node& n) {
+  const double v = as_number(n);
+  check_bound(v, k.bound);
+  into.*(k.field) = v;
+}
+
+double read_number(const toml::node& n, laws::Bound bound) {
+  const double v = as_number(n);
+  check_bound(v, bound);
+  return v;
+}
+
 const std::vector<ParamSpec>& param_table() {
   static const std::vector<ParamSpec> table = make_table();
   return table;
@@ -527,9 +564,52 @@ std::string nearest_param(std::string_view key) {
   return best;
 }
 
+std::string nearest_name(std::string_view key, const std::vector<std::string>& names) {
+  std::string best;
+  std::size_t best_d = std::numeric_limits<std::size_t>::max();
+  for (const std::string& n : names) {
+    const std::size_t d = edit_distance(key, n);
+    if (d < best_d) best_d = d, best = n;
+  }
+  return best;
+}
+
 nlohmann::json config_to_json(const CaseConfig& config) {
   nlohmann::json out = nlohmann::json::object();
   for (const ParamSpec& p : param_table()) out[p.key] = p.show(config);
+  if (!config.materials.empty()) {
+    nlohmann::json materials = nlohmann::json::array();
+    for (const MaterialEntry& m : config.materials) {
+      nlohmann::json e = {{"name", m.name}};
+      if (m.fraction >= 0.0) e["fraction"] = m.fraction;
+      for (const laws::MaterialKey& k : all_material_keys()) {
+        if (std::find(m.keys.begin(), m.keys.end(), k.key) != m.keys.end())
+          e[std::string(k.key)] = m.constants.*(k.field);
+      }
+      if (m.particles) {
+        CaseConfig own;
+        own.particles = *m.particles;
+        nlohmann::json sizes = nlohmann::json::object();
+        for (const ParamSpec& p : param_table()) {
+          if (p.key.starts_with("particles.")) sizes[p.key.substr(10)] = p.show(own);
+        }
+        e["particles"] = sizes;
+      }
+      materials.push_back(e);
+    }
+    out["materials"] = materials;
+  }
+  if (!config.material_pairs.empty()) {
+    nlohmann::json pairs = nlohmann::json::array();
+    for (const MaterialPairEntry& p : config.material_pairs) {
+      nlohmann::json e = {{"materials", {p.first, p.second}}};
+      if (p.values.friction) e["friction"] = *p.values.friction;
+      if (p.values.rolling_friction) e["rolling_friction"] = *p.values.rolling_friction;
+      if (p.values.damping) e["damping"] = *p.values.damping;
+      pairs.push_back(e);
+    }
+    out["material_pairs"] = pairs;
+  }
   return out;
 }
 

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "config/case_config.hpp"
+#include "laws/part.hpp"
 
 namespace finepack {
 
@@ -34,10 +35,21 @@ const ParamSpec* find_param(std::string_view key);
 // The valid key nearest to a misspelt one (edit distance), for suggestions.
 std::string nearest_param(std::string_view key);
 
+// The name among `names` nearest to a misspelt one (the first of equals).
+std::string nearest_name(std::string_view key, const std::vector<std::string>& names);
+
 // All keys and their resolved values.
 nlohmann::json config_to_json(const CaseConfig& config);
 
 // The markdown table of every key (docs/CONFIG.md).
 std::string params_markdown();
+
+// Every material constant any part reads, each once (the keys of a
+// [[materials]] entry besides name, fraction and particles).
+const std::vector<laws::MaterialKey>& all_material_keys();
+// Reads a material constant from TOML, with its bound (throws ConfigError).
+void read_material_key(const laws::MaterialKey& k, laws::Material& into, const toml::node& n);
+// A number within a bound (throws ConfigError).
+double read_number(const toml::node& n, laws::Bound bound);
 
 }  // namespace finepack

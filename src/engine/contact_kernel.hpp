@@ -85,6 +85,11 @@ struct PackedPairs {
   // the kernel (a gather of bytes in the kernel's first loop would keep it
   // from vectorising).
   std::span<std::uint64_t> was_contact;
+  // In a run of several materials: per pair, its pair of materials (the
+  // index of its constants in the step's table), and the pair's rolling
+  // friction for the sums.
+  std::span<std::uint32_t> type;
+  std::span<double> mu_r;
 
   PackedPairs() = default;
   PackedPairs(PackedPairs&&) = default;  // the views stay on the moved buffer
@@ -96,11 +101,12 @@ struct PackedPairs {
     if (capacity_ >= pairs) return;
     capacity_ = block_capacity(pairs);
     std::span<double>* const arrays[] = {
-        &dx,          &dy,          &dz,          &ri,    &rj,      &dvx,     &dvy,
-        &dvz,         &cwx,         &cwy,         &cwz,   &shear_x, &shear_y, &shear_z,
-        &fx,          &fy,          &fz,          &ax,    &ay,      &az,      &fn,
-        &new_shear_x, &new_shear_y, &new_shear_z, &nx,    &ny,      &nz,      &shear_max,
-        &f_normal,    &r,           &inv_old2,    &r_eff, &slack,   &inv_len, &cap_scale};
+        &dx,       &dy,      &dz,    &ri,          &rj,          &dvx,
+        &dvy,      &dvz,     &cwx,   &cwy,         &cwz,         &shear_x,
+        &shear_y,  &shear_z, &fx,    &fy,          &fz,          &ax,
+        &ay,       &az,      &fn,    &new_shear_x, &new_shear_y, &new_shear_z,
+        &nx,       &ny,      &nz,    &shear_max,   &f_normal,    &r,
+        &inv_old2, &r_eff,   &slack, &inv_len,     &cap_scale,   &mu_r};
     lay_out_block_arrays(storage_, arrays, terms, capacity_);
     touching_storage_.assign(capacity_, 0);
     touching = touching_storage_;
@@ -110,6 +116,8 @@ struct PackedPairs {
     was_contact = was_contact_storage_;
     entry_storage_.assign(capacity_, 0);
     entry = entry_storage_;
+    type_storage_.assign(capacity_, 0);
+    type = type_storage_;
   }
 
   // Fills the slots from `pairs` up to the next multiple of kKernelPad with
@@ -128,6 +136,7 @@ struct PackedPairs {
       // be writing the flags of entries outside this block.
       entry[a] = pairs > 0 ? entry[0] : 0;
       counted[a] = 0;
+      type[a] = 0;
     }
     return padded;
   }
@@ -136,7 +145,7 @@ struct PackedPairs {
   std::size_t capacity_ = 0;
   std::vector<double> storage_;
   std::vector<std::uint64_t> touching_storage_, counted_storage_, was_contact_storage_;
-  std::vector<std::uint32_t> entry_storage_;
+  std::vector<std::uint32_t> entry_storage_, type_storage_;
 };
 
 struct KernelCounts {

@@ -6,6 +6,7 @@
 #include <vector>
 
 #include "laws/rolling.hpp"
+#include "model/constants_table.hpp"
 #include "model/pair_evaluator.hpp"
 
 namespace finepack {
@@ -17,7 +18,9 @@ namespace {
 // then per particle gravity, the floor, the sums and rolling friction, in
 // that order. The records of the outputs' evaluation go in rising order
 // instead (rows, then each row's floor), the order of contacts.csv.
-template <class Model>
+// kMixed: the pairs' constants differ by their pairs of materials (as the
+// stepping path's: force_pipeline.cpp).
+template <class Model, bool kMixed>
 class ReferencePass {
   using Eval = model::PairEvaluator<Model>;
   using Constants = typename Model::Constants;
@@ -34,9 +37,7 @@ class ReferencePass {
         domain_(domain),
         list_(list),
         reach_(s.reaches.reach()),
-        c_(Model::constants(s.materials.pair(0, 0), s.laws, s.reaches, history_dt)),
-        wall_c_(Model::constants(s.materials.pair(0, s.materials.floor), s.laws, s.reaches,
-                                 history_dt)),
+        table_(s.materials, s.laws, s.reaches, history_dt),
         floor_attracts_(Model::Cohesion::kActsAtDistance && s.laws.vdw_floor),
         floor_reach_(floor_attracts_ ? s.reaches.cutoff : 0.0) {}
 
@@ -74,7 +75,8 @@ class ReferencePass {
     }
     const double g = s_.laws.gravity ? s_.gravity : 0.0;
     const bool rolling_abs = s_.laws.rolling && !Model::Rolling::kPerContact;
-    const double mu_r = c_.rolling.mu_r;
+    // Several materials: the loads come weighted by their pairs' mu_r.
+    const double mu_r = kMixed ? 1.0 : table_.pairs[table_.first].rolling.mu_r;
     for (std::size_t i = 0; i < n; ++i) {
       Vec3 f{0.0, 0.0, -p_.mass[i] * g};
       Vec3 t{};
@@ -114,7 +116,7 @@ class ReferencePass {
       return std::nullopt;
     }
     const model::PairTerms t =
-        Eval::pair(c_, d, ri, rj, p_.velocity[i] - p_.velocity[j],
+        Eval::pair(constants(i, j), d, ri, rj, p_.velocity[i] - p_.velocity[j],
                    ri * p_.omega[i] + rj * p_.omega[j], list_.shear[k], list_.touching[k] != 0);
     if (!counts(i)) return t;
     if (t.contact) {
@@ -137,18 +139,19 @@ class ReferencePass {
   void add_pair(std::size_t i, std::uint32_t k, const model::PairTerms& t) {
     const std::uint32_t j = list_.partner(k);
     const double ri = p_.radius[i], rj = p_.radius[j];
+    const double mu_r = constants(i, j).rolling.mu_r;
     list_.shear[k] = t.shear;
     list_.touching[k] = t.contact ? 1 : 0;
+    const double load = kMixed && !Model::Rolling::kPerContact ? t.load * mu_r : t.load;
     sums_[i].force += t.force;
     sums_[i].torque += ri * t.arm;
-    sums_[i].load += t.load;
+    sums_[i].load += load;
     sums_[j].force -= t.force;
     sums_[j].torque += rj * t.arm;
-    sums_[j].load += t.load;
+    sums_[j].load += load;
     if constexpr (Model::Rolling::kPerContact) {
-      const Vec3 q = laws::relative_rolling_per_radius(c_.rolling.mu_r, t.load, s_.dt,
-                                                       p_.omega[i] - p_.omega[j], ri, p_.inertia[i],
-                                                       rj, p_.inertia[j]);
+      const Vec3 q = laws::relative_rolling_per_radius(
+          mu_r, t.load, s_.dt, p_.omega[i] - p_.omega[j], ri, p_.inertia[i], rj, p_.inertia[j]);
       sums_[i].torque -= ri * q;
       sums_[j].torque += rj * q;
     }
@@ -160,8 +163,10 @@ class ReferencePass {
   bool floor(std::size_t i, Vec3& shear, std::uint8_t& contact, model::WallTerms& fl) {
     if (!domain_.floor) return false;
     if (!(p_.position[i].z - p_.radius[i] < floor_reach_) && contact == 0) return false;
-    fl = Eval::wall(wall_c_, kUp, p_.position[i].z - p_.radius[i], p_.velocity[i], p_.omega[i],
+    const Constants& wall = table_.walls[p_.material[i]];
+    fl = Eval::wall(wall, kUp, p_.position[i].z - p_.radius[i], p_.velocity[i], p_.omega[i],
                     p_.radius[i], p_.inertia[i], s_.dt, shear, contact, floor_attracts_);
+    if (kMixed && !Model::Rolling::kPerContact) fl.load *= wall.rolling.mu_r;
     if (!counts(i)) return true;
     if (fl.contact) {
       ++stats_.floor_contacts;
@@ -175,6 +180,15 @@ class ReferencePass {
 
   [[nodiscard]] bool counts(std::size_t row) const { return !counted_ || counted_[row] != 0; }
 
+  // The constants of the pair of slots i and j.
+  [[nodiscard]] const Constants& constants(std::size_t i, std::size_t j) const {
+    if constexpr (kMixed) {
+      return table_.pair(p_.material[i], p_.material[j]);
+    } else {
+      return table_.pairs[table_.first];
+    }
+  }
+
   static constexpr Vec3 kUp{0.0, 0.0, 1.0};  // the floor's normal
   const bool recording_;
   const std::uint8_t* const counted_;
@@ -183,8 +197,7 @@ class ReferencePass {
   const Domain& domain_;
   VerletList& list_;
   const double reach_;
-  const Constants c_;       // the spheres' pair of materials
-  const Constants wall_c_;  // a sphere and the floor
+  const model::ConstantsTable<Model> table_;
   const bool floor_attracts_;
   const double floor_reach_;
   std::vector<Sum> sums_;
@@ -195,9 +208,14 @@ class ReferencePass {
 
 ForceStats ForceField::compute(Particles& particles, const Domain& domain, VerletList& list,
                                double history_dt, const PairVisitor* visit) {
+  const bool mixed = model::several_constants(s_.materials, s_.laws);
   return model::with_model(s_.laws, [&]<class Model>() {
-    ReferencePass<Model> pass(s_, particles, domain, list, history_dt, visit != nullptr, counted_);
-    return visit ? pass.record(*visit) : pass.forces();
+    const auto evaluate = [&]<bool kMixed>() {
+      ReferencePass<Model, kMixed> pass(s_, particles, domain, list, history_dt, visit != nullptr,
+                                        counted_);
+      return visit ? pass.record(*visit) : pass.forces();
+    };
+    return mixed ? evaluate.template operator()<true>() : evaluate.template operator()<false>();
   });
 }
 

@@ -102,7 +102,7 @@ class ForceField {
   [[nodiscard]] double reach() const { return s_.reaches.reach(); }
 
  private:
-  template <class Model>
+  template <class Model, bool kMixed>
   ForceStats pipeline(Particles& particles, const Domain& domain, VerletList& list, NextStep next,
                       StepEnd* end);
   void size_pipeline(std::size_t particles);

@@ -46,6 +46,7 @@
 #include "engine/pair_phase_handoff.hpp"
 #include "engine/pair_terms.hpp"
 #include "engine/seam_buffer.hpp"
+#include "model/constants_table.hpp"
 #include "model/pair_evaluator.hpp"
 
 namespace finepack {
@@ -197,11 +198,13 @@ void add_pair_sums(const Terms& terms_in, std::uint32_t pairs, const SumTargets<
   }
 }
 
-// What the relative-rolling option reads per pair.
+// What the relative-rolling option reads per pair: one mu_r, or (several
+// materials) each pair's, mu_r_of[a] for packed pair a.
 struct RelativeRolling {
   double mu_r, dt;
   const Vec3* w;
   const double* inertia;
+  const double* mu_r_of = nullptr;
 };
 
 // add_pair_sums with the relative-rolling torque of each pair (on i -R_i q,
@@ -228,8 +231,9 @@ void add_pair_sums_relative(const PackedPairs& pk, std::uint32_t pairs, const Su
     const Vec3 force{pk.fx[a], pk.fy[a], pk.fz[a]};
     const Vec3 arm{pk.ax[a], pk.ay[a], pk.az[a]};
     const double fn = pk.fn[a];
-    const Vec3 roll_q = laws::relative_rolling_per_radius(
-        rr.mu_r, fn, rr.dt, rr.w[i] - rr.w[j], radius[i], rr.inertia[i], radius[j], rr.inertia[j]);
+    const Vec3 roll_q = laws::relative_rolling_per_radius(rr.mu_r_of ? rr.mu_r_of[a] : rr.mu_r, fn,
+                                                          rr.dt, rr.w[i] - rr.w[j], radius[i],
+                                                          rr.inertia[i], radius[j], rr.inertia[j]);
     f_own += force;
     t_own += radius[i] * arm;
     t_own -= radius[i] * roll_q;
@@ -263,9 +267,14 @@ template <class Model>
 struct StepInputs {
   EntryArrays entries;
   VerletList& list;
-  typename Model::Constants constants;       // a sphere pair's
-  typename Model::Constants wall_constants;  // a sphere and the floor
-  bool floor_attracts;                       // the cohesion part acts on the floor
+  typename Model::Constants constants;  // a sphere pair's (the first materials')
+  // Several materials: per pair of materials a, b, table[a * materials + b];
+  // per sphere material a, with the floor, walls[a]; each sphere's material.
+  const typename Model::Constants* table;
+  const typename Model::Constants* walls;
+  std::uint32_t materials;
+  const std::uint16_t* material;
+  bool floor_attracts;  // the cohesion part acts on the floor
   const RowShares& shares;
   const std::uint32_t *row_of, *partner;
   const Vec3 *x, *v, *w;
@@ -294,11 +303,12 @@ struct ThreadScratch {
 // The inputs of a step: s the force settings; shares, sums and
 // chunk_floor_gap the stepping path's scratch.
 template <class Model>
-StepInputs<Model> step_inputs(const ForceSettings& s, Particles& p, const Domain& domain,
-                              VerletList& list, const RowShares& shares, TermSums* sums,
-                              double* chunk_floor_gap, const std::uint8_t* counted) {
+StepInputs<Model> step_inputs(const ForceSettings& s, const model::ConstantsTable<Model>& tables,
+                              Particles& p, const Domain& domain, VerletList& list,
+                              const RowShares& shares, TermSums* sums, double* chunk_floor_gap,
+                              const std::uint8_t* counted) {
   const double reach = s.reaches.reach();
-  const auto constants = Model::constants(s.materials.pair(0, 0), s.laws, s.reaches, s.dt);
+  const auto constants = tables.pairs[tables.first];
   const EntryArrays entries{list.rows(),       list.partners(),     p.position.data(),
                             p.velocity.data(), p.omega.data(),      p.radius.data(),
                             domain.lx,         domain.ly,           reach,
@@ -307,7 +317,10 @@ StepInputs<Model> step_inputs(const ForceSettings& s, Particles& p, const Domain
   return {entries,
           list,
           constants,
-          Model::constants(s.materials.pair(0, s.materials.floor), s.laws, s.reaches, s.dt),
+          tables.pairs.data(),
+          tables.walls.data(),
+          static_cast<std::uint32_t>(s.materials.size()),
+          p.material.data(),
           floor_attracts,
           shares,
           list.rows(),
@@ -356,14 +369,15 @@ inline void floor_overlaps(const StepInputs<Model>& in, std::size_t first, std::
 // write the histories back and add each pair's terms to the sums (or to the
 // seam buffer for a later thread's particle); then the floor's overlaps,
 // for the health check. Counts go to `counts`.
-template <class Model>
+// kMixed: the pairs' constants differ by their pairs of materials.
+template <class Model, bool kMixed>
 void pair_phase(const StepInputs<Model>& inputs, ThreadScratch& own, std::size_t run_begin,
                 std::size_t run_end, ForceStats& counts) {
   // Local copies, here and in the closing phase: the loops' stores may alias
   // anything reached through a reference, and would make the compiler reload
   // every pointer and setting after each of them.
   const StepInputs<Model> in = inputs;
-  const UniformConstants<Model> constants{in.constants};
+  const UniformConstants<Model> uniform{in.constants};
   VerletList& list = in.list;
   const std::size_t blocks = (run_end - run_begin + kBlockRows - 1) / kBlockRows;
   if (own.mostly_in_range.size() < blocks) own.mostly_in_range.resize(blocks, 1);
@@ -384,8 +398,11 @@ void pair_phase(const StepInputs<Model>& inputs, ThreadScratch& own, std::size_t
     // The split serves a cohesion part's pairs apart; a normal part that
     // holds contacts past touching gives apart pairs a contact flag, and a
     // per-contact rolling part sums pairs in scalars.
-    const bool split = Model::Cohesion::kActsAtDistance && !Model::Normal::kHoldsPastTouching &&
-                       !Model::Rolling::kPerContact && !own.mostly_in_range[b];
+    // (Several materials: one kernel for all, whose pairs read their own
+    // constants.)
+    const bool split = !kMixed && Model::Cohesion::kActsAtDistance &&
+                       !Model::Normal::kHoldsPastTouching && !Model::Rolling::kPerContact &&
+                       !own.mostly_in_range[b];
     std::uint32_t pairs = 0, contact_pairs = 0, apart_pairs = 0;
     if (own.mostly_in_range[b]) {
       contact_pairs = pairs = find_and_pack<true>(in.entries, base, entries_end, pk);
@@ -402,16 +419,39 @@ void pair_phase(const StepInputs<Model>& inputs, ThreadScratch& own, std::size_t
     const std::size_t padded = pk.pad(contact_pairs);
     KernelCounts block;
     const std::uint8_t* const touching_before = list.touching.data();
-    if (in.counted) {  // a share: count the pairs of owned rows
-      for (std::uint32_t q = 0; q < contact_pairs; ++q)
-        pk.counted[q] = in.counted[in.row_of[pk.entry[q]]];
-      if (contact_kernel<Model, false, true>(pk, padded, constants, block, touching_before) > 0) {
-        contact_kernel<Model, true, true>(pk, padded, constants, block, touching_before);
+    const auto run_kernel = [&](const auto& constants) {
+      if (in.counted) {  // a share: count the pairs of owned rows
+        for (std::uint32_t q = 0; q < contact_pairs; ++q)
+          pk.counted[q] = in.counted[in.row_of[pk.entry[q]]];
+        if (contact_kernel<Model, false, true>(pk, padded, constants, block, touching_before) > 0)
+          contact_kernel<Model, true, true>(pk, padded, constants, block, touching_before);
+      } else if (contact_kernel<Model, false>(pk, padded, constants, block, touching_before) > 0) {
+        contact_kernel<Model, true>(pk, padded, constants, block, touching_before);
       }
-    } else if (contact_kernel<Model, false>(pk, padded, constants, block, touching_before) > 0) {
-      contact_kernel<Model, true>(pk, padded, constants, block, touching_before);
+    };
+    if constexpr (kMixed) {
+      // Each pair's pair of materials, the index of its constants.
+      for (std::uint32_t q = 0; q < contact_pairs; ++q) {
+        const std::uint32_t k = pk.entry[q];
+        pk.type[q] = in.material[in.row_of[k]] * in.materials + in.material[in.partner[k]];
+      }
+      const ConstantsByPairType<Model> by_type{in.table, pk.type.data()};
+      run_kernel(by_type);
+      // Rolling friction: absolute, each pair's load weighted by its mu_r
+      // into the sums (the closing pass then takes mu_r = 1); relative,
+      // each pair's mu_r for its torque.
+      for (std::size_t q = 0; q < padded; ++q) {
+        const double mu_r = in.table[pk.type[q]].rolling.mu_r;
+        if constexpr (Model::Rolling::kPerContact) {
+          pk.mu_r[q] = mu_r;
+        } else {
+          pk.fn[q] *= mu_r;
+        }
+      }
+    } else {
+      run_kernel(uniform);
     }
-    if (split) counts.vdw_pairs += apart_kernel<Model>(apart, apart.pad(apart_pairs), constants);
+    if (split) counts.vdw_pairs += apart_kernel<Model>(apart, apart.pad(apart_pairs), uniform);
     counts.contacts += block.contacts;
     counts.vdw_pairs += block.vdw_pairs;
     counts.clamped += block.clamped;
@@ -427,8 +467,10 @@ void pair_phase(const StepInputs<Model>& inputs, ThreadScratch& own, std::size_t
     const SumTargets<TermSums> targets{in.row_of, in.partner, in.radius,
                                        run_end,   in.sums,    own.seam};
     if constexpr (Model::Rolling::kPerContact) {
-      add_pair_sums_relative(pk, pairs, targets, RelativeRolling{in.mu_r, in.dt, in.w, in.inertia},
-                             own.seam_roll);
+      add_pair_sums_relative(
+          pk, pairs, targets,
+          RelativeRolling{in.mu_r, in.dt, in.w, in.inertia, kMixed ? pk.mu_r.data() : nullptr},
+          own.seam_roll);
     } else {
       pair_terms(pk.fx.data(), pk.fy.data(), pk.fz.data(), pk.ax.data(), pk.ay.data(), pk.az.data(),
                  pk.fn.data(), pk.ri.data(), pk.rj.data(), padded, pk.terms.data());
@@ -474,7 +516,7 @@ void add_seam_terms(const StepInputs<Model>& in, const std::vector<SeamBuffer>& 
 // one sweep over the particles, in chunks whose floor terms come first,
 // then the rest four particles at a time (closing_pass.hpp). Returns whether
 // a particle moved beyond the list's limit; raises `drift_speed2`.
-template <class Model>
+template <class Model, bool kMixed>
 bool closing_phase(const StepInputs<Model>& inputs, const ClosingPass<TermSums>& closing_pass,
                    FloorChunk& floor_terms, std::uint8_t* floor_touching, Vec3* floor_shear,
                    std::size_t first, std::size_t last, ForceStats& counts, double& drift_speed2) {
@@ -514,14 +556,17 @@ bool closing_phase(const StepInputs<Model>& inputs, const ClosingPass<TermSums>&
     const FloorChunk& chunk_floor = near_floor ? floor_terms : kNoFloorTerms;
     for (std::uint32_t c = 0; c < count; ++c) {
       const std::size_t q = on_floor[c], j = chunk + q;
+      const typename Model::Constants& wall = in.walls[in.material[j]];
       const model::WallTerms fl =
-          Eval::wall(in.wall_constants, kUp, x[j].z - radius[j], v[j], w[j], radius[j], inertia[j],
-                     in.dt, floor_shear[j], floor_touching[j], in.floor_attracts);
+          Eval::wall(wall, kUp, x[j].z - radius[j], v[j], w[j], radius[j], inertia[j], in.dt,
+                     floor_shear[j], floor_touching[j], in.floor_attracts);
       floor_terms.fx[q] = fl.force.x, floor_terms.fy[q] = fl.force.y,
       floor_terms.fz[q] = fl.force.z;
       floor_terms.tx[q] = fl.torque.x, floor_terms.ty[q] = fl.torque.y,
       floor_terms.tz[q] = fl.torque.z;
-      floor_terms.fn[q] = fl.load;
+      // Several materials: the load weighted by the wall's mu_r (pair_phase).
+      floor_terms.fn[q] =
+          kMixed && !Model::Rolling::kPerContact ? fl.load * wall.rolling.mu_r : fl.load;
       if (fl.contact && (in.counted == nullptr || in.counted[j])) {
         ++counts.floor_contacts;
         counts.clamped += fl.clamped;
@@ -573,20 +618,26 @@ void ForceField::release_stepping_scratch() {
 
 ForceStats ForceField::compute_and_kick(Particles& particles, const Domain& domain,
                                         VerletList& list, NextStep next, StepEnd* end) {
-  // One instantiation per contact model (model/contact_model.hpp).
-  return model::with_model(
-      s_.laws, [&]<class Model>() { return pipeline<Model>(particles, domain, list, next, end); });
+  // One instantiation per contact model (model/contact_model.hpp), with
+  // one set of constants for every pair or each pair its own.
+  const bool mixed = model::several_constants(s_.materials, s_.laws);
+  return model::with_model(s_.laws, [&]<class Model>() {
+    return mixed ? pipeline<Model, true>(particles, domain, list, next, end)
+                 : pipeline<Model, false>(particles, domain, list, next, end);
+  });
 }
 
-template <class Model>
+template <class Model, bool kMixed>
 ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& list, NextStep next,
                                 StepEnd* end) {
   const std::size_t n = p.size();
   size_pipeline(n);
   refresh_kick_factors(p, list);
 
-  const StepInputs<Model> in = step_inputs<Model>(
-      s_, p, domain, list, pipe_.shares, pipe_.sums.data(), pipe_.chunk_floor_gap.data(), counted_);
+  const model::ConstantsTable<Model> tables(s_.materials, s_.laws, s_.reaches, s_.dt);
+  const StepInputs<Model> in =
+      step_inputs<Model>(s_, tables, p, domain, list, pipe_.shares, pipe_.sums.data(),
+                         pipe_.chunk_floor_gap.data(), counted_);
   const double dt = s_.dt;
 
   const int planned_threads = omp_get_max_threads();
@@ -619,7 +670,7 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
                       pipe_.seam_roll[t], pipe_.mostly_in_range[t], pipe_.floor_chunk[t]};
     own.seam.clear();
     own.seam_roll.clear();
-    pair_phase<Model>(in, own, run_begin, run_end, counts);
+    pair_phase<Model, kMixed>(in, own, run_begin, run_end, counts);
     SeamBuffer::publish();
     const double pairs_time = omp_get_wtime() - pairs_started;
 
@@ -636,12 +687,13 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
     const double closing_started = omp_get_wtime();
     add_seam_terms<Model::Rolling::kPerContact>(in, pipe_.seam, pipe_.seam_roll, threads, run_begin,
                                                 run_end);
-    const ClosingPass<TermSums> closing = closing_pass(
-        p, list, domain, !Model::Rolling::kPerContact, in.constants.rolling.mu_r, begin_next);
+    const ClosingPass<TermSums> closing =
+        closing_pass(p, list, domain, !Model::Rolling::kPerContact,
+                     kMixed ? 1.0 : in.constants.rolling.mu_r, begin_next);
     double drift_speed2_own = 0.0;
-    moved = closing_phase<Model>(in, closing, own.floor_chunk, list.floor_touching.data(),
-                                 list.floor_shear.data(), run_begin, run_end, counts,
-                                 drift_speed2_own) ||
+    moved = closing_phase<Model, kMixed>(in, closing, own.floor_chunk, list.floor_touching.data(),
+                                         list.floor_shear.data(), run_begin, run_end, counts,
+                                         drift_speed2_own) ||
             moved;
     // Both phases in one: the same cut serves both.
     pipe_.shares.record(thread, pairs_time + (omp_get_wtime() - closing_started));

@@ -15,14 +15,18 @@ namespace {
 
 [[noreturn]] void fail(const std::string& message) { throw std::invalid_argument(message); }
 
-// Our own Fisher-Yates rather than std::shuffle, whose algorithm is not
-// specified and differs between standard libraries.
-void shuffle(std::vector<double>& v, std::uint64_t seed) {
+// The order in which the sites take the list's entries: our own
+// Fisher-Yates rather than std::shuffle, whose algorithm is not specified
+// and differs between standard libraries.
+std::vector<std::size_t> shuffled_order(std::size_t n, std::uint64_t seed) {
+  std::vector<std::size_t> order(n);
+  for (std::size_t k = 0; k < n; ++k) order[k] = k;
   CounterRng rng(seed, random_stream::kSiteShuffle);
-  for (std::size_t i = v.size(); i > 1; --i) {
+  for (std::size_t i = n; i > 1; --i) {
     const std::size_t j = rng.below(i);
-    std::swap(v[i - 1], v[j]);
+    std::swap(order[i - 1], order[j]);
   }
+  return order;
 }
 
 // Uniform in [-1, 1) from the counter of one site and axis.
@@ -62,6 +66,13 @@ std::size_t site_count(const LatticeSpec& s) {
 
 InsertionResult insert_lattice(const LatticeSpec& spec, const std::vector<double>& diameters,
                                double density) {
+  return insert_lattice(spec, diameters, std::vector<std::uint16_t>(diameters.size(), 0),
+                        {density});
+}
+
+InsertionResult insert_lattice(const LatticeSpec& spec, const std::vector<double>& diameters,
+                               const std::vector<std::uint16_t>& materials,
+                               const std::vector<double>& densities) {
   validate(spec);
   const std::size_t n = site_count(spec);
   if (diameters.size() != n) {
@@ -70,8 +81,14 @@ InsertionResult insert_lattice(const LatticeSpec& spec, const std::vector<double
                     "equal nx*ny*nz",
                     spec.nx, spec.ny, spec.nz, n, diameters.size()));
   }
-  if (!std::isfinite(density) || density <= 0.0) {
-    fail(fmt::format("lattice: density must be positive and finite (got {} kg/m^3)", density));
+  if (materials.size() != n) fail("lattice: one material per diameter");
+  for (const double density : densities) {
+    if (!std::isfinite(density) || density <= 0.0) {
+      fail(fmt::format("lattice: density must be positive and finite (got {} kg/m^3)", density));
+    }
+  }
+  for (const std::uint16_t m : materials) {
+    if (m >= densities.size()) fail(fmt::format("lattice: material {} has no density", m));
   }
   for (std::size_t i = 0; i < n; ++i) {
     if (!std::isfinite(diameters[i]) || diameters[i] <= 0.0) {
@@ -80,8 +97,7 @@ InsertionResult insert_lattice(const LatticeSpec& spec, const std::vector<double
     }
   }
 
-  std::vector<double> site_diameter = diameters;
-  shuffle(site_diameter, spec.seed);
+  const std::vector<std::size_t> order = shuffled_order(n, spec.seed);
 
   InsertionResult result;
   const double a = spec.cell_factor * *std::max_element(diameters.begin(), diameters.end());
@@ -95,7 +111,8 @@ InsertionResult insert_lattice(const LatticeSpec& spec, const std::vector<double
   for (int k = 0; k < spec.nz; ++k) {
     for (int jy = 0; jy < spec.ny; ++jy) {
       for (int ix = 0; ix < spec.nx; ++ix, ++site) {
-        const double d = site_diameter[site];
+        const double d = diameters[order[site]];
+        const std::uint16_t material = materials[order[site]];
         // The sphere may move by less than its free gap, so it stays inside
         // its own cell: no overlap with neighbours, the floor, or images.
         const double reach = spec.position_jitter * 0.5 * (a - d);
@@ -112,7 +129,7 @@ InsertionResult insert_lattice(const LatticeSpec& spec, const std::vector<double
                      : j * symmetric_unit(spec.seed, random_stream::kVelocityJitter, site, axis);
         };
         const Vec3 v = {jitter(0), jitter(1), jitter(2)};
-        result.particles.add(0.5 * d, density, x, v);
+        result.particles.add(0.5 * d, densities[material], x, v, {}, -1, material);
       }
     }
   }

@@ -45,10 +45,15 @@ void validate(const LatticeSpec& spec);
 // Number of lattice sites, nx * ny * nz.
 std::size_t site_count(const LatticeSpec& spec);
 
-// Places one sphere of each diameter (m) on the lattice, `density` in kg/m^3.
-// diameters.size() must equal site_count(spec). The diameter list is shuffled
-// with a seeded Fisher-Yates shuffle before site i takes entry i, so the
-// result depends only on the spec (seed included) and the list.
+// Places one sphere of each diameter (m) on the lattice, sphere k of
+// material materials[k] with that material's density densities[m] (kg/m^3).
+// diameters.size() must equal site_count(spec). The list is shuffled with a
+// seeded Fisher-Yates shuffle before site i takes entry i, so the result
+// depends only on the spec (seed included) and the list.
+InsertionResult insert_lattice(const LatticeSpec& spec, const std::vector<double>& diameters,
+                               const std::vector<std::uint16_t>& materials,
+                               const std::vector<double>& densities);
+// Every sphere of one material of density `density`.
 InsertionResult insert_lattice(const LatticeSpec& spec, const std::vector<double>& diameters,
                                double density);
 

@@ -52,35 +52,57 @@ bool parse_number(std::string_view s, T& value) {
 struct Row {
   std::int64_t id = 0;
   std::array<double, kColumns - 1> value{};  // radius, x, y, z, vx, vy, vz, wx, wy, wz
+  std::uint16_t material = 0;
   std::size_t line = 0;
 };
 
 class Parser {
  public:
-  Parser(std::string_view source) : source_(source) {}
+  Parser(std::string_view source, const ParticleCsvOptions& options)
+      : source_(source), names_(options.material_names) {}
 
   [[noreturn]] void fail(std::size_t line, const std::string& problem) const {
     throw ParticleCsvError(source_, line, problem);
   }
 
-  void header(std::string_view line, std::size_t number) const {
+  // The header: the eleven columns, and the material column if there is one.
+  void header(std::string_view line, std::size_t number) {
     const std::vector<std::string_view> fields = split_fields(line);
-    bool ok = fields.size() == kColumns;
+    bool ok = fields.size() == kColumns || fields.size() == kColumns + 1;
     for (std::size_t c = 0; ok && c < kColumns; ++c) ok = fields[c] == kNames[c];
+    if (ok && fields.size() == kColumns + 1) {
+      ok = fields[kColumns] == kMaterialColumn;
+      with_material_ = true;
+    }
     if (!ok) {
+      fail(number, fmt::format("expected the header '{}' (and ',{}' in a case of several "
+                               "materials), found '{}'",
+                               kParticleCsvHeader, kMaterialColumn, trim(line)));
+    }
+    if (with_material_ && names_.empty()) {
       fail(number,
-           fmt::format("expected the header '{}', found '{}'", kParticleCsvHeader, trim(line)));
+           "the list has a material column but the case defines no materials "
+           "([[materials]])");
     }
   }
 
   Row row(std::string_view line, std::size_t number) const {
     const std::vector<std::string_view> fields = split_fields(line);
-    if (fields.size() != kColumns) {
-      fail(number, fmt::format("expected {} columns ({}), found {}", kColumns, kParticleCsvHeader,
-                               fields.size()));
+    const std::size_t columns = kColumns + (with_material_ ? 1 : 0);
+    if (fields.size() != columns) {
+      fail(number, fmt::format("expected {} columns ({}{}), found {}", columns, kParticleCsvHeader,
+                               with_material_ ? ",material" : "", fields.size()));
     }
     Row r;
     r.line = number;
+    if (with_material_) {
+      const auto at = std::find(names_.begin(), names_.end(), fields[kColumns]);
+      if (at == names_.end()) {
+        fail(number, fmt::format("column 'material': '{}' is not one of the case's materials ({})",
+                                 fields[kColumns], fmt::join(names_, ", ")));
+      }
+      r.material = static_cast<std::uint16_t>(at - names_.begin());
+    }
     if (!parse_number(fields[0], r.id) || r.id < 0) {
       fail(number, fmt::format("column 'id': '{}' is not a non-negative integer", fields[0]));
     }
@@ -101,6 +123,8 @@ class Parser {
 
  private:
   std::string source_;
+  std::vector<std::string> names_;
+  bool with_material_ = false;
 };
 
 // line[i]: the file line particle i came from.
@@ -133,9 +157,15 @@ ParticleCsvError::ParticleCsvError(std::string source, std::size_t line, const s
 namespace {
 
 void check_arguments(double density, const ParticleCsvOptions& options) {
-  if (!std::isfinite(density) || density <= 0.0) {
-    throw std::invalid_argument(
-        fmt::format("particle list: density must be positive and finite (got {} kg/m^3)", density));
+  for (const double d : options.material_densities.empty() ? std::vector<double>{density}
+                                                           : options.material_densities) {
+    if (!std::isfinite(d) || d <= 0.0) {
+      throw std::invalid_argument(
+          fmt::format("particle list: density must be positive and finite (got {} kg/m^3)", d));
+    }
+  }
+  if (options.material_densities.size() != options.material_names.size()) {
+    throw std::invalid_argument("particle list: one density per material");
   }
   if (options.overlap_domain &&
       (!std::isfinite(options.overlap_tolerance) || options.overlap_tolerance < 0.0 ||
@@ -150,8 +180,10 @@ void check_arguments(double density, const ParticleCsvOptions& options) {
 // as many spheres as the list has lines.
 class ListBuilder {
  public:
-  ListBuilder(const Parser& parser, double density, std::size_t lines)
-      : parser_(parser), density_(density) {
+  ListBuilder(Parser& parser, double density, const ParticleCsvOptions& options, std::size_t lines)
+      : parser_(parser),
+        densities_(options.material_densities.empty() ? std::vector<double>{density}
+                                                      : options.material_densities) {
     p_.reserve(lines);
     line_of_.reserve(lines);
   }
@@ -167,7 +199,8 @@ class ListBuilder {
     }
     const Row r = parser_.row(line, number_);
     const auto& v = r.value;
-    p_.add(v[0], density_, {v[1], v[2], v[3]}, {v[4], v[5], v[6]}, {v[7], v[8], v[9]}, r.id);
+    p_.add(v[0], densities_[r.material], {v[1], v[2], v[3]}, {v[4], v[5], v[6]}, {v[7], v[8], v[9]},
+           r.id, r.material);
     line_of_.push_back(number_);
   }
 
@@ -206,8 +239,8 @@ class ListBuilder {
                              line_of_[by_id[first]]));
   }
 
-  const Parser& parser_;
-  double density_;
+  Parser& parser_;
+  std::vector<double> densities_;  // per material
   Particles p_;
   std::vector<std::size_t> line_of_;  // per particle, its line in the file
   bool have_header_ = false;
@@ -219,8 +252,8 @@ class ListBuilder {
 Particles parse_particle_csv(std::string_view text, double density,
                              const ParticleCsvOptions& options, std::string_view source) {
   check_arguments(density, options);
-  const Parser parser(source);
-  ListBuilder list(parser, density,
+  Parser parser(source, options);
+  ListBuilder list(parser, density, options,
                    static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n')) + 1);
   for_each_line(text, [&](std::string_view line) { list.line(line); });
   return list.finish(options);
@@ -231,13 +264,13 @@ Particles read_particle_csv(const std::filesystem::path& file, double density,
   // Read twice, a piece at a time: once to count the lines, once to parse.
   // The text is never held whole (it is larger than the particles it holds).
   check_arguments(density, options);
-  const Parser parser(file.string());
+  Parser parser(file.string(), options);
   auto unreadable = [&] {
     return ParticleCsvError(file.string(), 0, "cannot open the particle list for reading");
   };
   std::size_t lines = 0;
   if (!for_each_file_line(file, [&](std::string_view) { ++lines; })) throw unreadable();
-  ListBuilder list(parser, density, lines);
+  ListBuilder list(parser, density, options, lines);
   if (!for_each_file_line(file, [&](std::string_view line) { list.line(line); }))
     throw unreadable();
   return list.finish(options);
@@ -248,7 +281,7 @@ namespace {
 // Emits the CSV (header, then one row per particle in tag order) in pieces
 // of about kPiece bytes, so a writer can stream it.
 template <class Sink>
-void write_particle_rows(const Particles& p, Sink&& sink) {
+void write_particle_rows(const Particles& p, const std::vector<std::string>& names, Sink&& sink) {
   constexpr std::size_t kPiece = 1 << 16;
   const std::size_t n = p.size();
   std::vector<std::size_t> slot_of_tag(n, n);
@@ -262,6 +295,10 @@ void write_particle_rows(const Particles& p, Sink&& sink) {
   // numpy's genfromtxt(names=True) read the columns (units: docs/OUTPUTS.md).
   fmt::memory_buffer out;
   out.append(kParticleCsvHeader);
+  if (!names.empty()) {
+    out.push_back(',');
+    out.append(kMaterialColumn);
+  }
   out.push_back('\n');
   auto it = std::back_inserter(out);
   for (const std::size_t i : slot_of_tag) {
@@ -269,8 +306,10 @@ void write_particle_rows(const Particles& p, Sink&& sink) {
     const Vec3& v = p.velocity[i];
     const Vec3& w = p.omega[i];
     // "{}" is fmt's shortest round-trip representation of a double.
-    fmt::format_to(it, "{},{},{},{},{},{},{},{},{},{},{}\n", p.user_id[i], p.radius[i], x.x, x.y,
-                   x.z, v.x, v.y, v.z, w.x, w.y, w.z);
+    fmt::format_to(it, "{},{},{},{},{},{},{},{},{},{},{}", p.user_id[i], p.radius[i], x.x, x.y, x.z,
+                   v.x, v.y, v.z, w.x, w.y, w.z);
+    if (!names.empty()) fmt::format_to(it, ",{}", names[p.material[i]]);
+    out.push_back('\n');
     if (out.size() >= kPiece) {
       sink(std::string_view(out.data(), out.size()));
       out.clear();
@@ -281,15 +320,16 @@ void write_particle_rows(const Particles& p, Sink&& sink) {
 
 }  // namespace
 
-std::string format_particle_csv(const Particles& p) {
+std::string format_particle_csv(const Particles& p, const std::vector<std::string>& names) {
   std::string text;
-  write_particle_rows(p, [&](std::string_view piece) { text += piece; });
+  write_particle_rows(p, names, [&](std::string_view piece) { text += piece; });
   return text;
 }
 
-void write_particle_csv(const std::filesystem::path& file, const Particles& p) {
+void write_particle_csv(const std::filesystem::path& file, const Particles& p,
+                        const std::vector<std::string>& names) {
   AtomicFileWriter out(file);
-  write_particle_rows(p, [&](std::string_view piece) { out.write(piece); });
+  write_particle_rows(p, names, [&](std::string_view piece) { out.write(piece); });
   out.commit();
 }
 

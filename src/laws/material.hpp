@@ -71,9 +71,10 @@ inline MaterialPair same_material_pair(const Material& m, const PairOverrides& o
 // effective modulus E* = 1 / ((1 - s1^2) / Y1 + (1 - s2^2) / Y2) (so
 // E = 2 E*), Mindlin's shear_max / (mu xi_n) = E* / (4 G*) with
 // 1 / G* = (2 - s1) / G1 + (2 - s2) / G2, H12 = sqrt(H1 H2) and
-// w12 = sqrt(w1 w2) (Berthelot's rule, as for surface energies), h_min and
-// the damping time the means of the two; friction and rolling friction the
-// geometric means, unless the pair table gives them. Two equal materials
+// w12 = sqrt(w1 w2) (Berthelot's rule, as for surface energies), h_min the
+// mean of the two; friction, rolling friction and the damping time the
+// geometric means (as LAMMPS' granular pair styles mix them), unless the
+// pair table gives them. Two equal materials
 // give same_material_pair's bits.
 inline MaterialPair mix_materials(const Material& a, const Material& b,
                                   const PairOverrides& o = {}) {
@@ -85,7 +86,7 @@ inline MaterialPair mix_materials(const Material& a, const Material& b,
   const double mu = o.friction.value_or(std::sqrt(a.friction * b.friction));
   return {2.0 / inv_e_star,
           mu * inv_g_star / (4.0 * inv_e_star),
-          o.damping.value_or(0.5 * (a.damping + b.damping)),
+          o.damping.value_or(std::sqrt(a.damping * b.damping)),
           mu,
           o.rolling_friction.value_or(std::sqrt(a.rolling_friction * b.rolling_friction)),
           std::sqrt(a.hamaker * b.hamaker),

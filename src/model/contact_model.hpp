@@ -9,6 +9,7 @@
 #include <stdexcept>
 #include <string>
 #include <string_view>
+#include <vector>
 
 #include "laws/material.hpp"
 #include "laws/switches.hpp"
@@ -81,6 +82,26 @@ decltype(auto) with_model(const laws::LawSwitches& on, F&& f) {
       });
     });
   });
+}
+
+// The material constants the chosen parts read, each once: a material of
+// the run must give these (laws::kMaterialKeys, every material's, first).
+inline std::vector<laws::MaterialKey> material_keys_read(const laws::LawSwitches& on) {
+  std::vector<laws::MaterialKey> keys(laws::kMaterialKeys.begin(), laws::kMaterialKeys.end());
+  const auto add = [&](const auto& part_keys) {
+    for (const laws::MaterialKey& k : part_keys) {
+      if (k.field == &laws::Material::damping && !on.damping) continue;
+      bool known = false;
+      for (const laws::MaterialKey& have : keys) known = known || have.key == k.key;
+      if (!known) keys.push_back(k);
+    }
+  };
+  const PartNames names = chosen_parts(on);
+  NormalParts::visit(names.normal, [&]<class P>() { add(P::kKeys); });
+  if (on.tangential) add(TangentialPart::kKeys);
+  CohesionParts::visit(names.cohesion, [&]<class P>() { add(P::kKeys); });
+  if (on.rolling) RollingParts::visit(names.rolling, [&]<class P>() { add(P::kKeys); });
+  return keys;
 }
 
 }  // namespace finepack::model

@@ -23,6 +23,8 @@ struct MaterialSet {
   std::vector<laws::Material> materials{laws::Material{}};
   std::vector<PairTableEntry> pair_table;
   std::uint16_t floor = 0;  // the floor's material
+  // The materials the spheres are made of (set when the case is prepared).
+  std::vector<std::uint16_t> sphere_materials{0};
 
   [[nodiscard]] std::size_t size() const { return materials.size(); }
 
@@ -33,6 +35,24 @@ struct MaterialSet {
       if ((e.a == a && e.b == b) || (e.a == b && e.b == a)) o = e.values;
     }
     return laws::mix_materials(materials[a], materials[b], o);
+  }
+
+  // Whether every pair of the spheres' materials has the same constants
+  // (several materials that differ only in density, or one): the stepping
+  // path then reads one set for every pair.
+  [[nodiscard]] bool uniform_pairs() const {
+    const laws::MaterialPair first = pair(sphere_materials[0], sphere_materials[0]);
+    for (const std::uint16_t a : sphere_materials)
+      for (const std::uint16_t b : sphere_materials)
+        if (!(pair(a, b) == first)) return false;
+    return true;
+  }
+  // The same for each sphere material with the floor.
+  [[nodiscard]] bool uniform_walls() const {
+    const laws::MaterialPair first = pair(sphere_materials[0], floor);
+    for (const std::uint16_t a : sphere_materials)
+      if (!(pair(a, floor) == first)) return false;
+    return true;
   }
 
   // The index of the material named `name`, or size() for none.

@@ -109,6 +109,9 @@ void write_vtu(const std::filesystem::path& file, const Particles& p,
         {"coordination", "Int32", 1, {}, [&](std::size_t k) { return coordination[order[k]]; }});
   }
   point_data.push_back({"id", "Int64", 1, {}, [&](std::size_t k) { return p.user_id[order[k]]; }});
+  point_data.push_back({"material", "Int32", 1, {}, [&](std::size_t k) {
+                          return static_cast<std::int64_t>(p.material[order[k]]);
+                        }});
   const Array points{"position", "Float64", 3, vector(p.position), {}};
   const std::vector<Array> cells{
       {"connectivity", "Int64", 1, {}, [](std::size_t k) { return static_cast<std::int64_t>(k); }},
@@ -198,6 +201,7 @@ void write_pvtu(const std::filesystem::path& file, const std::vector<std::string
       "      <PDataArray type=\"Float64\" Name=\"omega\" NumberOfComponents=\"3\"/>\n"
       "      <PDataArray type=\"Int32\" Name=\"coordination\"/>\n"
       "      <PDataArray type=\"Int64\" Name=\"id\"/>\n"
+      "      <PDataArray type=\"Int32\" Name=\"material\"/>\n"
       "    </PPointData>\n"
       "    <PPoints>\n"
       "      <PDataArray type=\"Float64\" Name=\"position\" NumberOfComponents=\"3\"/>\n"

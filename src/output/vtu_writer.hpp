@@ -17,7 +17,8 @@ namespace finepack {
 enum class VtuFormat { kAscii, kBinary };
 
 // Writes the particles as points with point data radius (m), diameter (m),
-// velocity (m/s), omega (rad/s), coordination (-, one per particle) and id.
+// velocity (m/s), omega (rad/s), coordination (-, one per particle), id and
+// material (the index of the sphere's material, 0 for the first).
 // Rows in tag order. Any set of tags: a piece of a snapshot holds some, the
 // particles whose `selected` flag is set (all when it is empty).
 void write_vtu(const std::filesystem::path& file, const Particles& particles,

@@ -37,6 +37,7 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
 struct Traveller {
   std::uint32_t tag;
   std::int64_t user_id;
+  std::uint16_t material;
   double radius, mass, inertia;
   Vec3 position, velocity, omega, force, torque, floor_shear;
   std::uint8_t floor_touching;
@@ -45,6 +46,7 @@ struct Traveller {
 Traveller traveller(const Particles& p, const VerletList& list, std::size_t k) {
   return {p.tag[k],
           p.user_id[k],
+          p.material[k],
           p.radius[k],
           p.mass[k],
           p.inertia[k],
@@ -60,6 +62,7 @@ Traveller traveller(const Particles& p, const VerletList& list, std::size_t k) {
 void append(Particles& p, const Traveller& t) {
   p.tag.push_back(t.tag);
   p.user_id.push_back(t.user_id);
+  p.material.push_back(t.material);
   p.radius.push_back(t.radius);
   p.mass.push_back(t.mass);
   p.inertia.push_back(t.inertia);
@@ -493,9 +496,9 @@ void Partition::select_saved(const WholeState& whole, Particles& particles, Verl
     local[k] = static_cast<std::uint32_t>(owned_.size());
     owned_.push_back(own ? 1 : 0);
     key_.push_back(k);
-    append(particles, {all.tag[k], all.user_id[k], all.radius[k], all.mass[k], all.inertia[k],
-                       all.position[k], all.velocity[k], all.omega[k], all.force[k], all.torque[k],
-                       st.floor_shear[k], st.floor_touching[k]});
+    append(particles, {all.tag[k], all.user_id[k], all.material[k], all.radius[k], all.mass[k],
+                       all.inertia[k], all.position[k], all.velocity[k], all.omega[k], all.force[k],
+                       all.torque[k], st.floor_shear[k], st.floor_touching[k]});
     list.built_at.push_back(at);
     list.floor_shear.push_back(st.floor_shear[k]);
     list.floor_touching.push_back(st.floor_touching[k]);

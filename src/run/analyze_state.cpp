@@ -13,6 +13,42 @@ namespace finepack {
 
 namespace fs = std::filesystem;
 
+namespace {
+
+// A case of several materials, per material: its spheres, their mass, the
+// share of the bulk slab and of the box they fill (solid fractions: the
+// materials' add up to 1 - porosity), their coordination and its split by
+// the neighbours' material.
+nlohmann::json by_material(const Particles& p, const Domain& domain, const CaseConfig& config,
+                           const Porosity& por) {
+  const std::size_t n = config.materials.size();
+  const MaterialCoordination mc = material_coordination(p, domain, n);
+  const std::vector<double> bulk = slab_solid_fractions(p, domain, por.slab_lo, por.slab_hi, n);
+  const std::vector<double> box = slab_solid_fractions(p, domain, por.base, por.h_top, n);
+  std::vector<double> mass(n, 0.0);
+  for (std::size_t i = 0; i < p.size(); ++i) mass[p.material[i]] += p.mass[i];
+  nlohmann::json out = nlohmann::json::array();
+  for (std::size_t a = 0; a < n; ++a) {
+    nlohmann::json neighbours = nlohmann::json::object();
+    double z = 0.0;
+    for (std::size_t b = 0; b < n; ++b) {
+      neighbours[config.materials[b].name] = mc.mean_neighbours[a][b];
+      z += mc.mean_neighbours[a][b];
+    }
+    out.push_back({{"name", config.materials[a].name},
+                   {"count", mc.count[a]},
+                   {"mass_kg", mass[a]},
+                   {"solid_fraction_bulk",
+                    por.bulk_valid ? nlohmann::json(bulk[a]) : nlohmann::json(nullptr)},
+                   {"solid_fraction_box", box[a]},
+                   {"coordination_number", mc.count[a] > 0 ? nlohmann::json(z) : nullptr},
+                   {"neighbours", neighbours}});
+  }
+  return out;
+}
+
+}  // namespace
+
 nlohmann::json analyze_state(const Particles& p, const Domain& domain, const PairSource* pairs,
                              const CaseConfig& config, const fs::path& out_dir) {
   nlohmann::json s;
@@ -47,6 +83,8 @@ nlohmann::json analyze_state(const Particles& p, const Domain& domain, const Pai
   s["porosity_below_surface"] = por.below_surface;
   s["surface_height_m"] = por.h_surface;
   s["bed_depth_small_diameters"] = por.depth;
+
+  if (!config.materials.empty()) s["materials"] = by_material(p, domain, config, por);
 
   const double unit = rdf_length_unit(p);
   const double half_box = 0.499 * std::min(domain.lx, domain.ly) / unit;

@@ -13,7 +13,9 @@ namespace finepack {
 namespace {
 
 constexpr char kMagic[8] = {'F', 'P', 'C', 'K', 'P', 'T', '\r', '\n'};
-constexpr std::uint32_t kVersion = 3;  // 2: the list's skin; 3: no transposed index
+// 2: the list's skin; 3: no transposed index; 4: each sphere's material
+// (version 3 is still read: every sphere of the first material).
+constexpr std::uint32_t kVersion = 4;
 
 // FNV-1a, 64 bit: detects truncation and bit flips (not an adversary).
 constexpr std::uint64_t kChecksumStart = 1469598103934665603ull;
@@ -115,6 +117,7 @@ void encode(const CheckpointView& c, Writer& w) {
   const Particles& p = c.state.particles;
   w.vec(p.tag);
   w.vec(p.user_id);
+  w.vec(p.material);
   w.vec(p.radius);
   w.vec(p.mass);
   w.vec(p.inertia);
@@ -143,7 +146,7 @@ void encode(const CheckpointView& c, Writer& w) {
   for (const std::string& f : c.run.vtu_files) w.str(f);
 }
 
-Checkpoint decode(std::string_view payload) {
+Checkpoint decode(std::string_view payload, std::uint32_t version) {
   Reader r(payload);
   Checkpoint c;
   c.config_json = r.str();
@@ -153,6 +156,11 @@ Checkpoint decode(std::string_view payload) {
   Particles& p = c.state.particles;
   p.tag = r.vec<std::uint32_t>();
   p.user_id = r.vec<std::int64_t>();
+  if (version >= 4) {
+    p.material = r.vec<std::uint16_t>();
+  } else {
+    p.material.assign(p.user_id.size(), 0);
+  }
   r.vec_into(p.radius);
   r.vec_into(p.mass);
   r.vec_into(p.inertia);
@@ -182,8 +190,8 @@ Checkpoint decode(std::string_view payload) {
   if (!r.done()) throw CheckpointError("trailing bytes after the last field");
   const std::size_t n = p.radius.size();
   for (std::size_t s :
-       {p.tag.size(), p.user_id.size(), p.mass.size(), p.position.size(), p.velocity.size(),
-        p.omega.size(), p.force.size(), p.torque.size(), l.floor_shear.size()}) {
+       {p.tag.size(), p.user_id.size(), p.material.size(), p.mass.size(), p.position.size(),
+        p.velocity.size(), p.omega.size(), p.force.size(), p.torque.size(), l.floor_shear.size()}) {
     if (s != n) throw CheckpointError("particle arrays of different lengths");
   }
   return c;
@@ -225,14 +233,14 @@ Checkpoint read_checkpoint_file(const std::filesystem::path& file) {
     std::memcpy(&version, bytes.data() + 8, 4);
     std::memcpy(&size, bytes.data() + 12, 8);
     std::memcpy(&sum, bytes.data() + 20, 8);
-    if (version != kVersion)
+    if (version != kVersion && version != 3)
       throw CheckpointError(
-          fmt::format("format version {}, this finepack reads {}", version, kVersion));
+          fmt::format("format version {}, this finepack reads 3 and {}", version, kVersion));
     if (bytes.size() - header != size)
       throw CheckpointError(fmt::format("truncated: {} of {} bytes", bytes.size() - header, size));
     const std::string_view payload(bytes.data() + header, size);
     if (checksum(payload) != sum) throw CheckpointError("checksum mismatch (corrupted)");
-    return decode(payload);
+    return decode(payload, version);
   } catch (const CheckpointError& e) {
     throw CheckpointError(fmt::format("{}: {}", file.string(), e.what()));
   }

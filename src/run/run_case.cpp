@@ -267,7 +267,7 @@ nlohmann::json write_final_files(const CaseConfig& config, const PreparedCase& p
     PvdSeries(dir, snapshot_format(config))
         .write(sim.time(), sim.particles(), coordination_numbers(sim.particles(), sim.domain()));
   }
-  write_particle_csv(dir / "particles.csv", sim.particles());
+  write_particle_csv(dir / "particles.csv", sim.particles(), material_names(config));
   const PairSource pairs = [&sim](const PairVisitor& visit) { sim.for_each_pair(visit); };
 
   nlohmann::json s;

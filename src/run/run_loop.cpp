@@ -11,6 +11,7 @@
 #include "files/atomic_file.hpp"
 #include "insertion/particle_csv.hpp"
 #include "parallel/comm.hpp"
+#include "setup/case_setup.hpp"
 
 namespace finepack {
 namespace {
@@ -225,7 +226,7 @@ void RunLoop::fail(const std::string& why) {
   const fs::path& dir = options_.dir;
   std::optional<Simulation> whole;
   if (const Simulation* w = whole_or_share(whole)) {
-    write_particle_csv(dir / "failed_state.csv", w->particles());
+    write_particle_csv(dir / "failed_state.csv", w->particles(), material_names(config_));
     nlohmann::json f{{"error", why}, {"step", w->steps()}, {"time_s", w->time()}};
     write_file_atomically(dir / "failure.json", f.dump(2) + "\n");
   }

@@ -30,7 +30,7 @@ LatticeSpec lattice_spec(const CaseConfig& c) {
 }
 
 Particles read_list(const CaseConfig& c, const Domain& domain) {
-  ParticleCsvOptions options;
+  ParticleCsvOptions options = particle_list_options(c);
   options.overlap_domain = domain;
   options.overlap_tolerance = c.insertion.overlap_tolerance;
   if (!c.insertion.inline_csv.empty()) {
@@ -44,10 +44,120 @@ Particles read_list(const CaseConfig& c, const Domain& domain) {
   return read_particle_csv(file, c.material.density, options);
 }
 
+// The seed of material m's diameters: the case's for the first, so that a
+// case of one material draws what it drew before materials existed.
+std::uint64_t material_seed(std::uint64_t seed, std::size_t m) {
+  return seed + static_cast<std::uint64_t>(m) * 0x9E3779B97F4A7C15ull;
+}
+
+// The number of the lattice's `sites` each material takes: its fraction of
+// them, rounded by largest remainder (ties to the first), so they add up.
+std::vector<std::size_t> material_counts(const std::vector<double>& fractions, std::size_t sites) {
+  std::vector<std::size_t> counts(fractions.size());
+  std::vector<double> remainder(fractions.size());
+  std::size_t placed = 0;
+  for (std::size_t m = 0; m < fractions.size(); ++m) {
+    const double exact = fractions[m] * static_cast<double>(sites);
+    counts[m] = static_cast<std::size_t>(std::floor(exact));
+    remainder[m] = exact - static_cast<double>(counts[m]);
+    placed += counts[m];
+  }
+  while (placed < sites) {
+    const std::size_t m = static_cast<std::size_t>(
+        std::max_element(remainder.begin(), remainder.end()) - remainder.begin());
+    ++counts[m];
+    remainder[m] = -1.0;
+    ++placed;
+  }
+  return counts;
+}
+
+struct LatticeSpheres {
+  std::vector<double> diameters;
+  std::vector<std::uint16_t> materials;
+  std::vector<double> densities;  // per material
+  std::string description;
+};
+
+// The lattice's spheres, material by material: one material's from the
+// case's size distribution; several materials' each from its own
+// ([materials.particles]) or the case's.
+LatticeSpheres lattice_spheres(const CaseConfig& c, std::size_t sites, std::uint64_t seed) {
+  LatticeSpheres out;
+  if (c.materials.empty()) {
+    const SizeDistribution dist = size_distribution(c);
+    out.description = describe(dist);
+    out.diameters = sample_diameters(dist, sites, seed);
+    out.materials.assign(sites, 0);
+    out.densities = {c.material.density};
+    return out;
+  }
+  std::vector<double> fractions;
+  for (const MaterialEntry& m : c.materials)
+    fractions.push_back(c.materials.size() == 1 && m.fraction < 0.0 ? 1.0
+                                                                    : std::max(m.fraction, 0.0));
+  const std::vector<std::size_t> counts = material_counts(fractions, sites);
+  std::vector<std::string> parts;
+  for (std::size_t m = 0; m < c.materials.size(); ++m) {
+    const MaterialEntry& entry = c.materials[m];
+    out.densities.push_back(entry.constants.density);
+    if (counts[m] == 0) continue;
+    const SizeDistribution dist =
+        size_distribution(entry.particles ? *entry.particles : c.particles, entry.where);
+    const std::vector<double> d = sample_diameters(dist, counts[m], material_seed(seed, m));
+    out.diameters.insert(out.diameters.end(), d.begin(), d.end());
+    out.materials.insert(out.materials.end(), counts[m], static_cast<std::uint16_t>(m));
+    parts.push_back(fmt::format("{} {} ({:.4g}%): {}", counts[m], entry.name,
+                                100.0 * static_cast<double>(counts[m]) / static_cast<double>(sites),
+                                describe(dist)));
+  }
+  out.description = fmt::format("{}", fmt::join(parts, "; "));
+  return out;
+}
+
 }  // namespace
 
+model::MaterialSet material_set(const CaseConfig& c) {
+  model::MaterialSet set;
+  if (c.materials.empty()) {
+    set.materials = {c.material};
+    return set;
+  }
+  set.names.clear();
+  set.materials.clear();
+  for (const MaterialEntry& m : c.materials) {
+    set.names.push_back(m.name);
+    set.materials.push_back(m.constants);
+  }
+  for (const MaterialPairEntry& p : c.material_pairs) {
+    set.pair_table.push_back({static_cast<std::uint16_t>(set.find(p.first)),
+                              static_cast<std::uint16_t>(set.find(p.second)), p.values});
+  }
+  if (!c.domain.floor_material.empty())
+    set.floor = static_cast<std::uint16_t>(set.find(c.domain.floor_material));
+  return set;
+}
+
+std::vector<std::string> material_names(const CaseConfig& config) {
+  std::vector<std::string> names;
+  for (const MaterialEntry& m : config.materials) names.push_back(m.name);
+  return names;
+}
+
+ParticleCsvOptions particle_list_options(const CaseConfig& config) {
+  ParticleCsvOptions options;
+  for (const MaterialEntry& m : config.materials) {
+    options.material_names.push_back(m.name);
+    options.material_densities.push_back(m.constants.density);
+  }
+  return options;
+}
+
 SizeDistribution size_distribution(const CaseConfig& config) {
-  const ParticleConfig& p = config.particles;
+  return size_distribution(config.particles, config.source);
+}
+
+SizeDistribution size_distribution(const ParticleConfig& p, const std::string& where) {
   SizeDistribution d;
   if (p.distribution == "monosized")
     d = Monosized{p.diameter};
@@ -64,7 +174,7 @@ SizeDistribution size_distribution(const CaseConfig& config) {
   try {
     validate(d);
   } catch (const std::invalid_argument& e) {
-    throw ConfigError(fmt::format("{}: particles: {}", config.source, e.what()));
+    throw ConfigError(fmt::format("{}: particles: {}", where, e.what()));
   }
   return d;
 }
@@ -73,11 +183,18 @@ SizeDistribution size_distribution(const CaseConfig& config) {
 // cut-off (given, or where the attraction falls to a small fraction of the
 // smallest weight) and the normal part's reach (JKR's: the break overlap of
 // the largest pair, or of the largest sphere on the floor).
-ForceSettings resolve_forces(const CaseConfig& c, double r_min, double r_max) {
+ForceSettings resolve_forces(const CaseConfig& c, model::MaterialSet materials,
+                             const Particles& particles, double r_min, double r_max) {
   ForceSettings f;
   f.laws = c.laws;
-  f.material() = c.material;
   f.gravity = c.domain.gravity;
+  f.materials = std::move(materials);
+  model::MaterialSet& set = f.materials;
+  std::vector<std::uint8_t> used(set.size(), 0);
+  for (const std::uint16_t m : particles.material) used[m] = 1;
+  set.sphere_materials.clear();
+  for (std::size_t m = 0; m < set.size(); ++m)
+    if (used[m]) set.sphere_materials.push_back(static_cast<std::uint16_t>(m));
   model::NormalParts::visit(c.laws.normal_law, [&]<class N>() {
     if (N::kAdhesive && c.laws.vdw) {
       throw ConfigError(
@@ -91,39 +208,66 @@ ForceSettings resolve_forces(const CaseConfig& c, double r_min, double r_max) {
     }
   });
   const double g = c.laws.gravity ? c.domain.gravity : 0.0;
-  const laws::Material& m = c.material;
+  const bool floor_vdw = c.domain.floor && c.laws.vdw_floor;
   if (c.laws.vdw) {
-    const double m_min = 4.0 / 3.0 * std::numbers::pi * std::pow(r_min, 3) * m.density;
-    // Reference force: the smallest weight, or without gravity the smallest
-    // contact adhesion.
-    const double reference =
-        g > 0.0 ? m_min * g
-                : laws::hamaker_force_near_contact(m.hamaker, 0.5 * r_min, m.min_separation);
-    f.reaches.cutoff = c.vdw_cutoff
-                           ? *c.vdw_cutoff
-                           : auto_vdw_cutoff(m.hamaker, m.min_separation, r_max,
-                                             c.domain.floor && c.laws.vdw_floor, reference);
+    double density = INFINITY;
+    for (const std::uint16_t a : set.sphere_materials)
+      density = std::min(density, set.materials[a].density);
+    const double m_min = 4.0 / 3.0 * std::numbers::pi * std::pow(r_min, 3) * density;
+    // The strongest pair's cut-off: of the spheres' pairs of materials and,
+    // with the floor's attraction, each with the floor (a plane pulls
+    // harder than a sphere of the same constants: for one material the
+    // floor's is the cut-off).
+    double cutoff = 0.0;
+    for (const std::uint16_t a : set.sphere_materials) {
+      for (const std::uint16_t b : set.sphere_materials) {
+        const laws::MaterialPair p = set.pair(a, b);
+        // Reference force: the smallest weight, or without gravity the
+        // smallest contact adhesion.
+        const double reference =
+            g > 0.0 ? m_min * g
+                    : laws::hamaker_force_near_contact(p.hamaker, 0.5 * r_min, p.min_separation);
+        if (!floor_vdw)
+          cutoff = std::max(cutoff,
+                            auto_vdw_cutoff(p.hamaker, p.min_separation, r_max, false, reference));
+        if (floor_vdw && a == b) {
+          const laws::MaterialPair w = set.pair(a, set.floor);
+          cutoff = std::max(cutoff,
+                            auto_vdw_cutoff(w.hamaker, w.min_separation, r_max, true, reference));
+        }
+      }
+    }
+    f.reaches.cutoff = c.vdw_cutoff ? *c.vdw_cutoff : cutoff;
   }
   // The largest R*, where a reach grows with it: a sphere on the floor, or
   // two of the largest.
-  const double r_eff = c.domain.floor ? r_max : 0.5 * r_max;
   model::with_model(f.laws, [&]<class Model>() {
-    const auto constants = Model::constants(f.materials.pair(0, 0), f.laws, f.reaches, 0.0);
-    f.reaches.normal = Model::Normal::reach(constants.normal, r_eff);
+    for (const std::uint16_t a : set.sphere_materials) {
+      for (const std::uint16_t b : set.sphere_materials) {
+        const auto pair = Model::constants(set.pair(a, b), f.laws, f.reaches, 0.0);
+        f.reaches.normal =
+            std::max(f.reaches.normal, Model::Normal::reach(pair.normal, 0.5 * r_max));
+      }
+      if (c.domain.floor) {
+        const auto wall = Model::constants(set.pair(a, set.floor), f.laws, f.reaches, 0.0);
+        f.reaches.normal = std::max(f.reaches.normal, Model::Normal::reach(wall.normal, r_max));
+      }
+    }
   });
   return f;
 }
 
 PreparedCase prepare_case(const CaseConfig& c) {
   PreparedCase out;
+  const model::MaterialSet materials = material_set(c);
   try {
     if (c.insertion.method == "lattice") {
-      const SizeDistribution dist = size_distribution(c);
-      out.size_description = describe(dist);
       const LatticeSpec spec = lattice_spec(c);
       validate(spec);
-      const auto diameters = sample_diameters(dist, site_count(spec), spec.seed);
-      InsertionResult ins = insert_lattice(spec, diameters, c.material.density);
+      const LatticeSpheres spheres = lattice_spheres(c, site_count(spec), spec.seed);
+      out.size_description = spheres.description;
+      InsertionResult ins =
+          insert_lattice(spec, spheres.diameters, spheres.materials, spheres.densities);
       out.particles = std::move(ins.particles);
       out.domain = ins.domain;
     } else {
@@ -162,7 +306,7 @@ PreparedCase prepare_case(const CaseConfig& c) {
   }
   out.monosized = out.r_max - out.r_min <= 1e-12 * out.r_max;
 
-  out.forces = resolve_forces(c, out.r_min, out.r_max);
+  out.forces = resolve_forces(c, materials, out.particles, out.r_min, out.r_max);
   ForceSettings& f = out.forces;
   const double g = c.laws.gravity ? c.domain.gravity : 0.0;
 
@@ -172,7 +316,8 @@ PreparedCase prepare_case(const CaseConfig& c) {
     z_top = std::max(z_top, out.particles.position[i].z);
     v_max = std::max(v_max, norm(out.particles.velocity[i]));
   }
-  TimeStepInputs ts{out.r_min, out.r_max, v_max + std::sqrt(2.0 * g * z_top), c.domain.floor};
+  TimeStepInputs ts{out.r_min, out.r_max, v_max + std::sqrt(2.0 * g * z_top), c.domain.floor,
+                    f.materials.sphere_materials};
   out.time_step = safe_time_step(f.materials, c.laws, f.reaches, ts);
   if (c.run.dt) {
     f.dt = *c.run.dt;

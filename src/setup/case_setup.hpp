@@ -8,6 +8,7 @@
 #include "config/case_config.hpp"
 #include "engine/force_field.hpp"
 #include "engine/simulation.hpp"
+#include "insertion/particle_csv.hpp"
 #include "insertion/size_distribution.hpp"
 #include "setup/time_step.hpp"
 #include "state/particles.hpp"
@@ -25,8 +26,22 @@ struct PreparedCase {
   bool monosized = true;
 };
 
-// The size distribution the config describes (throws ConfigError).
+// The size distribution the config describes (throws ConfigError), and
+// that of a [particles] table (a [[materials]] entry's); `where` names it.
 SizeDistribution size_distribution(const CaseConfig& config);
+SizeDistribution size_distribution(const ParticleConfig& particles, const std::string& where);
+
+// The case's materials: [material]'s one, or the [[materials]] entries with
+// the pair table and the floor's.
+model::MaterialSet material_set(const CaseConfig& config);
+
+// The materials' names of a case of several ([[materials]]), in order;
+// empty for one, whose particle lists have no material column.
+std::vector<std::string> material_names(const CaseConfig& config);
+
+// How to read a particle list of the case: its materials' names and
+// densities (none for one material).
+ParticleCsvOptions particle_list_options(const CaseConfig& config);
 
 // Builds everything; throws ConfigError for inconsistent input, including a
 // time step above the safe one unless run.force_dt is set.

@@ -26,6 +26,7 @@ void keep_in(Array& a, const std::vector<std::uint8_t>& kept) {
 void Particles::keep(const std::vector<std::uint8_t>& kept) {
   keep_in(tag, kept);
   keep_in(user_id, kept);
+  keep_in(material, kept);
   keep_in(radius, kept);
   keep_in(mass, kept);
   keep_in(inertia, kept);
@@ -39,6 +40,7 @@ void Particles::keep(const std::vector<std::uint8_t>& kept) {
 void Particles::permute(const std::vector<std::uint32_t>& order) {
   apply_order(tag, order);
   apply_order(user_id, order);
+  apply_order(material, order);
   apply_order(radius, order);
   apply_order(mass, order);
   apply_order(inertia, order);

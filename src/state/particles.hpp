@@ -3,7 +3,8 @@
 // Index i is the storage slot, which changes when particles are re-ordered
 // for locality. `tag` is the dense, permanent identity 0..N-1 that contact
 // history and output use; `user_id` is the id the user gave (explicit
-// particle lists) or the tag.
+// particle lists) or the tag; `material` indexes the run's materials
+// (model/materials.hpp).
 #pragma once
 
 #include <cstddef>
@@ -17,10 +18,12 @@
 namespace finepack {
 
 // The per-sphere arrays that the stepping threads sweep are HotArrays, each
-// on pages of its own (core/hot_array.hpp); tag and user_id are not swept.
+// on pages of its own (core/hot_array.hpp); tag, user_id and material are
+// not swept (material is read per pair only in a run of several).
 struct Particles {
   std::vector<std::uint32_t> tag;
   std::vector<std::int64_t> user_id;
+  std::vector<std::uint16_t> material;
   HotArray<double> radius;   // m
   HotArray<double> mass;     // kg
   HotArray<double> inertia;  // kg m^2, 0.4 m R^2 (solid sphere)
@@ -38,13 +41,14 @@ struct Particles {
     return r;
   }
 
-  // Appends one sphere of the given density; returns its slot.
+  // Appends one sphere of the given density and material; returns its slot.
   std::size_t add(double r, double density, const Vec3& x, const Vec3& v = {}, const Vec3& w = {},
-                  std::int64_t id = -1) {
+                  std::int64_t id = -1, std::uint16_t of_material = 0) {
     const std::size_t i = size();
     const double m = 4.0 / 3.0 * std::numbers::pi * r * r * r * density;
     tag.push_back(static_cast<std::uint32_t>(i));
     user_id.push_back(id < 0 ? static_cast<std::int64_t>(i) : id);
+    material.push_back(of_material);
     radius.push_back(r);
     mass.push_back(m);
     inertia.push_back(0.4 * m * r * r);
@@ -66,11 +70,19 @@ struct Particles {
     return slot;
   }
 
+  // Whether any sphere is of another material than the first.
+  [[nodiscard]] bool of_several_materials() const {
+    for (const std::uint16_t m : material)
+      if (m != 0) return true;
+    return false;
+  }
+
   // Room for n spheres in every array, so that adding them one by one
   // does not leave up to twice their memory held by the growth.
   void reserve(std::size_t n) {
     tag.reserve(n);
     user_id.reserve(n);
+    material.reserve(n);
     radius.reserve(n);
     mass.reserve(n);
     inertia.reserve(n);

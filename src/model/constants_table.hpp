@@ -1,0 +1,54 @@
+// The constants of a contact model for every pair of the run's materials
+// and for each with the floor, made once per force evaluation from the
+// materials' mixed pairs (model/materials.hpp): a few values per pair of
+// materials, never per contact.
+#pragma once
+
+#include <cstddef>
+#include <vector>
+
+#include "laws/switches.hpp"
+#include "model/contact_model.hpp"
+#include "model/materials.hpp"
+
+namespace finepack::model {
+
+template <class Model>
+struct ConstantsTable {
+  using Constants = typename Model::Constants;
+  std::vector<Constants> pairs;  // materials a, b: pairs[a * materials + b]
+  std::vector<Constants> walls;  // material a with the floor: walls[a]
+  std::size_t materials = 0;
+  std::size_t first = 0;  // the first sphere material's pair with itself
+
+  ConstantsTable(const MaterialSet& set, const laws::LawSwitches& on, const Reaches& reaches,
+                 double history_dt)
+      : materials(set.size()) {
+    pairs.reserve(materials * materials);
+    walls.reserve(materials);
+    for (std::size_t a = 0; a < materials; ++a) {
+      for (std::size_t b = 0; b < materials; ++b)
+        pairs.push_back(Model::constants(set.pair(a, b), on, reaches, history_dt));
+      walls.push_back(Model::constants(set.pair(a, set.floor), on, reaches, history_dt));
+    }
+    first = set.sphere_materials[0] * (materials + 1);
+  }
+  [[nodiscard]] const Constants& pair(std::size_t a, std::size_t b) const {
+    return pairs[a * materials + b];
+  }
+};
+
+// Whether the pairs of the spheres' materials differ in their constants
+// (or, with absolute rolling friction, the floor's mu_r from theirs): each
+// pair then reads its own, and the sums weight each load by its mu_r.
+inline bool several_constants(const MaterialSet& set, const laws::LawSwitches& on) {
+  if (set.size() == 1) return false;
+  if (!set.uniform_pairs()) return true;
+  if (!on.rolling || chosen_parts(on).rolling != laws::AbsoluteRolling::kName) return false;
+  const double mu_r = set.pair(set.sphere_materials[0], set.sphere_materials[0]).rolling_friction;
+  for (const std::uint16_t a : set.sphere_materials)
+    if (set.pair(a, set.floor).rolling_friction != mu_r) return true;
+  return false;
+}
+
+}  // namespace finepack::model
