@@ -9,6 +9,7 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <iterator>
 #include <string>
 
 #include "file_fixtures.hpp"
@@ -150,6 +151,20 @@ TEST_F(BadInput, TimeStepAboveTheSafeOne) {
 
 TEST_F(BadInput, BadOverrideOnTheCommandLine) {
   EXPECT_MENTIONS(refuse("", "--set particles.diamter=1e-4"), "did you mean 'particles.diameter'");
+}
+
+// Several materials: a name nothing defines, and a constant the chosen law
+// reads that a material does not give (examples/two_materials.toml, edited).
+TEST_F(BadInput, MaterialsThatDoNotFit) {
+  std::ifstream in(std::string(FINEPACK_SOURCE_DIR) + "/examples/two_materials.toml");
+  const std::string two((std::istreambuf_iterator<char>(in)), std::istreambuf_iterator<char>());
+  ASSERT_FALSE(two.empty());
+  std::string stray = two;
+  stray.replace(stray.find("floor_material = \"steel\""), 25, "floor_material = \"steal\"");
+  EXPECT_MENTIONS(refuse(stray), "'domain.floor_material' = \"steal\" is no [[materials]] name");
+  EXPECT_MENTIONS(refuse(two, "--set forces.normal_law=\\\"jkr\\\" --set forces.vdw=false"),
+                  "does not give 'work_of_adhesion'");
+  EXPECT_MENTIONS(refuse(two, "--set material.friction=0.5"), "cannot be used together");
 }
 
 TEST_F(BadInput, OutputFolderHoldingAnotherRun) {

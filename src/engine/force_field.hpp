@@ -6,6 +6,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include "boundary/domain.hpp"
@@ -58,7 +59,7 @@ struct StepEnd {
 
 class ForceField {
  public:
-  explicit ForceField(ForceSettings settings) : s_(std::move(settings)) {}
+  explicit ForceField(ForceSettings settings);
 
   // Overwrites particles.force and .torque. `history_dt` is the time over
   // which contact history advances (the step; 0 evaluates without advancing).
@@ -114,6 +115,14 @@ class ForceField {
                                      bool begin_next);
 
   ForceSettings s_;
+  // The stepping path chosen once for the settings: the contact model's
+  // instantiation, one set of constants or a table by pair of materials
+  // (force_pipeline.cpp), and that model's constants for every pair of
+  // materials (a model::ConstantsTable<Model>), made once.
+  using SteppingPath = ForceStats (ForceField::*)(Particles&, const Domain&, VerletList&, NextStep,
+                                                  StepEnd*);
+  SteppingPath stepping_ = nullptr;
+  std::shared_ptr<const void> stepping_constants_;
   const std::uint8_t* counted_ = nullptr;
   // Scratch of the stepping path.
   struct Pipeline {

@@ -274,7 +274,8 @@ struct StepInputs {
   const typename Model::Constants* walls;
   std::uint32_t materials;
   const std::uint16_t* material;
-  bool floor_attracts;  // the cohesion part acts on the floor
+  std::uint16_t first_material;  // the spheres' first (all of them, where they do not differ)
+  bool floor_attracts;           // the cohesion part acts on the floor
   const RowShares& shares;
   const std::uint32_t *row_of, *partner;
   const Vec3 *x, *v, *w;
@@ -321,6 +322,7 @@ StepInputs<Model> step_inputs(const ForceSettings& s, const model::ConstantsTabl
           tables.walls.data(),
           static_cast<std::uint32_t>(s.materials.size()),
           p.material.data(),
+          s.materials.sphere_materials[0],
           floor_attracts,
           shares,
           list.rows(),
@@ -517,9 +519,11 @@ void add_seam_terms(const StepInputs<Model>& in, const std::vector<SeamBuffer>& 
 // then the rest four particles at a time (closing_pass.hpp). Returns whether
 // a particle moved beyond the list's limit; raises `drift_speed2`.
 template <class Model, bool kMixed>
-bool closing_phase(const StepInputs<Model>& inputs, const ClosingPass<TermSums>& closing_pass,
-                   FloorChunk& floor_terms, std::uint8_t* floor_touching, Vec3* floor_shear,
-                   std::size_t first, std::size_t last, ForceStats& counts, double& drift_speed2) {
+[[gnu::noinline]] bool closing_phase(const StepInputs<Model>& inputs,
+                                     const ClosingPass<TermSums>& closing_pass,
+                                     FloorChunk& floor_terms, std::uint8_t* floor_touching,
+                                     Vec3* floor_shear, std::size_t first, std::size_t last,
+                                     ForceStats& counts, double& drift_speed2) {
   using Eval = model::PairEvaluator<Model>;
   constexpr Vec3 kUp{0.0, 0.0, 1.0};  // the floor's normal
   const StepInputs<Model> in = inputs;
@@ -556,7 +560,8 @@ bool closing_phase(const StepInputs<Model>& inputs, const ClosingPass<TermSums>&
     const FloorChunk& chunk_floor = near_floor ? floor_terms : kNoFloorTerms;
     for (std::uint32_t c = 0; c < count; ++c) {
       const std::size_t q = on_floor[c], j = chunk + q;
-      const typename Model::Constants& wall = in.walls[in.material[j]];
+      // One material's, or (each pair its own) the sphere's material's.
+      const typename Model::Constants& wall = in.walls[kMixed ? in.material[j] : in.first_material];
       const model::WallTerms fl =
           Eval::wall(wall, kUp, x[j].z - radius[j], v[j], w[j], radius[j], inertia[j], in.dt,
                      floor_shear[j], floor_touching[j], in.floor_attracts);
@@ -616,15 +621,21 @@ void ForceField::release_stepping_scratch() {
   HotArray<double>().swap(pipe_.kick_w);
 }
 
+ForceField::ForceField(ForceSettings settings) : s_(std::move(settings)) {
+  // One instantiation per contact model (model/contact_model.hpp), with
+  // one set of constants for every pair or each pair its own, chosen here
+  // rather than at every step.
+  const bool mixed = model::several_constants(s_.materials, s_.laws);
+  model::with_model(s_.laws, [&]<class Model>() {
+    stepping_ = mixed ? &ForceField::pipeline<Model, true> : &ForceField::pipeline<Model, false>;
+    stepping_constants_ = std::make_shared<const model::ConstantsTable<Model>>(
+        s_.materials, s_.laws, s_.reaches, s_.dt);
+  });
+}
+
 ForceStats ForceField::compute_and_kick(Particles& particles, const Domain& domain,
                                         VerletList& list, NextStep next, StepEnd* end) {
-  // One instantiation per contact model (model/contact_model.hpp), with
-  // one set of constants for every pair or each pair its own.
-  const bool mixed = model::several_constants(s_.materials, s_.laws);
-  return model::with_model(s_.laws, [&]<class Model>() {
-    return mixed ? pipeline<Model, true>(particles, domain, list, next, end)
-                 : pipeline<Model, false>(particles, domain, list, next, end);
-  });
+  return (this->*stepping_)(particles, domain, list, next, end);
 }
 
 template <class Model, bool kMixed>
@@ -634,7 +645,7 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
   size_pipeline(n);
   refresh_kick_factors(p, list);
 
-  const model::ConstantsTable<Model> tables(s_.materials, s_.laws, s_.reaches, s_.dt);
+  const auto& tables = *static_cast<const model::ConstantsTable<Model>*>(stepping_constants_.get());
   const StepInputs<Model> in =
       step_inputs<Model>(s_, tables, p, domain, list, pipe_.shares, pipe_.sums.data(),
                          pipe_.chunk_floor_gap.data(), counted_);

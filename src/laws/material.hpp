@@ -32,6 +32,12 @@ struct Material {
     return youngs_modulus / (2.0 * (1.0 + poisson_ratio));
   }
   bool operator==(const Material&) const = default;
+  // Whether the two have the same constants but for their density, which
+  // no pair's constant reads.
+  [[nodiscard]] bool same_contact_constants(Material other) const {
+    other.density = density;
+    return *this == other;
+  }
 };
 
 // What an explicit pair table sets for two materials in place of the mixing

@@ -21,11 +21,18 @@ struct ConstantsTable {
   std::size_t materials = 0;
   std::size_t first = 0;  // the first sphere material's pair with itself
 
+  ConstantsTable() = default;
   ConstantsTable(const MaterialSet& set, const laws::LawSwitches& on, const Reaches& reaches,
-                 double history_dt)
-      : materials(set.size()) {
-    pairs.reserve(materials * materials);
-    walls.reserve(materials);
+                 double history_dt) {
+    fill(set, on, reaches, history_dt);
+  }
+  // Made anew in the storage it has (the stepping path's, every step,
+  // allocates nothing after the first).
+  void fill(const MaterialSet& set, const laws::LawSwitches& on, const Reaches& reaches,
+            double history_dt) {
+    materials = set.size();
+    pairs.clear();
+    walls.clear();
     for (std::size_t a = 0; a < materials; ++a) {
       for (std::size_t b = 0; b < materials; ++b)
         pairs.push_back(Model::constants(set.pair(a, b), on, reaches, history_dt));
