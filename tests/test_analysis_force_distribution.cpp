@@ -26,7 +26,7 @@ PairRecord record(std::uint32_t i, std::uint32_t j, double overlap, Vec3 fn, Vec
   p.normal_force = fn;
   p.tangential_force = ft;
   p.vdw_force = fv;
-  p.touching = overlap > 0.0;
+  p.contact = overlap > 0.0;
   return p;
 }
 

@@ -302,7 +302,7 @@ TEST(EngineInvariants, HistorySurvivesRebuildAndReordering) {
     const Particles& p = s.particles();
     for (std::size_t i = 0; i < p.size(); ++i)
       for (std::uint32_t k = l.row_begin(i); k < l.row_end(i); ++k) {
-        if (!l.touching[k]) continue;
+        if (!l.contact[k]) continue;
         std::uint32_t a = p.tag[i], b = p.tag[l.partner(k)];
         Vec3 xi = l.shear[k];
         if (a > b) {

@@ -93,7 +93,7 @@ TEST_P(PipelineAgreesWithReference, ForcesKickAndHistory) {
   std::size_t tilted = 0;
   for (std::size_t i = 0; i < a.size(); ++i) {
     for (std::uint32_t k = list_a.row_begin(i); k < list_a.row_end(i); ++k) {
-      if (!list_a.touching[k] || k % 5 != 0) continue;
+      if (!list_a.contact[k] || k % 5 != 0) continue;
       const Vec3 d = domain.minimum_image(a.position[i] - a.position[list_a.partner(k)]);
       list_a.shear[k] += (0.3 * norm(list_a.shear[k]) / norm(d)) * d;
       ++tilted;
@@ -124,7 +124,7 @@ TEST_P(PipelineAgreesWithReference, ForcesKickAndHistory) {
         const std::uint32_t j = list_a.partner(k);
         const double gap =
             norm(domain.minimum_image(a.position[i] - a.position[j])) - a.radius[i] - a.radius[j];
-        stretched += list_a.touching[k] && gap > 0.0;
+        stretched += list_a.contact[k] && gap > 0.0;
       }
     }
     ASSERT_GT(stretched, 0u);
@@ -135,8 +135,8 @@ TEST_P(PipelineAgreesWithReference, ForcesKickAndHistory) {
     std::size_t in_tension = 0, records = 0;
     const PairVisitor count = [&](const PairRecord& r) {
       ++records;
-      in_tension += r.in_contact() && r.overlap < 0.0;
-      EXPECT_TRUE(r.in_contact() || r.with_floor());
+      in_tension += r.contact && r.overlap < 0.0;
+      EXPECT_TRUE(r.contact || r.with_floor());
     };
     ForceField(f).compute(copy, domain, list_copy, 0.0, &count);
     EXPECT_GT(in_tension, 0u);
@@ -149,8 +149,8 @@ TEST_P(PipelineAgreesWithReference, ForcesKickAndHistory) {
   EXPECT_EQ(got.clamped, ref.clamped);
   EXPECT_EQ(got.sliding, ref.sliding);
   EXPECT_EQ(got.max_overlap_ratio, ref.max_overlap_ratio);
-  EXPECT_EQ(list_b.touching, list_a.touching);
-  EXPECT_EQ(list_b.floor_touching, list_a.floor_touching);
+  EXPECT_EQ(list_b.contact, list_a.contact);
+  EXPECT_EQ(list_b.floor_contact, list_a.floor_contact);
 
   // Both paths call the same law functions in the same order for each pair
   // and add the terms to each particle in the same order (falling list
@@ -292,8 +292,8 @@ TEST(PairFinder, FourWideFormPacksWhatTheScalarLoopPacks) {
   std::mt19937_64 rng(3);
   std::uniform_real_distribution<double> u(-1e-9, 1e-9);
   for (std::size_t k = 0; k < list.pair_count(); ++k) {
-    list.touching[k] = static_cast<std::uint8_t>(k % 3 == 0);
-    list.shear[k] = list.touching[k] ? Vec3{u(rng), u(rng), u(rng)} : Vec3{};
+    list.contact[k] = static_cast<std::uint8_t>(k % 3 == 0);
+    list.shear[k] = list.contact[k] ? Vec3{u(rng), u(rng), u(rng)} : Vec3{};
   }
   for (std::size_t i = 0; i < p.size(); ++i)
     p.omega[i] = {u(rng) * 1e9, u(rng) * 1e9, u(rng) * 1e9};
@@ -314,10 +314,10 @@ TEST(PairFinder, FourWideFormPacksWhatTheScalarLoopPacks) {
                                        domain.ly,
                                        list.reach(),
                                        list_scalar.shear.data(),
-                                       list_scalar.touching.data()};
+                                       list_scalar.contact.data()};
       EntryArrays wide_entries = scalar_entries;
       wide_entries.shear = list_wide.shear.data();
-      wide_entries.touching = list_wide.touching.data();
+      wide_entries.contact = list_wide.contact.data();
       PackedPairs scalar, wide;
       scalar.reserve_for(length + kKernelPad);
       wide.reserve_for(length + kKernelPad);
@@ -326,24 +326,24 @@ TEST(PairFinder, FourWideFormPacksWhatTheScalarLoopPacks) {
       const std::uint32_t got_wide = find_and_pack<true>(wide_entries, base, base + length, wide);
       ASSERT_EQ(got_scalar, got_wide) << "block " << base << " + " << length;
       expect_same_packing(scalar, wide, got_scalar);
-      EXPECT_EQ(list_scalar.touching, list_wide.touching);
+      EXPECT_EQ(list_scalar.contact, list_wide.contact);
       EXPECT_EQ(list_scalar.shear, list_wide.shear);
       // The two-pass form (a dilute block): a four-wide first pass, then
       // the pairs' motion; the same packing as the one-pass forms.
       VerletList list_two_pass = list;
       EntryArrays two_pass_entries = scalar_entries;
       two_pass_entries.shear = list_two_pass.shear.data();
-      two_pass_entries.touching = list_two_pass.touching.data();
+      two_pass_entries.contact = list_two_pass.contact.data();
       PackedPairs two_pass;
       two_pass.reserve_for(length + kKernelPad);
       ASSERT_EQ(find_and_pack<false>(two_pass_entries, base, base + length, two_pass), got_scalar);
       expect_same_packing(scalar, two_pass, got_scalar);
-      EXPECT_EQ(list_scalar.touching, list_two_pass.touching);
+      EXPECT_EQ(list_scalar.contact, list_two_pass.contact);
       EXPECT_EQ(list_scalar.shear, list_two_pass.shear);
       in_range += got_scalar;
       considered += length;
       for (std::size_t k = 0; k < entries; ++k)
-        forgotten += list.touching[k] != list_scalar.touching[k];
+        forgotten += list.contact[k] != list_scalar.contact[k];
     }
   }
   // The gas must give both outcomes and the forgetting.
@@ -366,19 +366,19 @@ TEST(PairFinder, FourWideWriteBackStoresWhatTheScalarLoopStores) {
     k += (a % 9 == 5) ? 3 : 1;  // a gap now and then
     pk.entry[a] = k;
     pk.new_shear_x[a] = u(rng), pk.new_shear_y[a] = u(rng), pk.new_shear_z[a] = u(rng);
-    pk.touching[a] = static_cast<std::uint64_t>(a % 3 != 0);
+    pk.contact[a] = static_cast<std::uint64_t>(a % 3 != 0);
   }
   const std::size_t entries = k + 1;
   std::vector<Vec3> shear_scalar(entries, Vec3{1.0, 2.0, 3.0}), shear_wide = shear_scalar;
-  std::vector<std::uint8_t> touching_scalar(entries, 7), touching_wide = touching_scalar;
-  write_back_history_scalar(pk, 0, kPairs, shear_scalar.data(), touching_scalar.data());
-  write_back_history(pk, kPairs, shear_wide.data(), touching_wide.data());
+  std::vector<std::uint8_t> contact_scalar(entries, 7), contact_wide = contact_scalar;
+  write_back_history_scalar(pk, 0, kPairs, shear_scalar.data(), contact_scalar.data());
+  write_back_history(pk, kPairs, shear_wide.data(), contact_wide.data());
   EXPECT_EQ(shear_scalar, shear_wide);
-  EXPECT_EQ(touching_scalar, touching_wide);
+  EXPECT_EQ(contact_scalar, contact_wide);
   EXPECT_EQ(
       shear_scalar[pk.entry[kPairs - 1]],
       (Vec3{pk.new_shear_x[kPairs - 1], pk.new_shear_y[kPairs - 1], pk.new_shear_z[kPairs - 1]}));
-  EXPECT_EQ(touching_scalar[pk.entry[1]], 1);
+  EXPECT_EQ(contact_scalar[pk.entry[1]], 1);
 }
 
 // A gas whose lattice neighbours are touching, apart within the vdW
@@ -398,8 +398,8 @@ struct GasWithHistories {
     std::mt19937_64 rng(history_seed);
     std::uniform_real_distribution<double> u(-1e-9, 1e-9);
     for (std::size_t k = 0; k < list.pair_count(); ++k) {
-      list.touching[k] = static_cast<std::uint8_t>(k % 4 == first_flagged);
-      list.shear[k] = list.touching[k] ? Vec3{u(rng), u(rng), u(rng)} : Vec3{};
+      list.contact[k] = static_cast<std::uint8_t>(k % 4 == first_flagged);
+      list.shear[k] = list.contact[k] ? Vec3{u(rng), u(rng), u(rng)} : Vec3{};
     }
     entries = static_cast<std::uint32_t>(list.pair_count());
   }
@@ -409,7 +409,7 @@ struct GasWithHistories {
   EntryArrays entry_arrays(VerletList& l) const {
     return EntryArrays{list.rows(),    list.partners(), p.position.data(), p.velocity.data(),
                        p.omega.data(), p.radius.data(), domain.lx,         domain.ly,
-                       kReach,         l.shear.data(),  l.touching.data()};
+                       kReach,         l.shear.data(),  l.contact.data()};
   }
 };
 
@@ -441,7 +441,7 @@ TEST(ApartPairs, SplitBlockGivesTheFullKernelsTermsAndHistories) {
   const std::uint32_t pairs = find_and_pack<false>(entry_arrays(list_full), 0, entries, full);
   KernelCounts full_counts;
   kernel_and_terms(full, pairs, full_counts);
-  write_back_history(full, pairs, list_full.shear.data(), list_full.touching.data());
+  write_back_history(full, pairs, list_full.shear.data(), list_full.contact.data());
 
   PackedPairs contact;
   ApartPairs apart;
@@ -455,12 +455,12 @@ TEST(ApartPairs, SplitBlockGivesTheFullKernelsTermsAndHistories) {
   KernelCounts contact_counts;
   kernel_and_terms(contact, contact_count, contact_counts);
   const std::size_t apart_in_vdw = apart_kernel<HertzHamaker>(apart, apart.pad(apart_count), c);
-  write_back_history(contact, contact_count, list_split.shear.data(), list_split.touching.data());
+  write_back_history(contact, contact_count, list_split.shear.data(), list_split.contact.data());
 
   // Both kinds, and contacts apart now whose history must be forgotten.
   std::size_t apart_with_old_flag = 0;
   for (std::uint32_t q = 0; q < contact_count; ++q) {
-    apart_with_old_flag += list.touching[contact.entry[q]] != 0 && contact.touching[q] == 0;
+    apart_with_old_flag += list.contact[contact.entry[q]] != 0 && contact.contact[q] == 0;
   }
   EXPECT_GT(apart_count, 20u);
   EXPECT_GT(full_counts.contacts, 10u);
@@ -477,7 +477,7 @@ TEST(ApartPairs, SplitBlockGivesTheFullKernelsTermsAndHistories) {
     }
   }
   EXPECT_EQ(list_split.shear, list_full.shear);
-  EXPECT_EQ(list_split.touching, list_full.touching);
+  EXPECT_EQ(list_split.contact, list_full.contact);
   EXPECT_EQ(contact_counts.contacts, full_counts.contacts);
   EXPECT_EQ(contact_counts.vdw_pairs + apart_in_vdw, full_counts.vdw_pairs);
   EXPECT_EQ(contact_counts.sliding, full_counts.sliding);
@@ -529,7 +529,7 @@ TEST(ApartPairs, FourWideSplitSplitsWhatTheScalarLoopSplits) {
               << "apart pair " << q << ", array " << f;
         }
       }
-      EXPECT_EQ(list_wide.touching, list_scalar.touching);
+      EXPECT_EQ(list_wide.contact, list_scalar.contact);
       EXPECT_EQ(list_wide.shear, list_scalar.shear);
       seen.pairs += scalar.pairs, seen.contact += scalar.contact, seen.apart += scalar.apart;
       considered += length;

@@ -40,7 +40,7 @@ TEST(PairRecords, JkrAdhesiveTermAtTheContactRadius) {
   const std::vector<PairRecord> records = sim.pair_records();
   ASSERT_EQ(records.size(), 1u);
   const PairRecord& rec = records[0];
-  ASSERT_TRUE(rec.touching);
+  ASSERT_TRUE(rec.contact);
   const double a = laws::jkr_contact_radius(e_star, r / 2.0, w, rec.overlap);
   const double adhesion = laws::jkr_adhesive_force(e_star, w, a);
   const double repulsion = 4.0 * e_star * a * a * a / (3.0 * r / 2.0);

@@ -1,3 +1,4 @@
+#include <fmt/format.h>
 #include <omp.h>
 #include <pybind11/functional.h>
 #include <pybind11/numpy.h>
@@ -16,7 +17,9 @@
 
 #include "bindings.hpp"
 #include "run/checkpoint.hpp"
+#include "run/open_run.hpp"
 #include "run/run_case.hpp"
+#include "run/run_folder.hpp"
 #include "run/run_loop.hpp"
 #include "run/thread_policy.hpp"
 #include "setup/case_setup.hpp"
@@ -37,10 +40,9 @@ class PySimulation {
  public:
   PySimulation(const Case& c, int threads, std::optional<fs::path> out, bool overwrite,
                py::object progress)
-      : config_(c.config), prep_(prepare_case(config_)), threads_(threads) {
-    apply_threads(prep_.particles.size());
-    sim_ = std::make_unique<Simulation>(std::move(prep_.particles), prep_.domain, prep_.forces,
-                                        prep_.neighbor);
+      : threads_(threads) {
+    OpenRun run = open_case(c.config, threads);
+    adopt(run);
     // The folder last: nothing is touched when the case cannot be built.
     if (out) prepare_out_dir(*out, overwrite);
     start(std::move(out), std::move(progress), nullptr);
@@ -48,24 +50,27 @@ class PySimulation {
 
   // Continues the checkpoint in `dir` (the newest good one); with `out`
   // (which must be `dir`) its logs are appended to, as `finepack run
-  // --resume` does.
+  // --resume` does. A run that finished is refused, as the command line
+  // leaves it: its outputs are kept.
   PySimulation(const fs::path& dir, int threads, std::optional<fs::path> out, py::object progress)
       : threads_(threads), resumed_(true) {
-    std::string note;
-    Checkpoint c = read_latest_checkpoint(dir, note);
-    if (!note.empty() && PyErr_WarnEx(PyExc_UserWarning, note.c_str(), 1) < 0)
-      throw py::error_already_set();
     if (out && !(fs::exists(*out) && fs::equivalent(*out, dir))) {
       throw py::value_error(
           "resume(path, out=...) appends to the logs of the run in `path`: out must be path or "
           "None");
     }
-    config_ = config_from_json(c.config_json, (dir / kCheckpointFile).string());
-    prep_ = prepare_case(config_);
-    apply_threads(c.state.particles.size());
-    sim_ = std::make_unique<Simulation>(std::move(c.state), c.domain, prep_.forces, prep_.neighbor);
+    Reopened opened = open_checkpoint(dir, threads);
+    if (!opened.note.empty() && PyErr_WarnEx(PyExc_UserWarning, opened.note.c_str(), 1) < 0)
+      throw py::error_already_set();
+    if (opened.finished) {
+      throw py::value_error(fmt::format(
+          "the run in {} finished at step {}; nothing to resume, its outputs are kept (its final "
+          "state is {}/particles.csv, a particle list a new case can start from)",
+          dir.string(), opened.steps, dir.string()));
+    }
+    adopt(*opened.run);
     if (out) fs::remove(*out / "summary.json");  // it will describe the continued run
-    start(std::move(out), std::move(progress), &c);
+    start(std::move(out), std::move(progress), &*opened.run->resumed);
   }
 
   // Steps to `until` s, by `steps` steps, or to rest (or end_time) with
@@ -140,6 +145,14 @@ class PySimulation {
   double wall_time() const { return loop_->wall_time(); }
 
  private:
+  // The opened run's case, set-up and simulation, kept here.
+  void adopt(OpenRun& run) {
+    config_ = std::move(run.config);
+    prep_ = std::move(run.prep);
+    sim_ = std::move(run.sim);
+    apply_threads(sim_->particles().size());  // and says so when they outnumber the cores
+  }
+
   void start(std::optional<fs::path> out, py::object progress, const Checkpoint* resume) {
     RunLoop::Options o;
     if (out) o.dir = *out;
@@ -253,7 +266,8 @@ void set_vectors(HotArray<Vec3>& to, const py::array_t<double, py::array::forcec
 }
 
 // The pair records as columns: ids (j = -1 for the floor), overlap (m),
-// forces on i (N), whether touching.
+// forces on i (N), whether in contact ("touching": overlapping, or held past touching by a JKR
+// contact).
 py::dict contacts(Simulation& sim) {
   const std::vector<PairRecord> records = sim.pair_records();
   const Particles& p = sim.particles();
@@ -261,11 +275,11 @@ py::dict contacts(Simulation& sim) {
   py::array_t<std::int64_t> i({n}), j({n});
   py::array_t<double> overlap({n}), fn({n, py::ssize_t{3}}), ft({n, py::ssize_t{3}}),
       fv({n, py::ssize_t{3}});
-  py::array_t<bool> touching({n});
+  py::array_t<bool> contact({n});
   auto I = i.mutable_unchecked<1>(), J = j.mutable_unchecked<1>();
   auto O = overlap.mutable_unchecked<1>();
   auto N = fn.mutable_unchecked<2>(), T = ft.mutable_unchecked<2>(), V = fv.mutable_unchecked<2>();
-  auto C = touching.mutable_unchecked<1>();
+  auto C = contact.mutable_unchecked<1>();
   for (py::ssize_t k = 0; k < n; ++k) {
     const PairRecord& r = records[k];
     I(k) = p.user_id[r.i];
@@ -276,7 +290,7 @@ py::dict contacts(Simulation& sim) {
       T(k, d) = (&r.tangential_force.x)[d];
       V(k, d) = (&r.vdw_force.x)[d];
     }
-    C(k) = r.touching;
+    C(k) = r.contact;
   }
   py::dict d;
   d["i"] = i;
@@ -285,7 +299,7 @@ py::dict contacts(Simulation& sim) {
   d["normal_force"] = fn;
   d["tangential_force"] = ft;
   d["vdw_force"] = fv;
-  d["touching"] = touching;
+  d["touching"] = contact;
   return d;
 }
 

@@ -34,7 +34,7 @@ void record_samples(const Particles& particles, double gravity, const PairRecord
   }
   const double weight_i = particles.mass[p.i] * gravity;
   const double weight_j = floor ? 0.0 : particles.mass[p.j] * gravity;
-  if (p.in_contact()) {
+  if (p.contact) {
     const double magnitude = norm(contact_force(p));
     on_contact(magnitude / weight_i);
     if (!floor) on_contact(magnitude / weight_j);
@@ -51,7 +51,7 @@ void record_samples(const Particles& particles, double gravity, const PairRecord
 void add_resultants(const PairRecord& p, std::size_t count, std::vector<Vec3>& contact_sum,
                     std::vector<Vec3>& vdw_sum) {
   const bool floor = p.with_floor();
-  if (p.in_contact()) {
+  if (p.contact) {
     const Vec3 f = contact_force(p);
     contact_sum[p.i] += f;
     if (!floor) contact_sum[p.j] -= f;

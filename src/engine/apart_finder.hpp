@@ -72,14 +72,14 @@ inline void find_and_split_scalar(const EntryArrays& e, std::uint32_t base, std:
     const double cut = touch + local.reach;
     const double r2 = dx * dx + dy * dy + dz * dz;
     if (!(r2 < cut * cut)) {
-      if (local.touching[k]) {  // touched last step, out of range now: forget the history
-        local.touching[k] = 0;
+      if (local.contact[k]) {  // touched last step, out of range now: forget the history
+        local.contact[k] = 0;
         local.shear[k] = Vec3{};
       }
       continue;
     }
     out.merged_entry[counts.pairs] = k;
-    if (local.touching[k] == 0 && r2 >= touch * touch * kApartMargin) {
+    if (local.contact[k] == 0 && r2 >= touch * touch * kApartMargin) {
       out.adx[counts.apart] = dx, out.ady[counts.apart] = dy, out.adz[counts.apart] = dz;
       out.ari[counts.apart] = ri, out.arj[counts.apart] = rj;
       out.source[counts.pairs] = ApartPairs::kApart | counts.apart;
@@ -124,7 +124,7 @@ inline SplitCounts find_and_split(const EntryArrays& e, std::uint32_t base, std:
   const std::uint32_t* const row_of = e.row_of;
   const std::uint32_t* const partner = e.partner;
   Vec3* const shear = e.shear;
-  std::uint8_t* const touching = e.touching;
+  std::uint8_t* const contact = e.contact;
   // Local copies: the stores below may alias anything read through e, and
   // GCC reloaded these for every four entries.
   const Vec3* const x = e.x;
@@ -143,8 +143,8 @@ inline SplitCounts find_and_split(const EntryArrays& e, std::uint32_t base, std:
         _mm256_movemask_pd(_mm256_cmp_pd(r2, _mm256_mul_pd(cut, cut), _CMP_LT_OQ)));
     const unsigned clear = static_cast<unsigned>(_mm256_movemask_pd(
         _mm256_cmp_pd(r2, _mm256_mul_pd(_mm256_mul_pd(touch, touch), margin), _CMP_GE_OQ)));
-    const unsigned touched_lanes = flag_lanes(touching + k);
-    const unsigned apart_lanes = in & clear & ~touched_lanes, contact_lanes = in & ~apart_lanes;
+    const unsigned held_lanes = flag_lanes(contact + k);  // in contact last step
+    const unsigned apart_lanes = in & clear & ~held_lanes, contact_lanes = in & ~apart_lanes;
 
     const __m256i to_contact = table.index[contact_lanes], to_apart = table.index[apart_lanes];
     store_compacted(out.dx + counts.contact, dx, to_contact);
@@ -171,11 +171,11 @@ inline SplitCounts find_and_split(const EntryArrays& e, std::uint32_t base, std:
     _mm_storeu_si128(reinterpret_cast<__m128i*>(out.source + counts.pairs),
                      _mm_shuffle_epi8(source, table.entry_bytes[in]));
 
-    const unsigned forget = touched_lanes & ~in;  // touched last step, out of range now (rare)
+    const unsigned forget = held_lanes & ~in;  // touched last step, out of range now (rare)
     if (forget != 0) {
       for (std::uint32_t q = 0; q < 4; ++q) {
         if ((forget >> q) & 1u) {
-          touching[k + q] = 0;
+          contact[k + q] = 0;
           shear[k + q] = Vec3{};
         }
       }

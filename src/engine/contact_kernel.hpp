@@ -71,7 +71,7 @@ struct PackedPairs {
   // 1 for touching, else 0; 8 bytes wide like the doubles, so the loop
   // vectorises 4 pairs at a time (a byte output makes GCC take 32 pairs per
   // iteration, spilling most of its registers to the stack).
-  std::span<std::uint64_t> touching;
+  std::span<std::uint64_t> contact;
   // The list entry each packed pair came from (its row and partner are the
   // list's: not packed, one output stream fewer for find_and_pack, whose
   // output pointers already outnumber the registers).
@@ -108,8 +108,8 @@ struct PackedPairs {
         &nx,       &ny,      &nz,    &shear_max,   &f_normal,    &r,
         &inv_old2, &r_eff,   &slack, &inv_len,     &cap_scale,   &mu_r};
     lay_out_block_arrays(storage_, arrays, terms, capacity_);
-    touching_storage_.assign(capacity_, 0);
-    touching = touching_storage_;
+    contact_storage_.assign(capacity_, 0);
+    contact = contact_storage_;
     counted_storage_.assign(capacity_, 0);
     counted = counted_storage_;
     was_contact_storage_.assign(capacity_, 0);
@@ -144,7 +144,7 @@ struct PackedPairs {
  private:
   std::size_t capacity_ = 0;
   std::vector<double> storage_;
-  std::vector<std::uint64_t> touching_storage_, counted_storage_, was_contact_storage_;
+  std::vector<std::uint64_t> contact_storage_, counted_storage_, was_contact_storage_;
   std::vector<std::uint32_t> entry_storage_, type_storage_;
 };
 
@@ -196,7 +196,7 @@ inline void frame(PackedPairs& b, std::size_t count, const Consts& consts,
   const double* __restrict shear_y_of = b.shear_y.data();
   const double* __restrict shear_z_of = b.shear_z.data();
   const std::uint64_t* __restrict was_contact_of = b.was_contact.data();
-  std::uint64_t* __restrict touching_out = b.touching.data();
+  std::uint64_t* __restrict contact_out = b.contact.data();
   const std::uint64_t* __restrict counted_of = b.counted.data();
   double* __restrict n_x = b.nx.data();
   double* __restrict n_y = b.ny.data();
@@ -219,7 +219,7 @@ inline void frame(PackedPairs& b, std::size_t count, const Consts& consts,
     r_eff_of[q] = f.r_eff;
     r_of[q] = f.r;
     inv_old2_of[q] = f.inv_old2;
-    touching_out[q] = f.contact ? 1 : 0;
+    contact_out[q] = f.contact ? 1 : 0;
     contacts += (f.contact ? 1 : 0) & (kCounted ? counted_of[q] : 1);
     const double ratio = ov / (ri < rj ? ri : rj);  // std::min would take addresses
     max_ratio = max_ratio > ratio ? max_ratio : ratio;
@@ -251,7 +251,7 @@ inline void normal_and_turn(PackedPairs& b, std::size_t count, const Consts& con
   const double* __restrict shear_x_of = b.shear_x.data();
   const double* __restrict shear_y_of = b.shear_y.data();
   const double* __restrict shear_z_of = b.shear_z.data();
-  const std::uint64_t* __restrict touching_of = b.touching.data();
+  const std::uint64_t* __restrict contact_of = b.contact.data();
   const double* __restrict n_x = b.nx.data();
   const double* __restrict n_y = b.ny.data();
   const double* __restrict n_z = b.nz.data();
@@ -280,7 +280,7 @@ inline void normal_and_turn(PackedPairs& b, std::size_t count, const Consts& con
                              (ri + rj) - r,
                              r_eff_of[q],
                              inv_old2_of[q],
-                             kHistory ? touching_of[q] != 0 : laws::touching((ri + rj) - r)},
+                             kHistory ? contact_of[q] != 0 : laws::touching((ri + rj) - r)},
         ri, rj, Vec3{dvx[q], dvy[q], dvz[q]}, Vec3{cwx[q], cwy[q], cwz[q]},
         Vec3{shear_x, shear_y, shear_z}, shear_x * shear_x + shear_y * shear_y + shear_z * shear_z);
     new_shear_x_of[q] = loads.shear.x;
@@ -309,7 +309,7 @@ inline std::size_t cap(PackedPairs& b, std::size_t count, bool tangential) {
   const double* __restrict new_shear_y_of = b.new_shear_y.data();
   const double* __restrict new_shear_z_of = b.new_shear_z.data();
   const double* __restrict shear_max_of = b.shear_max.data();
-  const std::uint64_t* __restrict touching_of = b.touching.data();
+  const std::uint64_t* __restrict contact_of = b.contact.data();
   double* __restrict cap_scale_of = b.cap_scale.data();
   double* __restrict slack_of = b.slack.data();
   double* __restrict inv_len_of = b.inv_len.data();
@@ -318,7 +318,7 @@ inline std::size_t cap(PackedPairs& b, std::size_t count, bool tangential) {
   for (std::size_t q = 0; q < count; ++q) {
     const model::Cap<double> c =
         Eval::cap(Vec3{new_shear_x_of[q], new_shear_y_of[q], new_shear_z_of[q]}, shear_max_of[q],
-                  (touching_of[q] != 0) & tangential);
+                  (contact_of[q] != 0) & tangential);
     cap_scale_of[q] = c.cap.scale;
     slack_of[q] = c.cap.slack;
     inv_len_of[q] = c.cap.inv_len;
@@ -340,7 +340,7 @@ inline void outputs(PackedPairs& b, std::size_t count, const Consts& consts, boo
   const double* __restrict n_x = b.nx.data();
   const double* __restrict n_y = b.ny.data();
   const double* __restrict n_z = b.nz.data();
-  const std::uint64_t* __restrict touching_of = b.touching.data();
+  const std::uint64_t* __restrict contact_of = b.contact.data();
   double* __restrict new_shear_x_of = b.new_shear_x.data();
   double* __restrict new_shear_y_of = b.new_shear_y.data();
   double* __restrict new_shear_z_of = b.new_shear_z.data();
@@ -356,7 +356,7 @@ inline void outputs(PackedPairs& b, std::size_t count, const Consts& consts, boo
     const model::Outputs<double> o =
         Eval::outputs(c, Vec3{new_shear_x_of[q], new_shear_y_of[q], new_shear_z_of[q]},
                       {cap_scale_of[q], slack_of[q], inv_len_of[q]}, fn_of[q], f_normal_of[q],
-                      Vec3{n_x[q], n_y[q], n_z[q]}, (touching_of[q] != 0) & tangential);
+                      Vec3{n_x[q], n_y[q], n_z[q]}, (contact_of[q] != 0) & tangential);
     new_shear_x_of[q] = o.shear.x;
     new_shear_y_of[q] = o.shear.y;
     new_shear_z_of[q] = o.shear.z;

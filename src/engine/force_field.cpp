@@ -54,7 +54,7 @@ class ReferencePass {
         }
       }
       Vec3 shear = list_.floor_shear[i];
-      std::uint8_t contact = list_.floor_touching[i];
+      std::uint8_t contact = list_.floor_contact[i];
       model::WallTerms fl;
       if (floor(i, shear, contact, fl) && (fl.contact || norm2(fl.attraction_force) > 0.0)) {
         visit({static_cast<std::uint32_t>(i), PairRecord::kFloor, fl.overlap, fl.normal_force,
@@ -81,7 +81,7 @@ class ReferencePass {
       Vec3 f{0.0, 0.0, -p_.mass[i] * g};
       Vec3 t{};
       double load = 0.0;
-      if (model::WallTerms fl; floor(i, list_.floor_shear[i], list_.floor_touching[i], fl)) {
+      if (model::WallTerms fl; floor(i, list_.floor_shear[i], list_.floor_contact[i], fl)) {
         f += fl.force;
         t = fl.torque;
         load = fl.load;
@@ -117,7 +117,7 @@ class ReferencePass {
     }
     const model::PairTerms t =
         Eval::pair(constants(i, j), d, ri, rj, p_.velocity[i] - p_.velocity[j],
-                   ri * p_.omega[i] + rj * p_.omega[j], list_.shear[k], list_.touching[k] != 0);
+                   ri * p_.omega[i] + rj * p_.omega[j], list_.shear[k], list_.contact[k] != 0);
     if (!counts(i)) return t;
     if (t.contact) {
       ++stats_.contacts;
@@ -131,7 +131,7 @@ class ReferencePass {
 
   void forget(std::uint32_t k) {
     if (recording_) return;
-    list_.touching[k] = 0;
+    list_.contact[k] = 0;
     list_.shear[k] = Vec3{};
   }
 
@@ -141,7 +141,7 @@ class ReferencePass {
     const double ri = p_.radius[i], rj = p_.radius[j];
     const double mu_r = constants(i, j).rolling.mu_r;
     list_.shear[k] = t.shear;
-    list_.touching[k] = t.contact ? 1 : 0;
+    list_.contact[k] = t.contact ? 1 : 0;
     const double load = kMixed && !Model::Rolling::kPerContact ? t.load * mu_r : t.load;
     sums_[i].force += t.force;
     sums_[i].torque += ri * t.arm;

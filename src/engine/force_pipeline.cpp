@@ -310,10 +310,10 @@ StepInputs<Model> step_inputs(const ForceSettings& s, const model::ConstantsTabl
                               const std::uint8_t* counted) {
   const double reach = s.reaches.reach();
   const auto constants = tables.pairs[tables.first];
-  const EntryArrays entries{list.rows(),       list.partners(),     p.position.data(),
-                            p.velocity.data(), p.omega.data(),      p.radius.data(),
-                            domain.lx,         domain.ly,           reach,
-                            list.shear.data(), list.touching.data()};
+  const EntryArrays entries{list.rows(),       list.partners(),    p.position.data(),
+                            p.velocity.data(), p.omega.data(),     p.radius.data(),
+                            domain.lx,         domain.ly,          reach,
+                            list.shear.data(), list.contact.data()};
   const bool floor_attracts = Model::Cohesion::kActsAtDistance && s.laws.vdw_floor;
   return {entries,
           list,
@@ -420,15 +420,15 @@ void pair_phase(const StepInputs<Model>& inputs, ThreadScratch& own, std::size_t
     // its scalar remainder (several times the cost per pair).
     const std::size_t padded = pk.pad(contact_pairs);
     KernelCounts block;
-    const std::uint8_t* const touching_before = list.touching.data();
+    const std::uint8_t* const contact_before = list.contact.data();
     const auto run_kernel = [&](const auto& constants) {
       if (in.counted) {  // a share: count the pairs of owned rows
         for (std::uint32_t q = 0; q < contact_pairs; ++q)
           pk.counted[q] = in.counted[in.row_of[pk.entry[q]]];
-        if (contact_kernel<Model, false, true>(pk, padded, constants, block, touching_before) > 0)
-          contact_kernel<Model, true, true>(pk, padded, constants, block, touching_before);
-      } else if (contact_kernel<Model, false>(pk, padded, constants, block, touching_before) > 0) {
-        contact_kernel<Model, true>(pk, padded, constants, block, touching_before);
+        if (contact_kernel<Model, false, true>(pk, padded, constants, block, contact_before) > 0)
+          contact_kernel<Model, true, true>(pk, padded, constants, block, contact_before);
+      } else if (contact_kernel<Model, false>(pk, padded, constants, block, contact_before) > 0) {
+        contact_kernel<Model, true>(pk, padded, constants, block, contact_before);
       }
     };
     if constexpr (kMixed) {
@@ -462,7 +462,7 @@ void pair_phase(const StepInputs<Model>& inputs, ThreadScratch& own, std::size_t
 
     // The new histories back to their entries (before the sums: its byte
     // stores may alias anything, and would make the loop below reload).
-    write_back_history(pk, contact_pairs, list.shear.data(), list.touching.data());
+    write_back_history(pk, contact_pairs, list.shear.data(), list.contact.data());
     // Each pair's terms into the two particles' sums, in falling entry
     // order (see the top of the file).
     if (run_end < in.n) own.seam.reserve_more(pairs);
@@ -521,7 +521,7 @@ void add_seam_terms(const StepInputs<Model>& in, const std::vector<SeamBuffer>& 
 template <class Model, bool kMixed>
 [[gnu::noinline]] bool closing_phase(const StepInputs<Model>& inputs,
                                      const ClosingPass<TermSums>& closing_pass,
-                                     FloorChunk& floor_terms, std::uint8_t* floor_touching,
+                                     FloorChunk& floor_terms, std::uint8_t* floor_contact,
                                      Vec3* floor_shear, std::size_t first, std::size_t last,
                                      ForceStats& counts, double& drift_speed2) {
   using Eval = model::PairEvaluator<Model>;
@@ -545,11 +545,11 @@ template <class Model, bool kMixed>
     std::uint32_t count = 0;
     const bool near_floor =
         in.floor && (in.chunk_floor_gap[chunk / FloorChunk::kSize] < floor_reach ||
-                     any_flag(floor_touching, chunk, chunk_end));
+                     any_flag(floor_contact, chunk, chunk_end));
     if (near_floor) {
       for (std::size_t j = chunk; j < chunk_end; ++j) {
         const std::size_t q = j - chunk;
-        const bool on = (x[j].z - radius[j] < floor_reach) | (floor_touching[j] != 0);  // no branch
+        const bool on = (x[j].z - radius[j] < floor_reach) | (floor_contact[j] != 0);  // no branch
         floor_terms.on[q] = on;
         on_floor[count] = static_cast<std::uint32_t>(q);
         count += on;
@@ -564,7 +564,7 @@ template <class Model, bool kMixed>
       const typename Model::Constants& wall = in.walls[kMixed ? in.material[j] : in.first_material];
       const model::WallTerms fl =
           Eval::wall(wall, kUp, x[j].z - radius[j], v[j], w[j], radius[j], inertia[j], in.dt,
-                     floor_shear[j], floor_touching[j], in.floor_attracts);
+                     floor_shear[j], floor_contact[j], in.floor_attracts);
       floor_terms.fx[q] = fl.force.x, floor_terms.fy[q] = fl.force.y,
       floor_terms.fz[q] = fl.force.z;
       floor_terms.tx[q] = fl.torque.x, floor_terms.ty[q] = fl.torque.y,
@@ -702,7 +702,7 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
         closing_pass(p, list, domain, !Model::Rolling::kPerContact,
                      kMixed ? 1.0 : in.constants.rolling.mu_r, begin_next);
     double drift_speed2_own = 0.0;
-    moved = closing_phase<Model, kMixed>(in, closing, own.floor_chunk, list.floor_touching.data(),
+    moved = closing_phase<Model, kMixed>(in, closing, own.floor_chunk, list.floor_contact.data(),
                                          list.floor_shear.data(), run_begin, run_end, counts,
                                          drift_speed2_own) ||
             moved;
@@ -747,7 +747,7 @@ void ForceField::refresh_kick_factors(const Particles& p, const VerletList& list
 }
 
 // What the closing pass reads and writes, as raw pointers and local copies:
-// the byte stores to floor_touching may alias anything, and through the
+// the byte stores to floor_contact may alias anything, and through the
 // containers the compiler would reload every data pointer and every
 // setting after each of them. rolling_abs: absolute rolling friction
 // applies (when rolling is on).

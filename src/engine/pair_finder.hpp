@@ -35,7 +35,7 @@ struct EntryArrays {
   const double* radius;
   double lx, ly, reach;
   Vec3* shear;  // per entry: forgotten when a pair leaves range
-  std::uint8_t* touching;
+  std::uint8_t* contact;
 };
 
 // x_i - x_j for entry row i and partner j, to the nearest image across the
@@ -93,7 +93,7 @@ inline void pack_motion(const PackedInputs& out, const EntryArrays& e, std::uint
 template <bool kPackAll>
 std::uint32_t find_in_range_scalar(const EntryArrays& e, std::uint32_t base, std::uint32_t end,
                                    PackedPairs& pk, std::uint32_t pairs = 0) {
-  // Raw pointers and local copies: the byte store to `touching` may alias
+  // Raw pointers and local copies: the byte store to `contact` may alias
   // anything, and would otherwise make the compiler reload every vector's
   // data pointer and every field of `e`.
   const PackedInputs out(pk);
@@ -102,7 +102,7 @@ std::uint32_t find_in_range_scalar(const EntryArrays& e, std::uint32_t base, std
   const std::uint32_t* const row_of = e.row_of;
   const std::uint32_t* const partner = e.partner;
   Vec3* const shear = e.shear;
-  std::uint8_t* const touching = e.touching;
+  std::uint8_t* const contact = e.contact;
   const double reach = e.reach;
   for (std::uint32_t k = base; k < end; ++k) {  // one loop: no row ends to mispredict
     const std::uint32_t i = row_of[k], j = partner[k];
@@ -115,8 +115,8 @@ std::uint32_t find_in_range_scalar(const EntryArrays& e, std::uint32_t base, std
     // Arithmetic, not a branch (which mispredicts when many entries are
     // out of range).
     const std::uint32_t in = static_cast<std::uint32_t>(in_range);
-    if (touching[k] > in) {  // touched last step, out of range now: forget the history
-      touching[k] = 0;
+    if (contact[k] > in) {  // touched last step, out of range now: forget the history
+      contact[k] = 0;
       shear[k] = Vec3{};
     }
     pairs += in;
@@ -138,17 +138,17 @@ inline void pack_motion_of_scalar(const EntryArrays& e, PackedPairs& pk, std::ui
 // The kernel's new histories back to the pairs' list entries (the
 // inverse of the packing), pairs [from, pairs) of `pk`.
 inline void write_back_history_scalar(const PackedPairs& pk, std::uint32_t from,
-                                      std::uint32_t pairs, Vec3* shear, std::uint8_t* touching) {
+                                      std::uint32_t pairs, Vec3* shear, std::uint8_t* contact) {
   // Local pointers: through pk's views, every byte store made the compiler
   // reload all four data pointers.
   const std::uint32_t* const entry_of = pk.entry.data();
   const double *const new_x = pk.new_shear_x.data(), *const new_y = pk.new_shear_y.data(),
                       *const new_z = pk.new_shear_z.data();
-  const std::uint64_t* const touching_now = pk.touching.data();
+  const std::uint64_t* const contact_now = pk.contact.data();
   for (std::uint32_t a = from; a < pairs; ++a) {
     const std::uint32_t k = entry_of[a];
     shear[k] = {new_x[a], new_y[a], new_z[a]};
-    touching[k] = static_cast<std::uint8_t>(touching_now[a]);
+    contact[k] = static_cast<std::uint8_t>(contact_now[a]);
   }
 }
 
@@ -250,7 +250,7 @@ std::uint32_t find_in_range(const EntryArrays& e, std::uint32_t base, std::uint3
   const std::uint32_t* const row_of = e.row_of;
   const std::uint32_t* const partner = e.partner;
   Vec3* const shear = e.shear;
-  std::uint8_t* const touching = e.touching;
+  std::uint8_t* const contact = e.contact;
   // Local copies: the stores below may alias anything read through e, and
   // GCC reloaded these for every four entries.
   const Vec3 *const x = e.x, *const v = e.v, *const w = e.w;
@@ -279,12 +279,12 @@ std::uint32_t find_in_range(const EntryArrays& e, std::uint32_t base, std::uint3
     _mm_storeu_si128(reinterpret_cast<__m128i*>(out.entry + pairs),
                      _mm_shuffle_epi8(entries, table.entry_bytes[in]));
     // Touched last step, out of range now: forget the history (rare).
-    const std::uint32_t touched_lanes = flag_lanes(touching + k);
-    const std::uint32_t forget = touched_lanes & ~static_cast<std::uint32_t>(in);
+    const std::uint32_t held_lanes = flag_lanes(contact + k);  // in contact last step
+    const std::uint32_t forget = held_lanes & ~static_cast<std::uint32_t>(in);
     if (forget != 0) {
       for (std::uint32_t q = 0; q < 4; ++q) {
         if ((forget >> q) & 1u) {
-          touching[k + q] = 0;
+          contact[k + q] = 0;
           shear[k + q] = Vec3{};
         }
       }
@@ -323,11 +323,11 @@ inline void pack_motion_of(const EntryArrays& e, PackedPairs& pk, std::uint32_t 
 // contiguous bytes, three stores instead of eight, and their four flags
 // one store instead of four.
 inline void write_back_history(const PackedPairs& pk, std::uint32_t pairs, Vec3* shear,
-                               std::uint8_t* touching) {
+                               std::uint8_t* contact) {
   const std::uint32_t* const entry_of = pk.entry.data();
   const double *const new_x = pk.new_shear_x.data(), *const new_y = pk.new_shear_y.data(),
                       *const new_z = pk.new_shear_z.data();
-  const std::uint64_t* const touching_now = pk.touching.data();
+  const std::uint64_t* const contact_now = pk.contact.data();
   std::uint32_t a = 0;
   for (; a + 4 <= pairs; a += 4) {
     const std::uint32_t k = entry_of[a];
@@ -335,14 +335,14 @@ inline void write_back_history(const PackedPairs& pk, std::uint32_t pairs, Vec3*
       store_consecutive(shear + k, {_mm256_loadu_pd(new_x + a), _mm256_loadu_pd(new_y + a),
                                     _mm256_loadu_pd(new_z + a)});
       const std::uint32_t flags =
-          static_cast<std::uint32_t>(touching_now[a] | touching_now[a + 1] << 8 |
-                                     touching_now[a + 2] << 16 | touching_now[a + 3] << 24);
-      std::memcpy(touching + k, &flags, sizeof flags);
+          static_cast<std::uint32_t>(contact_now[a] | contact_now[a + 1] << 8 |
+                                     contact_now[a + 2] << 16 | contact_now[a + 3] << 24);
+      std::memcpy(contact + k, &flags, sizeof flags);
     } else {
-      write_back_history_scalar(pk, a, a + 4, shear, touching);
+      write_back_history_scalar(pk, a, a + 4, shear, contact);
     }
   }
-  write_back_history_scalar(pk, a, pairs, shear, touching);
+  write_back_history_scalar(pk, a, pairs, shear, contact);
 }
 
 }  // namespace avx2
@@ -359,11 +359,11 @@ inline void pack_motion_of(const EntryArrays& e, PackedPairs& pk, std::uint32_t 
 
 // The four-wide form where it exists.
 inline void write_back_history(const PackedPairs& pk, std::uint32_t pairs, Vec3* shear,
-                               std::uint8_t* touching) {
+                               std::uint8_t* contact) {
 #if defined(__AVX2__)
-  avx2::write_back_history(pk, pairs, shear, touching);
+  avx2::write_back_history(pk, pairs, shear, contact);
 #else
-  write_back_history_scalar(pk, 0, pairs, shear, touching);
+  write_back_history_scalar(pk, 0, pairs, shear, contact);
 #endif
 }
 

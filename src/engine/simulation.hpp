@@ -10,6 +10,7 @@
 #include <limits>
 #include <memory>
 #include <optional>
+#include <utility>
 #include <vector>
 
 #include "boundary/domain.hpp"
@@ -35,19 +36,28 @@ struct Energy {
   [[nodiscard]] double kinetic() const { return kinetic_translational + kinetic_rotational; }
 };
 
+// A simulation holds its share of a run (parallel/partition.hpp): the whole
+// run for one process (the identity partition, the default), or one
+// process's column under mpirun. Every method runs the same path for both;
+// the partition's operations are the identity for the whole run.
 class Simulation {
  public:
-  Simulation(Particles particles, Domain domain, ForceSettings forces, NeighborSettings neighbor);
+  // From a whole run's particles, the same on every process, cut as
+  // `layout` (default: one process holds the whole run).
+  Simulation(Particles particles, Domain domain, ForceSettings forces, NeighborSettings neighbor,
+             parallel::Layout layout = {});
 
   // Continues a saved run: the state as it was after `steps` steps, forces
-  // and neighbour list included (no rebuild, no force evaluation).
+  // and neighbour list included (no rebuild, no force evaluation); a whole
+  // saved state, written by any number of processes, cut as `layout`.
   struct Saved {
     Particles particles;
     VerletListState list;
     std::uint64_t steps = 0;
     std::size_t history_lost = 0;
   };
-  Simulation(Saved saved, Domain domain, ForceSettings forces, NeighborSettings neighbor);
+  Simulation(Saved saved, Domain domain, ForceSettings forces, NeighborSettings neighbor,
+             parallel::Layout layout = {});
   // The same, by reference to this simulation's state (for checkpoints).
   struct SavedView {
     const Particles& particles;
@@ -59,20 +69,15 @@ class Simulation {
     return {particles_, list_.view(), steps_, history_lost_};
   }
 
-  // One process's share of a run decomposed over the processes of mpirun
-  // (parallel/partition.hpp), cut as `layout`: from the whole run's
-  // particles, the same on every process, or from a whole saved state
-  // (written by any number of processes). Its steps, energies, statistics
-  // and gather() give the bits of a one-process run.
-  Simulation(Particles all, Domain domain, ForceSettings forces, NeighborSettings neighbor,
-             parallel::Layout layout);
-  Simulation(Saved whole, Domain domain, ForceSettings forces, NeighborSettings neighbor,
-             parallel::Layout layout);
-  // The share's partition, or null for a whole run.
-  [[nodiscard]] const parallel::Partition* partition() const { return partition_.get(); }
-  // A share's whole state as a one-process simulation, on the root process
-  // (nothing elsewhere, nor for a whole run, which is its own). Collective.
-  [[nodiscard]] std::optional<Simulation> gather() const;
+  // The share's partition (the identity for a whole run).
+  [[nodiscard]] const parallel::Partition& partition() const { return partition_; }
+  // The whole run as one process's simulation: this one for a whole run;
+  // for a share, its gathered state in `gathered`, on the root (null
+  // elsewhere). Collective for a share.
+  [[nodiscard]] const Simulation* whole(std::optional<Simulation>& gathered) const;
+  [[nodiscard]] Simulation* whole(std::optional<Simulation>& gathered) {
+    return const_cast<Simulation*>(std::as_const(*this).whole(gathered));
+  }
   // The largest interaction range of a pair, 2 R_max + reach + the largest
   // skin, with `max_radius` of all the particles (the columns' narrowest
   // side, parallel::choose_layout).
@@ -105,7 +110,8 @@ class Simulation {
   // of a run stream them instead).
   [[nodiscard]] std::vector<PairRecord> pair_records();
 
-  // Deterministic (serial, fixed order) energy sums.
+  // Deterministic energy sums (fixed order: the one-process run's); the
+  // whole run's, collective for a share.
   [[nodiscard]] Energy energy() const;
 
   [[nodiscard]] const Particles& particles() const { return particles_; }
@@ -125,8 +131,6 @@ class Simulation {
   void rebuild_neighbors();
 
  private:
-  std::uint64_t advance_share(std::uint64_t steps, double overlap_limit);
-  void rebuild_share();
   // The share's statistics of the step just taken, as a whole run's.
   [[nodiscard]] ForceStats whole_stats(const ForceStats& share) const;
   [[nodiscard]] double range() const {
@@ -142,8 +146,8 @@ class Simulation {
   double time_ = 0.0;
   std::uint64_t steps_ = 0;
   std::size_t history_lost_ = 0;
-  std::unique_ptr<parallel::Partition> partition_;
-  double max_radius_ = 0.0;  // m, of all the particles (a share's)
+  parallel::Partition partition_;
+  double max_radius_ = 0.0;  // m, of all the particles of the run
 };
 
 }  // namespace finepack

@@ -56,16 +56,16 @@ struct Dmt {
   }
 
   template <class L, class M>
-  static M in_contact(const Constants& /*c*/, L overlap, L /*r_eff*/, M /*was_touching*/) {
+  static M in_contact(const Constants& /*c*/, L overlap, L /*r_eff*/, M /*was_contact*/) {
     return touching(overlap);
   }
   template <class L, class M>
-  static NormalTerms<L, M> terms(const Constants& c, M touching, L overlap, L r_eff, L vn) {
-    const L ov = lanes::select(touching, overlap, L{});
+  static NormalTerms<L, M> terms(const Constants& c, M contact, L overlap, L r_eff, L vn) {
+    const L ov = lanes::select(contact, overlap, L{});
     const L raw = hertz_force(c.modulus, r_eff, ov, vn, c.gamma);
     const L hertz = clamp_repulsive(raw);
-    const L pull = lanes::select(touching, dmt_pull(r_eff, c.w), L{});
-    return {hertz - pull, hertz + pull, ov, lanes::both(touching, lanes::less(raw, L{})), pull};
+    const L pull = lanes::select(contact, dmt_pull(r_eff, c.w), L{});
+    return {hertz - pull, hertz + pull, ov, lanes::both(contact, lanes::less(raw, L{})), pull};
   }
 };
 

@@ -94,18 +94,18 @@ struct Hertz {
   }
 
   template <class L, class M>
-  static M in_contact(const Constants& /*c*/, L overlap, L /*r_eff*/, M /*was_touching*/) {
+  static M in_contact(const Constants& /*c*/, L overlap, L /*r_eff*/, M /*was_contact*/) {
     return touching(overlap);
   }
   // The terms of a contact (touching) at this overlap and normal velocity
   // vn of the contact point: the clamped force, which is also the load,
   // and the overlap, Mindlin's slip overlap.
   template <class L, class M>
-  static NormalTerms<L, M> terms(const Constants& c, M touching, L overlap, L r_eff, L vn) {
-    const L ov = lanes::select(touching, overlap, L{});
+  static NormalTerms<L, M> terms(const Constants& c, M contact, L overlap, L r_eff, L vn) {
+    const L ov = lanes::select(contact, overlap, L{});
     const L raw = hertz_force(c.modulus, r_eff, ov, vn, c.gamma);
     const L force = clamp_repulsive(raw);
-    return {force, force, ov, lanes::both(touching, lanes::less(raw, L{})), L{}};
+    return {force, force, ov, lanes::both(contact, lanes::less(raw, L{})), L{}};
   }
 };
 

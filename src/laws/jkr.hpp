@@ -197,8 +197,8 @@ struct Jkr {
   }
 
   template <class L, class M>
-  static M in_contact(const Constants& c, L overlap, L r_eff, M was_touching) {
-    const M held = lanes::both(was_touching, jkr_above_break(c.k, r_eff, overlap));
+  static M in_contact(const Constants& c, L overlap, L r_eff, M was_contact) {
+    const M held = lanes::both(was_contact, jkr_above_break(c.k, r_eff, overlap));
     return lanes::either(touching(overlap), held);
   }
   // The elastic force at the contact radius a (laws/jkr.hpp) with the
@@ -207,14 +207,14 @@ struct Jkr {
   // F_pull-off| (as LAMMPS' granular jkr) and its slip overlap a^2/R* (the
   // overlap Hertz would have at the contact radius a).
   template <class L, class M>
-  static NormalTerms<L, M> terms(const Constants& c, M touching, L overlap, L r_eff, L vn) {
+  static NormalTerms<L, M> terms(const Constants& c, M contact, L overlap, L r_eff, L vn) {
     // In contact the overlap is above delta_b (in_contact): no clamp.
     const JkrContact<L> raw = jkr_contact(c.k, r_eff, overlap);
-    const JkrContact<L> at{lanes::select(touching, raw.x, L{}), lanes::select(touching, raw.a, L{}),
-                           lanes::select(touching, raw.a2_over_r, L{})};
+    const JkrContact<L> at{lanes::select(contact, raw.x, L{}), lanes::select(contact, raw.a, L{}),
+                           lanes::select(contact, raw.a2_over_r, L{})};
     const L elastic = jkr_elastic_force(c.k, at);
     const L load = lanes::abs(elastic + 2.0 * jkr_pull_off_force(r_eff, c.k.w));
-    return {elastic - c.gamma * c.modulus * at.a * vn, lanes::select(touching, load, L{}),
+    return {elastic - c.gamma * c.modulus * at.a * vn, lanes::select(contact, load, L{}),
             at.a2_over_r, M{}, jkr_adhesive_force(c.k, at.a, at.x)};
   }
 };

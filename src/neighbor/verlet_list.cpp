@@ -166,8 +166,8 @@ void VerletList::index_rows() {
 
 void VerletList::load(VerletListState st) {
   if (st.row_start.empty() || st.partner.size() != st.row_start.back() ||
-      st.shear.size() != st.partner.size() || st.touching.size() != st.partner.size() ||
-      st.floor_shear.size() != st.floor_touching.size() || !(st.skin > 0.0)) {
+      st.shear.size() != st.partner.size() || st.contact.size() != st.partner.size() ||
+      st.floor_shear.size() != st.floor_contact.size() || !(st.skin > 0.0)) {
     throw std::invalid_argument("inconsistent neighbour list in checkpoint");
   }
   row_start_ = std::move(st.row_start);
@@ -175,8 +175,8 @@ void VerletList::load(VerletListState st) {
   built_at_ = std::move(st.built_at);
   shear = std::move(st.shear);
   floor_shear = std::move(st.floor_shear);
-  touching = std::move(st.touching);
-  floor_touching = std::move(st.floor_touching);
+  contact = std::move(st.contact);
+  floor_contact = std::move(st.floor_contact);
   builds_ = st.builds;
   skin_ = st.skin;
   index_rows();
@@ -187,7 +187,7 @@ std::vector<CarriedContact> VerletList::contacts(const Particles& particles) con
   const std::size_t n = particles.size();
   for (std::size_t i = 0; i + 1 < row_start_.size() && i < n; ++i) {
     for (std::uint32_t k = row_start_[i]; k < row_start_[i + 1]; ++k) {
-      if (touching[k]) carried.push_back({particles.tag[i], particles.tag[partner_[k]], shear[k]});
+      if (contact[k]) carried.push_back({particles.tag[i], particles.tag[partner_[k]], shear[k]});
     }
   }
   return carried;
@@ -201,7 +201,7 @@ RebuildStats VerletList::rebuild(Particles& particles, const Domain& domain, boo
       share ? std::vector<CarriedContact>{} : contacts(particles);
   const std::vector<CarriedContact>& carried = share ? share->carried : own_carried;
   floor_shear.resize(n);
-  floor_touching.resize(n, 0);
+  floor_contact.resize(n, 0);
 
   const double range = 2.0 * (share ? share->max_radius : particles.max_radius()) + reach_ + skin_;
   if (domain.lx < 2.0 * range || domain.ly < 2.0 * range) {
@@ -231,10 +231,10 @@ RebuildStats VerletList::rebuild(Particles& particles, const Domain& domain, boo
     HotArray<std::uint8_t> ft(n);
     for (std::size_t k = 0; k < n; ++k) {
       fs[k] = floor_shear[order[k]];
-      ft[k] = floor_touching[order[k]];
+      ft[k] = floor_contact[order[k]];
     }
     floor_shear.swap(fs);
-    floor_touching.swap(ft);
+    floor_contact.swap(ft);
     if (share && share->owned) {
       std::vector<std::uint8_t> o(n);
       for (std::size_t k = 0; k < n; ++k) o[k] = (*share->owned)[order[k]];
@@ -252,7 +252,7 @@ RebuildStats VerletList::rebuild(Particles& particles, const Domain& domain, boo
   build_rows(particles, domain, grid, owned);
   index_rows();
   shear.assign(partner_.size(), Vec3{});
-  touching.assign(partner_.size(), 0);
+  contact.assign(partner_.size(), 0);
 
   const std::vector<std::uint32_t> slot_of_tag = particles.slots_by_tag();
   const std::size_t tag_end = slot_of_tag.size();
@@ -278,7 +278,7 @@ RebuildStats VerletList::rebuild(Particles& particles, const Domain& domain, boo
       continue;
     }
     shear[static_cast<std::size_t>(k)] = xi;
-    touching[static_cast<std::size_t>(k)] = 1;
+    contact[static_cast<std::size_t>(k)] = 1;
     ++stats.history_kept;
   }
   built_at_ = particles.position;

@@ -23,7 +23,7 @@ class CellGrid;
 struct VerletListState {
   HotArray<std::uint32_t> row_start, partner;
   HotArray<Vec3> built_at, shear, floor_shear;
-  HotArray<std::uint8_t> touching, floor_touching;
+  HotArray<std::uint8_t> contact, floor_contact;
   std::uint64_t builds = 0;
   double skin = 0.0;  // m, the skin of this list (it may change at each rebuild)
 };
@@ -36,8 +36,8 @@ struct VerletListView {
   const HotArray<Vec3>& built_at;
   const HotArray<Vec3>& shear;
   const HotArray<Vec3>& floor_shear;
-  const HotArray<std::uint8_t>& touching;
-  const HotArray<std::uint8_t>& floor_touching;
+  const HotArray<std::uint8_t>& contact;
+  const HotArray<std::uint8_t>& floor_contact;
   std::uint64_t builds;
   double skin;
 };
@@ -117,14 +117,14 @@ class VerletList {
 
   // Contact history, one per entry.
   HotArray<Vec3> shear;
-  HotArray<std::uint8_t> touching;
+  HotArray<std::uint8_t> contact;
   // Sphere-floor history, one per particle slot.
   HotArray<Vec3> floor_shear;
-  HotArray<std::uint8_t> floor_touching;
+  HotArray<std::uint8_t> floor_contact;
 
   [[nodiscard]] VerletListView view() const {
-    return {row_start_, partner_,       built_at_, shear, floor_shear,
-            touching,   floor_touching, builds_,   skin_};
+    return {row_start_, partner_,      built_at_, shear, floor_shear,
+            contact,    floor_contact, builds_,   skin_};
   }
   void load(VerletListState state);
 

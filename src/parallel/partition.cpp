@@ -40,7 +40,7 @@ struct Traveller {
   std::uint16_t material;
   double radius, mass, inertia;
   Vec3 position, velocity, omega, force, torque, floor_shear;
-  std::uint8_t floor_touching;
+  std::uint8_t floor_contact;
 };
 
 Traveller traveller(const Particles& p, const VerletList& list, std::size_t k) {
@@ -56,7 +56,7 @@ Traveller traveller(const Particles& p, const VerletList& list, std::size_t k) {
           p.force[k],
           p.torque[k],
           k < list.floor_shear.size() ? list.floor_shear[k] : Vec3{},
-          k < list.floor_touching.size() ? list.floor_touching[k] : std::uint8_t{0}};
+          k < list.floor_contact.size() ? list.floor_contact[k] : std::uint8_t{0}};
 }
 
 void append(Particles& p, const Traveller& t) {
@@ -124,10 +124,13 @@ Partition::Partition(Layout layout, const Domain& domain, int rank)
     : layout_(layout), domain_(domain), rank_(rank) {}
 
 std::size_t Partition::owned_count() const {
+  if (whole()) return held_;
   return static_cast<std::size_t>(std::count(owned_.begin(), owned_.end(), std::uint8_t{1}));
 }
 
 void Partition::select(Particles& all, double range) {
+  held_ = all.size();
+  if (whole()) return;
   std::vector<std::uint8_t> kept(all.size(), 0);
   owned_.clear();
   for (std::size_t k = 0; k < all.size(); ++k) {
@@ -140,8 +143,19 @@ void Partition::select(Particles& all, double range) {
   all.keep(kept);
 }
 
-ShareFrame Partition::redistribute(Particles& particles, VerletList& list, double range,
-                                   double max_radius) {
+std::optional<ShareFrame> Partition::first_frame(double max_radius, double z_lo, double z_hi) {
+  if (whole()) return std::nullopt;
+  ShareFrame frame;
+  frame.max_radius = max_radius;
+  frame.z_lo = z_lo;
+  frame.z_hi = z_hi;
+  frame.owned = &owned_;
+  return frame;
+}
+
+std::optional<ShareFrame> Partition::redistribute(Particles& particles, VerletList& list,
+                                                  double range, double max_radius) {
+  if (whole()) return std::nullopt;
   const auto start = std::chrono::steady_clock::now();
   const std::size_t n = particles.size();
   const auto processes = static_cast<std::size_t>(layout_.processes());
@@ -196,19 +210,19 @@ ShareFrame Partition::redistribute(Particles& particles, VerletList& list, doubl
   owned_.assign(mine.size(), 1);
   owned_.resize(mine.size() + copies.size(), 0);
   list.floor_shear.clear();
-  list.floor_touching.clear();
+  list.floor_contact.clear();
   double z_lo = std::numeric_limits<double>::infinity(), z_hi = -z_lo;
   for (const Traveller& t : mine) {
     append(next, t);
     list.floor_shear.push_back(t.floor_shear);
-    list.floor_touching.push_back(t.floor_touching);
+    list.floor_contact.push_back(t.floor_contact);
     z_lo = std::min(z_lo, t.position.z);
     z_hi = std::max(z_hi, t.position.z);
   }
   for (const Traveller& t : copies) {
     append(next, t);
     list.floor_shear.push_back({});
-    list.floor_touching.push_back(0);
+    list.floor_contact.push_back(0);
   }
   particles = std::move(next);
 
@@ -256,6 +270,7 @@ ShareCost Partition::cost() const {
 }
 
 void Partition::plan_copies(const Particles& particles, const VerletList& list, double range) {
+  if (whole()) return;
   const std::size_t n = particles.size();
   key_.resize(n);
   for (std::size_t k = 0; k < n; ++k)
@@ -299,6 +314,7 @@ void Partition::plan_exchange(const Particles& particles, const HotArray<Vec3>& 
 }
 
 void Partition::update_copies(Particles& particles) {
+  if (whole()) return;
   const auto start = std::chrono::steady_clock::now();
   // Their motion: what the pair forces read of a partner besides its
   // radius and mass, which do not change.
@@ -328,8 +344,9 @@ void Partition::update_copies(Particles& particles) {
   exchange_s_ += seconds_since(start);
 }
 
-bool Partition::moved(const Particles& particles, const HotArray<Vec3>& built_at,
-                      double limit2) const {
+bool Partition::moved_here(bool hint, const Particles& particles, const HotArray<Vec3>& built_at,
+                           double limit2) const {
+  if (whole() || !hint) return hint;
   bool any = false;
   for (std::size_t k = 0; k < particles.size(); ++k) {
     any |= owned_[k] && norm2(domain_.minimum_image(particles.position[k] - built_at[k])) > limit2;
@@ -339,6 +356,12 @@ bool Partition::moved(const Particles& particles, const HotArray<Vec3>& built_at
 
 std::array<double, 3> Partition::sum_in_order(const std::vector<std::array<double, 3>>& terms,
                                               double& max) const {
+  if (whole()) {  // the slots are the one-process order
+    std::array<double, 3> sums{0.0, 0.0, 0.0};
+    for (const std::array<double, 3>& t : terms)
+      for (int c = 0; c < 3; ++c) sums[c] += t[c];
+    return sums;
+  }
   // Each owned particle's terms with its key, on the root, added in the
   // order of the keys: the one-process run's slot order.
   struct Keyed {
@@ -395,7 +418,7 @@ std::optional<WholeState> Partition::gather(const Particles& p, const VerletList
   struct Entry {
     std::uint32_t partner_tag;
     Vec3 shear;
-    std::uint8_t touching;
+    std::uint8_t contact;
   };
   std::vector<std::byte> mine;
   ByteWriter w(mine);
@@ -404,7 +427,7 @@ std::optional<WholeState> Partition::gather(const Particles& p, const VerletList
     w.put(Row{key_[k], traveller(p, list, k), list.built_at()[k],
               list.row_end(k) - list.row_begin(k)});
     for (std::uint32_t e = list.row_begin(k); e < list.row_end(k); ++e)
-      w.put(Entry{p.tag[list.partner(e)], list.shear[e], list.touching[e]});
+      w.put(Entry{p.tag[list.partner(e)], list.shear[e], list.contact[e]});
   }
   const Packets all = gather_to_root(std::move(mine));
   if (!is_root()) return std::nullopt;
@@ -448,17 +471,17 @@ std::optional<WholeState> Partition::gather(const Particles& p, const VerletList
   st.row_start.assign(n + 1, 0);
   st.built_at.resize(n);
   st.floor_shear.resize(n);
-  st.floor_touching.resize(n);
+  st.floor_contact.resize(n);
   st.partner.reserve(entries);
   st.shear.reserve(entries);
-  st.touching.reserve(entries);
+  st.contact.reserve(entries);
   std::vector<std::pair<std::uint32_t, Entry>> row_entries;
   for (std::size_t k = 0; k < n; ++k) {
     const Row row = row_at(places[k]);
     append(whole.particles, row.t);
     st.built_at[k] = row.built_at;
     st.floor_shear[k] = row.t.floor_shear;
-    st.floor_touching[k] = row.t.floor_touching;
+    st.floor_contact[k] = row.t.floor_contact;
     ByteReader r(std::span(places[k].row + sizeof(Row), row.entries * sizeof(Entry)));
     row_entries.clear();
     for (std::uint32_t e = 0; e < row.entries; ++e) {
@@ -470,7 +493,7 @@ std::optional<WholeState> Partition::gather(const Particles& p, const VerletList
     for (const auto& [slot, e] : row_entries) {
       st.partner.push_back(slot);
       st.shear.push_back(e.shear);
-      st.touching.push_back(e.touching);
+      st.contact.push_back(e.contact);
     }
     st.row_start[k + 1] = static_cast<std::uint32_t>(st.partner.size());
   }
@@ -479,10 +502,16 @@ std::optional<WholeState> Partition::gather(const Particles& p, const VerletList
   return whole;
 }
 
-void Partition::select_saved(const WholeState& whole, Particles& particles, VerletListState& list,
+void Partition::select_saved(WholeState&& saved, Particles& particles, VerletListState& list,
                              double range) {
-  const Particles& all = whole.particles;
-  const VerletListState& st = whole.list;
+  held_ = saved.particles.size();
+  if (whole()) {
+    particles = std::move(saved.particles);
+    list = std::move(saved.list);
+    return;
+  }
+  const Particles& all = saved.particles;
+  const VerletListState& st = saved.list;
   const std::size_t n = all.size();
   std::vector<std::uint32_t> local(n, UINT32_MAX);
   owned_.clear();
@@ -498,10 +527,10 @@ void Partition::select_saved(const WholeState& whole, Particles& particles, Verl
     key_.push_back(k);
     append(particles, {all.tag[k], all.user_id[k], all.material[k], all.radius[k], all.mass[k],
                        all.inertia[k], all.position[k], all.velocity[k], all.omega[k], all.force[k],
-                       all.torque[k], st.floor_shear[k], st.floor_touching[k]});
+                       all.torque[k], st.floor_shear[k], st.floor_contact[k]});
     list.built_at.push_back(at);
     list.floor_shear.push_back(st.floor_shear[k]);
-    list.floor_touching.push_back(st.floor_touching[k]);
+    list.floor_contact.push_back(st.floor_contact[k]);
   }
   list.row_start.push_back(0);
   for (std::size_t k = 0; k < n; ++k) {
@@ -511,7 +540,7 @@ void Partition::select_saved(const WholeState& whole, Particles& particles, Verl
       if (local[j] == UINT32_MAX || (!owned_[local[k]] && !owned_[local[j]])) continue;
       list.partner.push_back(local[j]);
       list.shear.push_back(st.shear[e]);
-      list.touching.push_back(st.touching[e]);
+      list.contact.push_back(st.contact[e]);
     }
     list.row_start.push_back(static_cast<std::uint32_t>(list.partner.size()));
   }

@@ -64,18 +64,31 @@ struct WholeState {
   VerletListState list;
 };
 
+// A process's share of a run; a layout of one column (a run without
+// mpirun, or of one process) is the identity partition, the whole run,
+// whose every operation below is the one-process run's: it owns every
+// particle, holds no copies and exchanges nothing.
 class Partition {
  public:
   Partition(Layout layout, const Domain& domain, int rank);
 
   [[nodiscard]] const Layout& layout() const { return layout_; }
-  [[nodiscard]] bool owns(std::size_t slot) const { return owned_[slot] != 0; }
+  // The identity partition: this process holds the whole run.
+  [[nodiscard]] bool whole() const { return layout_.processes() == 1; }
+  [[nodiscard]] bool owns(std::size_t slot) const { return whole() || owned_[slot] != 0; }
+  // Per slot, whether its pairs count in the statistics: null for the
+  // whole run (all of them), else the owned flags.
+  [[nodiscard]] const std::uint8_t* counted_rows() const {
+    return whole() ? nullptr : owned_.data();
+  }
   // Per slot, 1 where the slot is owned (0: a copy).
   [[nodiscard]] const std::vector<std::uint8_t>& owned() const { return owned_; }
   // Per slot, whether owned (a list rebuild re-orders it with the slots).
   [[nodiscard]] std::vector<std::uint8_t>& owned_mutable() { return owned_; }
   [[nodiscard]] std::size_t owned_count() const;
-  [[nodiscard]] std::size_t copy_count() const { return owned_.size() - owned_count(); }
+  [[nodiscard]] std::size_t copy_count() const {
+    return whole() ? 0 : owned_.size() - owned_count();
+  }
 
   // Makes a whole run's particles (every process holds them all at the
   // start) this process's share: the owned ones and copies of those within
@@ -84,15 +97,22 @@ class Partition {
   void select(Particles& all, double range);
   // The share of a whole saved state (a checkpoint, by any number of
   // processes): particles as select() by their positions at the list's
-  // last build, and the list's rows restricted to them.
-  void select_saved(const WholeState& whole, Particles& particles, VerletListState& list,
-                    double range);
+  // last build, and the list's rows restricted to them (the whole run's:
+  // the state itself, moved).
+  void select_saved(WholeState&& whole, Particles& particles, VerletListState& list, double range);
+
+  // The frame of the first rebuild of a share made by select(): the whole
+  // run's largest radius and height, the owned flags (none for the whole
+  // run, whose list finds them itself).
+  [[nodiscard]] std::optional<ShareFrame> first_frame(double max_radius, double z_lo, double z_hi);
 
   // At a rebuild, before the list's: owned particles that left the column
   // go to their new owner with their floor histories and contacts, copies
   // are dropped and made anew from the neighbours' particles within
-  // `range`. Returns what the list's rebuild needs (ShareFrame).
-  ShareFrame redistribute(Particles& particles, VerletList& list, double range, double max_radius);
+  // `range`. Returns what the list's rebuild needs (ShareFrame; none for
+  // the whole run).
+  std::optional<ShareFrame> redistribute(Particles& particles, VerletList& list, double range,
+                                         double max_radius);
   // After the list's rebuild: the order key of each slot and which slots
   // go to which process each step.
   void plan_copies(const Particles& particles, const VerletList& list, double range);
@@ -100,10 +120,13 @@ class Partition {
   // velocities and angular velocities.
   void update_copies(Particles& particles);
 
-  // Whether an owned particle moved more than sqrt(limit2) since the last
-  // build (the one-process run's check, kick_drift).
-  [[nodiscard]] bool moved(const Particles& particles, const HotArray<Vec3>& built_at,
-                           double limit2) const;
+  // Whether an owned particle here moved more than sqrt(limit2) since the
+  // last build, given this process's hint from the drift (the one-process
+  // run's check, kick_drift): a copy's drift is not its owner's, so a
+  // share checks its owned particles when the hint says so. The whole
+  // run's is the hint.
+  [[nodiscard]] bool moved_here(bool hint, const Particles& particles,
+                                const HotArray<Vec3>& built_at, double limit2) const;
   // Per owned particle, in slot order: its place in the one-process order
   // since the last rebuild.
   [[nodiscard]] std::uint64_t order_key(std::size_t slot) const { return key_[slot]; }
@@ -129,7 +152,8 @@ class Partition {
   Layout layout_;
   Domain domain_;
   int rank_;
-  std::vector<std::uint8_t> owned_;
+  std::vector<std::uint8_t> owned_;  // per slot (empty for the whole run)
+  std::size_t held_ = 0;             // the particles selected (the whole run's count)
   std::vector<std::uint64_t> key_;
   // Per process: the owned slots it holds copies of (in slot order), and
   // the copy slots it fills here (in the order it sends them).

@@ -132,8 +132,8 @@ void encode(const CheckpointView& c, Writer& w) {
   w.vec(l.built_at);
   w.vec(l.shear);
   w.vec(l.floor_shear);
-  w.vec(l.touching);
-  w.vec(l.floor_touching);
+  w.vec(l.contact);
+  w.vec(l.floor_contact);
   w.pod(l.builds);
   w.pod(l.skin);
   w.pod<std::uint64_t>(c.state.steps);
@@ -175,8 +175,8 @@ Checkpoint decode(std::string_view payload, std::uint32_t version) {
   r.vec_into(l.built_at);
   r.vec_into(l.shear);
   r.vec_into(l.floor_shear);
-  r.vec_into(l.touching);
-  r.vec_into(l.floor_touching);
+  r.vec_into(l.contact);
+  r.vec_into(l.floor_contact);
   l.builds = r.pod<std::uint64_t>();
   l.skin = r.pod<double>();
   c.state.steps = r.pod<std::uint64_t>();

@@ -37,10 +37,6 @@ struct RunResult {
 
 RunResult run_case(const CaseConfig& config, const RunOptions& options);
 
-// Makes `dir` the folder of a new run: refuses one that holds a run unless
-// `overwrite`, creates it, removes a stale summary (throws ConfigError).
-void prepare_out_dir(const std::filesystem::path& dir, bool overwrite);
-
 class RunLoop;
 struct PreparedCase;
 // The files of a run's end in `dir`: particles.csv, the analysis files and

@@ -89,21 +89,16 @@ RunLoop::RunLoop(const CaseConfig& config, const PreparedCase& prep, Simulation&
   }
 }
 
-const Simulation* RunLoop::whole_or_share(std::optional<Simulation>& whole) const {
-  if (!sim_.partition()) return &sim_;
-  whole = sim_.gather();
-  return whole ? &*whole : nullptr;
-}
-
 std::optional<std::string> RunLoop::check(const Energy* e) {
   std::optional<std::string> bad =
       e ? check_state(sim_, *e, health_) : check_overlap(sim_, health_);
   // The checks' triggers are the whole run's (its statistics, its energy),
-  // the same on every process; the message names the whole run's particle.
-  if (!bad || !sim_.partition()) return bad;
-  std::optional<Simulation> whole = sim_.gather();
+  // the same on every process; the message names the whole run's particle
+  // (a share's gathered on the root).
+  if (!bad || sim_.partition().whole()) return bad;
+  std::optional<Simulation> gathered;
   std::string message;
-  if (whole)
+  if (Simulation* whole = sim_.whole(gathered))
     message =
         (e ? check_state(*whole, *e, health_) : check_overlap(*whole, health_)).value_or(*bad);
   return parallel::from_root(message);
@@ -111,8 +106,7 @@ std::optional<std::string> RunLoop::check(const Energy* e) {
 
 void RunLoop::trace() {
   std::optional<Simulation> whole;
-  if (const Simulation* w = whole_or_share(whole))
-    trace_->write(w->steps(), w->time(), w->particles());
+  if (const Simulation* w = sim_.whole(whole)) trace_->write(w->steps(), w->time(), w->particles());
 }
 
 RunLoop::End RunLoop::step_until(std::uint64_t target, bool stop_at_rest, const Hooks& hooks) {
@@ -185,7 +179,7 @@ void RunLoop::finish(const Energy& e) {
 }
 
 void RunLoop::snapshot() {
-  if (!sim_.partition()) {
+  if (parallel::size() == 1) {
     vtu_->write(sim_.time(), sim_.particles(),
                 coordination_numbers(sim_.particles(), sim_.domain()));
     return;
@@ -197,7 +191,7 @@ void RunLoop::snapshot() {
   const std::string piece = fmt::format("{}_{}.vtu", stem, parallel::rank());
   write_vtu(options_.dir / piece, sim_.particles(),
             coordination_numbers(sim_.particles(), sim_.domain()), snapshot_format(config_),
-            sim_.partition()->owned());
+            sim_.partition().owned());
   parallel::barrier();  // every piece on disk before the root names them
   if (!vtu_) return;
   std::vector<std::string> pieces;
@@ -212,7 +206,7 @@ void RunLoop::save(const fs::path& dir) const {
                            vtu_ ? vtu_->times() : std::vector<double>{},
                            vtu_ ? vtu_->files() : std::vector<std::string>{}};
   std::optional<Simulation> whole;
-  if (const Simulation* w = whole_or_share(whole))
+  if (const Simulation* w = sim_.whole(whole))
     write_checkpoint(dir, {config_json, w->domain(), w->saved_view(), run});
   parallel::barrier();  // every process returns with the checkpoint on disk
 }
@@ -225,7 +219,7 @@ void RunLoop::fail(const std::string& why) {
   if (!has_folder()) throw NumericalFailure(why);
   const fs::path& dir = options_.dir;
   std::optional<Simulation> whole;
-  if (const Simulation* w = whole_or_share(whole)) {
+  if (const Simulation* w = sim_.whole(whole)) {
     write_particle_csv(dir / "failed_state.csv", w->particles(), material_names(config_));
     nlohmann::json f{{"error", why}, {"step", w->steps()}, {"time_s", w->time()}};
     write_file_atomically(dir / "failure.json", f.dump(2) + "\n");

@@ -99,10 +99,6 @@ class RunLoop {
  private:
   void snapshot();
   void trace();
-  // The whole state to write from, on the root: the simulation itself, or
-  // its share's gathered copy (into `whole`); null on the other
-  // processes. Collective.
-  const Simulation* whole_or_share(std::optional<Simulation>& whole) const;
   // The health checks: of the overlaps, or with `e` of the energy.
   std::optional<std::string> check(const Energy* e);
   [[noreturn]] void fail(const std::string& why);

@@ -17,15 +17,15 @@ struct PairRecord {
   std::uint32_t i = 0;    // slot of particle i
   std::uint32_t j = 0;    // slot of particle j, or kFloor
   double overlap = 0.0;   // m, R_i + R_j - distance (negative: a gap)
-  Vec3 normal_force;      // N, Hertz + damping, on i
+  Vec3 normal_force;      // N, the normal part's (Hertz, JKR, DMT, with damping), on i
   Vec3 tangential_force;  // N, Mindlin-Deresiewicz, on i
   Vec3 vdw_force;         // N, Hamaker, on i
-  bool touching = false;  // in contact: overlapping, or a JKR contact held in tension
-  // N, on i: JKR's adhesive term, sqrt(8 pi w E* a^3) pulling i toward j
-  // (the floor: down), which normal_force includes; zero for Hertz.
+  bool contact = false;   // in contact: touching, or a JKR contact held in tension
+  // N, on i: an adhesive normal law's pull (JKR's sqrt(8 pi w E* a^3), DMT's
+  // 2 pi w R*) toward j (the floor: down), which normal_force includes;
+  // zero for Hertz.
   Vec3 adhesion_force;
 
-  [[nodiscard]] bool in_contact() const { return touching; }
   [[nodiscard]] bool with_floor() const { return j == kFloor; }
 };
 

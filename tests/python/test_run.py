@@ -184,3 +184,16 @@ def test_more_threads_than_cores_warns(small_case):
     with warnings.catch_warnings():
         warnings.simplefilter("error")
         finepack.Simulation(small_case, threads=1)
+
+
+def test_a_finished_run_is_not_reopened_and_keeps_its_outputs(small_case, cli, tmp_path):
+    # The command line's rule, through the same opening: nothing to resume.
+    case = small_case.with_values({"run.end_time": 1e-3, "run.settle": False})
+    sim = finepack.Simulation(case, out=tmp_path / "done").run(settle=True)
+    sim.write()
+    summary = (tmp_path / "done" / "summary.json").read_bytes()
+    with pytest.raises(ValueError, match="finished at step"):
+        finepack.Simulation.resume(tmp_path / "done", out=tmp_path / "done")
+    assert (tmp_path / "done" / "summary.json").read_bytes() == summary
+    done = cli("run", "--resume", tmp_path / "done")
+    assert "nothing to resume" in done.stderr
