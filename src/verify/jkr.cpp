@@ -155,7 +155,7 @@ a^3 = (3R*/(4E*)) (P + 3 pi w R* + sqrt(6 pi w R* P + (3 pi w R*)^2)) (tolerance
 floor comes to rest where that radius holds for its weight (1e-6: the
 residual motion after 2 ms of damping). Two spheres head-on at 0.2 m/s with
 no damping lose the energy of the contact's hysteresis (the contact forms at
-contact and breaks at delta_b, where the pull reaches the pull-off force):
+touching and breaks at delta_b, where the pull reaches the pull-off force):
 their restitution against LAMMPS' `pair_style granular` with `jkr` on the same
 collision (input and results in docs/verification/lammps_jkr) and against
 the energy balance, the law's work integrated from delta_b to 0 (1e-3: where

@@ -233,7 +233,7 @@ step) checks the fraction of steps after the stop at which w changes sign
 dw, and that the sphere stays at rest; the longer runs check that w ends at
 zero.
 
-*What the trace shows besides.* The sphere starts contact the floor (a
+*What the trace shows besides.* The sphere starts touching the floor (a
 particle list refuses overlaps) and settles into its static overlap within
 0.2 ms, a damped normal oscillation whose vertical impulse averages to N t.
 When sticking begins, the contact's tangential spring, which has no damping
