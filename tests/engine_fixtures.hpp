@@ -40,17 +40,24 @@ inline ForceSettings paper_forces(double dt) {
 // a stiffer, denser, more attracting one (the spheres of odd tag) and a
 // third for the floor only, with a pair table for the first two's
 // friction. For the tests of runs of several materials.
+// A material unlike the paper's in every constant: denser, stiffer, more
+// attracting, less frictional.
+inline laws::Material dense_material() {
+  laws::Material m;
+  m.density = 7800.0;
+  m.youngs_modulus = 3e7;
+  m.poisson_ratio = 0.27;
+  m.damping = 2e-6;
+  m.friction = 0.2;
+  m.rolling_friction = 0.004;
+  m.hamaker = 1.5e-19;
+  m.min_separation = 1e-9;
+  m.work_of_adhesion = 0.1;
+  return m;
+}
+
 inline void use_three_materials(ForceSettings& f, Particles& p) {
-  laws::Material second = f.material();
-  second.density = 7800.0;
-  second.youngs_modulus = 3e7;
-  second.poisson_ratio = 0.27;
-  second.damping = 2e-6;
-  second.friction = 0.2;
-  second.rolling_friction = 0.004;
-  second.hamaker = 1.5e-19;
-  second.min_separation = 1e-9;
-  second.work_of_adhesion = 0.1;
+  const laws::Material second = dense_material();
   laws::Material floor = second;
   floor.youngs_modulus = 5e7;
   floor.friction = 0.5;

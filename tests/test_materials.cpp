@@ -23,19 +23,7 @@
 namespace finepack {
 namespace {
 
-laws::Material steel() {
-  laws::Material m;
-  m.density = 7800.0;
-  m.youngs_modulus = 4e7;
-  m.poisson_ratio = 0.29;
-  m.damping = 2e-6;
-  m.friction = 0.2;
-  m.rolling_friction = 0.005;
-  m.hamaker = 2e-19;
-  m.min_separation = 1e-9;
-  m.work_of_adhesion = 0.1;
-  return m;
-}
+laws::Material steel() { return testing::dense_material(); }
 
 TEST(MaterialMixing, OneMaterialWithItselfIsItsOwnConstantsBitForBit) {
   const laws::Material m;
@@ -53,17 +41,17 @@ TEST(MaterialMixing, OneMaterialWithItselfIsItsOwnConstantsBitForBit) {
 TEST(MaterialMixing, TwoMaterialsByTheUsualRules) {
   const laws::Material a, b = steel();
   const laws::MaterialPair p = laws::mix_materials(a, b);
-  const double e_star = 1.0 / ((1.0 - 0.09) / 1e7 + (1.0 - 0.29 * 0.29) / 4e7);
+  const double e_star = 1.0 / ((1.0 - 0.09) / 1e7 + (1.0 - 0.27 * 0.27) / 3e7);
   EXPECT_NEAR(p.modulus, 2.0 * e_star, 1e-12 * p.modulus);  // E = 2 E* in eq. 5
-  const double g_a = 1e7 / (2.0 * 1.3), g_b = 4e7 / (2.0 * 1.29);
-  const double g_star = 1.0 / ((2.0 - 0.3) / g_a + (2.0 - 0.29) / g_b);
+  const double g_a = 1e7 / (2.0 * 1.3), g_b = 3e7 / (2.0 * 1.27);
+  const double g_star = 1.0 / ((2.0 - 0.3) / g_a + (2.0 - 0.27) / g_b);
   const double mu = std::sqrt(0.3 * 0.2);
   EXPECT_NEAR(p.friction, mu, 1e-15);
   EXPECT_NEAR(p.slip_ratio, mu * e_star / (4.0 * g_star), 1e-12 * p.slip_ratio);
-  EXPECT_NEAR(p.hamaker, std::sqrt(6.5e-20 * 2e-19), 1e-30);
+  EXPECT_NEAR(p.hamaker, std::sqrt(6.5e-20 * 1.5e-19), 1e-30);
   EXPECT_NEAR(p.work_of_adhesion, std::sqrt(0.06 * 0.1), 1e-15);
   EXPECT_NEAR(p.damping, std::sqrt(1e-6 * 2e-6), 1e-18);
-  EXPECT_NEAR(p.rolling_friction, std::sqrt(0.01 * 0.005), 1e-15);
+  EXPECT_NEAR(p.rolling_friction, std::sqrt(0.01 * 0.004), 1e-15);
   EXPECT_NEAR(p.min_separation, 1.5e-9, 1e-20);
   // Symmetric, and the pair table wins over the rules.
   EXPECT_TRUE(laws::mix_materials(b, a) == p);
@@ -99,7 +87,7 @@ TEST(MaterialMixing, APairOfTwoMaterialsPushesWithTheirEffectiveModulus) {
   Simulation sim(std::move(p), d, f, {});
   const std::vector<PairRecord> records = sim.pair_records();
   ASSERT_EQ(records.size(), 1u);
-  const double e_star = 1.0 / ((1.0 - 0.09) / 1e7 + (1.0 - 0.29 * 0.29) / 4e7);
+  const double e_star = 1.0 / ((1.0 - 0.09) / 1e7 + (1.0 - 0.27 * 0.27) / 3e7);
   const double hertz = 4.0 / 3.0 * e_star * std::sqrt(0.5 * r) * std::pow(overlap, 1.5);
   EXPECT_NEAR(norm(records[0].normal_force), hertz, 1e-9 * hertz);
 }

@@ -60,11 +60,8 @@ inline constexpr MaterialKey kRollingFrictionKey{"rolling_friction", "-",
 
 // The parts. Absolute: on each sphere, from its spin and the sum of its
 // contacts' loads (the closing pass); relative: per contact, from the
-// pair's relative spin (with the pair's terms).
-struct AbsoluteRolling {
-  static constexpr std::string_view kName = "absolute";
-  static constexpr std::string_view kSummary = "the paper: w_i";
-  static constexpr bool kPerContact = false;
+// pair's relative spin (with the pair's terms). Both read mu_r.
+struct RollingFriction {
   static constexpr std::array kKeys{kRollingFrictionKey};
   struct Constants {
     double mu_r;  // rolling friction
@@ -72,15 +69,16 @@ struct AbsoluteRolling {
   static Constants constants(const MaterialPair& m) { return {m.rolling_friction}; }
 };
 
-struct RelativeRolling {
+struct AbsoluteRolling : RollingFriction {
+  static constexpr std::string_view kName = "absolute";
+  static constexpr std::string_view kSummary = "the paper: w_i";
+  static constexpr bool kPerContact = false;
+};
+
+struct RelativeRolling : RollingFriction {
   static constexpr std::string_view kName = "relative";
   static constexpr std::string_view kSummary = "w_i - w_j";
   static constexpr bool kPerContact = true;
-  static constexpr std::array kKeys{kRollingFrictionKey};
-  struct Constants {
-    double mu_r;  // rolling friction
-  };
-  static Constants constants(const MaterialPair& m) { return {m.rolling_friction}; }
 };
 
 }  // namespace finepack::laws

@@ -12,6 +12,7 @@
 #include <numbers>
 
 #include "laws/hertz.hpp"
+#include "verify/adhesive_cases.hpp"
 #include "verify/family.hpp"
 #include "verify/impact_case.hpp"
 #include "verify/list_case.hpp"
@@ -69,33 +70,10 @@ void law_checks(CheckTable& table) {
 // A sphere set on the floor comes to rest (damping on) where Hertz's
 // elastic force balances its weight and the pull (R* = R on the floor).
 void resting_sphere(const Context& ctx, CheckTable& table) {
-  const double side = 20 * kRadius;
-  ListCase lc("dmt_resting_on_floor", side, side, true);
-  lc.set("forces.normal_law", std::string("\"dmt\""))
-      .set("forces.vdw", false)
-      .set("material.work_of_adhesion", kW)
-      .set("run.end_time", 2e-3)
-      .set("output.trace_every", 1000);
-  lc.add({1, kRadius, {0.5 * side, 0.5 * side, kRadius - 1e-9}, {}, {}});
-  const TracedRun run = run_traced(lc, ctx.cases_dir());
-  const ParticleSeries& a = run.trace.particle(1);
-  const double overlap = kRadius - a.x.back().z;
+  const double overlap = resting_overlap(ctx, "dmt", kW, kRadius);
   const double load = sphere_mass() * 9.81 + 2.0 * std::numbers::pi * kW * kRadius;
   table.relative("sphere at rest on the floor: overlap under its weight and the pull", overlap,
                  hertz_overlap(kRadius, load), 1e-6, "m");
-}
-
-// Two spheres head-on at relative speed v, no damping, no friction, dt =
-// 1e-9 s as in the LAMMPS run.
-ImpactResult head_on(const Context& ctx, double v) {
-  Impact imp;
-  imp.speed = v;
-  ListCase lc = impact_case(fmt::format("dmt_head_on_{:g}", v), imp, 1e-9);
-  lc.set("forces.normal_law", std::string("\"dmt\""))
-      .set("material.work_of_adhesion", kW)
-      .set("run.end_time", 30e-6)
-      .set("output.trace_every", 10);
-  return measure_impact(run_traced(lc, ctx.cases_dir()), imp);
 }
 
 // LAMMPS (29 Sep 2021 update 2, Debian 12) on the same collision,
@@ -111,7 +89,7 @@ constexpr double kCollisionTol = 1e-3;
 
 void collisions(const Context& ctx, CheckTable& table) {
   const double m_eff = 0.5 * sphere_mass(), r_eff = 0.5 * kRadius, v = 0.2;
-  const ImpactResult hit = head_on(ctx, v);
+  const ImpactResult hit = adhesive_head_on(ctx, "dmt", kW, v);
   table.relative("head-on at 0.2 m/s: restitution against LAMMPS' granular dmt",
                  hit.rebound / hit.approach, kLammpsRestitution, kCollisionTol, "-");
   table.relative("head-on at 0.2 m/s: restitution against energy conservation (no hysteresis)",

@@ -10,6 +10,7 @@
 #include <cmath>
 #include <numbers>
 
+#include "verify/adhesive_cases.hpp"
 #include "verify/family.hpp"
 #include "verify/impact_case.hpp"
 #include "verify/list_case.hpp"
@@ -59,17 +60,7 @@ void law_checks(CheckTable& table) {
 // the law's force balances its weight: the contact radius there against
 // JKR's radius under that load (R* = R on the floor).
 void resting_sphere(const Context& ctx, CheckTable& table) {
-  const double side = 20 * kRadius;
-  ListCase lc("jkr_resting_on_floor", side, side, true);
-  lc.set("forces.normal_law", std::string("\"jkr\""))
-      .set("forces.vdw", false)
-      .set("material.work_of_adhesion", kW)
-      .set("run.end_time", 2e-3)
-      .set("output.trace_every", 1000);
-  lc.add({1, kRadius, {0.5 * side, 0.5 * side, kRadius - 1e-9}, {}, {}});
-  const TracedRun run = run_traced(lc, ctx.cases_dir());
-  const ParticleSeries& a = run.trace.particle(1);
-  const double overlap = kRadius - a.x.back().z;
+  const double overlap = resting_overlap(ctx, "jkr", kW, kRadius);
   const double weight = sphere_mass() * 9.81;
   table.relative("sphere at rest on the floor: contact radius under its weight",
                  laws::jkr_contact_radius(e_star(), kRadius, kW, overlap),
@@ -78,16 +69,7 @@ void resting_sphere(const Context& ctx, CheckTable& table) {
 
 // Two spheres head-on at relative speed v, no damping, no friction, dt =
 // 1e-9 s as in the LAMMPS run: the relative speed after the collision.
-ImpactResult head_on(const Context& ctx, double v) {
-  Impact imp;
-  imp.speed = v;
-  ListCase lc = impact_case(fmt::format("jkr_head_on_{:g}", v), imp, 1e-9);
-  lc.set("forces.normal_law", std::string("\"jkr\""))
-      .set("material.work_of_adhesion", kW)
-      .set("run.end_time", 30e-6)
-      .set("output.trace_every", 10);
-  return measure_impact(run_traced(lc, ctx.cases_dir()), imp);
-}
+ImpactResult head_on(const Context& ctx, double v) { return adhesive_head_on(ctx, "jkr", kW, v); }
 
 // Energy lost in a collision without damping: the work of the contact's
 // force from touching to its break, -int_{delta_b}^{0} F d delta (the
