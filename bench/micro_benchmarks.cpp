@@ -4,8 +4,10 @@
 // the neighbour build (VerletList::rebuild); the integrator passes.
 #include <benchmark/benchmark.h>
 
+#include "engine/contact_kernel.hpp"
 #include "engine/force_field.hpp"
 #include "integrate/velocity_verlet.hpp"
+#include "model/contact_model.hpp"
 #include "neighbor/verlet_list.hpp"
 
 namespace finepack {
@@ -27,7 +29,8 @@ struct Bed {
     d.lx = d.ly = n * a;
     f.dt = 1e-7;
     f.laws.vdw = vdw;
-    f.material.vdw_cutoff = vdw ? 4e-7 : 0.0;
+    f.laws.vdw_floor = vdw;
+    f.reaches.cutoff = vdw ? 4e-7 : 0.0;
   }
 };
 
@@ -58,6 +61,7 @@ void BM_ForceReference(benchmark::State& state) {
 BENCHMARK(BM_ForceReference)->Args({16, 0})->Args({16, 1})->Unit(benchmark::kMicrosecond);
 
 // The packed contact kernel alone, on 512 touching pairs (items: pairs).
+using Model = model::ContactModel<laws::Hertz, laws::NoCohesion, laws::AbsoluteRolling>;
 void BM_ContactKernel(benchmark::State& state) {
   const std::size_t n = 512;
   PackedPairs b;
@@ -69,20 +73,14 @@ void BM_ContactKernel(benchmark::State& state) {
     b.cwx[q] = 0.0, b.cwy[q] = 2.5e-6 * (q % 2), b.cwz[q] = 0.0;
     b.shear_x[q] = 0.0, b.shear_y[q] = 1e-9 * (q % 4), b.shear_z[q] = 1e-9;
   }
-  const ContactConstants c{.modulus = 1.1e7,
-                           .gamma = 1e-6,
-                           .slip = 0.23,
-                           .mu = 0.3,
-                           .tangential = true,
-                           .dt = 1e-7,
-                           .reach = 0.0,
-                           .h_min = 2e-9,
-                           .hamaker = 0.0,
-                           .e_star = 0.55e7,
-                           .w = 0.0};
+  // The paper's one material, Hertz with Mindlin, without Hamaker.
+  ForceSettings f;
+  f.laws.vdw = false;
+  const UniformConstants<Model> c{
+      Model::constants(f.materials.pair(0, 0), f.laws, f.reaches, f.dt)};
   KernelCounts counts;
   for (auto _ : state) {
-    benchmark::DoNotOptimize(contact_kernel<ContactParts{}, false>(b, n, c, counts));
+    benchmark::DoNotOptimize(contact_kernel<Model, false>(b, n, c, counts));
     benchmark::ClobberMemory();
   }
   state.SetItemsProcessed(state.iterations() * static_cast<long long>(n));

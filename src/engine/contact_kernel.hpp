@@ -116,8 +116,17 @@ struct PackedPairs {
     was_contact = was_contact_storage_;
     entry_storage_.assign(capacity_, 0);
     entry = entry_storage_;
+    if (!type.empty()) reserve_types();
+  }
+
+  // Room for the pairs' pairs of materials and rolling friction (runs of
+  // several materials only: a run of one allocates and writes none).
+  void reserve_types() {
+    if (type.size() == capacity_) return;
     type_storage_.assign(capacity_, 0);
     type = type_storage_;
+    mu_r_storage_.assign(capacity_, 0.0);
+    mu_r = mu_r_storage_;
   }
 
   // Fills the slots from `pairs` up to the next multiple of kKernelPad with
@@ -136,7 +145,7 @@ struct PackedPairs {
       // be writing the flags of entries outside this block.
       entry[a] = pairs > 0 ? entry[0] : 0;
       counted[a] = 0;
-      type[a] = 0;
+      if (!type.empty()) type[a] = 0;
     }
     return padded;
   }
@@ -146,6 +155,7 @@ struct PackedPairs {
   std::vector<double> storage_;
   std::vector<std::uint64_t> contact_storage_, counted_storage_, was_contact_storage_;
   std::vector<std::uint32_t> entry_storage_, type_storage_;
+  std::vector<double> mu_r_storage_;  // beside the block's arrays: only runs of several materials
 };
 
 struct KernelCounts {

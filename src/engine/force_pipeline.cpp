@@ -397,6 +397,7 @@ void pair_phase(const StepInputs<Model>& inputs, ThreadScratch& own, std::size_t
     PackedPairs& pk = own.packed;
     ApartPairs& apart = own.apart;
     pk.reserve_for(entries_end - base + kKernelPad);
+    if constexpr (kMixed) pk.reserve_types();
     // The split serves a cohesion part's pairs apart; a normal part that
     // holds contacts past touching gives apart pairs a contact flag, and a
     // per-contact rolling part sums pairs in scalars.
