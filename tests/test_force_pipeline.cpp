@@ -39,6 +39,7 @@ struct Variant {
   bool damping;
   std::string normal_law = "hertz";
   bool materials = false;  // three materials (engine_fixtures.hpp): each pair its constants
+  bool walls = false;      // a spinning post and a descending, spinning plate besides the floor
 };
 
 // The first index at which two vector series differ in any bit (the size
@@ -83,6 +84,27 @@ TEST_P(PipelineAgreesWithReference, ForcesKickAndHistory) {
           25.9e-6, std::sqrt(0.1 * 0.1));
     }
   }
+  if (var.walls) {
+    // A post of 8 um radius on the axis x = y = 3 spacings (2.9 um clear of
+    // its four nearest spheres), and a plate 2 um above the top spheres,
+    // coming down: every sphere that meets them meets a moving surface.
+    Wall post;
+    post.name = "post";
+    post.shape = WallShape::kRevolution;
+    post.point = {3 * spacing, 3 * spacing, 0.0};
+    post.length = 6 * spacing;
+    post.radius = post.end_radius = 8e-6;
+    post.motion.angular_velocity = 4e3;
+    Wall plate;
+    plate.name = "plate";
+    plate.point = {0.0, 0.0, 5.5 * spacing + 25.9e-6 + 2e-6};
+    plate.axis = {0.0, 0.0, -1.0};
+    plate.motion.velocity = {0.0, 0.0, -0.2};
+    plate.motion.angular_velocity = -3e3;
+    f.walls = {post, plate};
+    f.materials.walls =
+        var.materials ? std::vector<std::uint16_t>{1, 2} : std::vector<std::uint16_t>{0, 0};
+  }
   Simulation sim(std::move(gas), domain, f, {});
   for (int s = 0; s < 1500; ++s) sim.step();
 
@@ -103,6 +125,8 @@ TEST_P(PipelineAgreesWithReference, ForcesKickAndHistory) {
   VerletList list_b = list_a;
 
   ForceField reference(f), fast(f);
+  reference.set_time(sim.time());
+  fast.set_time(sim.time());
   const ForceStats ref = reference.compute(a, domain, list_a, f.dt);
   half_kick(a, f.dt);
   const ForceStats got = fast.compute_and_kick(b, domain, list_b);
@@ -111,6 +135,9 @@ TEST_P(PipelineAgreesWithReference, ForcesKickAndHistory) {
   ASSERT_GT(ref.contacts, 20u);
   ASSERT_GT(ref.floor_contacts, 0u);
   ASSERT_GT(tilted, 0u);
+  if (var.walls) {
+    ASSERT_GT(ref.wall_contacts, 1u);
+  }
   if (var.tangential) {
     ASSERT_GT(ref.sliding, 0u);
   }
@@ -136,7 +163,7 @@ TEST_P(PipelineAgreesWithReference, ForcesKickAndHistory) {
     const PairVisitor count = [&](const PairRecord& r) {
       ++records;
       in_tension += r.contact && r.overlap < 0.0;
-      EXPECT_TRUE(r.contact || r.with_floor());
+      EXPECT_TRUE(r.contact || r.with_wall());
     };
     ForceField(f).compute(copy, domain, list_copy, 0.0, &count);
     EXPECT_GT(in_tension, 0u);
@@ -150,7 +177,8 @@ TEST_P(PipelineAgreesWithReference, ForcesKickAndHistory) {
   EXPECT_EQ(got.sliding, ref.sliding);
   EXPECT_EQ(got.max_overlap_ratio, ref.max_overlap_ratio);
   EXPECT_EQ(list_b.contact, list_a.contact);
-  EXPECT_EQ(list_b.floor_contact, list_a.floor_contact);
+  EXPECT_EQ(list_b.wall_contact, list_a.wall_contact);
+  EXPECT_EQ(got.wall_contacts, ref.wall_contacts);
 
   // Both paths call the same law functions in the same order for each pair
   // and add the terms to each particle in the same order (falling list
@@ -161,7 +189,7 @@ TEST_P(PipelineAgreesWithReference, ForcesKickAndHistory) {
   EXPECT_EQ(first_difference(a.velocity, b.velocity), n);
   EXPECT_EQ(first_difference(a.omega, b.omega), n);
   EXPECT_EQ(first_difference(list_a.shear, list_b.shear), list_a.shear.size());
-  EXPECT_EQ(first_difference(list_a.floor_shear, list_b.floor_shear), n);
+  EXPECT_EQ(first_difference(list_a.wall_shear, list_b.wall_shear), list_a.wall_shear.size());
 }
 
 INSTANTIATE_TEST_SUITE_P(
@@ -179,7 +207,12 @@ INSTANTIATE_TEST_SUITE_P(
                       Variant{"materials", true, "absolute", true, true, "hertz", true},
                       Variant{"materials_relative", true, "relative", true, true, "hertz", true},
                       Variant{"materials_jkr", false, "absolute", true, true, "jkr", true},
-                      Variant{"materials_dmt", false, "relative", true, true, "dmt", true}),
+                      Variant{"materials_dmt", false, "relative", true, true, "dmt", true},
+                      Variant{"walls", true, "absolute", true, true, "hertz", false, true},
+                      Variant{"walls_relative", false, "relative", true, true, "hertz", false,
+                              true},
+                      Variant{"materials_walls", true, "absolute", true, true, "hertz", true, true},
+                      Variant{"jkr_walls", false, "absolute", true, true, "jkr", false, true}),
     [](const ::testing::TestParamInfo<Variant>& info) { return info.param.name; });
 
 // The kernel as the pipeline calls it on one block: the series pass, then

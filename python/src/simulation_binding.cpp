@@ -283,7 +283,7 @@ py::dict contacts(Simulation& sim) {
   for (py::ssize_t k = 0; k < n; ++k) {
     const PairRecord& r = records[k];
     I(k) = p.user_id[r.i];
-    J(k) = r.with_floor() ? -1 : p.user_id[r.j];
+    J(k) = r.with_wall() ? -1 - static_cast<std::int64_t>(r.wall_index()) : p.user_id[r.j];
     O(k) = r.overlap;
     for (int d = 0; d < 3; ++d) {
       N(k, d) = (&r.normal_force.x)[d];

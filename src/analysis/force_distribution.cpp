@@ -26,7 +26,7 @@ template <class OnContact, class OnVdw>
 void record_samples(const Particles& particles, double gravity, const PairRecord& p,
                     OnContact&& on_contact, OnVdw&& on_vdw) {
   const std::size_t count = particles.size();
-  const bool floor = p.with_floor();
+  const bool floor = p.with_wall();
   if (p.i >= count || (!floor && p.j >= count)) {
     throw std::invalid_argument("force_samples: pair (" + std::to_string(p.i) + ", " +
                                 std::to_string(p.j) + ") names a slot beyond the " +
@@ -50,7 +50,7 @@ void record_samples(const Particles& particles, double gravity, const PairRecord
 // the first vdW force (a run without vdW never needs it).
 void add_resultants(const PairRecord& p, std::size_t count, std::vector<Vec3>& contact_sum,
                     std::vector<Vec3>& vdw_sum) {
-  const bool floor = p.with_floor();
+  const bool floor = p.with_wall();
   if (p.contact) {
     const Vec3 f = contact_force(p);
     contact_sum[p.i] += f;

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "boundary/wall.hpp"
 #include "laws/material.hpp"
 #include "laws/switches.hpp"
 
@@ -99,6 +100,15 @@ struct MaterialPairEntry {
   std::string where;
 };
 
+// One [[walls]] entry (docs/CONFIG.md, "Walls"): its shape, place and
+// motion as the case gives them (its directions need not be unit vectors:
+// set-up makes them so), and its material's name (empty: the spheres' first).
+struct WallEntry {
+  Wall wall;
+  std::string material;
+  std::string where;  // file:line of the entry, for messages
+};
+
 struct CaseConfig {
   std::string name = "mono50";
   std::string source;                             // file it was read from, for messages
@@ -106,6 +116,7 @@ struct CaseConfig {
   std::vector<std::string> material_keys;         // the [material] keys the case sets
   std::vector<MaterialEntry> materials;           // [[materials]]: several, in place of [material]
   std::vector<MaterialPairEntry> material_pairs;  // [[material_pairs]]
+  std::vector<WallEntry> walls;                   // [[walls]], after the floor
   std::optional<double> vdw_cutoff;               // m; empty = "auto"
   laws::LawSwitches laws;
   ParticleConfig particles;

@@ -9,6 +9,7 @@
 
 #include "config/config_error.hpp"
 #include "config/param_table.hpp"
+#include "config/read_walls.hpp"
 #include "files/whole_file.hpp"
 #include "model/contact_model.hpp"
 
@@ -156,6 +157,10 @@ void apply_table(const toml::table& table, const std::string& prefix, const std:
       read_material_pairs(node, origin, config);
       continue;
     }
+    if (key == "walls") {
+      read_walls(node, origin, config);
+      continue;
+    }
     if (const toml::table* sub = node.as_table(); sub && !find_param(key)) {
       apply_table(*sub, key, origin, config);
       continue;
@@ -246,6 +251,13 @@ void check_materials(const CaseConfig& c, const std::string& origin) {
           "{}: 'domain.floor_material' = \"{}\" names no material: define it in [[materials]]",
           origin, c.domain.floor_material));
     }
+    for (const WallEntry& w : c.walls) {
+      if (!w.material.empty()) {
+        throw ConfigError(fmt::format(
+            "{}: wall '{}': material \"{}\" names no material: define it in [[materials]]", w.where,
+            w.wall.name, w.material));
+      }
+    }
     return;
   }
   if (!c.material_keys.empty()) {
@@ -260,6 +272,12 @@ void check_materials(const CaseConfig& c, const std::string& origin) {
         throw ConfigError(fmt::format(
             "{}: material_pairs names '{}', which no [[materials]] entry is", p.where, name));
       }
+    }
+  }
+  for (const WallEntry& w : c.walls) {
+    if (!w.material.empty() && !named(w.material)) {
+      throw ConfigError(fmt::format("{}: wall '{}': material \"{}\" is no [[materials]] name",
+                                    w.where, w.wall.name, w.material));
     }
   }
   if (!c.domain.floor_material.empty() && !named(c.domain.floor_material)) {
@@ -309,6 +327,10 @@ void check_consistency(const CaseConfig& c, const std::string& origin) {
   if (c.vdw_cutoff && *c.vdw_cutoff <= c.material.min_separation)
     fail("'material.vdw_cutoff' must be larger than 'material.min_separation'");
   check_materials(c, origin);
+  if (c.walls.size() + 1 > kMaxWalls) {
+    throw ConfigError(fmt::format("{}: {} [[walls]]; a case has at most {} besides the floor",
+                                  c.walls[kMaxWalls - 1].where, c.walls.size(), kMaxWalls - 1));
+  }
 }
 
 // resolved: a config written by config_to_json, which shows every
@@ -396,7 +418,7 @@ CaseConfig config_from_json(const std::string& json_text, const std::string& ori
   std::vector<Override> overrides;
   toml::table root;
   for (const auto& [key, value] : j.items()) {
-    if (key == "materials" || key == "material_pairs") {
+    if (key == "materials" || key == "material_pairs" || key == "walls") {
       root.insert(key, json_array_to_toml(value));
     } else {
       overrides.push_back({key, value.dump(), origin});

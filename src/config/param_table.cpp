@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "config/config_error.hpp"
+#include "config/read_walls.hpp"
 #include "model/parts.hpp"
 
 namespace finepack {
@@ -610,6 +611,7 @@ nlohmann::json config_to_json(const CaseConfig& config) {
     }
     out["material_pairs"] = pairs;
   }
+  if (!config.walls.empty()) out["walls"] = walls_to_json(config.walls);
   return out;
 }
 

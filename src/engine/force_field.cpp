@@ -29,7 +29,7 @@ class ReferencePass {
   // recording: the outputs' pass, which writes no history; counted: per
   // row, whether its pairs count in the statistics (null: all).
   ReferencePass(const ForceSettings& s, Particles& p, const Domain& domain, VerletList& list,
-                double history_dt, bool recording, const std::uint8_t* counted)
+                double history_dt, bool recording, const std::uint8_t* counted, double time)
       : recording_(recording),
         counted_(counted),
         s_(s),
@@ -38,8 +38,9 @@ class ReferencePass {
         list_(list),
         reach_(s.reaches.reach()),
         table_(s.materials, s.laws, s.reaches, history_dt),
-        floor_attracts_(Model::Cohesion::kActsAtDistance && s.laws.vdw_floor),
-        floor_reach_(floor_attracts_ ? s.reaches.cutoff : 0.0) {}
+        walls_attract_(Model::Cohesion::kActsAtDistance && s.laws.vdw_floor),
+        reach_of_walls_(walls_attract_ ? s.reaches.cutoff : 0.0),
+        time_(time) {}
 
   // Every interacting pair and floor contact to `visit`; no state changes.
   ForceStats record(const PairVisitor& visit) {
@@ -53,12 +54,16 @@ class ReferencePass {
                  t->n * -t->adhesion});
         }
       }
-      Vec3 shear = list_.floor_shear[i];
-      std::uint8_t contact = list_.floor_contact[i];
-      model::WallTerms fl;
-      if (floor(i, shear, contact, fl) && (fl.contact || norm2(fl.attraction_force) > 0.0)) {
-        visit({static_cast<std::uint32_t>(i), PairRecord::kFloor, fl.overlap, fl.normal_force,
-               fl.tangential_force, fl.attraction_force, fl.contact, Vec3{0.0, 0.0, -fl.adhesion}});
+      for (std::size_t w = 0; w < list_.walls(); ++w) {
+        Vec3 shear = list_.wall_shear[list_.wall_slot(i, w)];
+        std::uint8_t contact = list_.wall_contact[list_.wall_slot(i, w)];
+        model::WallTerms fl;
+        Vec3 normal;
+        if (wall(i, w, shear, contact, fl, normal) &&
+            (fl.contact || norm2(fl.attraction_force) > 0.0)) {
+          visit({static_cast<std::uint32_t>(i), PairRecord::wall(w), fl.overlap, fl.normal_force,
+                 fl.tangential_force, fl.attraction_force, fl.contact, normal * -fl.adhesion});
+        }
       }
     }
     return stats_;
@@ -79,13 +84,24 @@ class ReferencePass {
     const double mu_r = kMixed ? 1.0 : table_.pairs[table_.first].rolling.mu_r;
     for (std::size_t i = 0; i < n; ++i) {
       Vec3 f{0.0, 0.0, -p_.mass[i] * g};
-      Vec3 t{};
+      // The walls' terms, the floor first, summed before they join
+      // gravity (the stepping path's order).
+      Vec3 wall_f, t;
       double load = 0.0;
-      if (model::WallTerms fl; floor(i, list_.floor_shear[i], list_.floor_contact[i], fl)) {
-        f += fl.force;
-        t = fl.torque;
-        load = fl.load;
+      bool on_wall = false;
+      for (std::size_t w = 0; w < list_.walls(); ++w) {
+        const std::size_t slot = list_.wall_slot(i, w);
+        model::WallTerms fl;
+        Vec3 normal;
+        if (!wall(i, w, list_.wall_shear[slot], list_.wall_contact[slot], fl, normal)) continue;
+        if (on_wall) {
+          wall_f += fl.force, t += fl.torque, load += fl.load;
+        } else {
+          wall_f = fl.force, t = fl.torque, load = fl.load;
+        }
+        on_wall = true;
       }
+      if (on_wall) f += wall_f;
       f += sums_[i].force;
       t += sums_[i].torque;
       load += sums_[i].load;
@@ -157,18 +173,31 @@ class ReferencePass {
     }
   }
 
-  // The floor's terms on sphere i, if it is near the floor (inside its
-  // attraction's range, or in contact now or last step; the closing pass's
-  // test).
-  bool floor(std::size_t i, Vec3& shear, std::uint8_t& contact, model::WallTerms& fl) {
-    if (!domain_.floor) return false;
-    if (!(p_.position[i].z - p_.radius[i] < floor_reach_) && contact == 0) return false;
-    const Constants& wall = table_.walls[p_.material[i]];
-    fl = Eval::wall(wall, kUp, p_.position[i].z - p_.radius[i], p_.velocity[i], p_.omega[i],
-                    p_.radius[i], p_.inertia[i], s_.dt, shear, contact, floor_attracts_);
-    if (kMixed && !Model::Rolling::kPerContact) fl.load *= wall.rolling.mu_r;
+  // Wall w's terms on sphere i (w = 0: the floor), if it is near the wall
+  // (inside its attraction's range, or in contact now or last step; the
+  // closing pass's test); `normal` the wall's at the sphere.
+  bool wall(std::size_t i, std::size_t w, Vec3& shear, std::uint8_t& contact, model::WallTerms& fl,
+            Vec3& normal) {
+    WallPoint at{kUp, p_.position[i].z, Vec3{}};
+    if (w == 0) {
+      if (!domain_.floor) return false;
+    } else {
+      at = nearest_point(s_.walls[w - 1], p_.position[i], time_);
+    }
+    const double gap = at.distance - p_.radius[i];
+    if (!(gap < reach_of_walls_) && contact == 0) return false;
+    const Constants& c = table_.wall(w, p_.material[i]);
+    normal = at.normal;
+    fl = Eval::wall(c, at.normal, gap, p_.velocity[i], at.velocity, p_.omega[i], p_.radius[i],
+                    p_.inertia[i], s_.dt, shear, contact, walls_attract_);
+    if (kMixed && !Model::Rolling::kPerContact) fl.load *= c.rolling.mu_r;
     if (!counts(i)) return true;
-    if (fl.contact) {
+    if (fl.contact && w > 0) {
+      ++stats_.wall_contacts;
+      stats_.clamped += fl.clamped;
+      stats_.sliding += fl.sliding;
+      stats_.max_overlap_ratio = std::max(stats_.max_overlap_ratio, fl.overlap / p_.radius[i]);
+    } else if (fl.contact) {
       ++stats_.floor_contacts;
       stats_.clamped += fl.clamped;
       stats_.sliding += fl.sliding;
@@ -198,8 +227,9 @@ class ReferencePass {
   VerletList& list_;
   const double reach_;
   const model::ConstantsTable<Model> table_;
-  const bool floor_attracts_;
-  const double floor_reach_;
+  const bool walls_attract_;
+  const double reach_of_walls_;
+  const double time_;  // s, where the moving walls are
   std::vector<Sum> sums_;
   ForceStats stats_;
 };
@@ -212,7 +242,7 @@ ForceStats ForceField::compute(Particles& particles, const Domain& domain, Verle
   return model::with_model(s_.laws, [&]<class Model>() {
     const auto evaluate = [&]<bool kMixed>() {
       ReferencePass<Model, kMixed> pass(s_, particles, domain, list, history_dt, visit != nullptr,
-                                        counted_);
+                                        counted_, time_);
       return visit ? pass.record(*visit) : pass.forces();
     };
     return mixed ? evaluate.template operator()<true>() : evaluate.template operator()<false>();

@@ -10,6 +10,7 @@
 #include <vector>
 
 #include "boundary/domain.hpp"
+#include "boundary/wall.hpp"
 #include "core/hot_array.hpp"
 #include "engine/apart_pairs.hpp"
 #include "engine/closing_pass.hpp"
@@ -30,8 +31,10 @@ struct ForceSettings {
   laws::LawSwitches laws;
   model::MaterialSet materials;
   model::Reaches reaches;  // resolved at set-up (setup/case_setup.cpp)
-  double gravity = 9.81;   // m/s^2, along -z
-  double dt = 1e-7;        // s
+  // The [[walls]] after the floor, their materials in materials.walls.
+  std::vector<Wall> walls;
+  double gravity = 9.81;  // m/s^2, along -z
+  double dt = 1e-7;       // s
 
   // The first material's constants (a case of one material has no other).
   [[nodiscard]] laws::Material& material() { return materials.materials[0]; }
@@ -41,6 +44,7 @@ struct ForceSettings {
 struct ForceStats {
   std::size_t contacts = 0;        // touching sphere-sphere pairs
   std::size_t floor_contacts = 0;  // spheres touching the floor
+  std::size_t wall_contacts = 0;   // sphere contacts with the walls after the floor
   std::size_t vdw_pairs = 0;       // pairs (and floor gaps) inside the vdW cut-off
   std::size_t clamped = 0;         // contacts whose damping was clamped (docs/PHYSICS.md 2)
   std::size_t sliding = 0;         // contacts at the Coulomb limit
@@ -98,6 +102,9 @@ class ForceField {
   void count_rows(const std::uint8_t* rows) { counted_ = rows; }
 
   [[nodiscard]] const ForceSettings& settings() const { return s_; }
+  // The time of the next evaluation (s): where the moving walls are.
+  void set_time(double t) { time_ = t; }
+  [[nodiscard]] double time() const { return time_; }
   // The distance beyond touching within which pairs interact (the largest
   // part's reach: Hamaker's cut-off, or JKR's break overlap).
   [[nodiscard]] double reach() const { return s_.reaches.reach(); }
@@ -124,6 +131,7 @@ class ForceField {
   SteppingPath stepping_ = nullptr;
   std::shared_ptr<const void> stepping_constants_;
   const std::uint8_t* counted_ = nullptr;
+  double time_ = 0.0;
   // Scratch of the stepping path.
   struct Pipeline {
     std::vector<PackedPairs> packed;  // one per thread, one block at a time

@@ -257,6 +257,7 @@ void add_pair_sums_relative(const PackedPairs& pk, std::uint32_t pairs, const Su
 void add_counts(ForceStats& total, const ForceStats& counts) {
   total.contacts += counts.contacts;
   total.floor_contacts += counts.floor_contacts;
+  total.wall_contacts += counts.wall_contacts;
   total.vdw_pairs += counts.vdw_pairs;
   total.clamped += counts.clamped;
   total.sliding += counts.sliding;
@@ -269,9 +270,10 @@ struct StepInputs {
   VerletList& list;
   typename Model::Constants constants;  // a sphere pair's (the first materials')
   // Several materials: per pair of materials a, b, table[a * materials + b];
-  // per sphere material a, with the floor, walls[a]; each sphere's material.
+  // per sphere material a with wall w (0: the floor),
+  // wall_constants[w * materials + a]; each sphere's material.
   const typename Model::Constants* table;
-  const typename Model::Constants* walls;
+  const typename Model::Constants* wall_constants;
   std::uint32_t materials;
   const std::uint16_t* material;
   std::uint16_t first_material;  // the spheres' first (all of them, where they do not differ)
@@ -286,6 +288,12 @@ struct StepInputs {
   double mu_r, dt;
   double floor_reach;  // spheres lower than this interact with the floor
   bool floor;
+  // The [[walls]] after the floor (walls 1 .. wall_count - 1 of the
+  // histories), where they are at `time`; a sphere within wall_reach of
+  // one's surface interacts with it.
+  const Wall* walls_after_floor;
+  std::size_t wall_count;
+  double time, wall_reach;
   // Per slot, whether its pairs and floor contact count in the statistics
   // (a share's owned rows); null: all.
   const std::uint8_t* counted;
@@ -307,7 +315,7 @@ template <class Model>
 StepInputs<Model> step_inputs(const ForceSettings& s, const model::ConstantsTable<Model>& tables,
                               Particles& p, const Domain& domain, VerletList& list,
                               const RowShares& shares, TermSums* sums, double* chunk_floor_gap,
-                              const std::uint8_t* counted) {
+                              const std::uint8_t* counted, double time) {
   const double reach = s.reaches.reach();
   const auto constants = tables.pairs[tables.first];
   const EntryArrays entries{list.rows(),       list.partners(),    p.position.data(),
@@ -339,6 +347,10 @@ StepInputs<Model> step_inputs(const ForceSettings& s, const model::ConstantsTabl
           s.dt,
           floor_attracts ? s.reaches.cutoff : 0.0,
           domain.floor,
+          s.walls.data(),
+          list.walls(),
+          time,
+          floor_attracts ? s.reaches.cutoff : 0.0,
           counted};
 }
 
@@ -362,6 +374,19 @@ inline void floor_overlaps(const StepInputs<Model>& in, std::size_t first, std::
     // the running max starts at 0.
     for (std::size_t i = first; i < last; ++i) {
       max_overlap_ratio = std::max(max_overlap_ratio, -(in.x[i].z - in.radius[i]) / in.radius[i]);
+    }
+  }
+}
+
+// The same for the walls after the floor.
+template <class Model>
+inline void wall_overlaps(const StepInputs<Model>& in, std::size_t first, std::size_t last,
+                          double& max_overlap_ratio) {
+  for (std::size_t w = 1; w < in.wall_count; ++w) {
+    for (std::size_t i = first; i < last; ++i) {
+      const double gap =
+          nearest_point(in.walls_after_floor[w - 1], in.x[i], in.time).distance - in.radius[i];
+      max_overlap_ratio = std::max(max_overlap_ratio, -gap / in.radius[i]);
     }
   }
 }
@@ -486,6 +511,7 @@ void pair_phase(const StepInputs<Model>& inputs, ThreadScratch& own, std::size_t
       }
     }
     if (in.floor) floor_overlaps(in, first, last, counts.max_overlap_ratio);
+    wall_overlaps(in, first, last, counts.max_overlap_ratio);
   }
 }
 
@@ -511,6 +537,54 @@ void add_seam_terms(const StepInputs<Model>& in, const std::vector<SeamBuffer>& 
   }
 }
 
+// The terms of the walls after the floor on the spheres of chunk [chunk,
+// chunk_end), added to `terms` (which holds the floor's where `floor_set`,
+// else nothing yet); returns whether any sphere of the chunk meets one.
+template <class Model, bool kMixed>
+bool wall_terms(const StepInputs<Model>& in, FloorChunk& terms, bool floor_set, std::size_t chunk,
+                std::size_t chunk_end, ForceStats& counts) {
+  using Eval = model::PairEvaluator<Model>;
+  const std::size_t walls = in.wall_count;
+  bool any = floor_set;
+  for (std::size_t w = 1; w < walls; ++w) {
+    const Wall& wall = in.walls_after_floor[w - 1];
+    for (std::size_t j = chunk; j < chunk_end; ++j) {
+      const std::size_t q = j - chunk, slot = j * walls + w;
+      const WallPoint at = nearest_point(wall, in.x[j], in.time);
+      const double gap = at.distance - in.radius[j];
+      if (!(gap < in.wall_reach) && in.list.wall_contact[slot] == 0) continue;
+      if (!any) {
+        std::fill(std::begin(terms.on), std::end(terms.on), std::uint64_t{0});
+        any = true;
+      }
+      const typename Model::Constants& c =
+          in.wall_constants[w * in.materials + (kMixed ? in.material[j] : in.first_material)];
+      const model::WallTerms fl = Eval::wall(
+          c, at.normal, gap, in.v[j], at.velocity, in.w[j], in.radius[j], in.inertia[j], in.dt,
+          in.list.wall_shear[slot], in.list.wall_contact[slot], in.floor_attracts);
+      const double load =
+          kMixed && !Model::Rolling::kPerContact ? fl.load * c.rolling.mu_r : fl.load;
+      if (terms.on[q]) {
+        terms.fx[q] += fl.force.x, terms.fy[q] += fl.force.y, terms.fz[q] += fl.force.z;
+        terms.tx[q] += fl.torque.x, terms.ty[q] += fl.torque.y, terms.tz[q] += fl.torque.z;
+        terms.fn[q] += load;
+      } else {
+        terms.fx[q] = fl.force.x, terms.fy[q] = fl.force.y, terms.fz[q] = fl.force.z;
+        terms.tx[q] = fl.torque.x, terms.ty[q] = fl.torque.y, terms.tz[q] = fl.torque.z;
+        terms.fn[q] = load;
+        terms.on[q] = 1;
+      }
+      if (fl.contact && (in.counted == nullptr || in.counted[j])) {
+        ++counts.wall_contacts;
+        counts.clamped += fl.clamped;
+        counts.sliding += fl.sliding;
+      }
+      if (fl.attracts) ++counts.vdw_pairs;
+    }
+  }
+  return any;
+}
+
 // The closing phase of one thread's run [first, last): gravity and the
 // floor (only for spheres that touch it, touched it last step or are in its
 // vdW range) added to the pairs' sums, rolling friction
@@ -522,17 +596,19 @@ void add_seam_terms(const StepInputs<Model>& in, const std::vector<SeamBuffer>& 
 template <class Model, bool kMixed>
 [[gnu::noinline]] bool closing_phase(const StepInputs<Model>& inputs,
                                      const ClosingPass<TermSums>& closing_pass,
-                                     FloorChunk& floor_terms, std::uint8_t* floor_contact,
-                                     Vec3* floor_shear, std::size_t first, std::size_t last,
+                                     FloorChunk& floor_terms, std::uint8_t* wall_contact,
+                                     Vec3* wall_shear, std::size_t first, std::size_t last,
                                      ForceStats& counts, double& drift_speed2) {
   using Eval = model::PairEvaluator<Model>;
   constexpr Vec3 kUp{0.0, 0.0, 1.0};  // the floor's normal
+  constexpr Vec3 kAtRest{};           // the floor's velocity
   const StepInputs<Model> in = inputs;
   const ClosingPass<TermSums> closing = closing_pass;
   bool moved = false;
   const Vec3 *const x = in.x, *const v = in.v, *const w = in.w;
   const double *const radius = in.radius, *const inertia = in.inertia;
   const double floor_reach = in.floor_reach;
+  const std::size_t walls = in.wall_count;
 #if defined(__AVX2__)
   __m256d drift_speed2_four = _mm256_setzero_pd();
 #endif
@@ -546,26 +622,25 @@ template <class Model, bool kMixed>
     std::uint32_t count = 0;
     const bool near_floor =
         in.floor && (in.chunk_floor_gap[chunk / FloorChunk::kSize] < floor_reach ||
-                     any_flag(floor_contact, chunk, chunk_end));
+                     any_flag(wall_contact, chunk * walls, chunk_end * walls));
     if (near_floor) {
       for (std::size_t j = chunk; j < chunk_end; ++j) {
         const std::size_t q = j - chunk;
-        const bool on = (x[j].z - radius[j] < floor_reach) | (floor_contact[j] != 0);  // no branch
+        const bool on =
+            (x[j].z - radius[j] < floor_reach) | (wall_contact[j * walls] != 0);  // no branch
         floor_terms.on[q] = on;
         on_floor[count] = static_cast<std::uint32_t>(q);
         count += on;
       }
     }
-    // A chunk far from the floor reads a chunk of zeros instead of
-    // zeroing its mask (a memset call per chunk).
-    const FloorChunk& chunk_floor = near_floor ? floor_terms : kNoFloorTerms;
     for (std::uint32_t c = 0; c < count; ++c) {
       const std::size_t q = on_floor[c], j = chunk + q;
       // One material's, or (each pair its own) the sphere's material's.
-      const typename Model::Constants& wall = in.walls[kMixed ? in.material[j] : in.first_material];
+      const typename Model::Constants& wall =
+          in.wall_constants[kMixed ? in.material[j] : in.first_material];
       const model::WallTerms fl =
-          Eval::wall(wall, kUp, x[j].z - radius[j], v[j], w[j], radius[j], inertia[j], in.dt,
-                     floor_shear[j], floor_contact[j], in.floor_attracts);
+          Eval::wall(wall, kUp, x[j].z - radius[j], v[j], kAtRest, w[j], radius[j], inertia[j],
+                     in.dt, wall_shear[j * walls], wall_contact[j * walls], in.floor_attracts);
       floor_terms.fx[q] = fl.force.x, floor_terms.fy[q] = fl.force.y,
       floor_terms.fz[q] = fl.force.z;
       floor_terms.tx[q] = fl.torque.x, floor_terms.ty[q] = fl.torque.y,
@@ -580,6 +655,13 @@ template <class Model, bool kMixed>
       }
       if (fl.attracts) ++counts.vdw_pairs;
     }
+    // The other walls' terms, added to the floor's in wall order (the
+    // reference's order).
+    const bool near_walls = walls > 1 && wall_terms<Model, kMixed>(in, floor_terms, near_floor,
+                                                                   chunk, chunk_end, counts);
+    // A chunk far from every wall reads a chunk of zeros instead of
+    // zeroing its mask (a memset call per chunk).
+    const FloorChunk& chunk_floor = near_floor || near_walls ? floor_terms : kNoFloorTerms;
     std::size_t j = chunk;
 #if defined(__AVX2__)
     for (; j + 4 <= chunk_end; j += 4) {
@@ -649,7 +731,7 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
   const auto& tables = *static_cast<const model::ConstantsTable<Model>*>(stepping_constants_.get());
   const StepInputs<Model> in =
       step_inputs<Model>(s_, tables, p, domain, list, pipe_.shares, pipe_.sums.data(),
-                         pipe_.chunk_floor_gap.data(), counted_);
+                         pipe_.chunk_floor_gap.data(), counted_, time_);
   const double dt = s_.dt;
 
   const int planned_threads = omp_get_max_threads();
@@ -703,8 +785,8 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
         closing_pass(p, list, domain, !Model::Rolling::kPerContact,
                      kMixed ? 1.0 : in.constants.rolling.mu_r, begin_next);
     double drift_speed2_own = 0.0;
-    moved = closing_phase<Model, kMixed>(in, closing, own.floor_chunk, list.floor_contact.data(),
-                                         list.floor_shear.data(), run_begin, run_end, counts,
+    moved = closing_phase<Model, kMixed>(in, closing, own.floor_chunk, list.wall_contact.data(),
+                                         list.wall_shear.data(), run_begin, run_end, counts,
                                          drift_speed2_own) ||
             moved;
     // Both phases in one: the same cut serves both.
@@ -748,7 +830,7 @@ void ForceField::refresh_kick_factors(const Particles& p, const VerletList& list
 }
 
 // What the closing pass reads and writes, as raw pointers and local copies:
-// the byte stores to floor_contact may alias anything, and through the
+// the byte stores to wall_contact may alias anything, and through the
 // containers the compiler would reload every data pointer and every
 // setting after each of them. rolling_abs: absolute rolling friction
 // applies (when rolling is on).

@@ -1,5 +1,7 @@
 #include "engine/simulation.hpp"
 
+#include <fmt/format.h>
+
 #include <algorithm>
 #include <chrono>
 #include <cmath>
@@ -9,6 +11,18 @@
 #include "parallel/comm.hpp"
 
 namespace finepack {
+namespace {
+
+// The floor (present or not) and the [[walls]]: each sphere's wall histories.
+std::size_t wall_count(const ForceSettings& s) {
+  if (s.materials.wall_count() != 1 + s.walls.size())
+    throw std::invalid_argument("each wall needs a material (ForceSettings::materials.walls)");
+  if (s.materials.wall_count() > kMaxWalls)
+    throw std::invalid_argument(fmt::format("at most {} walls after the floor", kMaxWalls - 1));
+  return s.materials.wall_count();
+}
+
+}  // namespace
 
 Simulation::Simulation(Particles all, Domain domain, ForceSettings forces,
                        NeighborSettings neighbor, parallel::Layout layout)
@@ -21,6 +35,7 @@ Simulation::Simulation(Particles all, Domain domain, ForceSettings forces,
   if (!partition_.whole() && !neighbor_.sort_particles) {
     throw std::invalid_argument("a run over several processes re-orders its particles by cell");
   }
+  list_.set_walls(wall_count(field_.settings()));
   for (Vec3& x : all.position) domain_.wrap(x);
   // The whole run's first rebuild, from the particles every process holds.
   if (neighbor_.skin.automatic) {
@@ -55,6 +70,13 @@ Simulation::Simulation(Saved saved, Domain domain, ForceSettings forces, Neighbo
       max_radius_(saved.particles.max_radius()) {
   if (!partition_.whole() && !neighbor_.sort_particles) {
     throw std::invalid_argument("a run over several processes re-orders its particles by cell");
+  }
+  list_.set_walls(wall_count(field_.settings()));
+  const std::size_t n = saved.particles.size();
+  if (saved.list.wall_shear.size() != n * list_.walls()) {
+    throw std::invalid_argument(
+        fmt::format("the saved state has {} wall histories per particle, the case {} walls",
+                    n > 0 ? saved.list.wall_shear.size() / n : 0, list_.walls()));
   }
   VerletListState list;
   list_.set_skin(saved.list.skin);
@@ -102,6 +124,7 @@ std::uint64_t Simulation::advance(std::uint64_t steps, double overlap_limit) {
     // A process whose own overlaps are within the limit may begin the next
     // step where another's are not: the run then fails at this step, and
     // only its failed state shows that step begun here.
+    field_.set_time(static_cast<double>(steps_ + 1) * dt);
     const ForceStats share =
         field_.compute_and_kick(particles_, domain_, list_, {done < steps, overlap_limit}, &end);
     time_ = static_cast<double>(++steps_) * dt;
@@ -131,6 +154,7 @@ void Simulation::for_each_pair(const PairVisitor& visit) {
   // The stepping scratch is not needed until the next step: its memory goes
   // to the outputs (the run's peak at a million spheres).
   field_.release_stepping_scratch();
+  field_.set_time(time_);
   field_.compute(particles_, domain_, list_, 0.0, &visit);  // changes no state
 }
 
@@ -172,6 +196,7 @@ ForceStats Simulation::whole_stats(const ForceStats& share) const {
   // Each pair and floor contact counted where its row is owned.
   s.contacts = parallel::sum_of(share.contacts);
   s.floor_contacts = parallel::sum_of(share.floor_contacts);
+  s.wall_contacts = parallel::sum_of(share.wall_contacts);
   s.vdw_pairs = parallel::sum_of(share.vdw_pairs);
   s.clamped = parallel::sum_of(share.clamped);
   s.sliding = parallel::sum_of(share.sliding);

@@ -1,5 +1,5 @@
 // The constants of a contact model for every pair of the run's materials
-// and for each with the floor, made once per force evaluation from the
+// and for each with each wall (the floor first), made once per force evaluation from the
 // materials' mixed pairs (model/materials.hpp): a few values per pair of
 // materials, never per contact.
 #pragma once
@@ -17,7 +17,8 @@ template <class Model>
 struct ConstantsTable {
   using Constants = typename Model::Constants;
   std::vector<Constants> pairs;  // materials a, b: pairs[a * materials + b]
-  std::vector<Constants> walls;  // material a with the floor: walls[a]
+  // Material a with wall w (0: the floor): walls[w * materials + a].
+  std::vector<Constants> walls;
   std::size_t materials = 0;
   std::size_t first = 0;  // the first sphere material's pair with itself
 
@@ -36,25 +37,33 @@ struct ConstantsTable {
     for (std::size_t a = 0; a < materials; ++a) {
       for (std::size_t b = 0; b < materials; ++b)
         pairs.push_back(Model::constants(set.pair(a, b), on, reaches, history_dt));
-      walls.push_back(Model::constants(set.pair(a, set.floor), on, reaches, history_dt));
+    }
+    for (std::size_t w = 0; w < set.wall_count(); ++w) {
+      for (std::size_t a = 0; a < materials; ++a)
+        walls.push_back(Model::constants(set.pair(a, set.wall(w)), on, reaches, history_dt));
     }
     first = set.sphere_materials[0] * (materials + 1);
   }
   [[nodiscard]] const Constants& pair(std::size_t a, std::size_t b) const {
     return pairs[a * materials + b];
   }
+  [[nodiscard]] const Constants& wall(std::size_t w, std::size_t a) const {
+    return walls[w * materials + a];
+  }
 };
 
 // Whether the pairs of the spheres' materials differ in their constants
-// (or, with absolute rolling friction, the floor's mu_r from theirs): each
+// (or, with absolute rolling friction, a wall's mu_r from theirs): each
 // pair then reads its own, and the sums weight each load by its mu_r.
 inline bool several_constants(const MaterialSet& set, const laws::LawSwitches& on) {
   if (set.size() == 1) return false;
   if (!set.uniform_pairs()) return true;
   if (!on.rolling || chosen_parts(on).rolling != laws::AbsoluteRolling::kName) return false;
   const double mu_r = set.pair(set.sphere_materials[0], set.sphere_materials[0]).rolling_friction;
-  for (const std::uint16_t a : set.sphere_materials)
-    if (set.pair(a, set.floor).rolling_friction != mu_r) return true;
+  for (std::size_t w = 0; w < set.wall_count(); ++w) {
+    for (const std::uint16_t a : set.sphere_materials)
+      if (set.pair(a, set.wall(w)).rolling_friction != mu_r) return true;
+  }
   return false;
 }
 

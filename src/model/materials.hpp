@@ -23,6 +23,8 @@ struct MaterialSet {
   std::vector<laws::Material> materials{laws::Material{}};
   std::vector<PairTableEntry> pair_table;
   std::uint16_t floor = 0;  // the floor's material
+  // The materials of the walls after the floor ([[walls]], in order).
+  std::vector<std::uint16_t> walls;
   // The materials the spheres are made of (set when the case is prepared).
   std::vector<std::uint16_t> sphere_materials{0};
 
@@ -47,13 +49,10 @@ struct MaterialSet {
         if (!(pair(a, b) == first)) return false;
     return true;
   }
-  // The same for each sphere material with the floor.
-  [[nodiscard]] bool uniform_walls() const {
-    const laws::MaterialPair first = pair(sphere_materials[0], floor);
-    for (const std::uint16_t a : sphere_materials)
-      if (!(pair(a, floor) == first)) return false;
-    return true;
-  }
+  // The material of wall w (0: the floor; then the [[walls]]).
+  [[nodiscard]] std::uint16_t wall(std::size_t w) const { return w == 0 ? floor : walls[w - 1]; }
+  // The number of walls, the floor included.
+  [[nodiscard]] std::size_t wall_count() const { return 1 + walls.size(); }
 
   // The index of the material named `name`, or size() for none.
   [[nodiscard]] std::size_t find(const std::string& name) const {

@@ -203,18 +203,18 @@ struct PairEvaluator {
 
   // A sphere (velocity v, spin w, radius r, moment of inertia `inertia`)
   // and a wall of unit normal n (pointing to the sphere's side) at surface
-  // gap `gap`: the partner of infinite radius and mass, which does not move
-  // or spin. `shear` and `contact` are the wall contact's history, advanced
-  // here. attract: the cohesion part acts on this wall. dt: the step, for a
-  // per-contact rolling part's limit.
-  static WallTerms wall(const Constants& c, const Vec3& n, double gap, const Vec3& v, const Vec3& w,
-                        double r, double inertia, double dt, Vec3& shear, std::uint8_t& contact,
-                        bool attract) {
+  // gap `gap`: the partner of infinite radius and mass, whose surface moves
+  // at `wall_v` where the sphere meets it. `shear` and `contact` are the
+  // wall contact's history, advanced here. attract: the cohesion part acts
+  // on this wall. dt: the step, for a per-contact rolling part's limit.
+  static WallTerms wall(const Constants& c, const Vec3& n, double gap, const Vec3& v,
+                        const Vec3& wall_v, const Vec3& w, double r, double inertia, double dt,
+                        Vec3& shear, std::uint8_t& contact, bool attract) {
     WallTerms out;
     out.overlap = -gap;
     const double old2 = norm2(shear);
     if (Normal::in_contact(c.normal, out.overlap, r, contact != 0)) {
-      const Vec3 u = v - r * cross(w, n);
+      const Vec3 u = (v - wall_v) - r * cross(w, n);
       const double vn = dot(u, n);
       const laws::NormalTerms<double> normal = Normal::terms(c.normal, true, out.overlap, r, vn);
       Vec3 ft{};
@@ -237,7 +237,7 @@ struct PairEvaluator {
       out.load = normal.load;
       out.clamped = normal.clamped;
       out.adhesion = normal.adhesion;
-      if constexpr (Model::Rolling::kPerContact) {  // the wall does not spin: w_rel = w
+      if constexpr (Model::Rolling::kPerContact) {  // against the sphere's own spin: w_rel = w
         out.torque -= r * laws::relative_rolling_per_radius(c.rolling.mu_r, normal.load, dt, w, r,
                                                             inertia, 0.0, 0.0);
       }

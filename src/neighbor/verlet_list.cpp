@@ -167,16 +167,17 @@ void VerletList::index_rows() {
 void VerletList::load(VerletListState st) {
   if (st.row_start.empty() || st.partner.size() != st.row_start.back() ||
       st.shear.size() != st.partner.size() || st.contact.size() != st.partner.size() ||
-      st.floor_shear.size() != st.floor_contact.size() || !(st.skin > 0.0)) {
+      st.wall_shear.size() != st.wall_contact.size() ||
+      st.wall_shear.size() != st.built_at.size() * walls_ || !(st.skin > 0.0)) {
     throw std::invalid_argument("inconsistent neighbour list in checkpoint");
   }
   row_start_ = std::move(st.row_start);
   partner_ = std::move(st.partner);
   built_at_ = std::move(st.built_at);
   shear = std::move(st.shear);
-  floor_shear = std::move(st.floor_shear);
+  wall_shear = std::move(st.wall_shear);
   contact = std::move(st.contact);
-  floor_contact = std::move(st.floor_contact);
+  wall_contact = std::move(st.wall_contact);
   builds_ = st.builds;
   skin_ = st.skin;
   index_rows();
@@ -200,8 +201,8 @@ RebuildStats VerletList::rebuild(Particles& particles, const Domain& domain, boo
   const std::vector<CarriedContact> own_carried =
       share ? std::vector<CarriedContact>{} : contacts(particles);
   const std::vector<CarriedContact>& carried = share ? share->carried : own_carried;
-  floor_shear.resize(n);
-  floor_contact.resize(n, 0);
+  wall_shear.resize(n * walls_);
+  wall_contact.resize(n * walls_, 0);
 
   const double range = 2.0 * (share ? share->max_radius : particles.max_radius()) + reach_ + skin_;
   if (domain.lx < 2.0 * range || domain.ly < 2.0 * range) {
@@ -227,14 +228,16 @@ RebuildStats VerletList::rebuild(Particles& particles, const Domain& domain, boo
   if (sort) {
     const std::vector<std::uint32_t>& order = grid.cell_order();
     particles.permute(order);
-    HotArray<Vec3> fs(n);
-    HotArray<std::uint8_t> ft(n);
+    HotArray<Vec3> fs(n * walls_);
+    HotArray<std::uint8_t> ft(n * walls_);
     for (std::size_t k = 0; k < n; ++k) {
-      fs[k] = floor_shear[order[k]];
-      ft[k] = floor_contact[order[k]];
+      for (std::size_t w = 0; w < walls_; ++w) {
+        fs[wall_slot(k, w)] = wall_shear[wall_slot(order[k], w)];
+        ft[wall_slot(k, w)] = wall_contact[wall_slot(order[k], w)];
+      }
     }
-    floor_shear.swap(fs);
-    floor_contact.swap(ft);
+    wall_shear.swap(fs);
+    wall_contact.swap(ft);
     if (share && share->owned) {
       std::vector<std::uint8_t> o(n);
       for (std::size_t k = 0; k < n; ++k) o[k] = (*share->owned)[order[k]];

@@ -22,8 +22,8 @@ class CellGrid;
 // continues bit for bit.
 struct VerletListState {
   HotArray<std::uint32_t> row_start, partner;
-  HotArray<Vec3> built_at, shear, floor_shear;
-  HotArray<std::uint8_t> contact, floor_contact;
+  HotArray<Vec3> built_at, shear, wall_shear;
+  HotArray<std::uint8_t> contact, wall_contact;
   std::uint64_t builds = 0;
   double skin = 0.0;  // m, the skin of this list (it may change at each rebuild)
 };
@@ -35,9 +35,9 @@ struct VerletListView {
   const HotArray<std::uint32_t>& partner;
   const HotArray<Vec3>& built_at;
   const HotArray<Vec3>& shear;
-  const HotArray<Vec3>& floor_shear;
+  const HotArray<Vec3>& wall_shear;
   const HotArray<std::uint8_t>& contact;
-  const HotArray<std::uint8_t>& floor_contact;
+  const HotArray<std::uint8_t>& wall_contact;
   std::uint64_t builds;
   double skin;
 };
@@ -118,13 +118,18 @@ class VerletList {
   // Contact history, one per entry.
   HotArray<Vec3> shear;
   HotArray<std::uint8_t> contact;
-  // Sphere-floor history, one per particle slot.
-  HotArray<Vec3> floor_shear;
-  HotArray<std::uint8_t> floor_contact;
+  // Sphere-wall history, walls() per particle slot: slot i's with wall w
+  // (0: the floor) at wall_slot(i, w).
+  HotArray<Vec3> wall_shear;
+  HotArray<std::uint8_t> wall_contact;
+  [[nodiscard]] std::size_t walls() const { return walls_; }
+  [[nodiscard]] std::size_t wall_slot(std::size_t i, std::size_t w) const { return i * walls_ + w; }
+  // The number of walls, the floor first (before the first rebuild or load).
+  void set_walls(std::size_t walls) { walls_ = walls; }
 
   [[nodiscard]] VerletListView view() const {
-    return {row_start_, partner_,      built_at_, shear, floor_shear,
-            contact,    floor_contact, builds_,   skin_};
+    return {row_start_, partner_,     built_at_, shear, wall_shear,
+            contact,    wall_contact, builds_,   skin_};
   }
   void load(VerletListState state);
 
@@ -144,6 +149,7 @@ class VerletList {
   double reach_;
   double skin_;
   std::size_t builds_ = 0;
+  std::size_t walls_ = 1;
   HotArray<std::uint32_t> row_start_{0};
   HotArray<std::uint32_t> partner_;
   HotArray<std::uint32_t> row_of_;

@@ -14,7 +14,9 @@ ContactsCsvWriter::ContactsCsvWriter(const std::filesystem::path& file, const Pa
 }
 
 void ContactsCsvWriter::write(const PairRecord& r) {
-  const long long j = r.with_floor() ? -1 : static_cast<long long>(particles_.user_id[r.j]);
+  // A wall's id: -1 the floor, -2, -3 ... the [[walls]] in order.
+  const long long j = r.with_wall() ? -1 - static_cast<long long>(r.wall_index())
+                                    : static_cast<long long>(particles_.user_id[r.j]);
   out_.print("{},{},{},{},{},{},{},{},{},{},{},{}\n", particles_.user_id[r.i], j, r.overlap,
              r.normal_force.x, r.normal_force.y, r.normal_force.z, r.tangential_force.x,
              r.tangential_force.y, r.tangential_force.z, r.vdw_force.x, r.vdw_force.y,

@@ -3,6 +3,7 @@
 #include <fmt/format.h>
 
 #include <algorithm>
+#include <array>
 #include <chrono>
 #include <cmath>
 #include <cstring>
@@ -10,6 +11,7 @@
 #include <queue>
 #include <stdexcept>
 
+#include "boundary/wall.hpp"
 #include "parallel/comm.hpp"
 
 namespace finepack::parallel {
@@ -33,14 +35,25 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
   return std::chrono::duration<double>(std::chrono::steady_clock::now() - t).count();
 }
 
+// Slot k's `walls` wall histories from a list's array of them.
+template <class T>
+std::array<T, kMaxWalls> wall_histories(const HotArray<T>& all, std::size_t walls, std::size_t k) {
+  std::array<T, kMaxWalls> out{};
+  for (std::size_t w = 0; w < walls && (k + 1) * walls <= all.size(); ++w)
+    out[w] = all[k * walls + w];
+  return out;
+}
+
 // One particle's state as it travels between processes.
 struct Traveller {
   std::uint32_t tag;
   std::int64_t user_id;
   std::uint16_t material;
   double radius, mass, inertia;
-  Vec3 position, velocity, omega, force, torque, floor_shear;
-  std::uint8_t floor_contact;
+  Vec3 position, velocity, omega, force, torque;
+  // The contact histories with the walls (the floor first), list.walls() of them.
+  std::array<Vec3, kMaxWalls> wall_shear;
+  std::array<std::uint8_t, kMaxWalls> wall_contact;
 };
 
 Traveller traveller(const Particles& p, const VerletList& list, std::size_t k) {
@@ -55,8 +68,17 @@ Traveller traveller(const Particles& p, const VerletList& list, std::size_t k) {
           p.omega[k],
           p.force[k],
           p.torque[k],
-          k < list.floor_shear.size() ? list.floor_shear[k] : Vec3{},
-          k < list.floor_contact.size() ? list.floor_contact[k] : std::uint8_t{0}};
+          wall_histories(list.wall_shear, list.walls(), k),
+          wall_histories(list.wall_contact, list.walls(), k)};
+}
+
+// Appends slot k's wall histories from t to a list's (a copy's: none).
+void push_walls(HotArray<Vec3>& shear, HotArray<std::uint8_t>& contact, std::size_t walls,
+                const Traveller* t) {
+  for (std::size_t w = 0; w < walls; ++w) {
+    shear.push_back(t ? t->wall_shear[w] : Vec3{});
+    contact.push_back(t ? t->wall_contact[w] : std::uint8_t{0});
+  }
 }
 
 void append(Particles& p, const Traveller& t) {
@@ -209,20 +231,18 @@ std::optional<ShareFrame> Partition::redistribute(Particles& particles, VerletLi
   next.reserve(mine.size() + copies.size());
   owned_.assign(mine.size(), 1);
   owned_.resize(mine.size() + copies.size(), 0);
-  list.floor_shear.clear();
-  list.floor_contact.clear();
+  list.wall_shear.clear();
+  list.wall_contact.clear();
   double z_lo = std::numeric_limits<double>::infinity(), z_hi = -z_lo;
   for (const Traveller& t : mine) {
     append(next, t);
-    list.floor_shear.push_back(t.floor_shear);
-    list.floor_contact.push_back(t.floor_contact);
+    push_walls(list.wall_shear, list.wall_contact, list.walls(), &t);
     z_lo = std::min(z_lo, t.position.z);
     z_hi = std::max(z_hi, t.position.z);
   }
   for (const Traveller& t : copies) {
     append(next, t);
-    list.floor_shear.push_back({});
-    list.floor_contact.push_back(0);
+    push_walls(list.wall_shear, list.wall_contact, list.walls(), nullptr);
   }
   particles = std::move(next);
 
@@ -470,8 +490,9 @@ std::optional<WholeState> Partition::gather(const Particles& p, const VerletList
   VerletListState& st = whole.list;
   st.row_start.assign(n + 1, 0);
   st.built_at.resize(n);
-  st.floor_shear.resize(n);
-  st.floor_contact.resize(n);
+  const std::size_t walls = list.walls();
+  st.wall_shear.reserve(n * walls);
+  st.wall_contact.reserve(n * walls);
   st.partner.reserve(entries);
   st.shear.reserve(entries);
   st.contact.reserve(entries);
@@ -480,8 +501,7 @@ std::optional<WholeState> Partition::gather(const Particles& p, const VerletList
     const Row row = row_at(places[k]);
     append(whole.particles, row.t);
     st.built_at[k] = row.built_at;
-    st.floor_shear[k] = row.t.floor_shear;
-    st.floor_contact[k] = row.t.floor_contact;
+    push_walls(st.wall_shear, st.wall_contact, walls, &row.t);
     ByteReader r(std::span(places[k].row + sizeof(Row), row.entries * sizeof(Entry)));
     row_entries.clear();
     for (std::uint32_t e = 0; e < row.entries; ++e) {
@@ -513,6 +533,7 @@ void Partition::select_saved(WholeState&& saved, Particles& particles, VerletLis
   const Particles& all = saved.particles;
   const VerletListState& st = saved.list;
   const std::size_t n = all.size();
+  const std::size_t walls = n > 0 ? st.wall_shear.size() / n : 0;
   std::vector<std::uint32_t> local(n, UINT32_MAX);
   owned_.clear();
   key_.clear();
@@ -525,12 +546,24 @@ void Partition::select_saved(WholeState&& saved, Particles& particles, VerletLis
     local[k] = static_cast<std::uint32_t>(owned_.size());
     owned_.push_back(own ? 1 : 0);
     key_.push_back(k);
-    append(particles, {all.tag[k], all.user_id[k], all.material[k], all.radius[k], all.mass[k],
-                       all.inertia[k], all.position[k], all.velocity[k], all.omega[k], all.force[k],
-                       all.torque[k], st.floor_shear[k], st.floor_contact[k]});
+    append(particles, {all.tag[k],
+                       all.user_id[k],
+                       all.material[k],
+                       all.radius[k],
+                       all.mass[k],
+                       all.inertia[k],
+                       all.position[k],
+                       all.velocity[k],
+                       all.omega[k],
+                       all.force[k],
+                       all.torque[k],
+                       {},
+                       {}});
     list.built_at.push_back(at);
-    list.floor_shear.push_back(st.floor_shear[k]);
-    list.floor_contact.push_back(st.floor_contact[k]);
+    for (std::size_t w = k * walls; w < (k + 1) * walls; ++w) {
+      list.wall_shear.push_back(st.wall_shear[w]);
+      list.wall_contact.push_back(st.wall_contact[w]);
+    }
   }
   list.row_start.push_back(0);
   for (std::size_t k = 0; k < n; ++k) {

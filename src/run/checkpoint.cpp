@@ -131,9 +131,9 @@ void encode(const CheckpointView& c, Writer& w) {
   w.vec(l.partner);
   w.vec(l.built_at);
   w.vec(l.shear);
-  w.vec(l.floor_shear);
+  w.vec(l.wall_shear);
   w.vec(l.contact);
-  w.vec(l.floor_contact);
+  w.vec(l.wall_contact);
   w.pod(l.builds);
   w.pod(l.skin);
   w.pod<std::uint64_t>(c.state.steps);
@@ -174,9 +174,9 @@ Checkpoint decode(std::string_view payload, std::uint32_t version) {
   r.vec_into(l.partner);
   r.vec_into(l.built_at);
   r.vec_into(l.shear);
-  r.vec_into(l.floor_shear);
+  r.vec_into(l.wall_shear);
   r.vec_into(l.contact);
-  r.vec_into(l.floor_contact);
+  r.vec_into(l.wall_contact);
   l.builds = r.pod<std::uint64_t>();
   l.skin = r.pod<double>();
   c.state.steps = r.pod<std::uint64_t>();
@@ -191,9 +191,13 @@ Checkpoint decode(std::string_view payload, std::uint32_t version) {
   const std::size_t n = p.radius.size();
   for (std::size_t s :
        {p.tag.size(), p.user_id.size(), p.material.size(), p.mass.size(), p.position.size(),
-        p.velocity.size(), p.omega.size(), p.force.size(), p.torque.size(), l.floor_shear.size()}) {
+        p.velocity.size(), p.omega.size(), p.force.size(), p.torque.size()}) {
     if (s != n) throw CheckpointError("particle arrays of different lengths");
   }
+  // The wall histories: a whole number per particle (the case's walls,
+  // which Simulation checks against the case).
+  if (n > 0 ? l.wall_shear.size() % n != 0 : !l.wall_shear.empty())
+    throw CheckpointError("wall histories that are not a whole number per particle");
   return c;
 }
 

@@ -32,14 +32,16 @@ std::optional<std::string> check_overlap(Simulation& sim, const HealthLimits& li
   PairRecord worst;
   double worst_ratio = -1.0;
   sim.for_each_pair([&](const PairRecord& r) {
-    const double rmin = r.with_floor() ? p.radius[r.i] : std::min(p.radius[r.i], p.radius[r.j]);
+    const double rmin = r.with_wall() ? p.radius[r.i] : std::min(p.radius[r.i], p.radius[r.j]);
     if (r.overlap / rmin > worst_ratio) {
       worst_ratio = r.overlap / rmin;
       worst = r;
     }
   });
-  const std::string partner =
-      worst.with_floor() ? "the floor" : fmt::format("particle {}", p.user_id[worst.j]);
+  const std::string partner = !worst.with_wall() ? fmt::format("particle {}", p.user_id[worst.j])
+                              : worst.wall_index() == 0
+                                  ? std::string("the floor")
+                                  : fmt::format("wall {} of [[walls]]", worst.wall_index());
   return fmt::format(
       "step {} (t = {:.6g} s): particle {} and {} overlap by {:.3g} m, {:.1f}% of the "
       "smaller radius (limit {:.1f}%, run.max_overlap_fraction); likely cause: {}",

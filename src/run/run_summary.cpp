@@ -28,6 +28,7 @@ nlohmann::json run_summary(const CaseConfig& config, const PreparedCase& prep,
   s["resumed"] = resumed;
   s["contacts"] = sim.last_stats().contacts;
   s["floor_contacts"] = sim.last_stats().floor_contacts;
+  s["wall_contacts"] = sim.last_stats().wall_contacts;
   s["damping_clamped_contacts"] = sim.last_stats().clamped;
   s["sliding_contacts"] = sim.last_stats().sliding;
   s["neighbor_rebuilds"] = sim.rebuilds();

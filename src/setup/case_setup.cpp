@@ -115,12 +115,41 @@ LatticeSpheres lattice_spheres(const CaseConfig& c, std::size_t sites, std::uint
   return out;
 }
 
+// The case's [[walls]] as the engine takes them: directions made unit vectors.
+std::vector<Wall> engine_walls(const CaseConfig& c) {
+  std::vector<Wall> walls;
+  for (const WallEntry& e : c.walls) {
+    Wall w = e.wall;
+    w.axis = w.axis / norm(w.axis);
+    if (norm2(w.motion.direction) > 0.0)
+      w.motion.direction = w.motion.direction / norm(w.motion.direction);
+    walls.push_back(w);
+  }
+  return walls;
+}
+
+// No sphere may start overlapping a wall: its first step would fire it off.
+void check_walls_clear(const CaseConfig& c, const std::vector<Wall>& walls, const Particles& p) {
+  for (std::size_t w = 0; w < walls.size(); ++w) {
+    for (std::size_t i = 0; i < p.size(); ++i) {
+      const double gap = nearest_point(walls[w], p.position[i], 0.0).distance - p.radius[i];
+      if (gap < 0.0) {
+        throw ConfigError(fmt::format(
+            "{}: wall '{}' overlaps particle {} at the start (its surface {:.4g} m inside the "
+            "sphere); move the wall or the particles",
+            c.walls[w].where, walls[w].name, p.user_id[i], -gap));
+      }
+    }
+  }
+}
+
 }  // namespace
 
 model::MaterialSet material_set(const CaseConfig& c) {
   model::MaterialSet set;
   if (c.materials.empty()) {
     set.materials = {c.material};
+    set.walls.assign(c.walls.size(), 0);
     return set;
   }
   set.names.clear();
@@ -135,6 +164,8 @@ model::MaterialSet material_set(const CaseConfig& c) {
   }
   if (!c.domain.floor_material.empty())
     set.floor = static_cast<std::uint16_t>(set.find(c.domain.floor_material));
+  for (const WallEntry& w : c.walls)
+    set.walls.push_back(w.material.empty() ? 0 : static_cast<std::uint16_t>(set.find(w.material)));
   return set;
 }
 
@@ -209,6 +240,8 @@ ForceSettings resolve_forces(const CaseConfig& c, model::MaterialSet materials,
   });
   const double g = c.laws.gravity ? c.domain.gravity : 0.0;
   const bool floor_vdw = c.domain.floor && c.laws.vdw_floor;
+  // The walls' attraction (the floor's or another wall's).
+  const bool walls_vdw = c.laws.vdw_floor && (c.domain.floor || !c.walls.empty());
   if (c.laws.vdw) {
     double density = INFINITY;
     for (const std::uint16_t a : set.sphere_materials)
@@ -227,11 +260,12 @@ ForceSettings resolve_forces(const CaseConfig& c, model::MaterialSet materials,
         const double reference =
             g > 0.0 ? m_min * g
                     : laws::hamaker_force_near_contact(p.hamaker, 0.5 * r_min, p.min_separation);
-        if (!floor_vdw)
+        if (!walls_vdw)
           cutoff = std::max(cutoff,
                             auto_vdw_cutoff(p.hamaker, p.min_separation, r_max, false, reference));
-        if (floor_vdw && a == b) {
-          const laws::MaterialPair w = set.pair(a, set.floor);
+        for (std::size_t wall = floor_vdw ? 0 : 1; walls_vdw && a == b && wall < set.wall_count();
+             ++wall) {
+          const laws::MaterialPair w = set.pair(a, set.wall(wall));
           cutoff = std::max(cutoff,
                             auto_vdw_cutoff(w.hamaker, w.min_separation, r_max, true, reference));
         }
@@ -248,8 +282,8 @@ ForceSettings resolve_forces(const CaseConfig& c, model::MaterialSet materials,
         f.reaches.normal =
             std::max(f.reaches.normal, Model::Normal::reach(pair.normal, 0.5 * r_max));
       }
-      if (c.domain.floor) {
-        const auto wall = Model::constants(set.pair(a, set.floor), f.laws, f.reaches, 0.0);
+      for (std::size_t w = c.domain.floor ? 0 : 1; w < set.wall_count(); ++w) {
+        const auto wall = Model::constants(set.pair(a, set.wall(w)), f.laws, f.reaches, 0.0);
         f.reaches.normal = std::max(f.reaches.normal, Model::Normal::reach(wall.normal, r_max));
       }
     }
@@ -308,6 +342,8 @@ PreparedCase prepare_case(const CaseConfig& c) {
 
   out.forces = resolve_forces(c, materials, out.particles, out.r_min, out.r_max);
   ForceSettings& f = out.forces;
+  f.walls = engine_walls(c);
+  check_walls_clear(c, f.walls, out.particles);
   const double g = c.laws.gravity ? c.domain.gravity : 0.0;
 
   // Largest expected impact: the initial speeds plus a fall from the top.

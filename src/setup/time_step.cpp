@@ -49,7 +49,7 @@ TimeStepReport safe_time_step(const model::MaterialSet& set, const laws::LawSwit
                                                     (0.1631 * m.poisson_ratio + 0.8766));
   }
   model::with_model(laws, [&]<class Model>() {
-    // Each pair of the spheres' materials, and each with the floor's.
+    // Each pair of the spheres' materials, and each with each wall's.
     struct Pair {
       typename Model::Constants c;
       laws::PairScale scale;
@@ -62,15 +62,15 @@ TimeStepReport safe_time_step(const model::MaterialSet& set, const laws::LawSwit
         pairs.push_back({c, s.smallest});
         pairs.push_back({c, s.unequal});
       }
-      if (in.floor) {
+      for (std::size_t w = in.floor ? 0 : 1; w < set.wall_count(); ++w) {
         const ScalesOf s = pair_scales(set.materials[a], set.materials[a], in, 0.0);
-        walls.push_back({Model::constants(set.pair(a, set.floor), laws, reaches, 0.0), s.wall});
+        walls.push_back({Model::constants(set.pair(a, set.wall(w)), laws, reaches, 0.0), s.wall});
       }
     }
     // The attraction adds the speed gained falling from the cut-off to
-    // h_min: on the floor where there is one, else between two spheres.
+    // h_min: on a wall where there is one, else between two spheres.
     double capture_speed = 0.0;
-    for (const Pair& p : in.floor ? walls : pairs)
+    for (const Pair& p : walls.empty() ? pairs : walls)
       capture_speed =
           std::max(capture_speed, Model::Cohesion::capture_speed(p.c.cohesion, p.scale));
     r.impact_speed = std::max(in.impact_speed + capture_speed, 1e-3);

@@ -64,7 +64,12 @@ std::string ListCase::toml() const {
                        number(s.w.x), number(s.w.y), number(s.w.z));
   }
   out += "'''\n";
-  return out;
+  return out + sections_;
+}
+
+ListCase& ListCase::section(const std::string& toml_text) {
+  sections_ += toml_text;
+  return *this;
 }
 
 TracedRun run_traced(const ListCase& c, const std::filesystem::path& cases_dir) {

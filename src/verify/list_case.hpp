@@ -40,6 +40,9 @@ class ListCase {
   ListCase& set(const std::string& key, bool value);
   ListCase& set(const std::string& key, int value);
   ListCase& set(const std::string& key, const char* value) = delete;  // quote strings yourself
+  // A section of TOML text after the keys and the particle list (a
+  // [[walls]] entry).
+  ListCase& section(const std::string& toml_text);
 
   [[nodiscard]] const std::string& name() const { return name_; }
   // The case file: dotted keys, then the particle list as inline_csv.
@@ -49,6 +52,7 @@ class ListCase {
   std::string name_;
   std::vector<std::pair<std::string, std::string>> keys_;
   std::vector<Sphere> spheres_;
+  std::string sections_;
 };
 
 struct TracedRun {

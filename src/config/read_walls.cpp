@@ -1,0 +1,182 @@
+#include "config/read_walls.hpp"
+
+#include <fmt/format.h>
+
+#include <cmath>
+
+#include "config/config_error.hpp"
+#include "config/param_table.hpp"
+
+namespace finepack {
+namespace {
+
+std::string where(const std::string& origin, const toml::node& n) {
+  const auto& src = n.source();
+  if (src.begin.line > 0) return fmt::format("{}:{}", origin, src.begin.line);
+  return origin;
+}
+
+Vec3 read_vector(const toml::node& n) {
+  const toml::array* a = n.as_array();
+  if (!a || a->size() != 3) throw ConfigError("must be an array of three numbers, [x, y, z]");
+  Vec3 v;
+  double* c[3] = {&v.x, &v.y, &v.z};
+  for (std::size_t k = 0; k < 3; ++k) *c[k] = read_number(*a->get(k), laws::Bound::kAny);
+  return v;
+}
+
+// A direction, as given (set-up makes it a unit vector: a case written
+// back and read again gives the same bits).
+Vec3 read_direction(const toml::node& n) {
+  const Vec3 v = read_vector(n);
+  if (!(norm2(v) > 0.0)) throw ConfigError("must not be the zero vector");
+  return v;
+}
+
+// The keys each entry may have, for the nearest-name suggestion.
+const std::vector<std::string>& wall_keys() {
+  static const std::vector<std::string> keys{
+      "name",   "type",       "material", "point",    "normal",           "axis",
+      "radius", "end_radius", "length",   "velocity", "angular_velocity", "oscillation"};
+  return keys;
+}
+
+void read_oscillation(const toml::node& node, WallMotion& m) {
+  const toml::table* t = node.as_table();
+  if (!t) throw ConfigError("must be a table: {direction, amplitude, frequency[, tap_interval]}");
+  for (const auto& [k, value] : *t) {
+    const std::string key(k.str());
+    try {
+      if (key == "direction") {
+        m.direction = read_direction(value);
+      } else if (key == "amplitude") {
+        m.amplitude = read_number(value, laws::Bound::kPositive);
+      } else if (key == "frequency") {
+        m.frequency = read_number(value, laws::Bound::kPositive);
+      } else if (key == "tap_interval") {
+        m.tap_interval = read_number(value, laws::Bound::kNonNegative);
+      } else {
+        throw ConfigError(
+            "is not a key of an oscillation (direction, amplitude, frequency, "
+            "tap_interval)");
+      }
+    } catch (const ConfigError& e) {
+      throw ConfigError(fmt::format("'oscillation.{}' {}", key, e.what()));
+    }
+  }
+  if (m.amplitude == 0.0 || m.frequency == 0.0 || norm2(m.direction) == 0.0)
+    throw ConfigError("'oscillation' needs a direction, an amplitude and a frequency");
+  if (m.tap_interval > 0.0 && m.tap_interval < 1.0 / m.frequency)
+    throw ConfigError(fmt::format("'oscillation.tap_interval' {} s is shorter than one period {} s",
+                                  m.tap_interval, 1.0 / m.frequency));
+}
+
+}  // namespace
+
+void read_walls(const toml::node& node, const std::string& origin, CaseConfig& config) {
+  const toml::array* entries = node.as_array();
+  if (!entries || !entries->is_array_of_tables()) {
+    throw ConfigError(
+        fmt::format("{}: 'walls' must be an array of tables: one [[walls]] section per wall",
+                    where(origin, node)));
+  }
+  for (std::size_t e = 0; e < entries->size(); ++e) {
+    const toml::table& t = *entries->get(e)->as_table();
+    WallEntry entry;
+    Wall& w = entry.wall;
+    entry.where = where(origin, t);
+    w.name = t["name"].value_or(std::string());
+    const auto fail = [&](const toml::node& at, const std::string& what) {
+      throw ConfigError(fmt::format("{}: walls[{}]{}: {}", where(origin, at), e,
+                                    w.name.empty() ? "" : " '" + w.name + "'", what));
+    };
+    const std::string type = t["type"].value_or(std::string());
+    if (type == "plane") {
+      w.shape = WallShape::kPlane;
+    } else if (type == "cylinder" || type == "cone") {
+      w.shape = WallShape::kRevolution;
+    } else {
+      fail(t, fmt::format("'type' must be \"plane\", \"cylinder\" or \"cone\", got \"{}\"", type));
+    }
+    bool has_radius = false, has_end = false, has_length = false, has_axis = false;
+    for (const auto& [k, value] : t) {
+      const std::string key(k.str());
+      try {
+        if (key == "name" || key == "type") {
+          if (!value.is_string()) throw ConfigError("must be a string");
+        } else if (key == "material") {
+          if (!value.is_string()) throw ConfigError("must be a [[materials]] name");
+          entry.material = *value.value<std::string>();
+        } else if (key == "point") {
+          w.point = read_vector(value);
+        } else if (key == "normal" && w.shape == WallShape::kPlane) {
+          w.axis = read_direction(value), has_axis = true;
+        } else if (key == "axis" && w.shape == WallShape::kRevolution) {
+          w.axis = read_direction(value), has_axis = true;
+        } else if (key == "radius" && w.shape == WallShape::kRevolution) {
+          w.radius = read_number(value, laws::Bound::kPositive), has_radius = true;
+        } else if (key == "end_radius" && type == "cone") {
+          w.end_radius = read_number(value, laws::Bound::kNonNegative), has_end = true;
+        } else if (key == "length" && w.shape == WallShape::kRevolution) {
+          w.length = read_number(value, laws::Bound::kPositive), has_length = true;
+        } else if (key == "velocity") {
+          w.motion.velocity = read_vector(value);
+        } else if (key == "angular_velocity") {
+          w.motion.angular_velocity = read_number(value, laws::Bound::kAny);
+        } else if (key == "oscillation") {
+          read_oscillation(value, w.motion);
+        } else if (std::find(wall_keys().begin(), wall_keys().end(), key) != wall_keys().end()) {
+          throw ConfigError(fmt::format("is not a key of a {}", type));
+        } else {
+          throw ConfigError(
+              fmt::format("is no wall key; did you mean '{}'?", nearest_name(key, wall_keys())));
+        }
+      } catch (const ConfigError& err) {
+        fail(value, fmt::format("'{}' {}", key, err.what()));
+      }
+    }
+    if (w.name.empty()) fail(t, "every wall needs a 'name'");
+    if (w.name == "floor") fail(t, "'floor' is the floor's name (domain.floor)");
+    for (const WallEntry& other : config.walls) {
+      if (other.wall.name == w.name) fail(t, fmt::format("a second wall named '{}'", w.name));
+    }
+    const char* direction = w.shape == WallShape::kPlane ? "normal" : "axis";
+    if (!has_axis) fail(t, fmt::format("a {} needs its '{}'", type, direction));
+    if (w.shape == WallShape::kRevolution && !(has_radius && has_length))
+      fail(t, fmt::format("a {} needs 'radius' and 'length'", type));
+    if (type == "cone" && !has_end) fail(t, "a cone needs 'end_radius'");
+    if (type == "cylinder") w.end_radius = w.radius;
+    config.walls.push_back(std::move(entry));
+  }
+}
+
+nlohmann::json walls_to_json(const std::vector<WallEntry>& walls) {
+  nlohmann::json out = nlohmann::json::array();
+  const auto vec = [](const Vec3& v) { return nlohmann::json::array({v.x, v.y, v.z}); };
+  for (const WallEntry& entry : walls) {
+    const Wall& w = entry.wall;
+    const bool plane = w.shape == WallShape::kPlane;
+    nlohmann::json e = {{"name", w.name}, {"point", vec(w.point)}};
+    e["type"] = plane ? "plane" : w.end_radius == w.radius ? "cylinder" : "cone";
+    e[plane ? "normal" : "axis"] = vec(w.axis);
+    if (!plane) {
+      e["radius"] = w.radius;
+      e["length"] = w.length;
+      if (w.end_radius != w.radius) e["end_radius"] = w.end_radius;
+    }
+    if (!entry.material.empty()) e["material"] = entry.material;
+    const WallMotion& m = w.motion;
+    if (norm2(m.velocity) > 0.0) e["velocity"] = vec(m.velocity);
+    if (m.angular_velocity != 0.0) e["angular_velocity"] = m.angular_velocity;
+    if (m.amplitude != 0.0) {
+      e["oscillation"] = {{"direction", vec(m.direction)},
+                          {"amplitude", m.amplitude},
+                          {"frequency", m.frequency},
+                          {"tap_interval", m.tap_interval}};
+    }
+    out.push_back(e);
+  }
+  return out;
+}
+
+}  // namespace finepack
