@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
-# Runs the small case over several processes (mpirun) and checks that every
-# decomposition gives the bits of a one-process run: particles.csv,
+# Runs the small case (and two materials, and a tapping plate) over several
+# processes (mpirun) and checks that every decomposition gives the bits of
+# a one-process run: particles.csv,
 # energy.csv, contacts.csv, the analysis CSVs and summary.json's numbers
 # for 1 x 2 threads and 1, 2 (2 x 2 threads), 3 (an uneven 3 x 1 cut) and 4
 # (2 x 2 columns) processes, at rest and mid-fall; that a checkpoint
@@ -40,7 +41,8 @@ expect_refusal() {
 # same_as_reference RUN_DIR LABEL [REFERENCE_DIR]   (default: $dir/ref)
 same_as_reference() {
   local f ref=${3:-$dir/ref}
-  for f in particles.csv energy.csv contacts.csv rdf.csv coordination.csv; do
+  for f in particles.csv energy.csv contacts.csv rdf.csv coordination.csv walls.csv; do
+    [[ $f != walls.csv || -f "$ref/$f" ]] || continue
     if ! cmp -s "$ref/$f" "$1/$f"; then
       echo "FAIL ($2): $f differs from the one-process run's"
       exit 1
@@ -81,6 +83,17 @@ for np in 2 3; do
   same_as_reference "$dir/two_p$np" "two materials, $np processes" "$dir/two_ref"
 done
 
+# A moving wall in place of the floor (examples/tap.toml: a plate that
+# taps at t = 0 and 10 ms), its load in walls.csv: the bits of one process.
+tap=("$src/examples/tap.toml" --quiet --set run.end_time=0.012)
+"$bin" run "${tap[@]}" --threads 1 --out "$dir/tap_ref"
+"$bin" run "${tap[@]}" --threads 2 --out "$dir/tap_t2"
+same_as_reference "$dir/tap_t2" "a tapping plate, 1 process x 2 threads" "$dir/tap_ref"
+for np in 2 3; do
+  "${mpi[@]}" -np "$np" "$bin" run "${tap[@]}" --threads 1 --out "$dir/tap_p$np"
+  same_as_reference "$dir/tap_p$np" "a tapping plate, $np processes" "$dir/tap_ref"
+done
+
 # Mid-fall (t = 6 ms), where some contacts slide: each pair across two
 # processes' columns must count once.
 "$bin" run "$case_file" --quiet --threads 1 --out "$dir/ref" --overwrite --set run.end_time=0.006
@@ -93,11 +106,15 @@ if grep -q '"sliding_contacts": 0,' "$dir/ref/summary.json"; then
 fi
 "$bin" run "$case_file" --quiet --threads 1 --out "$dir/ref" --overwrite
 
-# interrupt NP RUN_DIR: starts the case on NP processes and stops it with
-# SIGTERM once it is well under way (a checkpoint is written on the way out).
+# interrupt NP RUN_DIR [CASE ARGS...]: starts the case (the small one by
+# default) on NP processes and stops it with SIGTERM once it is well under
+# way (a checkpoint is written on the way out).
 interrupt() {
-  local run=$2
-  "${mpi[@]}" -np "$1" "$bin" run "$case_file" --quiet --threads 1 --out "$run" &
+  local np=$1 run=$2
+  shift 2
+  local args=("$@")
+  [[ ${#args[@]} -gt 0 ]] || args=("$case_file" --quiet)
+  "${mpi[@]}" -np "$np" "$bin" run "${args[@]}" --threads 1 --out "$run" &
   local pid=$!
   # Under way: some 30 rows of energy.csv (t = 3 ms of the 12 ms to rest).
   for _ in $(seq 600); do
@@ -107,7 +124,7 @@ interrupt() {
   kill -TERM "$pid"
   wait "$pid" || true
   if [[ -f "$run/summary.json" || ! -f "$run/checkpoint.bin" ]]; then
-    echo "FAIL: the run on $1 processes was not stopped with a checkpoint"
+    echo "FAIL: the run on $np processes was not stopped with a checkpoint"
     exit 1
   fi
 }
@@ -117,6 +134,11 @@ same_as_reference "$dir/c2" "checkpoint of 2 processes resumed on 3"
 interrupt 3 "$dir/c3"
 "$bin" run --resume "$dir/c3" --quiet --threads 1
 same_as_reference "$dir/c3" "checkpoint of 3 processes resumed on 1"
+# With a tapping plate: the walls' contact histories and walls.csv.
+interrupt 2 "$dir/tap_c2" "${tap[@]}"
+"${mpi[@]}" -np 3 "$bin" run --resume "$dir/tap_c2" --quiet --threads 1
+same_as_reference "$dir/tap_c2" "a tapping plate's checkpoint of 2 processes resumed on 3" \
+  "$dir/tap_ref"
 
 # A process that dies (SIGKILL to process 1, once the periodic checkpoint
 # of t = 5 ms is written): the job ends with mpirun's message instead of the others

@@ -61,13 +61,13 @@ void read_oscillation(const toml::node& node, WallMotion& m) {
             "tap_interval)");
       }
     } catch (const ConfigError& e) {
-      throw ConfigError(fmt::format("'oscillation.{}' {}", key, e.what()));
+      throw ConfigError(fmt::format("'{}' {}", key, e.what()));
     }
   }
   if (m.amplitude == 0.0 || m.frequency == 0.0 || norm2(m.direction) == 0.0)
-    throw ConfigError("'oscillation' needs a direction, an amplitude and a frequency");
+    throw ConfigError("needs a direction, an amplitude and a frequency");
   if (m.tap_interval > 0.0 && m.tap_interval < 1.0 / m.frequency)
-    throw ConfigError(fmt::format("'oscillation.tap_interval' {} s is shorter than one period {} s",
+    throw ConfigError(fmt::format("'tap_interval' {} s is shorter than one period, {} s",
                                   m.tap_interval, 1.0 / m.frequency));
 }
 

@@ -185,6 +185,44 @@ Energy Simulation::energy() const {
   return e;
 }
 
+std::vector<WallLoad> Simulation::wall_loads() {
+  const std::size_t walls = list_.walls();
+  const std::vector<Wall>& shapes = field_.settings().walls;
+  std::vector<WallLoad> loads(walls);
+  for (std::size_t w = 1; w < walls; ++w)
+    loads[w].origin = shapes[w - 1].point + shapes[w - 1].motion.displacement(time_);
+  // Per wall, each owned sphere's terms (zero where it does not meet the
+  // wall), in slot order.
+  std::vector<std::size_t> owned_index(particles_.size(), 0);
+  std::size_t owned = 0;
+  for (std::size_t i = 0; i < particles_.size(); ++i)
+    if (partition_.owns(i)) owned_index[i] = owned++;
+  using Terms = std::vector<std::array<double, 3>>;
+  std::vector<Terms> force(walls, Terms(owned, {0.0, 0.0, 0.0})), torque = force;
+  for_each_pair([&](const PairRecord& r) {
+    if (!r.with_wall() || !partition_.owns(r.i)) return;
+    const std::size_t w = r.wall_index();
+    const Vec3& x = particles_.position[r.i];
+    // The point of the surface nearest the sphere's centre.
+    const Vec3 at = w == 0 ? Vec3{x.x, x.y, 0.0} : [&] {
+      const WallPoint p = nearest_point(shapes[w - 1], x, time_);
+      return x - p.distance * p.normal;
+    }();
+    const Vec3 f = -1.0 * (r.normal_force + r.tangential_force + r.vdw_force);
+    const Vec3 t = cross(at - loads[w].origin, f);
+    force[w][owned_index[r.i]] = {f.x, f.y, f.z};
+    torque[w][owned_index[r.i]] = {t.x, t.y, t.z};
+  });
+  for (std::size_t w = 0; w < walls; ++w) {
+    double unused = 0.0;
+    const std::array<double, 3> f = partition_.sum_in_order(force[w], unused);
+    const std::array<double, 3> t = partition_.sum_in_order(torque[w], unused);
+    loads[w].force = {f[0], f[1], f[2]};
+    loads[w].torque = {t[0], t[1], t[2]};
+  }
+  return loads;
+}
+
 double Simulation::largest_range(double max_radius, const ForceSettings& forces,
                                  const NeighborSettings& neighbor) {
   return interaction_range(max_radius, forces.reaches.reach(), neighbor.skin.max_skin);

@@ -36,6 +36,14 @@ struct Energy {
   [[nodiscard]] double kinetic() const { return kinetic_translational + kinetic_rotational; }
 };
 
+// What the spheres do to one wall (the floor, or a [[walls]] entry): the
+// sum over its contacts and attractions, in the one-process order.
+struct WallLoad {
+  Vec3 force;   // N, on the wall
+  Vec3 torque;  // N m, on the wall about `origin`
+  Vec3 origin;  // m, the wall's point where it is now (the floor's: 0)
+};
+
 // A simulation holds its share of a run (parallel/partition.hpp): the whole
 // run for one process (the identity partition, the default), or one
 // process's column under mpirun. Every method runs the same path for both;
@@ -113,6 +121,9 @@ class Simulation {
   // Deterministic energy sums (fixed order: the one-process run's); the
   // whole run's, collective for a share.
   [[nodiscard]] Energy energy() const;
+  // Per wall, the floor first: the load of the current state (collective
+  // for a share; evaluated as for_each_pair, so the same in any layout).
+  [[nodiscard]] std::vector<WallLoad> wall_loads();
 
   [[nodiscard]] const Particles& particles() const { return particles_; }
   [[nodiscard]] Particles& particles_mutable() { return particles_; }

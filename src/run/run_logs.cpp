@@ -27,6 +27,24 @@ void EnergyLog::write(double t, const Energy& e, const ForceStats& s) {
   if (!out_) throw std::runtime_error("cannot write energy.csv (disk full?)");
 }
 
+WallLog::WallLog(const fs::path& file, bool append, std::vector<std::string> names)
+    : out_(file, append ? std::ios::app : std::ios::trunc), names_(std::move(names)) {
+  if (!out_) throw std::runtime_error("cannot write " + file.string());
+  if (!append) out_ << "t_s,wall,fx_N,fy_N,fz_N,tx_N_m,ty_N_m,tz_N_m,x_m,y_m,z_m\n";
+}
+
+void WallLog::write(double t, const std::vector<WallLoad>& loads) {
+  for (std::size_t w = 0; w < loads.size(); ++w) {
+    if (names_[w].empty()) continue;
+    const WallLoad& l = loads[w];
+    out_ << fmt::format("{},{},{},{},{},{},{},{},{},{},{}\n", t, names_[w], l.force.x, l.force.y,
+                        l.force.z, l.torque.x, l.torque.y, l.torque.z, l.origin.x, l.origin.y,
+                        l.origin.z);
+  }
+  out_.flush();
+  if (!out_) throw std::runtime_error("cannot write walls.csv (disk full?)");
+}
+
 TraceLog::TraceLog(const fs::path& file, bool append)
     : out_(file, append ? std::ios::app : std::ios::trunc) {
   if (!out_) throw std::runtime_error("cannot write " + file.string());

@@ -1,5 +1,5 @@
-// The CSV logs a run appends to as it goes: energy.csv at the energy
-// interval and trace.csv (every particle every k steps), and the cut of a
+// The CSV logs a run appends to as it goes: energy.csv and walls.csv at
+// the energy interval and trace.csv (every particle every k steps), and the cut of a
 // log back to a checkpoint's time when a run resumes. Units in each
 // column's name (docs/OUTPUTS.md).
 #pragma once
@@ -7,6 +7,8 @@
 #include <cstdint>
 #include <filesystem>
 #include <fstream>
+#include <string>
+#include <vector>
 
 #include "engine/force_field.hpp"
 #include "engine/simulation.hpp"
@@ -21,6 +23,18 @@ class EnergyLog {
 
  private:
   std::ofstream out_;
+};
+
+// walls.csv: per wall (the floor first, where there is one) at the energy
+// interval, the spheres' load on it.
+class WallLog {
+ public:
+  WallLog(const std::filesystem::path& file, bool append, std::vector<std::string> names);
+  void write(double t, const std::vector<WallLoad>& loads);
+
+ private:
+  std::ofstream out_;
+  std::vector<std::string> names_;  // per wall; empty: not written (no floor)
 };
 
 class TraceLog {

@@ -76,9 +76,16 @@ RunLoop::RunLoop(const CaseConfig& config, const PreparedCase& prep, Simulation&
       vtu_->restore(resume->run.vtu_times, resume->run.vtu_files);
     }
     energy_log_.emplace(dir / "energy.csv", resume != nullptr);
+    if (!config.walls.empty()) {
+      if (resume) truncate_log(dir / "walls.csv", sim.time(), 0);
+      std::vector<std::string> names{config.domain.floor ? "floor" : ""};
+      for (const WallEntry& w : config.walls) names.push_back(w.wall.name);
+      wall_log_.emplace(dir / "walls.csv", resume != nullptr, std::move(names));
+    }
     if (every_.trace > 0) trace_.emplace(dir / "trace.csv", resume != nullptr);
     if (!resume) energy_log_->write(0.0, energy_, sim.last_stats());
   }
+  if (!dir.empty() && !resume) log_walls();
   if (!dir.empty()) {  // the processes' count of snapshots, for the names of their pieces
     snapshots_taken_ = static_cast<std::size_t>(
         parallel::from_root(static_cast<double>(vtu_ ? vtu_->count() : 0)));
@@ -102,6 +109,13 @@ std::optional<std::string> RunLoop::check(const Energy* e) {
     message =
         (e ? check_state(*whole, *e, health_) : check_overlap(*whole, health_)).value_or(*bad);
   return parallel::from_root(message);
+}
+
+void RunLoop::log_walls() {
+  // Collective: every process evaluates its share, the root writes.
+  if (!has_folder() || config_.walls.empty()) return;
+  const std::vector<WallLoad> loads = sim_.wall_loads();
+  if (wall_log_) wall_log_->write(sim_.time(), loads);
 }
 
 void RunLoop::trace() {
@@ -139,6 +153,7 @@ RunLoop::End RunLoop::step_until(std::uint64_t target, bool stop_at_rest, const 
       if (auto bad = check(&e)) fail(*bad);
     }
     if (energy_log_ && energy_due) energy_log_->write(sim_.time(), e, sim_.last_stats());
+    if (energy_due) log_walls();
     if (has_folder() && every_.trace > 0 && s % every_.trace == 0) trace();
     if (has_folder() && every_.vtu && s % every_.vtu == 0 && s < every_.total) snapshot();
     progress_->update(sim_.time(), s, e.kinetic(), sim_.last_stats().contacts);
@@ -172,8 +187,10 @@ RunLoop::End RunLoop::step_until(std::uint64_t target, bool stop_at_rest, const 
 
 void RunLoop::finish(const Energy& e) {
   if (!has_folder()) return;
-  if (energy_log_ && sim_.steps() % every_.energy != 0)
+  if (energy_log_ && sim_.steps() % every_.energy != 0) {
     energy_log_->write(sim_.time(), e, sim_.last_stats());
+  }
+  if (sim_.steps() % every_.energy != 0) log_walls();
   snapshot();
   save(options_.dir);
 }

@@ -99,6 +99,8 @@ class RunLoop {
  private:
   void snapshot();
   void trace();
+  // walls.csv: the walls' loads now (a case with [[walls]]).
+  void log_walls();
   // The health checks: of the overlaps, or with `e` of the energy.
   std::optional<std::string> check(const Energy* e);
   [[noreturn]] void fail(const std::string& why);
@@ -109,6 +111,7 @@ class RunLoop {
   const Schedule every_;
   std::optional<PvdSeries> vtu_;
   std::optional<EnergyLog> energy_log_;
+  std::optional<WallLog> wall_log_;  // a case with [[walls]]
   std::optional<TraceLog> trace_;
   Energy energy_;
   const double pe_initial_;
