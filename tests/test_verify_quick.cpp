@@ -22,7 +22,8 @@ namespace {
 // Every family of the suite, by id.
 const std::vector<std::string> kFamilies{"elastic_impact", "restitution",   "oblique_impact",
                                          "rolling",        "van_der_waals", "conservation",
-                                         "convergence",    "jkr",           "dmt"};
+                                         "convergence",    "jkr",           "dmt",
+                                         "walls"};
 
 class VerifyQuick : public ::testing::TestWithParam<std::string> {};
 

@@ -133,7 +133,9 @@ void check_walls_clear(const CaseConfig& c, const std::vector<Wall>& walls, cons
   for (std::size_t w = 0; w < walls.size(); ++w) {
     for (std::size_t i = 0; i < p.size(); ++i) {
       const double gap = nearest_point(walls[w], p.position[i], 0.0).distance - p.radius[i];
-      if (gap < 0.0) {
+      // A sphere set touching a wall may overlap it by the rounding of its
+      // coordinates.
+      if (gap < -1e-9 * p.radius[i]) {
         throw ConfigError(fmt::format(
             "{}: wall '{}' overlaps particle {} at the start (its surface {:.4g} m inside the "
             "sphere); move the wall or the particles",

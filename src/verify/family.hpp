@@ -35,5 +35,6 @@ Family conservation_family();
 Family convergence_family();
 Family jkr_family();
 Family dmt_family();
+Family walls_family();
 
 }  // namespace finepack::verify

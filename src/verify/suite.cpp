@@ -13,7 +13,8 @@ namespace finepack::verify {
 std::vector<Family> all_families() {
   return {elastic_impact_family(), restitution_family(),   oblique_impact_family(),
           rolling_family(),        van_der_waals_family(), conservation_family(),
-          convergence_family(),    jkr_family(),           dmt_family()};
+          convergence_family(),    jkr_family(),           dmt_family(),
+          walls_family()};
 }
 
 SuiteResult run_suite(const SuiteOptions& options) {

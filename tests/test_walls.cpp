@@ -1,0 +1,191 @@
+// Walls: the nearest point of each shape, the motions as functions of
+// time, the floor as the plane z = 0, and the [[walls]] entries of a case
+// file (their errors, and their way through summary.json and checkpoints).
+#include <gtest/gtest.h>
+
+#include <cmath>
+#include <numbers>
+#include <string>
+
+#include "boundary/wall.hpp"
+#include "config/config_error.hpp"
+#include "config/load_case.hpp"
+#include "config/param_table.hpp"
+#include "setup/case_setup.hpp"
+
+namespace finepack {
+namespace {
+
+Wall tube(double r0, double r1) {
+  Wall w;
+  w.shape = WallShape::kRevolution;
+  w.point = {1.0, 2.0, 3.0};
+  w.axis = {0.0, 0.0, 1.0};
+  w.length = 2.0;
+  w.radius = r0;
+  w.end_radius = r1;
+  return w;
+}
+
+TEST(WallGeometry, TheFloorIsThePlaneZEqualsZeroBitForBit) {
+  // The stepping path takes the floor's gap as z - R and its normal as
+  // +z: the plane wall must give exactly that.
+  const Wall floor = floor_wall();
+  for (const Vec3& x : {Vec3{-1e-3, 2e-3, 3.7e-5}, Vec3{5e-4, -0.0, 1e-9}, Vec3{7.1, 3.3, -2e-6}}) {
+    const WallPoint p = nearest_point(floor, x, 0.37);
+    EXPECT_EQ(p.distance, x.z);
+    EXPECT_EQ(p.normal.z, 1.0);
+    EXPECT_EQ(norm2(p.velocity), 0.0);
+  }
+}
+
+TEST(WallGeometry, PlaneDistanceIsSignedAlongItsNormal) {
+  Wall w;
+  w.point = {0.0, 0.0, 1.0};
+  w.axis = Vec3{0.0, 3.0, 4.0} / 5.0;
+  EXPECT_NEAR(nearest_point(w, {7.0, 3.0, 5.0}, 0.0).distance, (9.0 + 16.0) / 5.0, 1e-15);
+  EXPECT_NEAR(nearest_point(w, {0.0, -3.0, -3.0}, 0.0).distance, -5.0, 1e-15);
+}
+
+TEST(WallGeometry, CylinderFromInsideOutsideAndAtItsRims) {
+  const Wall w = tube(0.5, 0.5);
+  // Inside, 0.2 from the axis: 0.3 from the wall, the normal toward the axis.
+  WallPoint p = nearest_point(w, {1.2, 2.0, 4.0}, 0.0);
+  EXPECT_NEAR(p.distance, 0.3, 1e-15);
+  EXPECT_NEAR(p.normal.x, -1.0, 1e-15);
+  // Outside, 0.9 from the axis.
+  p = nearest_point(w, {1.0, 2.9, 4.0}, 0.0);
+  EXPECT_NEAR(p.distance, 0.4, 1e-15);
+  EXPECT_NEAR(p.normal.y, 1.0, 1e-15);
+  // Beyond the far end, on the rim's circle's plane: the rim is nearest.
+  p = nearest_point(w, {1.5, 2.0, 5.3}, 0.0);
+  EXPECT_NEAR(p.distance, 0.3, 1e-15);
+  EXPECT_NEAR(p.normal.z, 1.0, 1e-15);
+  // Off the rim diagonally: the distance to the rim circle.
+  p = nearest_point(w, {1.8, 2.0, 5.4}, 0.0);
+  EXPECT_NEAR(p.distance, 0.5, 1e-15);
+  EXPECT_NEAR(p.normal.x, 0.6, 1e-15);
+  EXPECT_NEAR(p.normal.z, 0.8, 1e-15);
+}
+
+TEST(WallGeometry, ConeDistanceIsToItsSlantedSurface) {
+  // A hopper: radius 1 at the top (z = 5), 0 at the apex (z = 3)... here
+  // 0.2 at the bottom, 1.2 at the top; the meridian line rises 1 in 2.
+  const Wall w = tube(0.2, 1.2);
+  const double s = 1.0 / std::sqrt(1.0 + 0.25);  // cos of the slant against the axis
+  // On the axis at mid-height, radius 0.7 there: distance 0.7 cos(slant).
+  const WallPoint p = nearest_point(w, {1.0, 2.0, 4.0}, 0.0);
+  EXPECT_NEAR(p.distance, 0.7 * s, 1e-14);
+  EXPECT_NEAR(norm(p.normal), 1.0, 1e-15);
+}
+
+TEST(WallMotion, DisplacementAndVelocityAreExactFunctionsOfTime) {
+  WallMotion m;
+  m.velocity = {0.0, 0.0, -0.1};
+  m.direction = {1.0, 0.0, 0.0};
+  m.amplitude = 1e-4;
+  m.frequency = 50.0;
+  const double w = 2.0 * std::numbers::pi * 50.0;
+  for (const double t : {0.0, 1.3e-3, 7.77e-3, 0.4}) {
+    const Vec3 d = m.displacement(t), v = m.translation_velocity(t);
+    EXPECT_DOUBLE_EQ(d.z, -0.1 * t);
+    EXPECT_NEAR(d.x, 1e-4 * std::sin(w * t), 1e-18);
+    EXPECT_NEAR(v.x, 1e-4 * w * std::cos(w * t), 1e-15);
+  }
+  // Taps: one period, then rest until the next interval.
+  m.tap_interval = 0.05;
+  EXPECT_EQ(m.displacement(0.03).x, 0.0);
+  EXPECT_EQ(m.translation_velocity(0.03).x, 0.0);
+  EXPECT_NEAR(m.displacement(0.055).x, 1e-4 * std::sin(w * 0.005), 1e-15);
+}
+
+TEST(WallMotion, ASpinningCylinderMovesItsSurfaceNotItsShape) {
+  Wall w = tube(0.5, 0.5);
+  w.motion.angular_velocity = 10.0;  // rad/s about +z
+  const WallPoint p = nearest_point(w, {1.2, 2.0, 4.0}, 123.0);
+  EXPECT_NEAR(p.distance, 0.3, 1e-15);
+  // The surface point (1.5, 2, 4) moves at w x r = 10 z x 0.5 x = 5 y.
+  EXPECT_NEAR(p.velocity.y, 5.0, 1e-14);
+  EXPECT_NEAR(p.velocity.x, 0.0, 1e-14);
+}
+
+const char* kList =
+    "domain.box = [1e-3, 1e-3]\ninsertion.method = \"list\"\n"
+    "insertion.inline_csv = '''\nid,radius,x,y,z,vx,vy,vz,wx,wy,wz\n"
+    "1,25e-6,5e-4,5e-4,1e-4,0,0,0,0,0,0\n'''\n";
+
+std::string error_of(const std::string& walls) {
+  try {
+    (void)prepare_case(load_case_text(std::string(kList) + walls, "case.toml"));
+  } catch (const ConfigError& e) {
+    return e.what();
+  }
+  return "";
+}
+
+#define EXPECT_MENTIONS(text, what) EXPECT_NE((text).find(what), std::string::npos) << (text)
+
+TEST(WallConfig, EveryMistakeNamesTheFileTheWallAndTheKey) {
+  EXPECT_MENTIONS(error_of("[[walls]]\nname = \"a\"\ntype = \"sphere\"\n"), "'type' must be");
+  EXPECT_MENTIONS(error_of("[[walls]]\nname = \"a\"\ntype = \"plane\"\nnormal = [0, 0, 0]\n"),
+                  "'normal' must not be the zero vector");
+  EXPECT_MENTIONS(error_of("[[walls]]\nname = \"a\"\ntype = \"plane\"\n"), "needs its 'normal'");
+  EXPECT_MENTIONS(error_of("[[walls]]\nname = \"a\"\ntype = \"cylinder\"\naxis = [0, 0, 1]\n"),
+                  "needs 'radius' and 'length'");
+  EXPECT_MENTIONS(error_of("[[walls]]\nname = \"a\"\ntype = \"plane\"\nnormal = [0, 0, 1]\n"
+                           "normall = 1\n"),
+                  "did you mean 'normal'");
+  EXPECT_MENTIONS(error_of("[[walls]]\nname = \"a\"\ntype = \"plane\"\nnormal = [0, 0, 1]\n"
+                           "radius = 1\n"),
+                  "'radius' is not a key of a plane");
+  EXPECT_MENTIONS(error_of("[[walls]]\ntype = \"plane\"\nnormal = [0, 0, 1]\n"), "needs a 'name'");
+  EXPECT_MENTIONS(error_of("[[walls]]\nname = \"a\"\ntype = \"plane\"\nnormal = [0, 0, 1]\n"
+                           "material = \"steel\"\n"),
+                  "names no material");
+  EXPECT_MENTIONS(error_of("[[walls]]\nname = \"a\"\ntype = \"plane\"\nnormal = [0, 0, 1]\n"
+                           "oscillation = { amplitude = 1e-5, frequency = 10.0 }\n"),
+                  "needs a direction");
+  // A plane through the sphere at the start.
+  const std::string m = error_of(
+      "[[walls]]\nname = \"blade\"\ntype = \"plane\"\npoint = [0, 0, 1.1e-4]\n"
+      "normal = [0, 0, -1]\n");
+  EXPECT_MENTIONS(m, "case.toml:");
+  EXPECT_MENTIONS(m, "wall 'blade' overlaps particle 1 at the start");
+}
+
+TEST(WallConfig, WallsSurviveTheCaseWrittenAsJson) {
+  // summary.json and checkpoints keep the case as JSON: read back, the
+  // walls are the same, bit for bit (a resumed run's walls).
+  const CaseConfig c = load_case_text(
+      std::string(kList) +
+          "[[walls]]\nname = \"hopper\"\ntype = \"cone\"\npoint = [5e-4, 5e-4, 2e-4]\n"
+          "axis = [0.1, 0, 1]\nradius = 1e-4\nend_radius = 4e-4\nlength = 6e-4\n"
+          "angular_velocity = 3.0\n"
+          "[[walls]]\nname = \"plate\"\ntype = \"plane\"\nnormal = [0, 0, 1]\n"
+          "velocity = [0, 0, 0.01]\n"
+          "oscillation = { direction = [0, 1, 1], amplitude = 1e-5, frequency = 80.0, "
+          "tap_interval = 0.1 }\n",
+      "case.toml");
+  const CaseConfig back = config_from_json(config_to_json(c).dump(), "summary.json");
+  ASSERT_EQ(back.walls.size(), 2u);
+  for (std::size_t k = 0; k < 2; ++k) {
+    const Wall &a = c.walls[k].wall, &b = back.walls[k].wall;
+    EXPECT_EQ(a.name, b.name);
+    EXPECT_EQ(a.shape, b.shape);
+    EXPECT_EQ(norm2(a.axis - b.axis), 0.0);
+    EXPECT_EQ(norm2(a.point - b.point), 0.0);
+    EXPECT_EQ(a.radius, b.radius);
+    EXPECT_EQ(a.end_radius, b.end_radius);
+    EXPECT_EQ(a.length, b.length);
+    EXPECT_EQ(norm2(a.motion.velocity - b.motion.velocity), 0.0);
+    EXPECT_EQ(norm2(a.motion.direction - b.motion.direction), 0.0);
+    EXPECT_EQ(a.motion.amplitude, b.motion.amplitude);
+    EXPECT_EQ(a.motion.frequency, b.motion.frequency);
+    EXPECT_EQ(a.motion.tap_interval, b.motion.tap_interval);
+    EXPECT_EQ(a.motion.angular_velocity, b.motion.angular_velocity);
+  }
+  EXPECT_EQ(back.walls[0].wall.end_radius, 4e-4);
+}
+
+}  // namespace
+}  // namespace finepack
