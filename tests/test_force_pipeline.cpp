@@ -679,15 +679,15 @@ TEST(ClosingPassForms, FourWideFormGivesTheBitsOfOneAtATime) {
       std::size_t moved_one = 0, moved_four = 0;
       double drift_one = 0.0, drift_four = 0.0;
       for (std::size_t j = 0; j < kParticles; ++j)
-        moved_one += close_one(pass_one, one.floor, j, j, drift_one);
+        moved_one += close_one(pass_one, &one.floor, j, j, drift_one);
       std::size_t j = 0;
 #if defined(__AVX2__)
       __m256d drift_lanes = _mm256_setzero_pd();
       for (; j + 4 <= kParticles; j += 4)
-        moved_four += avx2::close_four(pass_four, four.floor, j, j, drift_lanes);
+        moved_four += avx2::close_four<true>(pass_four, &four.floor, j, j, drift_lanes);
       avx2::raise_to_max_lane(drift_four, drift_lanes);
 #endif
-      for (; j < kParticles; ++j) moved_four += close_one(pass_four, four.floor, j, j, drift_four);
+      for (; j < kParticles; ++j) moved_four += close_one(pass_four, &four.floor, j, j, drift_four);
       SCOPED_TRACE(std::string("rolling ") + (rolling ? "on" : "off") + ", begin_next " +
                    (begin_next ? "on" : "off"));
       expect_same_bits(one.velocity, four.velocity, "velocity");

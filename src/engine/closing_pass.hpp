@@ -51,20 +51,21 @@ struct ClosingPass {
   bool begin_next;  // also the next step's opening kick and drift; else store force and torque
 };
 
-// Particle j (slot q of the floor chunk); returns whether it moved beyond
+// Particle j (slot q of the walls' chunk fl, null where no sphere of the
+// chunk meets a wall); returns whether it moved beyond
 // the list's limit (only with begin_next). With begin_next, raises
 // `drift_speed2` to the squared speed of its drift if that is larger (m^2/s^2:
 // the next step's overlap bound, force_pipeline.cpp).
 template <class Sum>
-inline bool close_one(const ClosingPass<Sum>& c, const FloorChunk& fl, std::size_t q, std::size_t j,
+inline bool close_one(const ClosingPass<Sum>& c, const FloorChunk* fl, std::size_t q, std::size_t j,
                       double& drift_speed2) {
   Vec3 f{0.0, 0.0, -c.mass[j] * c.g};
   Vec3 t{};
   double fn = 0.0;
-  if (fl.on[q]) {
-    f += Vec3{fl.fx[q], fl.fy[q], fl.fz[q]};
-    t = {fl.tx[q], fl.ty[q], fl.tz[q]};
-    fn = fl.fn[q];
+  if (fl && fl->on[q]) {
+    f += Vec3{fl->fx[q], fl->fy[q], fl->fz[q]};
+    t = {fl->tx[q], fl->ty[q], fl->tz[q]};
+    fn = fl->fn[q];
   }
   f += c.sums[j].force;
   t += c.sums[j].torque;
@@ -105,11 +106,15 @@ inline __m256d select(__m256d mask, __m256d yes, __m256d no) {
 }
 
 // close_one for particles j .. j + 3 (slots q .. q + 3); returns "moved".
+// kWalls: the chunk has walls' terms in fl (else fl is not read: a chunk
+// far from every wall, most of them, loads nothing for them; masked loads
+// of a chunk of zeros in a page never otherwise read ran at a fifth of the
+// speed where that page was not mapped, an assist per load).
 // `drift_speed2` holds a running max per lane. Always inlined: called out of
 // line (GCC's choice), it reloads the settings and the running max from
 // memory per call.
-template <class Sum>
-[[gnu::always_inline]] inline bool close_four(const ClosingPass<Sum>& c, const FloorChunk& fl,
+template <bool kWalls, class Sum>
+[[gnu::always_inline]] inline bool close_four(const ClosingPass<Sum>& c, const FloorChunk* fl,
                                               std::size_t q, std::size_t j, __m256d& drift_speed2) {
   static_assert(sizeof(Sum) == 8 * sizeof(double));
   const __m256d zero = _mm256_setzero_pd();
@@ -125,18 +130,22 @@ template <class Sum>
     store_lanes(record, Lanes4{});
     store_lanes(record + 4, Lanes4{});
   }
-  const __m256d on = _mm256_castsi256_pd(_mm256_cmpgt_epi64(
-      _mm256_loadu_si256(reinterpret_cast<const __m256i*>(fl.on + q)), _mm256_setzero_si256()));
-  // f = {0, 0, -m g}, plus the floor's force where on; then the sums.
+  // f = {0, 0, -m g}, plus the walls' force where on; then the sums.
   const __m256d minus_mg = _mm256_mul_pd(
       _mm256_xor_pd(_mm256_loadu_pd(c.mass + j), _mm256_set1_pd(-0.0)), _mm256_set1_pd(c.g));
-  Vec3Lanes f{select(on, add(zero, _mm256_loadu_pd(fl.fx + q)), zero),
-              select(on, add(zero, _mm256_loadu_pd(fl.fy + q)), zero),
-              select(on, add(minus_mg, _mm256_loadu_pd(fl.fz + q)), minus_mg)};
-  Vec3Lanes t{select(on, _mm256_loadu_pd(fl.tx + q), zero),
-              select(on, _mm256_loadu_pd(fl.ty + q), zero),
-              select(on, _mm256_loadu_pd(fl.tz + q), zero)};
-  __m256d fn = select(on, _mm256_loadu_pd(fl.fn + q), zero);
+  Vec3Lanes f{zero, zero, minus_mg}, t{zero, zero, zero};
+  __m256d fn = zero;
+  if constexpr (kWalls) {
+    const __m256d on = _mm256_castsi256_pd(_mm256_cmpgt_epi64(
+        _mm256_loadu_si256(reinterpret_cast<const __m256i*>(fl->on + q)), _mm256_setzero_si256()));
+    f = {select(on, add(zero, _mm256_loadu_pd(fl->fx + q)), zero),
+         select(on, add(zero, _mm256_loadu_pd(fl->fy + q)), zero),
+         select(on, add(minus_mg, _mm256_loadu_pd(fl->fz + q)), minus_mg)};
+    t = {select(on, _mm256_loadu_pd(fl->tx + q), zero),
+         select(on, _mm256_loadu_pd(fl->ty + q), zero),
+         select(on, _mm256_loadu_pd(fl->tz + q), zero)};
+    fn = select(on, _mm256_loadu_pd(fl->fn + q), zero);
+  }
   f = {add(f.x, s_a[0]), add(f.y, s_a[1]), add(f.z, s_a[2])};
   t = {add(t.x, s_a[3]), add(t.y, s_b[0]), add(t.z, s_b[1])};
   fn = add(fn, s_b[2]);

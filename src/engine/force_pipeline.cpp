@@ -59,9 +59,6 @@ constexpr std::size_t kBlockRows = 256;
 
 constexpr double kUnknownBound = std::numeric_limits<double>::infinity();
 
-// The floor's terms of a chunk where no sphere meets the floor.
-constexpr FloorChunk kNoFloorTerms{};
-
 // The pair phase's blocks and the threads' runs start on chunk boundaries,
 // so the chunks' floor gaps found per block are those of the closing pass.
 static_assert(kBlockRows % FloorChunk::kSize == 0 && RowShares::kGrain % FloorChunk::kSize == 0);
@@ -274,6 +271,9 @@ struct StepInputs {
   // wall_constants[w * materials + a]; each sphere's material.
   const typename Model::Constants* table;
   const typename Model::Constants* wall_constants;
+  // The first materials' with the floor, by value: read from the heap, a
+  // table line beside another thread's writes is a miss per read.
+  typename Model::Constants floor_constants;
   std::uint32_t materials;
   const std::uint16_t* material;
   std::uint16_t first_material;  // the spheres' first (all of them, where they do not differ)
@@ -328,6 +328,7 @@ StepInputs<Model> step_inputs(const ForceSettings& s, const model::ConstantsTabl
           constants,
           tables.pairs.data(),
           tables.walls.data(),
+          tables.wall(0, s.materials.sphere_materials[0]),
           static_cast<std::uint32_t>(s.materials.size()),
           p.material.data(),
           s.materials.sphere_materials[0],
@@ -637,7 +638,7 @@ template <class Model, bool kMixed>
       const std::size_t q = on_floor[c], j = chunk + q;
       // One material's, or (each pair its own) the sphere's material's.
       const typename Model::Constants& wall =
-          in.wall_constants[kMixed ? in.material[j] : in.first_material];
+          kMixed ? in.wall_constants[in.material[j]] : in.floor_constants;
       const model::WallTerms fl =
           Eval::wall(wall, kUp, x[j].z - radius[j], v[j], kAtRest, w[j], radius[j], inertia[j],
                      in.dt, wall_shear[j * walls], wall_contact[j * walls], in.floor_attracts);
@@ -659,17 +660,22 @@ template <class Model, bool kMixed>
     // reference's order).
     const bool near_walls = walls > 1 && wall_terms<Model, kMixed>(in, floor_terms, near_floor,
                                                                    chunk, chunk_end, counts);
-    // A chunk far from every wall reads a chunk of zeros instead of
-    // zeroing its mask (a memset call per chunk).
-    const FloorChunk& chunk_floor = near_floor || near_walls ? floor_terms : kNoFloorTerms;
+    // A chunk far from every wall reads no walls' terms.
+    const FloorChunk* const chunk_walls = near_floor || near_walls ? &floor_terms : nullptr;
     std::size_t j = chunk;
 #if defined(__AVX2__)
-    for (; j + 4 <= chunk_end; j += 4) {
-      moved = avx2::close_four(closing, chunk_floor, j - chunk, j, drift_speed2_four) || moved;
+    if (chunk_walls) {
+      for (; j + 4 <= chunk_end; j += 4)
+        moved =
+            avx2::close_four<true>(closing, chunk_walls, j - chunk, j, drift_speed2_four) || moved;
+    } else {
+      for (; j + 4 <= chunk_end; j += 4)
+        moved =
+            avx2::close_four<false>(closing, chunk_walls, j - chunk, j, drift_speed2_four) || moved;
     }
 #endif
     for (; j < chunk_end; ++j)
-      moved = close_one(closing, chunk_floor, j - chunk, j, drift_speed2) || moved;
+      moved = close_one(closing, chunk_walls, j - chunk, j, drift_speed2) || moved;
   }
 #if defined(__AVX2__)
   avx2::raise_to_max_lane(drift_speed2, drift_speed2_four);
