@@ -39,7 +39,9 @@ def _toml(value):
         return _json.dumps(str(value))  # a TOML basic string
     if isinstance(value, (list, tuple, _np.ndarray)):
         return "[" + ", ".join(_toml(v) for v in value) + "]"
-    raise TypeError(f"a config value must be a bool, number, string or list, got {value!r}")
+    if isinstance(value, dict):  # an inline table: a wall of "walls", an oscillation
+        return "{" + ", ".join(f"{k} = {_toml(v)}" for k, v in value.items()) + "}"
+    raise TypeError(f"a config value must be a bool, number, string, list or dict, got {value!r}")
 
 
 def _flatten(values, prefix=""):
@@ -146,7 +148,8 @@ class Simulation(_Simulation):
         return self._run(until, steps, settle, callback, every)
 
     def contacts(self):
-        """The interacting pairs (and sphere-floor pairs, j = -1) as a numpy
+        """The interacting pairs (and sphere-wall pairs: j = -1 the floor, -2,
+        -3 ... the [[walls]] in order) as a numpy
         structured array: i, j (ids), overlap (m, negative: a gap),
         normal_force, tangential_force, vdw_force (N, on i), touching."""
         cols = self._contacts()

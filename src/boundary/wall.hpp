@@ -1,4 +1,4 @@
-// A wall ([[walls]] in a case file; docs/PHYSICS.md section 8): a surface
+// A wall ([[walls]] in a case file; docs/PHYSICS.md section 7, "Walls"): a surface
 // the spheres meet as the partner of infinite radius and mass, with a
 // material of its own, moved by a prescribed motion whose displacement is
 // an exact function of time (nothing is integrated, so nothing drifts).

@@ -213,7 +213,8 @@ void insert_override(toml::table& root, const Override& o) {
     insert_material_override(root, o);
     return;
   }
-  if (!find_param(o.key)) {
+  // `walls = [{...}, ...]`: the case's [[walls]], replaced.
+  if (!find_param(o.key) && o.key != "walls") {
     throw ConfigError(fmt::format("{}: unknown key '{}'; did you mean '{}'?", o.origin, o.key,
                                   nearest_param(o.key)));
   }

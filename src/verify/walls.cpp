@@ -268,7 +268,7 @@ void run(const Context& ctx, CheckTable& table) {
 
 constexpr const char* kDoc = R"md(
 A wall is the partner of infinite radius and mass (docs/PHYSICS.md section
-8): a sphere meets it with R* = R and m* = m, and the surface's own velocity
+7, "Walls"): a sphere meets it with R* = R and m* = m, and the surface's own velocity
 enters the relative velocity. Each case is one sphere in a box without the
 floor, its wall given as `[[walls]]` in the case file.
 

@@ -197,3 +197,20 @@ def test_a_finished_run_is_not_reopened_and_keeps_its_outputs(small_case, cli, t
     assert (tmp_path / "done" / "summary.json").read_bytes() == summary
     done = cli("run", "--resume", tmp_path / "done")
     assert "nothing to resume" in done.stderr
+
+
+def test_walls_from_a_dict_run_as_the_case_files(cli, tmp_path):
+    """[[walls]] as a list of dicts (examples/tap.toml's plate): the CLI's
+    bits, walls.csv included."""
+    import pathlib
+    tap = pathlib.Path(SMALL).parent / "tap.toml"
+    cli("run", tap, "--set", "run.end_time=0.002", "--out", tmp_path / "cli", "--quiet")
+    plate = {"name": "plate", "type": "plane", "point": [0.0, 0.0, 0.0], "normal": [0.0, 0.0, 1.0],
+             "oscillation": {"direction": [0.0, 0.0, 1.0], "amplitude": 12.4e-6,
+                             "frequency": 200.0, "tap_interval": 0.01}}
+    case = finepack.load_case(SMALL, set={"name": "tap", "domain.floor": False, "run.settle": False,
+                                          "run.end_time": 0.002, "walls": [plate]})
+    sim = finepack.Simulation(case, out=tmp_path / "py").run(settle=True)
+    sim.write()
+    for name in ("particles.csv", "energy.csv", "walls.csv"):
+        assert (tmp_path / "py" / name).read_bytes() == (tmp_path / "cli" / name).read_bytes(), name
