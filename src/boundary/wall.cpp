@@ -14,14 +14,13 @@ double oscillation_time(const WallMotion& m, double t) {
   return since < 1.0 / m.frequency ? since : 0.0;
 }
 
-// A unit vector normal to the unit vector a.
+}  // namespace
+
 Vec3 any_normal(const Vec3& a) {
   const Vec3 c = std::abs(a.x) < 0.9 ? Vec3{1.0, 0.0, 0.0} : Vec3{0.0, 1.0, 0.0};
   const Vec3 e = cross(a, c);
   return e / norm(e);
 }
-
-}  // namespace
 
 Vec3 WallMotion::displacement(double t) const {
   Vec3 d = velocity * t;
@@ -47,41 +46,18 @@ bool WallMotion::moves() const {
   return norm2(velocity) > 0.0 || amplitude != 0.0 || angular_velocity != 0.0;
 }
 
-WallPoint nearest_point(const Wall& w, const Vec3& x, double t) {
-  const bool moving = w.motion.moves();
-  const Vec3 origin = moving ? w.point + w.motion.displacement(t) : w.point;
-  const Vec3 rel = x - origin;
-  WallPoint out;
-  if (w.shape == WallShape::kPlane) {
-    out.normal = w.axis;
-    out.distance = dot(rel, w.axis);
-    if (moving) {
-      const Vec3 arm = rel - out.distance * w.axis;  // from the axis to the nearest point
-      out.velocity =
-          w.motion.translation_velocity(t) + w.motion.angular_velocity * cross(w.axis, arm);
-    }
-    return out;
-  }
-  // The meridian plane through x: s along the axis, rho from it; the
-  // segment from (0, radius) to (length, end_radius).
-  const double s = dot(rel, w.axis);
-  const Vec3 radial = rel - s * w.axis;
-  const double rho = norm(radial);
-  const Vec3 e = rho > 0.0 ? radial / rho : any_normal(w.axis);
-  const double ds = w.length, dr = w.end_radius - w.radius;
-  const double u = std::clamp((s * ds + (rho - w.radius) * dr) / (ds * ds + dr * dr), 0.0, 1.0);
-  const double qs = u * ds, qr = w.radius + u * dr;
-  const double ns = s - qs, nr = rho - qr;
-  out.distance = std::sqrt(ns * ns + nr * nr);
-  // A centre on the surface itself: the face's normal, outward.
-  const double len = std::sqrt(ds * ds + dr * dr);
-  out.normal = out.distance > 0.0 ? (ns * w.axis + nr * e) / out.distance
-                                  : (-dr / len) * w.axis + (ds / len) * e;
-  if (moving) {
-    out.velocity =
-        w.motion.translation_velocity(t) + w.motion.angular_velocity * qr * cross(w.axis, e);
-  }
-  return out;
+PlacedWall place(const Wall& w, double t) {
+  PlacedWall p;
+  p.shape = w.shape;
+  p.moving = w.motion.moves();
+  p.origin = p.moving ? w.point + w.motion.displacement(t) : w.point;
+  p.axis = w.axis;
+  p.velocity = p.moving ? w.motion.translation_velocity(t) : Vec3{};
+  p.length = w.length;
+  p.radius = w.radius;
+  p.end_radius = w.end_radius;
+  p.spin = w.motion.angular_velocity;
+  return p;
 }
 
 Wall floor_wall() {

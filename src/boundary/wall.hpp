@@ -12,6 +12,7 @@
 // from the face's normal to the rim's.
 #pragma once
 
+#include <cmath>
 #include <cstddef>
 #include <cstdint>
 #include <string>
@@ -65,7 +66,57 @@ struct WallPoint {
   Vec3 velocity;        // m/s
 };
 
-[[nodiscard]] WallPoint nearest_point(const Wall& w, const Vec3& x, double t);
+// A wall where it is at one time: what the nearest-point query reads, made
+// once per force evaluation rather than once per sphere.
+struct PlacedWall {
+  WallShape shape = WallShape::kPlane;
+  Vec3 origin;    // m, the wall's point, moved
+  Vec3 axis;      // unit
+  Vec3 velocity;  // m/s, of the translation
+  double length = 0, radius = 0, end_radius = 0;
+  double spin = 0;  // rad/s about the axis
+  bool moving = false;
+};
+
+[[nodiscard]] PlacedWall place(const Wall& w, double t);
+
+// A unit vector normal to the unit vector a.
+[[nodiscard]] Vec3 any_normal(const Vec3& a);
+
+[[nodiscard]] inline WallPoint nearest_point(const PlacedWall& w, const Vec3& x) {
+  const Vec3 rel = x - w.origin;
+  WallPoint out;
+  if (w.shape == WallShape::kPlane) {
+    out.normal = w.axis;
+    out.distance = dot(rel, w.axis);
+    if (w.moving) out.velocity = w.velocity + w.spin * cross(w.axis, rel - out.distance * w.axis);
+    return out;
+  }
+  // The meridian plane through x: s along the axis, rho from it; the
+  // segment from (0, radius) to (length, end_radius).
+  const double s = dot(rel, w.axis);
+  const Vec3 radial = rel - s * w.axis;
+  const double rho = norm(radial);
+  const Vec3 e = rho > 0.0 ? radial / rho : any_normal(w.axis);
+  const double ds = w.length, dr = w.end_radius - w.radius;
+  double u = (s * ds + (rho - w.radius) * dr) / (ds * ds + dr * dr);
+  u = u < 0.0 ? 0.0 : (u > 1.0 ? 1.0 : u);
+  const double qs = u * ds, qr = w.radius + u * dr;
+  const double ns = s - qs, nr = rho - qr;
+  out.distance = std::sqrt(ns * ns + nr * nr);
+  if (out.distance > 0.0) {
+    out.normal = (ns * w.axis + nr * e) / out.distance;
+  } else {  // a centre on the surface itself: the face's normal, outward
+    const double len = std::sqrt(ds * ds + dr * dr);
+    out.normal = (-dr / len) * w.axis + (ds / len) * e;
+  }
+  if (w.moving) out.velocity = w.velocity + w.spin * qr * cross(w.axis, e);
+  return out;
+}
+
+[[nodiscard]] inline WallPoint nearest_point(const Wall& w, const Vec3& x, double t) {
+  return nearest_point(place(w, t), x);
+}
 
 // The floor as a wall: the plane z = 0, its normal up.
 [[nodiscard]] Wall floor_wall();

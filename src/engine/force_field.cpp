@@ -40,7 +40,9 @@ class ReferencePass {
         table_(s.materials, s.laws, s.reaches, history_dt),
         walls_attract_(Model::Cohesion::kActsAtDistance && s.laws.vdw_floor),
         reach_of_walls_(walls_attract_ ? s.reaches.cutoff : 0.0),
-        time_(time) {}
+        time_(time) {
+    for (const Wall& w : s.walls) placed_.push_back(place(w, time));
+  }
 
   // Every interacting pair and floor contact to `visit`; no state changes.
   ForceStats record(const PairVisitor& visit) {
@@ -182,7 +184,7 @@ class ReferencePass {
     if (w == 0) {
       if (!domain_.floor) return false;
     } else {
-      at = nearest_point(s_.walls[w - 1], p_.position[i], time_);
+      at = nearest_point(placed_[w - 1], p_.position[i]);
     }
     const double gap = at.distance - p_.radius[i];
     if (!(gap < reach_of_walls_) && contact == 0) return false;
@@ -230,6 +232,7 @@ class ReferencePass {
   const bool walls_attract_;
   const double reach_of_walls_;
   const double time_;  // s, where the moving walls are
+  std::vector<PlacedWall> placed_;
   std::vector<Sum> sums_;
   ForceStats stats_;
 };

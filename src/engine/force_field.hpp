@@ -165,6 +165,8 @@ class ForceField {
     // kicks: computed when the list is rebuilt (particles re-order only
     // then) instead of two divisions per kick. Same values, same results.
     HotArray<double> kick_v, kick_w;
+    std::vector<PlacedWall> placed_walls;  // the [[walls]] where they are this step
+    std::vector<double> chunk_wall_gap;    // as chunk_floor_gap, per chunk and wall after the floor
     std::size_t kick_for_build = SIZE_MAX;
   } pipe_;
 };

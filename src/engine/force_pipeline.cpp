@@ -291,9 +291,12 @@ struct StepInputs {
   // The [[walls]] after the floor (walls 1 .. wall_count - 1 of the
   // histories), where they are at `time`; a sphere within wall_reach of
   // one's surface interacts with it.
-  const Wall* walls_after_floor;
+  const PlacedWall* walls_after_floor;
   std::size_t wall_count;
-  double time, wall_reach;
+  double wall_reach;
+  // Per chunk and wall after the floor, the lowest gap (m) as the pair
+  // phase found it: chunk c, wall w at c * (wall_count - 1) + w - 1.
+  double* chunk_wall_gap;
   // Per slot, whether its pairs and floor contact count in the statistics
   // (a share's owned rows); null: all.
   const std::uint8_t* counted;
@@ -315,7 +318,8 @@ template <class Model>
 StepInputs<Model> step_inputs(const ForceSettings& s, const model::ConstantsTable<Model>& tables,
                               Particles& p, const Domain& domain, VerletList& list,
                               const RowShares& shares, TermSums* sums, double* chunk_floor_gap,
-                              const std::uint8_t* counted, double time) {
+                              const std::uint8_t* counted, const PlacedWall* placed,
+                              double* chunk_wall_gap) {
   const double reach = s.reaches.reach();
   const auto constants = tables.pairs[tables.first];
   const EntryArrays entries{list.rows(),       list.partners(),    p.position.data(),
@@ -348,10 +352,10 @@ StepInputs<Model> step_inputs(const ForceSettings& s, const model::ConstantsTabl
           s.dt,
           floor_attracts ? s.reaches.cutoff : 0.0,
           domain.floor,
-          s.walls.data(),
+          placed,
           list.walls(),
-          time,
           floor_attracts ? s.reaches.cutoff : 0.0,
+          chunk_wall_gap,
           counted};
 }
 
@@ -379,15 +383,23 @@ inline void floor_overlaps(const StepInputs<Model>& in, std::size_t first, std::
   }
 }
 
-// The same for the walls after the floor.
+// The same for the walls after the floor, whose lowest gaps per chunk are
+// kept as the floor's: the closing pass passes over the chunks clear of a
+// wall without a look at their spheres.
 template <class Model>
 inline void wall_overlaps(const StepInputs<Model>& in, std::size_t first, std::size_t last,
                           double& max_overlap_ratio) {
   for (std::size_t w = 1; w < in.wall_count; ++w) {
-    for (std::size_t i = first; i < last; ++i) {
-      const double gap =
-          nearest_point(in.walls_after_floor[w - 1], in.x[i], in.time).distance - in.radius[i];
-      max_overlap_ratio = std::max(max_overlap_ratio, -gap / in.radius[i]);
+    for (std::size_t chunk = first; chunk < last; chunk += FloorChunk::kSize) {
+      const std::size_t chunk_end = std::min(last, chunk + FloorChunk::kSize);
+      double lowest = std::numeric_limits<double>::infinity();
+      for (std::size_t i = chunk; i < chunk_end; ++i) {
+        const double gap =
+            nearest_point(in.walls_after_floor[w - 1], in.x[i]).distance - in.radius[i];
+        lowest = std::min(lowest, gap);
+        max_overlap_ratio = std::max(max_overlap_ratio, -gap / in.radius[i]);
+      }
+      in.chunk_wall_gap[(chunk / FloorChunk::kSize) * (in.wall_count - 1) + (w - 1)] = lowest;
     }
   }
 }
@@ -548,10 +560,15 @@ bool wall_terms(const StepInputs<Model>& in, FloorChunk& terms, bool floor_set, 
   const std::size_t walls = in.wall_count;
   bool any = floor_set;
   for (std::size_t w = 1; w < walls; ++w) {
-    const Wall& wall = in.walls_after_floor[w - 1];
+    const PlacedWall& wall = in.walls_after_floor[w - 1];
+    const double lowest = in.chunk_wall_gap[(chunk / FloorChunk::kSize) * (walls - 1) + (w - 1)];
+    bool held = false;  // a sphere of the chunk in contact with the wall last step
+    for (std::size_t j = chunk; j < chunk_end; ++j)
+      held |= in.list.wall_contact[j * walls + w] != 0;
+    if (!(lowest < in.wall_reach) && !held) continue;
     for (std::size_t j = chunk; j < chunk_end; ++j) {
       const std::size_t q = j - chunk, slot = j * walls + w;
-      const WallPoint at = nearest_point(wall, in.x[j], in.time);
+      const WallPoint at = nearest_point(wall, in.x[j]);
       const double gap = at.distance - in.radius[j];
       if (!(gap < in.wall_reach) && in.list.wall_contact[slot] == 0) continue;
       if (!any) {
@@ -704,6 +721,7 @@ void ForceField::release_stepping_scratch() {
   std::vector<SeamBuffer>().swap(pipe_.seam);
   std::vector<std::vector<Vec3>>().swap(pipe_.seam_roll);
   std::vector<double>().swap(pipe_.chunk_floor_gap);
+  std::vector<double>().swap(pipe_.chunk_wall_gap);
   std::vector<FloorChunk>().swap(pipe_.floor_chunk);
   HotArray<TermSums>().swap(pipe_.sums);
   HotArray<double>().swap(pipe_.kick_v);  // recomputed, the same, when a step needs them
@@ -735,9 +753,13 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
   refresh_kick_factors(p, list);
 
   const auto& tables = *static_cast<const model::ConstantsTable<Model>*>(stepping_constants_.get());
-  const StepInputs<Model> in =
-      step_inputs<Model>(s_, tables, p, domain, list, pipe_.shares, pipe_.sums.data(),
-                         pipe_.chunk_floor_gap.data(), counted_, time_);
+  pipe_.placed_walls.resize(s_.walls.size());
+  pipe_.chunk_wall_gap.resize(pipe_.chunk_floor_gap.size() * s_.walls.size());
+  for (std::size_t w = 0; w < s_.walls.size(); ++w)
+    pipe_.placed_walls[w] = place(s_.walls[w], time_);
+  const StepInputs<Model> in = step_inputs<Model>(
+      s_, tables, p, domain, list, pipe_.shares, pipe_.sums.data(), pipe_.chunk_floor_gap.data(),
+      counted_, pipe_.placed_walls.data(), pipe_.chunk_wall_gap.data());
   const double dt = s_.dt;
 
   const int planned_threads = omp_get_max_threads();

@@ -133,13 +133,17 @@ void check_walls_clear(const CaseConfig& c, const std::vector<Wall>& walls, cons
   for (std::size_t w = 0; w < walls.size(); ++w) {
     for (std::size_t i = 0; i < p.size(); ++i) {
       const double gap = nearest_point(walls[w], p.position[i], 0.0).distance - p.radius[i];
-      // A sphere set touching a wall may overlap it by the rounding of its
-      // coordinates.
-      if (gap < -1e-9 * p.radius[i]) {
+      // The overlap a particle list may have between two spheres
+      // (insertion.overlap_tolerance, of the touching distance: here R), as
+      // a settled bed has on its floor; at least the rounding of a sphere
+      // set touching.
+      const double accepted = std::max(c.insertion.overlap_tolerance, 1e-9) * p.radius[i];
+      if (gap < -accepted) {
         throw ConfigError(fmt::format(
             "{}: wall '{}' overlaps particle {} at the start (its surface {:.4g} m inside the "
-            "sphere); move the wall or the particles",
-            c.walls[w].where, walls[w].name, p.user_id[i], -gap));
+            "sphere, more than insertion.overlap_tolerance = {:g} of its radius); move the wall "
+            "or the particles",
+            c.walls[w].where, walls[w].name, p.user_id[i], -gap, c.insertion.overlap_tolerance));
       }
     }
   }
