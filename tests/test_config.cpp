@@ -1,6 +1,7 @@
 // Case files and overrides: keys, types, values and the safe time step.
 #include <gtest/gtest.h>
 
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -109,6 +110,21 @@ TEST(Config, DocsListEveryKeyAsTheTableDoes) {
   doc << in.rdbuf();
   EXPECT_NE(doc.str().find(params_markdown()), std::string::npos)
       << "docs/CONFIG.md is stale: regenerate it with `finepack params`";
+}
+
+// Every example case file loads and sets up (sizes, insertion, walls, time
+// step): a key renamed or a bound tightened breaks the example here.
+TEST(Config, EveryExampleCasePrepares) {
+  namespace fs = std::filesystem;
+  int cases = 0;
+  for (const fs::directory_entry& e :
+       fs::directory_iterator(fs::path(FINEPACK_SOURCE_DIR) / "examples")) {
+    const std::string name = e.path().filename().string();
+    if (name.starts_with("study_") || e.path().extension() != ".toml") continue;
+    ++cases;
+    EXPECT_NO_THROW((void)prepare_case(load_case(e.path().string()))) << name;
+  }
+  EXPECT_GE(cases, 12);
 }
 
 }  // namespace
