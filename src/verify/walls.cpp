@@ -25,7 +25,7 @@ constexpr double kG = 9.81;        // m/s^2
 constexpr double kDurationTol = 1e-3;
 constexpr double kOverlapTol = 1e-3;
 constexpr double kRestitutionTol = 2e-4;
-constexpr double kAccelerationTol = 2e-3;
+constexpr double kAccelerationTol = 5e-4;
 constexpr double kRestSpeed = 1e-6;  // m/s
 constexpr double kPhaseTol = 0.02;   // rad
 constexpr double kForceTol = 1e-12;
@@ -278,7 +278,8 @@ centre, or the inside of a cylinder about x (radius 200 um), head-on, elastic
 the contact duration and peak overlap against Hertz's (elastic_impact's
 formulas with R* = R, m* = m), the restitution against 1. The tolerances are
 elastic_impact's: the step is the same fraction of the collision, and the
-errors are those of a sphere on the floor (2.5e-4 on the duration).
+errors are those of a sphere on the floor (1.6e-4 on the duration, 1.4e-4
+on the peak overlap, 1.2e-5 on the restitution).
 
 **Incline.** A sphere set at rest on a plane of slope theta (friction
 mu = 0.3) accelerates down it at 5/7 g sin theta where it rolls without
@@ -290,9 +291,10 @@ and of moments about the centre, with the rolling torque mu_r R N. The
 acceleration is the slope of a line through the speed along the slope over
 the second half of 5 ms; the first contact's normal oscillation, damped by
 the paper's gamma within some 0.1 ms, and the tangential spring's
-oscillation stay in the line's residuals. Tolerance 2e-3, the largest
-deviation of a fit over half the run; at rest the speed must stay below
-1e-6 m/s.
+oscillation stay in the line's residuals and move its slope by up to
+5e-5 relative (the 15 deg case; 1e-5 and 2e-10 for the others): tolerance
+5e-4, ten times that. At rest the speed must stay below 1e-6 m/s (it is
+2e-7: the spring's oscillation under the held sphere).
 
 **Oscillating plate.** A plate moves as A sin(2 pi f t), f = 50 Hz, with
 peak acceleration Gamma g; a sphere resting on it leaves it where the
