@@ -71,28 +71,29 @@ for layout in "1 1" "2 1" "2 2" "3 1" "4 1"; do
   same_as_reference "$dir/p$np.$threads" "$np processes x $threads threads"
 done
 
+# same_layouts LABEL NAME CASE_ARGS...: the case on 1 x 2 threads and on 2
+# and 3 processes gives the bits of 1 x 1 (in $dir/NAME_ref).
+same_layouts() {
+  local label=$1 name=$2 np
+  shift 2
+  "$bin" run "$@" --threads 1 --out "$dir/${name}_ref"
+  "$bin" run "$@" --threads 2 --out "$dir/${name}_t2"
+  same_as_reference "$dir/${name}_t2" "$label, 1 process x 2 threads" "$dir/${name}_ref"
+  for np in 2 3; do
+    "${mpi[@]}" -np "$np" "$bin" run "$@" --threads 1 --out "$dir/${name}_p$np"
+    same_as_reference "$dir/${name}_p$np" "$label, $np processes" "$dir/${name}_ref"
+  done
+}
+
 # Two materials (examples/two_materials.toml: each pair of materials its
 # constants, the floor of the second), as the bed forms (some 900 contacts,
-# 340 on the floor): the bits of one process.
-two=("$src/examples/two_materials.toml" --quiet --set run.end_time=0.015)
-"$bin" run "${two[@]}" --threads 1 --out "$dir/two_ref"
-"$bin" run "${two[@]}" --threads 2 --out "$dir/two_t2"
-same_as_reference "$dir/two_t2" "two materials, 1 process x 2 threads" "$dir/two_ref"
-for np in 2 3; do
-  "${mpi[@]}" -np "$np" "$bin" run "${two[@]}" --threads 1 --out "$dir/two_p$np"
-  same_as_reference "$dir/two_p$np" "two materials, $np processes" "$dir/two_ref"
-done
-
+# 340 on the floor).
+same_layouts "two materials" two "$src/examples/two_materials.toml" --quiet \
+  --set run.end_time=0.015
 # A moving wall in place of the floor (examples/tap.toml: a plate that
-# taps at t = 0 and 10 ms), its load in walls.csv: the bits of one process.
+# taps at t = 0 and 10 ms), its load in walls.csv.
 tap=("$src/examples/tap.toml" --quiet --set run.end_time=0.012)
-"$bin" run "${tap[@]}" --threads 1 --out "$dir/tap_ref"
-"$bin" run "${tap[@]}" --threads 2 --out "$dir/tap_t2"
-same_as_reference "$dir/tap_t2" "a tapping plate, 1 process x 2 threads" "$dir/tap_ref"
-for np in 2 3; do
-  "${mpi[@]}" -np "$np" "$bin" run "${tap[@]}" --threads 1 --out "$dir/tap_p$np"
-  same_as_reference "$dir/tap_p$np" "a tapping plate, $np processes" "$dir/tap_ref"
-done
+same_layouts "a tapping plate" tap "${tap[@]}"
 
 # Mid-fall (t = 6 ms), where some contacts slide: each pair across two
 # processes' columns must count once.

@@ -16,12 +16,6 @@
 namespace finepack {
 namespace {
 
-std::string where(const std::string& origin, const toml::node& n) {
-  const auto& src = n.source();
-  if (src.begin.line > 0) return fmt::format("{}:{}", origin, src.begin.line);
-  return origin;
-}
-
 // The [[materials]] entries (docs/CONFIG.md, "Several materials").
 void read_materials(const toml::node& node, const std::string& origin, CaseConfig& config) {
   const toml::array* entries = node.as_array();

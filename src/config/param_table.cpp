@@ -575,6 +575,12 @@ std::string nearest_name(std::string_view key, const std::vector<std::string>& n
   return best;
 }
 
+std::string where(const std::string& origin, const toml::node& n) {
+  const auto& src = n.source();
+  if (src.begin.line > 0) return fmt::format("{}:{}", origin, src.begin.line);
+  return origin;
+}
+
 nlohmann::json config_to_json(const CaseConfig& config) {
   nlohmann::json out = nlohmann::json::object();
   for (const ParamSpec& p : param_table()) out[p.key] = p.show(config);

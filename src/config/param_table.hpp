@@ -38,6 +38,10 @@ std::string nearest_param(std::string_view key);
 // The name among `names` nearest to a misspelt one (the first of equals).
 std::string nearest_name(std::string_view key, const std::vector<std::string>& names);
 
+// "file:line" of a node of the case file `origin` (the file alone where the
+// node has no line: an override).
+std::string where(const std::string& origin, const toml::node& n);
+
 // All keys and their resolved values.
 nlohmann::json config_to_json(const CaseConfig& config);
 

@@ -10,12 +10,6 @@
 namespace finepack {
 namespace {
 
-std::string where(const std::string& origin, const toml::node& n) {
-  const auto& src = n.source();
-  if (src.begin.line > 0) return fmt::format("{}:{}", origin, src.begin.line);
-  return origin;
-}
-
 Vec3 read_vector(const toml::node& n) {
   const toml::array* a = n.as_array();
   if (!a || a->size() != 3) throw ConfigError("must be an array of three numbers, [x, y, z]");

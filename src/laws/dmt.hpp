@@ -55,17 +55,17 @@ struct Dmt {
     Hertz::time_scales({c.modulus, c.gamma}, p, out);
   }
 
+  // In contact where Hertz is, with Hertz's terms less the pull.
   template <class L, class M>
-  static M in_contact(const Constants& /*c*/, L overlap, L /*r_eff*/, M /*was_contact*/) {
-    return touching(overlap);
+  static M in_contact(const Constants& c, L overlap, L r_eff, M was_contact) {
+    return Hertz::in_contact(Hertz::Constants{c.modulus, c.gamma}, overlap, r_eff, was_contact);
   }
   template <class L, class M>
   static NormalTerms<L, M> terms(const Constants& c, M contact, L overlap, L r_eff, L vn) {
-    const L ov = lanes::select(contact, overlap, L{});
-    const L raw = hertz_force(c.modulus, r_eff, ov, vn, c.gamma);
-    const L hertz = clamp_repulsive(raw);
+    const NormalTerms<L, M> hertz =
+        Hertz::terms(Hertz::Constants{c.modulus, c.gamma}, contact, overlap, r_eff, vn);
     const L pull = lanes::select(contact, dmt_pull(r_eff, c.w), L{});
-    return {hertz - pull, hertz + pull, ov, lanes::both(contact, lanes::less(raw, L{})), pull};
+    return {hertz.force - pull, hertz.force + pull, hertz.slip_overlap, hertz.clamped, pull};
   }
 };
 

@@ -29,11 +29,6 @@ std::string float_text(double v) {
   return t;
 }
 
-std::string where(const std::string& origin, const toml::node& n) {
-  const auto line = n.source().begin.line;
-  return line > 0 ? fmt::format("{}:{}", origin, line) : origin;
-}
-
 }  // namespace
 
 std::string override_text(const toml::node& value) {

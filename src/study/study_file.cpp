@@ -14,11 +14,6 @@ namespace {
 
 namespace fs = std::filesystem;
 
-std::string where(const std::string& origin, const toml::node& n) {
-  const auto line = n.source().begin.line;
-  return line > 0 ? fmt::format("{}:{}", origin, line) : origin;
-}
-
 std::string text_of(const toml::node& n, const std::string& key, const std::string& origin) {
   const auto* s = n.as_string();
   if (!s) throw ConfigError(fmt::format("{}: '{}' must be a string", where(origin, n), key));
