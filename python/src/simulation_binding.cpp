@@ -364,6 +364,30 @@ void bind_simulation(py::module_& m) {
              d["max_speed"] = e.max_speed;
              return d;
            })
+      .def("wall_loads",
+           [](Self& s) {
+             // Per wall, the floor first where there is one: name, the
+             // spheres' force on it (N), its torque about its point (N m)
+             // and that point now (m), as walls.csv has them.
+             const std::vector<WallLoad> loads = s.sim_for_work().wall_loads();
+             const auto vec = [](const Vec3& v) {
+               py::array_t<double> a(3);
+               auto m = a.mutable_unchecked<1>();
+               m(0) = v.x, m(1) = v.y, m(2) = v.z;
+               return a;
+             };
+             py::list out;
+             for (std::size_t w = 0; w < loads.size(); ++w) {
+               if (w == 0 && !s.config().domain.floor) continue;
+               py::dict d;
+               d["name"] = w == 0 ? std::string("floor") : s.config().walls[w - 1].wall.name;
+               d["force"] = vec(loads[w].force);
+               d["torque"] = vec(loads[w].torque);
+               d["point"] = vec(loads[w].origin);
+               out.append(d);
+             }
+             return out;
+           })
       .def("measure", [](Self& s) {
         Simulation& sim = s.sim_for_work();
         const PairSource pairs = [&sim](const PairVisitor& visit) { sim.for_each_pair(visit); };

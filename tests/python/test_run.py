@@ -214,3 +214,9 @@ def test_walls_from_a_dict_run_as_the_case_files(cli, tmp_path):
     sim.write()
     for name in ("particles.csv", "energy.csv", "walls.csv"):
         assert (tmp_path / "py" / name).read_bytes() == (tmp_path / "cli" / name).read_bytes(), name
+    # The plate's load now is walls.csv's last row.
+    (load,) = sim.wall_loads()
+    last = (tmp_path / "cli" / "walls.csv").read_text().splitlines()[-1].split(",")
+    assert load["name"] == last[1] == "plate"
+    assert list(load["force"]) == [float(v) for v in last[2:5]]
+    assert list(load["point"]) == [float(v) for v in last[8:11]]
