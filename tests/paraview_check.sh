@@ -2,7 +2,7 @@
 # Opens a finepack run in real ParaView (pvbatch, headless) and checks that
 # the .pvd series and its point arrays load as a user would see them, with
 # the snapshots as text, as raw appended binary, and in pieces written by two
-# processes (mpirun) named by a .pvtu.
+# processes (mpirun) named by a .pvtu; and the walls' series (.vtp).
 # Usage: paraview_check.sh FINEPACK_BIN SOURCE_DIR
 set -euo pipefail
 bin=$1; src=$2
@@ -55,4 +55,28 @@ if command -v mpirun >/dev/null; then
   test -s "$dir/pieces/particles_0001_1.vtu"
   diff "$dir/binary/ranges.txt" "$dir/pieces/ranges.txt"
 fi
+# The walls' series (examples/piston.toml: the floor and a piston coming
+# down): walls.pvd opens, a square of each at each snapshot, the piston
+# lower at the last.
+"$bin" run "$src/examples/piston.toml" --quiet --out "$dir/walls" --set run.end_time=0.002 \
+  --set output.vtu_interval=0.001
+cat >"$dir/walls.py" <<'PY'
+import sys
+from paraview.simple import OpenDataFile, UpdatePipeline
+from paraview import servermanager
+reader = OpenDataFile(sys.argv[1])
+times = reader.TimestepValues
+print("timesteps", len(times))
+for t in (times[0], times[-1]):
+    UpdatePipeline(time=t, proxy=reader)
+    data = servermanager.Fetch(reader)
+    print("cells", data.GetNumberOfCells(), "top", data.GetBounds()[5])
+PY
+out=$(xvfb-run -a pvbatch "$dir/walls.py" "$dir/walls/walls.pvd" 2>&1) || { echo "$out"; exit 1; }
+echo "$out"
+grep -q '^timesteps 3$' <<<"$out"
+[[ $(grep -c '^cells 2 ' <<<"$out") == 2 ]]
+tops=($(grep '^cells' <<<"$out" | awk '{print $4}'))
+"$(command -p -v python3)" -c "import sys; a, b = map(float, sys.argv[1:]); sys.exit(not (abs(a - 6e-4) < 1e-12 and abs(b - (6e-4 - 5e-3 * 0.002)) < 1e-12))" "${tops[@]}"
+echo "ParaView opens the walls' series"
 echo "ParaView check passed"

@@ -4,13 +4,17 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <fstream>
 #include <numbers>
+#include <sstream>
 #include <string>
 
 #include "boundary/wall.hpp"
 #include "config/config_error.hpp"
 #include "config/load_case.hpp"
 #include "config/param_table.hpp"
+#include "file_fixtures.hpp"
+#include "output/wall_mesh.hpp"
 #include "setup/case_setup.hpp"
 
 namespace finepack {
@@ -185,6 +189,26 @@ TEST(WallConfig, WallsSurviveTheCaseWrittenAsJson) {
     EXPECT_EQ(a.motion.angular_velocity, b.motion.angular_velocity);
   }
   EXPECT_EQ(back.walls[0].wall.end_radius, 4e-4);
+}
+
+TEST(WallSnapshots, EachWallWhereItIsAtTheSnapshot) {
+  // The floor's square, a descending plate's square and a cylinder's 48
+  // facets; the plate's points at its place at t.
+  Domain d;
+  d.lx = 4e-4, d.ly = 2e-4;
+  Wall plate;
+  plate.point = {0.0, 0.0, 1e-3};
+  plate.axis = {0.0, 0.0, -1.0};
+  plate.motion.velocity = {0.0, 0.0, -0.1};
+  const std::filesystem::path file = testing::fresh_dir("wall_vtp") / "w.vtp";
+  std::filesystem::create_directories(file.parent_path());
+  write_walls_vtp(file, {plate, tube(1e-4, 1e-4)}, d, 2e-3);
+  std::stringstream text;
+  text << std::ifstream(file).rdbuf();
+  const std::string x = text.str();
+  EXPECT_MENTIONS(x, "NumberOfPoints=\"104\" NumberOfPolys=\"50\"");
+  EXPECT_MENTIONS(x, " 0.0008\n");  // 1 mm less 0.1 m/s x 2 ms: the plate's height
+  EXPECT_MENTIONS(x, "Name=\"wall\"");
 }
 
 }  // namespace

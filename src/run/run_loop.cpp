@@ -10,6 +10,7 @@
 #include "config/param_table.hpp"
 #include "files/atomic_file.hpp"
 #include "insertion/particle_csv.hpp"
+#include "output/wall_mesh.hpp"
 #include "parallel/comm.hpp"
 #include "setup/case_setup.hpp"
 
@@ -17,6 +18,8 @@ namespace finepack {
 namespace {
 
 namespace fs = std::filesystem;
+
+constexpr const char* kWallStem = "walls";  // walls.pvd, walls_NNNN.vtp
 using Clock = std::chrono::steady_clock;
 
 // Steps between two events of period `interval` (s), at least 1.
@@ -81,6 +84,14 @@ RunLoop::RunLoop(const CaseConfig& config, const PreparedCase& prep, Simulation&
       std::vector<std::string> names{config.domain.floor ? "floor" : ""};
       for (const WallEntry& w : config.walls) names.push_back(w.wall.name);
       wall_log_.emplace(dir / "walls.csv", resume != nullptr, std::move(names));
+      // The walls' snapshots beside the particles', one for each.
+      wall_vtp_.emplace(dir, VtuFormat::kAscii, kWallStem);
+      if (resume) {
+        std::vector<std::string> files;
+        for (std::size_t n = 0; n < resume->run.vtu_times.size(); ++n)
+          files.push_back(PvdSeries::snapshot_stem(n, kWallStem) + ".vtp");
+        wall_vtp_->restore(resume->run.vtu_times, files);
+      }
     }
     if (every_.trace > 0) trace_.emplace(dir / "trace.csv", resume != nullptr);
     if (!resume) energy_log_->write(0.0, energy_, sim.last_stats());
@@ -196,6 +207,11 @@ void RunLoop::finish(const Energy& e) {
 }
 
 void RunLoop::snapshot() {
+  if (wall_vtp_) {  // the root, in a case with [[walls]]
+    const std::string name = PvdSeries::snapshot_stem(vtu_->count(), kWallStem) + ".vtp";
+    write_walls_vtp(options_.dir / name, sim_.force_settings().walls, sim_.domain(), sim_.time());
+    wall_vtp_->add(sim_.time(), name);
+  }
   if (parallel::size() == 1) {
     vtu_->write(sim_.time(), sim_.particles(),
                 coordination_numbers(sim_.particles(), sim_.domain()));

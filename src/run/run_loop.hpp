@@ -111,7 +111,8 @@ class RunLoop {
   const Schedule every_;
   std::optional<PvdSeries> vtu_;
   std::optional<EnergyLog> energy_log_;
-  std::optional<WallLog> wall_log_;  // a case with [[walls]]
+  std::optional<WallLog> wall_log_;    // a case with [[walls]]
+  std::optional<PvdSeries> wall_vtp_;  // the same: walls.pvd, a .vtp per snapshot
   std::optional<TraceLog> trace_;
   Energy energy_;
   const double pe_initial_;
