@@ -118,14 +118,17 @@ const char* kList =
     "insertion.inline_csv = '''\nid,radius,x,y,z,vx,vy,vz,wx,wy,wz\n"
     "1,25e-6,5e-4,5e-4,1e-4,0,0,0,0,0,0\n'''\n";
 
-std::string error_of(const std::string& walls) {
+std::string error_of_case(const std::string& toml) {
   try {
-    (void)prepare_case(load_case_text(std::string(kList) + walls, "case.toml"));
+    (void)prepare_case(load_case_text(toml, "case.toml"));
   } catch (const ConfigError& e) {
     return e.what();
   }
   return "";
 }
+
+// The message of a case of one listed sphere with these [[walls]].
+std::string error_of(const std::string& walls) { return error_of_case(std::string(kList) + walls); }
 
 #define EXPECT_MENTIONS(text, what) EXPECT_NE((text).find(what), std::string::npos) << (text)
 
@@ -209,6 +212,22 @@ TEST(WallSnapshots, EachWallWhereItIsAtTheSnapshot) {
   EXPECT_MENTIONS(x, "NumberOfPoints=\"104\" NumberOfPolys=\"50\"");
   EXPECT_MENTIONS(x, " 0.0008\n");  // 1 mm less 0.1 m/s x 2 ms: the plate's height
   EXPECT_MENTIONS(x, "Name=\"wall\"");
+}
+
+TEST(WallConfig, ARegionKeepsTheLatticesSpheresInsideAContainer) {
+  const PreparedCase p =
+      prepare_case(load_case_text("insertion.cells = [8, 8, 4]\ninsertion.region_radius = 2e-4\n"
+                                  "insertion.region_center = [2e-4, 2.4e-4]\n",
+                                  "case.toml"));
+  ASSERT_GT(p.particles.size(), 50u);
+  EXPECT_LT(p.particles.size(), 8u * 8u * 4u);
+  for (std::size_t i = 0; i < p.particles.size(); ++i) {
+    const Vec3& x = p.particles.position[i];
+    EXPECT_LE(std::hypot(x.x - 2e-4, x.y - 2.4e-4) + p.particles.radius[i], 2e-4);
+    EXPECT_EQ(p.particles.tag[i], i);
+  }
+  EXPECT_MENTIONS(error_of_case("insertion.region_radius = 1e-5\n"),
+                  "no lattice sphere lies inside insertion.region_radius");
 }
 
 }  // namespace

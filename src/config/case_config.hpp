@@ -35,9 +35,11 @@ struct InsertionConfig {
   double velocity_jitter = 0.01;  // m/s
   double position_jitter = 0.0;   // fraction of the free gap
   std::int64_t seed = 12345;
-  std::string file;                 // list: CSV file
-  std::string inline_csv;           // list: CSV text in the case file
-  double overlap_tolerance = 0.01;  // list: accepted overlap, fraction of R_i + R_j
+  std::string file;                   // list: CSV file
+  std::string inline_csv;             // list: CSV text in the case file
+  double overlap_tolerance = 0.01;    // list: accepted overlap, fraction of R_i + R_j
+  double region_radius = 0.0;         // m, lattice: keep the spheres inside this vertical cylinder
+  std::vector<double> region_center;  // [x, y], m; empty: the box's centre
 };
 
 struct DomainConfig {

@@ -352,6 +352,15 @@ void insertion_rows(std::vector<ParamSpec>& t) {
   t.push_back(number(
       "insertion.position_jitter", "-", "random shift, as a fraction of the free gap in a cell",
       [](C& c) -> double& { return c.insertion.position_jitter; }, Bound::kNonNegative));
+  t.push_back(number(
+      "insertion.region_radius", "m",
+      "lattice: keep only the spheres wholly inside the vertical cylinder of this radius (a "
+      "container's contents; 0: all)",
+      [](C& c) -> double& { return c.insertion.region_radius; }, Bound::kNonNegative));
+  t.push_back(numbers(
+      "insertion.region_center", "m",
+      "lattice: the axis [x, y] of insertion.region_radius's cylinder (empty: the box's centre)",
+      [](C& c) -> std::vector<double>& { return c.insertion.region_center; }, Bound::kAny, 2));
   t.push_back(integer<std::int64_t>(
       "insertion.seed", "-", "random seed (sizes, site assignment, jitter)",
       [](C& c) -> std::int64_t& { return c.insertion.seed; }, 0));

@@ -115,6 +115,29 @@ LatticeSpheres lattice_spheres(const CaseConfig& c, std::size_t sites, std::uint
   return out;
 }
 
+// The lattice's spheres wholly inside the vertical cylinder of
+// insertion.region_radius (a container's contents), tagged anew in their
+// order.
+Particles inside_region(const CaseConfig& c, const Particles& all, const Domain& domain,
+                        const model::MaterialSet& materials) {
+  const std::vector<double>& at = c.insertion.region_center;
+  const double cx = at.empty() ? 0.5 * domain.lx : at[0], cy = at.empty() ? 0.5 * domain.ly : at[1];
+  Particles kept;
+  for (std::size_t i = 0; i < all.size(); ++i) {
+    const Vec3& x = all.position[i];
+    if (std::hypot(x.x - cx, x.y - cy) + all.radius[i] > c.insertion.region_radius) continue;
+    kept.add(all.radius[i], materials.materials[all.material[i]].density, x, all.velocity[i],
+             all.omega[i], -1, all.material[i]);
+  }
+  if (kept.size() == 0) {
+    throw ConfigError(fmt::format(
+        "{}: no lattice sphere lies inside insertion.region_radius = {:g} m about ({:g}, {:g}) m "
+        "(the box is {:g} x {:g} m)",
+        c.source, c.insertion.region_radius, cx, cy, domain.lx, domain.ly));
+  }
+  return kept;
+}
+
 // The case's [[walls]] as the engine takes them: directions made unit vectors.
 std::vector<Wall> engine_walls(const CaseConfig& c) {
   std::vector<Wall> walls;
@@ -310,6 +333,8 @@ PreparedCase prepare_case(const CaseConfig& c) {
           insert_lattice(spec, spheres.diameters, spheres.materials, spheres.densities);
       out.particles = std::move(ins.particles);
       out.domain = ins.domain;
+      if (c.insertion.region_radius > 0.0)
+        out.particles = inside_region(c, out.particles, out.domain, materials);
     } else {
       out.domain.lx = c.domain.box[0];
       out.domain.ly = c.domain.box[1];
