@@ -34,7 +34,7 @@ check_format() {
   done
   echo "$out"
   grep -q '^points 48$' <<<"$out"
-  grep -q '^arrays coordination diameter id omega radius velocity$' <<<"$out"
+  grep -q '^arrays coordination diameter id material omega radius velocity$' <<<"$out"
   grep -q '^timesteps 3$' <<<"$out"
   test -s "$run/p.png"
   grep '^range ' <<<"$out" >"$run/ranges.txt"
