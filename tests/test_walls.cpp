@@ -103,6 +103,23 @@ TEST(WallMotion, DisplacementAndVelocityAreExactFunctionsOfTime) {
   EXPECT_NEAR(m.displacement(0.055).x, 1e-4 * std::sin(w * 0.005), 1e-15);
 }
 
+TEST(WallMotion, AScheduleMovesByStretches) {
+  // Down at 1 cm/s from 1 ms to 3 ms, held, then up at 2 cm/s from 5 ms.
+  WallMotion m;
+  m.schedule = {{1e-3, {0.0, 0.0, -0.01}}, {3e-3, {}}, {5e-3, {0.0, 0.0, 0.02}}};
+  EXPECT_EQ(m.displacement(0.5e-3).z, 0.0);
+  EXPECT_EQ(m.translation_velocity(0.5e-3).z, 0.0);
+  EXPECT_NEAR(m.displacement(2e-3).z, -1e-5, 1e-20);
+  EXPECT_EQ(m.translation_velocity(2e-3).z, -0.01);
+  EXPECT_NEAR(m.displacement(4e-3).z, -2e-5, 1e-20);
+  EXPECT_EQ(m.translation_velocity(4e-3).z, 0.0);
+  EXPECT_NEAR(m.displacement(6e-3).z, -2e-5 + 2e-5, 1e-20);
+  EXPECT_EQ(m.translation_velocity(6e-3).z, 0.02);
+  // Continuous where a stretch begins.
+  // (within the 2e-12 s between the two times at 1 cm/s)
+  EXPECT_NEAR(m.displacement(3e-3 - 1e-12).z, m.displacement(3e-3 + 1e-12).z, 2.1e-14);
+}
+
 TEST(WallMotion, ASpinningCylinderMovesItsSurfaceNotItsShape) {
   Wall w = tube(0.5, 0.5);
   w.motion.angular_velocity = 10.0;  // rad/s about +z
@@ -147,6 +164,9 @@ TEST(WallConfig, EveryMistakeNamesTheFileTheWallAndTheKey) {
                   "'radius' is not a key of a plane");
   EXPECT_MENTIONS(error_of("[[walls]]\ntype = \"plane\"\nnormal = [0, 0, 1]\n"), "needs a 'name'");
   EXPECT_MENTIONS(error_of("[[walls]]\nname = \"a\"\ntype = \"plane\"\nnormal = [0, 0, 1]\n"
+                           "velocity_schedule = [[0.002, 0, 0, 1], [0.001, 0, 0, 0]]\n"),
+                  "times must rise");
+  EXPECT_MENTIONS(error_of("[[walls]]\nname = \"a\"\ntype = \"plane\"\nnormal = [0, 0, 1]\n"
                            "material = \"steel\"\n"),
                   "names no material");
   EXPECT_MENTIONS(error_of("[[walls]]\nname = \"a\"\ntype = \"plane\"\nnormal = [0, 0, 1]\n"
@@ -169,7 +189,7 @@ TEST(WallConfig, WallsSurviveTheCaseWrittenAsJson) {
           "axis = [0.1, 0, 1]\nradius = 1e-4\nend_radius = 4e-4\nlength = 6e-4\n"
           "angular_velocity = 3.0\n"
           "[[walls]]\nname = \"plate\"\ntype = \"plane\"\nnormal = [0, 0, 1]\n"
-          "velocity = [0, 0, 0.01]\n"
+          "velocity = [0, 0, 0.01]\nvelocity_schedule = [[0.001, 0, 0, -0.02], [0.002, 0, 0, 0]]\n"
           "oscillation = { direction = [0, 1, 1], amplitude = 1e-5, frequency = 80.0, "
           "tap_interval = 0.1 }\n",
       "case.toml");
@@ -190,8 +210,14 @@ TEST(WallConfig, WallsSurviveTheCaseWrittenAsJson) {
     EXPECT_EQ(a.motion.frequency, b.motion.frequency);
     EXPECT_EQ(a.motion.tap_interval, b.motion.tap_interval);
     EXPECT_EQ(a.motion.angular_velocity, b.motion.angular_velocity);
+    ASSERT_EQ(a.motion.schedule.size(), b.motion.schedule.size());
+    for (std::size_t k = 0; k < a.motion.schedule.size(); ++k) {
+      EXPECT_EQ(a.motion.schedule[k].time, b.motion.schedule[k].time);
+      EXPECT_EQ(norm2(a.motion.schedule[k].velocity - b.motion.schedule[k].velocity), 0.0);
+    }
   }
   EXPECT_EQ(back.walls[0].wall.end_radius, 4e-4);
+  EXPECT_EQ(back.walls[1].wall.motion.schedule.size(), 2u);
 }
 
 TEST(WallSnapshots, EachWallWhereItIsAtTheSnapshot) {

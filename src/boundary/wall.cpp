@@ -24,6 +24,11 @@ Vec3 any_normal(const Vec3& a) {
 
 Vec3 WallMotion::displacement(double t) const {
   Vec3 d = velocity * t;
+  // The schedule's stretches up to t, each its velocity times its length.
+  for (std::size_t k = 0; k < schedule.size() && schedule[k].time < t; ++k) {
+    const double end = k + 1 < schedule.size() ? std::min(t, schedule[k + 1].time) : t;
+    d += schedule[k].velocity * (end - schedule[k].time);
+  }
   if (amplitude != 0.0) {
     const double tau = oscillation_time(*this, t);
     d += direction * (amplitude * std::sin(2.0 * std::numbers::pi * frequency * tau));
@@ -33,6 +38,12 @@ Vec3 WallMotion::displacement(double t) const {
 
 Vec3 WallMotion::translation_velocity(double t) const {
   Vec3 v = velocity;
+  for (std::size_t k = schedule.size(); k-- > 0;) {
+    if (schedule[k].time <= t) {
+      v += schedule[k].velocity;
+      break;
+    }
+  }
   if (amplitude != 0.0) {
     const double tau = oscillation_time(*this, t);
     const double w = 2.0 * std::numbers::pi * frequency;
@@ -43,7 +54,7 @@ Vec3 WallMotion::translation_velocity(double t) const {
 }
 
 bool WallMotion::moves() const {
-  return norm2(velocity) > 0.0 || amplitude != 0.0 || angular_velocity != 0.0;
+  return norm2(velocity) > 0.0 || !schedule.empty() || amplitude != 0.0 || angular_velocity != 0.0;
 }
 
 PlacedWall place(const Wall& w, double t) {

@@ -16,6 +16,7 @@
 #include <cstddef>
 #include <cstdint>
 #include <string>
+#include <vector>
 
 #include "core/vec3.hpp"
 
@@ -28,12 +29,21 @@ inline constexpr std::size_t kMaxWalls = 8;
 enum class WallShape : std::uint8_t { kPlane, kRevolution };
 
 // A wall's motion: the displacement velocity * t + amplitude * sin(2 pi
-// frequency t) * direction (with tap_interval > 0 the sine runs one period
-// at the start of each interval, then rests: a tap), and a spin about the
-// wall's own axis (a plane's normal, a cylinder's axis) that moves its
-// surface but not its shape (a roller, a drum, a turntable).
+// frequency t) * direction, plus the schedule's stretches (with tap_interval > 0 the sine runs one
+// period at the start of each interval, then rests: a tap), and a spin about the wall's own axis (a
+// plane's normal, a cylinder's axis) that moves its surface but not its shape (a roller, a drum, a
+// turntable).
+struct VelocityFrom {
+  double time;    // s
+  Vec3 velocity;  // m/s, from `time` to the next entry's
+};
+
 struct WallMotion {
-  Vec3 velocity{};              // m/s
+  Vec3 velocity{};  // m/s
+  // A velocity by stretches of time, added to `velocity` (empty: none):
+  // before the first entry's time the wall rests, after the last it keeps
+  // the last velocity (a piston that comes down, holds, and goes back).
+  std::vector<VelocityFrom> schedule;
   Vec3 direction{};             // unit, of the oscillation
   double amplitude = 0;         // m
   double frequency = 0;         // Hz

@@ -29,10 +29,41 @@ Vec3 read_direction(const toml::node& n) {
 
 // The keys each entry may have, for the nearest-name suggestion.
 const std::vector<std::string>& wall_keys() {
-  static const std::vector<std::string> keys{
-      "name",   "type",       "material", "point",    "normal",           "axis",
-      "radius", "end_radius", "length",   "velocity", "angular_velocity", "oscillation"};
+  static const std::vector<std::string> keys{"name",
+                                             "type",
+                                             "material",
+                                             "point",
+                                             "normal",
+                                             "axis",
+                                             "radius",
+                                             "end_radius",
+                                             "length",
+                                             "velocity",
+                                             "velocity_schedule",
+                                             "angular_velocity",
+                                             "oscillation"};
   return keys;
+}
+
+// [[t0, vx, vy, vz], [t1, ...]]: a velocity from each time on, the times
+// rising.
+std::vector<VelocityFrom> read_schedule(const toml::node& node) {
+  const toml::array* rows = node.as_array();
+  if (!rows || rows->empty())
+    throw ConfigError("must be an array of [t, vx, vy, vz] rows (s, m/s), times rising");
+  std::vector<VelocityFrom> out;
+  for (const toml::node& row : *rows) {
+    const toml::array* r = row.as_array();
+    if (!r || r->size() != 4) throw ConfigError("each row must be [t, vx, vy, vz] (s, m/s)");
+    VelocityFrom v{
+        read_number(*r->get(0), laws::Bound::kNonNegative),
+        {read_number(*r->get(1), laws::Bound::kAny), read_number(*r->get(2), laws::Bound::kAny),
+         read_number(*r->get(3), laws::Bound::kAny)}};
+    if (!out.empty() && !(v.time > out.back().time))
+      throw ConfigError(fmt::format("times must rise: {} s after {} s", v.time, out.back().time));
+    out.push_back(v);
+  }
+  return out;
 }
 
 void read_oscillation(const toml::node& node, WallMotion& m) {
@@ -115,6 +146,8 @@ void read_walls(const toml::node& node, const std::string& origin, CaseConfig& c
           w.length = read_number(value, laws::Bound::kPositive), has_length = true;
         } else if (key == "velocity") {
           w.motion.velocity = read_vector(value);
+        } else if (key == "velocity_schedule") {
+          w.motion.schedule = read_schedule(value);
         } else if (key == "angular_velocity") {
           w.motion.angular_velocity = read_number(value, laws::Bound::kAny);
         } else if (key == "oscillation") {
@@ -162,6 +195,12 @@ nlohmann::json walls_to_json(const std::vector<WallEntry>& walls) {
     const WallMotion& m = w.motion;
     if (norm2(m.velocity) > 0.0) e["velocity"] = vec(m.velocity);
     if (m.angular_velocity != 0.0) e["angular_velocity"] = m.angular_velocity;
+    if (!m.schedule.empty()) {
+      nlohmann::json rows = nlohmann::json::array();
+      for (const VelocityFrom& v : m.schedule)
+        rows.push_back({v.time, v.velocity.x, v.velocity.y, v.velocity.z});
+      e["velocity_schedule"] = rows;
+    }
     if (m.amplitude != 0.0) {
       e["oscillation"] = {{"direction", vec(m.direction)},
                           {"amplitude", m.amplitude},
