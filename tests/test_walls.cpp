@@ -51,6 +51,23 @@ TEST(WallGeometry, PlaneDistanceIsSignedAlongItsNormal) {
   EXPECT_NEAR(nearest_point(w, {0.0, -3.0, -3.0}, 0.0).distance, -5.0, 1e-15);
 }
 
+TEST(WallGeometry, ADiskFromEitherSideAndAtItsRim) {
+  Wall w;
+  w.point = {0.0, 0.0, 1.0};
+  w.axis = {0.0, 0.0, 1.0};
+  w.radius = 0.5;
+  WallPoint p = nearest_point(w, {0.3, 0.0, 1.2}, 0.0);  // above
+  EXPECT_NEAR(p.distance, 0.2, 1e-15);
+  EXPECT_EQ(p.normal.z, 1.0);
+  p = nearest_point(w, {0.0, 0.3, 0.7}, 0.0);  // below: the other face
+  EXPECT_NEAR(p.distance, 0.3, 1e-15);
+  EXPECT_EQ(p.normal.z, -1.0);
+  p = nearest_point(w, {0.8, 0.0, 1.4}, 0.0);  // off the rim, 0.3 out and 0.4 up
+  EXPECT_NEAR(p.distance, 0.5, 1e-15);
+  EXPECT_NEAR(p.normal.x, 0.6, 1e-15);
+  EXPECT_NEAR(p.normal.z, 0.8, 1e-15);
+}
+
 TEST(WallGeometry, CylinderFromInsideOutsideAndAtItsRims) {
   const Wall w = tube(0.5, 0.5);
   // Inside, 0.2 from the axis: 0.3 from the wall, the normal toward the axis.
@@ -160,8 +177,8 @@ TEST(WallConfig, EveryMistakeNamesTheFileTheWallAndTheKey) {
                            "normall = 1\n"),
                   "did you mean 'normal'");
   EXPECT_MENTIONS(error_of("[[walls]]\nname = \"a\"\ntype = \"plane\"\nnormal = [0, 0, 1]\n"
-                           "radius = 1\n"),
-                  "'radius' is not a key of a plane");
+                           "length = 1\n"),
+                  "'length' is not a key of a plane");
   EXPECT_MENTIONS(error_of("[[walls]]\ntype = \"plane\"\nnormal = [0, 0, 1]\n"), "needs a 'name'");
   EXPECT_MENTIONS(error_of("[[walls]]\nname = \"a\"\ntype = \"plane\"\nnormal = [0, 0, 1]\n"
                            "velocity_schedule = [[0.002, 0, 0, 1], [0.001, 0, 0, 0]]\n"),

@@ -3,8 +3,9 @@
 // material of its own, moved by a prescribed motion whose displacement is
 // an exact function of time (nothing is integrated, so nothing drifts).
 //
-// Shapes: an unbounded plane (a point and the unit normal of the spheres'
-// side; one-sided, like the floor), and a surface of revolution of a
+// Shapes: a plane (a point and the unit normal of the spheres' side;
+// unbounded and one-sided like the floor, or a disk of a radius about the
+// point, met from either side and at its rim), and a surface of revolution of a
 // straight segment about an axis: a cylinder (equal end radii) or a cone
 // (a hopper), of a finite axial length and open at both ends. The
 // revolution surface is a shell: a sphere meets it from inside or outside,
@@ -61,7 +62,7 @@ struct Wall {
   Vec3 point{};           // m: a plane's point; the revolution's axis at its first end
   Vec3 axis{0, 0, 1};     // unit: a plane's normal (the spheres' side); the revolution's axis
   double length = 0;      // m, the revolution's axial length
-  double radius = 0;      // m, the revolution's radius at `point`
+  double radius = 0;      // m, the revolution's radius at `point`; a disk's (0: unbounded)
   double end_radius = 0;  // m, at point + length * axis (= radius: a cylinder)
   WallMotion motion;
 };
@@ -97,9 +98,23 @@ struct PlacedWall {
   const Vec3 rel = x - w.origin;
   WallPoint out;
   if (w.shape == WallShape::kPlane) {
-    out.normal = w.axis;
-    out.distance = dot(rel, w.axis);
-    if (w.moving) out.velocity = w.velocity + w.spin * cross(w.axis, rel - out.distance * w.axis);
+    const double d = dot(rel, w.axis);
+    const Vec3 in_plane = rel - d * w.axis;
+    Vec3 arm = in_plane;  // from the point to the nearest point of the wall
+    if (w.radius > 0.0 && norm2(in_plane) > w.radius * w.radius) {
+      // Beyond a disk's rim: the rim's nearest point.
+      arm = in_plane * (w.radius / norm(in_plane));
+      const Vec3 to = rel - arm;
+      out.distance = norm(to);
+      out.normal = out.distance > 0.0 ? to / out.distance : w.axis;
+    } else if (w.radius > 0.0) {  // over a disk, from either side
+      out.distance = std::abs(d);
+      out.normal = d < 0.0 ? -1.0 * w.axis : w.axis;
+    } else {  // an unbounded plane: one-sided, the distance signed
+      out.distance = d;
+      out.normal = w.axis;
+    }
+    if (w.moving) out.velocity = w.velocity + w.spin * cross(w.axis, arm);
     return out;
   }
   // The meridian plane through x: s along the axis, rho from it; the

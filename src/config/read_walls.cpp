@@ -138,7 +138,7 @@ void read_walls(const toml::node& node, const std::string& origin, CaseConfig& c
           w.axis = read_direction(value), has_axis = true;
         } else if (key == "axis" && w.shape == WallShape::kRevolution) {
           w.axis = read_direction(value), has_axis = true;
-        } else if (key == "radius" && w.shape == WallShape::kRevolution) {
+        } else if (key == "radius") {  // a plane's: a disk
           w.radius = read_number(value, laws::Bound::kPositive), has_radius = true;
         } else if (key == "end_radius" && type == "cone") {
           w.end_radius = read_number(value, laws::Bound::kNonNegative), has_end = true;
@@ -169,7 +169,7 @@ void read_walls(const toml::node& node, const std::string& origin, CaseConfig& c
     }
     const char* direction = w.shape == WallShape::kPlane ? "normal" : "axis";
     if (!has_axis) fail(t, fmt::format("a {} needs its '{}'", type, direction));
-    if (w.shape == WallShape::kRevolution && !(has_radius && has_length))
+    if (w.shape == WallShape::kRevolution && !(has_length && has_radius))
       fail(t, fmt::format("a {} needs 'radius' and 'length'", type));
     if (type == "cone" && !has_end) fail(t, "a cone needs 'end_radius'");
     if (type == "cylinder") w.end_radius = w.radius;
@@ -186,6 +186,7 @@ nlohmann::json walls_to_json(const std::vector<WallEntry>& walls) {
     nlohmann::json e = {{"name", w.name}, {"point", vec(w.point)}};
     e["type"] = plane ? "plane" : w.end_radius == w.radius ? "cylinder" : "cone";
     e[plane ? "normal" : "axis"] = vec(w.axis);
+    if (plane && w.radius > 0.0) e["radius"] = w.radius;
     if (!plane) {
       e["radius"] = w.radius;
       e["length"] = w.length;

@@ -28,6 +28,20 @@ void add_square(Mesh& m, const Vec3& centre, const Vec3& n, double side, std::si
   m.wall.push_back(wall);
 }
 
+// A disk: one polygon of 48 sides.
+void add_disk(Mesh& m, const PlacedWall& w, std::size_t wall) {
+  constexpr std::size_t kSides = 48;
+  const Vec3 u = any_normal(w.axis), v = cross(w.axis, u);
+  std::vector<std::size_t> poly;
+  for (std::size_t k = 0; k < kSides; ++k) {
+    const double phi = 2.0 * std::numbers::pi * static_cast<double>(k) / kSides;
+    poly.push_back(m.points.size());
+    m.points.push_back(w.origin + w.radius * (std::cos(phi) * u + std::sin(phi) * v));
+  }
+  m.polygons.push_back(poly);
+  m.wall.push_back(wall);
+}
+
 // The facets of a segment's surface of revolution (a cylinder, a cone).
 void add_revolution(Mesh& m, const PlacedWall& w, std::size_t wall) {
   constexpr std::size_t kFacets = 48;
@@ -56,7 +70,9 @@ void write_walls_vtp(const std::filesystem::path& file, const std::vector<Wall>&
   if (domain.floor) add_square(m, box_centre, {0.0, 0.0, 1.0}, side, 0);
   for (std::size_t w = 0; w < walls.size(); ++w) {
     const PlacedWall p = place(walls[w], time);
-    if (p.shape == WallShape::kPlane) {
+    if (p.shape == WallShape::kPlane && p.radius > 0.0) {
+      add_disk(m, p, w + 1);
+    } else if (p.shape == WallShape::kPlane) {
       // The point of the plane nearest the box's centre at the wall's height.
       const Vec3 c{box_centre.x, box_centre.y, p.origin.z};
       add_square(m, c - dot(c - p.origin, p.axis) * p.axis, p.axis, side, w + 1);
