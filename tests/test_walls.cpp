@@ -68,6 +68,26 @@ TEST(WallGeometry, ADiskFromEitherSideAndAtItsRim) {
   EXPECT_NEAR(p.normal.z, 0.8, 1e-15);
 }
 
+TEST(WallGeometry, APlateFromEitherSideAtItsEdgesAndCorners) {
+  // A blade: 0.4 along y, 0.2 along z x y = -x, in the plane x... here the
+  // plane z = 0 with sides along y (0.4) and -x (0.2).
+  Wall w;
+  w.axis = {0.0, 0.0, 1.0};
+  w.size[0] = 0.4, w.size[1] = 0.2;
+  w.first_side = {0.0, 1.0, 0.0};
+  WallPoint p = nearest_point(w, {0.05, 0.15, 0.3}, 0.0);  // over it
+  EXPECT_NEAR(p.distance, 0.3, 1e-15);
+  EXPECT_EQ(p.normal.z, 1.0);
+  p = nearest_point(w, {0.0, 0.0, -0.2}, 0.0);  // under it
+  EXPECT_NEAR(p.distance, 0.2, 1e-15);
+  EXPECT_EQ(p.normal.z, -1.0);
+  p = nearest_point(w, {0.0, 0.5, 0.4}, 0.0);  // past the edge y = 0.2: 0.3 out, 0.4 up
+  EXPECT_NEAR(p.distance, 0.5, 1e-15);
+  EXPECT_NEAR(p.normal.y, 0.6, 1e-15);
+  p = nearest_point(w, {0.3, 0.4, 0.0}, 0.0);  // past the corner (-0.1 ... ) (0.1, 0.2): 0.2, 0.2
+  EXPECT_NEAR(p.distance, std::sqrt(0.08), 1e-15);
+}
+
 TEST(WallGeometry, CylinderFromInsideOutsideAndAtItsRims) {
   const Wall w = tube(0.5, 0.5);
   // Inside, 0.2 from the axis: 0.3 from the wall, the normal toward the axis.
@@ -184,6 +204,15 @@ TEST(WallConfig, EveryMistakeNamesTheFileTheWallAndTheKey) {
                            "velocity_schedule = [[0.002, 0, 0, 1], [0.001, 0, 0, 0]]\n"),
                   "times must rise");
   EXPECT_MENTIONS(error_of("[[walls]]\nname = \"a\"\ntype = \"plane\"\nnormal = [0, 0, 1]\n"
+                           "size = [1e-4, 1e-4]\n"),
+                  "needs both 'size' and 'first_side'");
+  EXPECT_MENTIONS(error_of("[[walls]]\nname = \"a\"\ntype = \"plane\"\nnormal = [0, 0, 1]\n"
+                           "point = [0, 0, 1]\nsize = [1e-4, 1e-4]\nfirst_side = [0, 0, 2]\n"),
+                  "'first_side' lies along the normal");
+  EXPECT_MENTIONS(error_of("[[walls]]\nname = \"a\"\ntype = \"plane\"\nnormal = [0, 0, 1]\n"
+                           "size = [1e-4, 1e-4]\nfirst_side = [1, 0, 0]\nangular_velocity = 1.0\n"),
+                  "cannot spin");
+  EXPECT_MENTIONS(error_of("[[walls]]\nname = \"a\"\ntype = \"plane\"\nnormal = [0, 0, 1]\n"
                            "material = \"steel\"\n"),
                   "names no material");
   EXPECT_MENTIONS(error_of("[[walls]]\nname = \"a\"\ntype = \"plane\"\nnormal = [0, 0, 1]\n"
@@ -206,6 +235,7 @@ TEST(WallConfig, WallsSurviveTheCaseWrittenAsJson) {
           "axis = [0.1, 0, 1]\nradius = 1e-4\nend_radius = 4e-4\nlength = 6e-4\n"
           "angular_velocity = 3.0\n"
           "[[walls]]\nname = \"plate\"\ntype = \"plane\"\nnormal = [0, 0, 1]\n"
+          "size = [2e-4, 1e-4]\nfirst_side = [1, 1, 0]\n"
           "velocity = [0, 0, 0.01]\nvelocity_schedule = [[0.001, 0, 0, -0.02], [0.002, 0, 0, 0]]\n"
           "oscillation = { direction = [0, 1, 1], amplitude = 1e-5, frequency = 80.0, "
           "tap_interval = 0.1 }\n",
@@ -235,6 +265,9 @@ TEST(WallConfig, WallsSurviveTheCaseWrittenAsJson) {
   }
   EXPECT_EQ(back.walls[0].wall.end_radius, 4e-4);
   EXPECT_EQ(back.walls[1].wall.motion.schedule.size(), 2u);
+  EXPECT_EQ(back.walls[1].wall.size[0], 2e-4);
+  EXPECT_EQ(back.walls[1].wall.size[1], 1e-4);
+  EXPECT_EQ(norm2(back.walls[1].wall.first_side - Vec3{1, 1, 0}), 0.0);
 }
 
 TEST(WallSnapshots, EachWallWhereItIsAtTheSnapshot) {

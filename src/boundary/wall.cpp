@@ -68,6 +68,12 @@ PlacedWall place(const Wall& w, double t) {
   p.radius = w.radius;
   p.end_radius = w.end_radius;
   p.spin = w.motion.angular_velocity;
+  if (w.size[0] > 0.0) {
+    p.side_u = w.first_side;
+    p.side_v = cross(w.axis, w.first_side);
+    p.half_u = 0.5 * w.size[0];
+    p.half_v = 0.5 * w.size[1];
+  }
   return p;
 }
 

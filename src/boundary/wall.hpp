@@ -4,8 +4,9 @@
 // an exact function of time (nothing is integrated, so nothing drifts).
 //
 // Shapes: a plane (a point and the unit normal of the spheres' side;
-// unbounded and one-sided like the floor, or a disk of a radius about the
-// point, met from either side and at its rim), and a surface of revolution of a
+// unbounded and one-sided like the floor, or a disk of a radius or a
+// rectangular plate about the point, met from either side and at its rim
+// or edges), and a surface of revolution of a
 // straight segment about an axis: a cylinder (equal end radii) or a cone
 // (a hopper), of a finite axial length and open at both ends. The
 // revolution surface is a shell: a sphere meets it from inside or outside,
@@ -13,6 +14,7 @@
 // from the face's normal to the rim's.
 #pragma once
 
+#include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
@@ -64,6 +66,11 @@ struct Wall {
   double length = 0;      // m, the revolution's axial length
   double radius = 0;      // m, the revolution's radius at `point`; a disk's (0: unbounded)
   double end_radius = 0;  // m, at point + length * axis (= radius: a cylinder)
+  // A rectangular plate (a plane with size > 0): its side lengths (m), the
+  // first along first_side (a unit vector in the plane), the second along
+  // axis x first_side, centred on `point` (a blade, a lid).
+  double size[2] = {0, 0};
+  Vec3 first_side{};
   WallMotion motion;
 };
 
@@ -85,7 +92,9 @@ struct PlacedWall {
   Vec3 axis;      // unit
   Vec3 velocity;  // m/s, of the translation
   double length = 0, radius = 0, end_radius = 0;
-  double spin = 0;  // rad/s about the axis
+  Vec3 side_u, side_v;            // a plate's sides' directions
+  double half_u = 0, half_v = 0;  // m, its half side lengths (0: no plate)
+  double spin = 0;                // rad/s about the axis
   bool moving = false;
 };
 
@@ -101,7 +110,19 @@ struct PlacedWall {
     const double d = dot(rel, w.axis);
     const Vec3 in_plane = rel - d * w.axis;
     Vec3 arm = in_plane;  // from the point to the nearest point of the wall
-    if (w.radius > 0.0 && norm2(in_plane) > w.radius * w.radius) {
+    if (w.half_u > 0.0) {
+      const double a = dot(in_plane, w.side_u), b = dot(in_plane, w.side_v);
+      const double ca = std::clamp(a, -w.half_u, w.half_u), cb = std::clamp(b, -w.half_v, w.half_v);
+      if (ca == a && cb == b) {  // over the plate, from either side
+        out.distance = std::abs(d);
+        out.normal = d < 0.0 ? -1.0 * w.axis : w.axis;
+      } else {  // beyond an edge or a corner: its nearest point
+        arm = ca * w.side_u + cb * w.side_v;
+        const Vec3 to = rel - arm;
+        out.distance = norm(to);
+        out.normal = out.distance > 0.0 ? to / out.distance : w.axis;
+      }
+    } else if (w.radius > 0.0 && norm2(in_plane) > w.radius * w.radius) {
       // Beyond a disk's rim: the rim's nearest point.
       arm = in_plane * (w.radius / norm(in_plane));
       const Vec3 to = rel - arm;

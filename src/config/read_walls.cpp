@@ -19,6 +19,14 @@ Vec3 read_vector(const toml::node& n) {
   return v;
 }
 
+// [a, b]: two positive lengths (m), as x and y.
+Vec3 read_vector2(const toml::node& n) {
+  const toml::array* a = n.as_array();
+  if (!a || a->size() != 2) throw ConfigError("must be an array of two lengths, [a, b] (m)");
+  return {read_number(*a->get(0), laws::Bound::kPositive),
+          read_number(*a->get(1), laws::Bound::kPositive), 0.0};
+}
+
 // A direction, as given (set-up makes it a unit vector: a case written
 // back and read again gives the same bits).
 Vec3 read_direction(const toml::node& n) {
@@ -138,6 +146,11 @@ void read_walls(const toml::node& node, const std::string& origin, CaseConfig& c
           w.axis = read_direction(value), has_axis = true;
         } else if (key == "axis" && w.shape == WallShape::kRevolution) {
           w.axis = read_direction(value), has_axis = true;
+        } else if (key == "size" && w.shape == WallShape::kPlane) {
+          const Vec3 v = read_vector2(value);
+          w.size[0] = v.x, w.size[1] = v.y;
+        } else if (key == "first_side" && w.shape == WallShape::kPlane) {
+          w.first_side = read_direction(value);
         } else if (key == "radius") {  // a plane's: a disk
           w.radius = read_number(value, laws::Bound::kPositive), has_radius = true;
         } else if (key == "end_radius" && type == "cone") {
@@ -172,6 +185,12 @@ void read_walls(const toml::node& node, const std::string& origin, CaseConfig& c
     if (w.shape == WallShape::kRevolution && !(has_length && has_radius))
       fail(t, fmt::format("a {} needs 'radius' and 'length'", type));
     if (type == "cone" && !has_end) fail(t, "a cone needs 'end_radius'");
+    if ((w.size[0] > 0.0) != (norm2(w.first_side) > 0.0))
+      fail(t, "a plate needs both 'size' and 'first_side'");
+    if (w.size[0] > 0.0 && w.radius > 0.0)
+      fail(t, "a plane is a disk ('radius') or a plate ('size')");
+    if (w.size[0] > 0.0 && w.motion.angular_velocity != 0.0)
+      fail(t, "a plate cannot spin about its normal (its shape would turn)");
     if (type == "cylinder") w.end_radius = w.radius;
     config.walls.push_back(std::move(entry));
   }
@@ -187,6 +206,10 @@ nlohmann::json walls_to_json(const std::vector<WallEntry>& walls) {
     e["type"] = plane ? "plane" : w.end_radius == w.radius ? "cylinder" : "cone";
     e[plane ? "normal" : "axis"] = vec(w.axis);
     if (plane && w.radius > 0.0) e["radius"] = w.radius;
+    if (plane && w.size[0] > 0.0) {
+      e["size"] = {w.size[0], w.size[1]};
+      e["first_side"] = vec(w.first_side);
+    }
     if (!plane) {
       e["radius"] = w.radius;
       e["length"] = w.length;

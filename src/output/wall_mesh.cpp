@@ -70,7 +70,13 @@ void write_walls_vtp(const std::filesystem::path& file, const std::vector<Wall>&
   if (domain.floor) add_square(m, box_centre, {0.0, 0.0, 1.0}, side, 0);
   for (std::size_t w = 0; w < walls.size(); ++w) {
     const PlacedWall p = place(walls[w], time);
-    if (p.shape == WallShape::kPlane && p.radius > 0.0) {
+    if (p.shape == WallShape::kPlane && p.half_u > 0.0) {
+      const std::size_t first = m.points.size();
+      for (const auto& [a, b] : {std::pair{-1.0, -1.0}, {1.0, -1.0}, {1.0, 1.0}, {-1.0, 1.0}})
+        m.points.push_back(p.origin + (a * p.half_u) * p.side_u + (b * p.half_v) * p.side_v);
+      m.polygons.push_back({first, first + 1, first + 2, first + 3});
+      m.wall.push_back(w + 1);
+    } else if (p.shape == WallShape::kPlane && p.radius > 0.0) {
       add_disk(m, p, w + 1);
     } else if (p.shape == WallShape::kPlane) {
       // The point of the plane nearest the box's centre at the wall's height.

@@ -144,6 +144,14 @@ std::vector<Wall> engine_walls(const CaseConfig& c) {
   for (const WallEntry& e : c.walls) {
     Wall w = e.wall;
     w.axis = w.axis / norm(w.axis);
+    if (w.size[0] > 0.0) {  // the plate's first side, in its plane
+      const Vec3 side = w.first_side - dot(w.first_side, w.axis) * w.axis;
+      if (!(norm(side) > 1e-9 * norm(w.first_side))) {
+        throw ConfigError(
+            fmt::format("{}: wall '{}': 'first_side' lies along the normal", e.where, w.name));
+      }
+      w.first_side = side / norm(side);
+    }
     if (norm2(w.motion.direction) > 0.0)
       w.motion.direction = w.motion.direction / norm(w.motion.direction);
     walls.push_back(w);
