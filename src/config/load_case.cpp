@@ -18,17 +18,12 @@ namespace {
 
 // The [[materials]] entries (docs/CONFIG.md, "Several materials").
 void read_materials(const toml::node& node, const std::string& origin, CaseConfig& config) {
-  const toml::array* entries = node.as_array();
-  if (!entries || !entries->is_array_of_tables()) {
-    throw ConfigError(fmt::format(
-        "{}: 'materials' must be an array of tables: one [[materials]] section per material",
-        where(origin, node)));
-  }
+  const toml::array& entries = array_of_tables(node, origin, "materials", "material");
   std::vector<std::string> allowed;  // the constants first: of equals, a constant is suggested
   for (const laws::MaterialKey& k : all_material_keys()) allowed.emplace_back(k.key);
   for (const char* own : {"name", "fraction", "particles"}) allowed.emplace_back(own);
-  for (std::size_t e = 0; e < entries->size(); ++e) {
-    const toml::table& t = *entries->get(e)->as_table();
+  for (std::size_t e = 0; e < entries.size(); ++e) {
+    const toml::table& t = *entries.get(e)->as_table();
     MaterialEntry m;
     m.where = where(origin, t);
     const auto fail = [&](const toml::node& at, const std::string& what) {
@@ -93,14 +88,9 @@ void read_materials(const toml::node& node, const std::string& origin, CaseConfi
 // The [[material_pairs]] entries: `materials = ["a", "b"]` and what the
 // mixing rules would otherwise give the pair.
 void read_material_pairs(const toml::node& node, const std::string& origin, CaseConfig& config) {
-  const toml::array* entries = node.as_array();
-  if (!entries || !entries->is_array_of_tables()) {
-    throw ConfigError(fmt::format(
-        "{}: 'material_pairs' must be an array of tables: one [[material_pairs]] per pair",
-        where(origin, node)));
-  }
-  for (std::size_t e = 0; e < entries->size(); ++e) {
-    const toml::table& t = *entries->get(e)->as_table();
+  const toml::array& entries = array_of_tables(node, origin, "material_pairs", "pair");
+  for (std::size_t e = 0; e < entries.size(); ++e) {
+    const toml::table& t = *entries.get(e)->as_table();
     MaterialPairEntry pair;
     pair.where = where(origin, t);
     const auto fail = [&](const toml::node& at, const std::string& what) {

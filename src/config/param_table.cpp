@@ -590,6 +590,16 @@ std::string where(const std::string& origin, const toml::node& n) {
   return origin;
 }
 
+const toml::array& array_of_tables(const toml::node& n, const std::string& origin,
+                                   const std::string& key, const std::string& one) {
+  const toml::array* entries = n.as_array();
+  if (!entries || !entries->is_array_of_tables()) {
+    throw ConfigError(fmt::format("{}: '{}' must be an array of tables: one [[{}]] section per {}",
+                                  where(origin, n), key, key, one));
+  }
+  return *entries;
+}
+
 nlohmann::json config_to_json(const CaseConfig& config) {
   nlohmann::json out = nlohmann::json::object();
   for (const ParamSpec& p : param_table()) out[p.key] = p.show(config);

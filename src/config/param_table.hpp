@@ -42,6 +42,11 @@ std::string nearest_name(std::string_view key, const std::vector<std::string>& n
 // node has no line: an override).
 std::string where(const std::string& origin, const toml::node& n);
 
+// The entries of `key` = [[key]] sections, or a message naming what each
+// section is (`one`: "material", "pair", "wall").
+const toml::array& array_of_tables(const toml::node& n, const std::string& origin,
+                                   const std::string& key, const std::string& one);
+
 // All keys and their resolved values.
 nlohmann::json config_to_json(const CaseConfig& config);
 

@@ -107,14 +107,9 @@ void read_oscillation(const toml::node& node, WallMotion& m) {
 }  // namespace
 
 void read_walls(const toml::node& node, const std::string& origin, CaseConfig& config) {
-  const toml::array* entries = node.as_array();
-  if (!entries || !entries->is_array_of_tables()) {
-    throw ConfigError(
-        fmt::format("{}: 'walls' must be an array of tables: one [[walls]] section per wall",
-                    where(origin, node)));
-  }
-  for (std::size_t e = 0; e < entries->size(); ++e) {
-    const toml::table& t = *entries->get(e)->as_table();
+  const toml::array& entries = array_of_tables(node, origin, "walls", "wall");
+  for (std::size_t e = 0; e < entries.size(); ++e) {
+    const toml::table& t = *entries.get(e)->as_table();
     WallEntry entry;
     Wall& w = entry.wall;
     entry.where = where(origin, t);
