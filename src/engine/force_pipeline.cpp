@@ -550,6 +550,36 @@ void add_seam_terms(const StepInputs<Model>& in, const std::vector<SeamBuffer>& 
   }
 }
 
+// A wall's terms on slot q of a chunk: stored, or with `add` added to the
+// terms of the walls before it (in wall order, the reference's). Several
+// materials: the load weighted by the wall's mu_r (pair_phase).
+template <class Model, bool kMixed>
+inline void put_wall_terms(FloorChunk& t, std::size_t q, const model::WallTerms& fl,
+                           const typename Model::Constants& c, bool add) {
+  const double load = kMixed && !Model::Rolling::kPerContact ? fl.load * c.rolling.mu_r : fl.load;
+  if (add) {
+    t.fx[q] += fl.force.x, t.fy[q] += fl.force.y, t.fz[q] += fl.force.z;
+    t.tx[q] += fl.torque.x, t.ty[q] += fl.torque.y, t.tz[q] += fl.torque.z;
+    t.fn[q] += load;
+  } else {
+    t.fx[q] = fl.force.x, t.fy[q] = fl.force.y, t.fz[q] = fl.force.z;
+    t.tx[q] = fl.torque.x, t.ty[q] = fl.torque.y, t.tz[q] = fl.torque.z;
+    t.fn[q] = load;
+  }
+}
+
+// A wall's contact into `contacts` (the floor's or the other walls'), where
+// its sphere counts, and its attraction into the vdW count.
+inline void count_wall_terms(const model::WallTerms& fl, bool counted, std::size_t& contacts,
+                             ForceStats& counts) {
+  if (fl.contact && counted) {
+    ++contacts;
+    counts.clamped += fl.clamped;
+    counts.sliding += fl.sliding;
+  }
+  if (fl.attracts) ++counts.vdw_pairs;
+}
+
 // The terms of the walls after the floor on the spheres of chunk [chunk,
 // chunk_end), added to `terms` (which holds the floor's where `floor_set`,
 // else nothing yet); returns whether any sphere of the chunk meets one.
@@ -580,24 +610,9 @@ bool wall_terms(const StepInputs<Model>& in, FloorChunk& terms, bool floor_set, 
       const model::WallTerms fl = Eval::wall(
           c, at.normal, gap, in.v[j], at.velocity, in.w[j], in.radius[j], in.inertia[j], in.dt,
           in.list.wall_shear[slot], in.list.wall_contact[slot], in.floor_attracts);
-      const double load =
-          kMixed && !Model::Rolling::kPerContact ? fl.load * c.rolling.mu_r : fl.load;
-      if (terms.on[q]) {
-        terms.fx[q] += fl.force.x, terms.fy[q] += fl.force.y, terms.fz[q] += fl.force.z;
-        terms.tx[q] += fl.torque.x, terms.ty[q] += fl.torque.y, terms.tz[q] += fl.torque.z;
-        terms.fn[q] += load;
-      } else {
-        terms.fx[q] = fl.force.x, terms.fy[q] = fl.force.y, terms.fz[q] = fl.force.z;
-        terms.tx[q] = fl.torque.x, terms.ty[q] = fl.torque.y, terms.tz[q] = fl.torque.z;
-        terms.fn[q] = load;
-        terms.on[q] = 1;
-      }
-      if (fl.contact && (in.counted == nullptr || in.counted[j])) {
-        ++counts.wall_contacts;
-        counts.clamped += fl.clamped;
-        counts.sliding += fl.sliding;
-      }
-      if (fl.attracts) ++counts.vdw_pairs;
+      put_wall_terms<Model, kMixed>(terms, q, fl, c, terms.on[q] != 0);
+      terms.on[q] = 1;
+      count_wall_terms(fl, in.counted == nullptr || in.counted[j], counts.wall_contacts, counts);
     }
   }
   return any;
@@ -659,19 +674,8 @@ template <class Model, bool kMixed>
       const model::WallTerms fl =
           Eval::wall(wall, kUp, x[j].z - radius[j], v[j], kAtRest, w[j], radius[j], inertia[j],
                      in.dt, wall_shear[j * walls], wall_contact[j * walls], in.floor_attracts);
-      floor_terms.fx[q] = fl.force.x, floor_terms.fy[q] = fl.force.y,
-      floor_terms.fz[q] = fl.force.z;
-      floor_terms.tx[q] = fl.torque.x, floor_terms.ty[q] = fl.torque.y,
-      floor_terms.tz[q] = fl.torque.z;
-      // Several materials: the load weighted by the wall's mu_r (pair_phase).
-      floor_terms.fn[q] =
-          kMixed && !Model::Rolling::kPerContact ? fl.load * wall.rolling.mu_r : fl.load;
-      if (fl.contact && (in.counted == nullptr || in.counted[j])) {
-        ++counts.floor_contacts;
-        counts.clamped += fl.clamped;
-        counts.sliding += fl.sliding;
-      }
-      if (fl.attracts) ++counts.vdw_pairs;
+      put_wall_terms<Model, kMixed>(floor_terms, q, fl, wall, false);
+      count_wall_terms(fl, in.counted == nullptr || in.counted[j], counts.floor_contacts, counts);
     }
     // The other walls' terms, added to the floor's in wall order (the
     // reference's order).

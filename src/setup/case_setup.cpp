@@ -162,8 +162,9 @@ std::vector<Wall> engine_walls(const CaseConfig& c) {
 // No sphere may start overlapping a wall: its first step would fire it off.
 void check_walls_clear(const CaseConfig& c, const std::vector<Wall>& walls, const Particles& p) {
   for (std::size_t w = 0; w < walls.size(); ++w) {
+    const PlacedWall at_start = place(walls[w], 0.0);
     for (std::size_t i = 0; i < p.size(); ++i) {
-      const double gap = nearest_point(walls[w], p.position[i], 0.0).distance - p.radius[i];
+      const double gap = nearest_point(at_start, p.position[i]).distance - p.radius[i];
       // The overlap a particle list may have between two spheres
       // (insertion.overlap_tolerance, of the touching distance: here R), as
       // a settled bed has on its floor; at least the rounding of a sphere
