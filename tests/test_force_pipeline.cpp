@@ -23,6 +23,7 @@
 #include "engine_fixtures.hpp"
 #include "integrate/velocity_verlet.hpp"
 #include "laws/jkr.hpp"
+#include "mesh_fixtures.hpp"
 #include "model/constants_table.hpp"
 
 namespace finepack {
@@ -40,6 +41,7 @@ struct Variant {
   std::string normal_law = "hertz";
   bool materials = false;  // three materials (engine_fixtures.hpp): each pair its constants
   bool walls = false;      // a spinning post and a descending, spinning plate besides the floor
+  bool mesh = false;       // the plate a descending, turning mesh with ridges and valleys
 };
 
 // The first index at which two vector series differ in any bit (the size
@@ -101,6 +103,26 @@ TEST_P(PipelineAgreesWithReference, ForcesKickAndHistory) {
     plate.axis = {0.0, 0.0, -1.0};
     plate.motion.velocity = {0.0, 0.0, -0.2};
     plate.motion.angular_velocity = -3e3;
+    if (var.mesh) {
+      // A grid of 12 x 12 squares over the box, every other corner raised
+      // by 6 um in a checkerboard (faces, convex and concave edges
+      // and corners), a spacing above the top spheres' centres, coming
+      // down and turning about the box's vertical axis.
+      std::vector<Triangle> tris = testing::grid_square(6 * spacing, 12, plate.point.z);
+      for (Triangle& t : tris) {
+        for (Vec3& v : t) {
+          const auto i = static_cast<int>(std::lround(v.x / (0.5 * spacing)));
+          const auto j = static_cast<int>(std::lround(v.y / (0.5 * spacing)));
+          v.z += (i + j) % 2 == 0 ? 6e-6 : 0.0;
+        }
+      }
+      plate.shape = WallShape::kMesh;
+      plate.point = {3 * spacing, 3 * spacing, plate.point.z};
+      plate.axis = {0.0, 0.0, 1.0};
+      auto mesh = std::make_shared<TriangleMesh>(tris);
+      mesh->bin(2 * 25.9e-6);
+      plate.mesh = mesh;
+    }
     f.walls = {post, plate};
     f.materials.walls =
         var.materials ? std::vector<std::uint16_t>{1, 2} : std::vector<std::uint16_t>{0, 0};
@@ -137,6 +159,12 @@ TEST_P(PipelineAgreesWithReference, ForcesKickAndHistory) {
   ASSERT_GT(tilted, 0u);
   if (var.walls) {
     ASSERT_GT(ref.wall_contacts, 1u);
+  }
+  if (var.mesh) {  // spheres on the mesh (its first contact's slot: wall 2's)
+    const std::size_t slots = list_a.wall_slots();
+    std::size_t on = 0;
+    for (std::size_t i = 0; i < a.size(); ++i) on += list_a.wall_contact[i * slots + 2];
+    ASSERT_GT(on, 3u);
   }
   if (var.tangential) {
     ASSERT_GT(ref.sliding, 0u);
@@ -194,25 +222,28 @@ TEST_P(PipelineAgreesWithReference, ForcesKickAndHistory) {
 
 INSTANTIATE_TEST_SUITE_P(
     Laws, PipelineAgreesWithReference,
-    ::testing::Values(Variant{"paper", true, "absolute", true, true},
-                      Variant{"no_vdw", false, "absolute", true, true},
-                      Variant{"relative_rolling", true, "relative", true, true},
-                      Variant{"relative_no_vdw", false, "relative", true, true},
-                      Variant{"no_tangential", true, "absolute", false, true},
-                      Variant{"no_damping", false, "absolute", true, false},
-                      Variant{"jkr", false, "absolute", true, true, "jkr"},
-                      Variant{"jkr_relative_rolling", false, "relative", true, true, "jkr"},
-                      Variant{"dmt", false, "absolute", true, true, "dmt"},
-                      Variant{"dmt_relative_rolling", false, "relative", true, true, "dmt"},
-                      Variant{"materials", true, "absolute", true, true, "hertz", true},
-                      Variant{"materials_relative", true, "relative", true, true, "hertz", true},
-                      Variant{"materials_jkr", false, "absolute", true, true, "jkr", true},
-                      Variant{"materials_dmt", false, "relative", true, true, "dmt", true},
-                      Variant{"walls", true, "absolute", true, true, "hertz", false, true},
-                      Variant{"walls_relative", false, "relative", true, true, "hertz", false,
-                              true},
-                      Variant{"materials_walls", true, "absolute", true, true, "hertz", true, true},
-                      Variant{"jkr_walls", false, "absolute", true, true, "jkr", false, true}),
+    ::testing::Values(
+        Variant{"paper", true, "absolute", true, true},
+        Variant{"no_vdw", false, "absolute", true, true},
+        Variant{"relative_rolling", true, "relative", true, true},
+        Variant{"relative_no_vdw", false, "relative", true, true},
+        Variant{"no_tangential", true, "absolute", false, true},
+        Variant{"no_damping", false, "absolute", true, false},
+        Variant{"jkr", false, "absolute", true, true, "jkr"},
+        Variant{"jkr_relative_rolling", false, "relative", true, true, "jkr"},
+        Variant{"dmt", false, "absolute", true, true, "dmt"},
+        Variant{"dmt_relative_rolling", false, "relative", true, true, "dmt"},
+        Variant{"materials", true, "absolute", true, true, "hertz", true},
+        Variant{"materials_relative", true, "relative", true, true, "hertz", true},
+        Variant{"materials_jkr", false, "absolute", true, true, "jkr", true},
+        Variant{"materials_dmt", false, "relative", true, true, "dmt", true},
+        Variant{"walls", true, "absolute", true, true, "hertz", false, true},
+        Variant{"walls_relative", false, "relative", true, true, "hertz", false, true},
+        Variant{"materials_walls", true, "absolute", true, true, "hertz", true, true},
+        Variant{"jkr_walls", false, "absolute", true, true, "jkr", false, true},
+        Variant{"mesh", true, "absolute", true, true, "hertz", false, true, true},
+        Variant{"mesh_jkr", false, "relative", true, true, "jkr", false, true, true},
+        Variant{"mesh_materials", true, "absolute", true, true, "hertz", true, true, true}),
     [](const ::testing::TestParamInfo<Variant>& info) { return info.param.name; });
 
 // The kernel as the pipeline calls it on one block: the series pass, then

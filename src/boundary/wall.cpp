@@ -14,6 +14,12 @@ double oscillation_time(const WallMotion& m, double t) {
   return since < 1.0 / m.frequency ? since : 0.0;
 }
 
+// v turned about the unit axis k by the angle of cosine c and sine s
+// (Rodrigues).
+Vec3 turned(const Vec3& v, const Vec3& k, double c, double s) {
+  return c * v + s * cross(k, v) + ((1.0 - c) * dot(k, v)) * k;
+}
+
 }  // namespace
 
 Vec3 any_normal(const Vec3& a) {
@@ -68,6 +74,13 @@ PlacedWall place(const Wall& w, double t) {
   p.radius = w.radius;
   p.end_radius = w.end_radius;
   p.spin = w.motion.angular_velocity;
+  if (w.mesh) {
+    p.mesh = w.mesh.get();
+    p.pivot = w.point;
+    const double angle = w.motion.angular_velocity * t;
+    p.turn_cos = std::cos(angle);
+    p.turn_sin = std::sin(angle);
+  }
   if (w.size[0] > 0.0) {
     p.side_u = w.first_side;
     p.side_v = cross(w.axis, w.first_side);
@@ -75,6 +88,55 @@ PlacedWall place(const Wall& w, double t) {
     p.half_v = 0.5 * w.size[1];
   }
   return p;
+}
+
+void place_walls(const std::vector<Wall>& walls, double t, std::vector<PlacedWall>& out) {
+  out.resize(walls.size());
+  auto extra = static_cast<std::uint32_t>(1 + walls.size());
+  for (std::size_t w = 0; w < walls.size(); ++w) {
+    out[w] = place(walls[w], t);
+    if (walls[w].mesh) {
+      out[w].extra_slot = extra;
+      extra += kMeshExtraSlots;
+    }
+  }
+}
+
+std::size_t wall_slots(const std::vector<Wall>& walls) {
+  std::size_t slots = 1 + walls.size();
+  for (const Wall& w : walls) slots += w.mesh ? kMeshExtraSlots : 0;
+  return slots;
+}
+
+std::size_t mesh_points(const PlacedWall& w, const Vec3& x, double within, WallPoint* out) {
+  const bool turns = w.turn_sin != 0.0 || w.turn_cos != 1.0;
+  // The centre in the mesh's own frame (where it is at t = 0).
+  Vec3 body = x;
+  if (turns) {
+    body = w.pivot + turned(x - w.origin, w.axis, w.turn_cos, -w.turn_sin);
+  } else if (w.moving) {
+    body = x - (w.origin - w.pivot);
+  }
+  MeshContact found[kMeshContacts];
+  const std::size_t count = w.mesh->contacts(body, within, found);
+  for (std::size_t k = 0; k < count; ++k) {
+    out[k].distance = found[k].distance;
+    out[k].normal =
+        turns ? turned(found[k].normal, w.axis, w.turn_cos, w.turn_sin) : found[k].normal;
+    out[k].velocity = Vec3{};
+    if (w.moving) {
+      const Vec3 arm = turns ? turned(found[k].point - w.pivot, w.axis, w.turn_cos, w.turn_sin)
+                             : found[k].point - w.pivot;
+      out[k].velocity = w.velocity + w.spin * cross(w.axis, arm);
+    }
+  }
+  return count;
+}
+
+Vec3 mesh_moved(const PlacedWall& w, const Vec3& at_start) {
+  if (w.turn_sin != 0.0 || w.turn_cos != 1.0)
+    return w.origin + turned(at_start - w.pivot, w.axis, w.turn_cos, w.turn_sin);
+  return w.moving ? at_start + (w.origin - w.pivot) : at_start;
 }
 
 Wall floor_wall() {

@@ -11,16 +11,20 @@
 // (a hopper), of a finite axial length and open at both ends. The
 // revolution surface is a shell: a sphere meets it from inside or outside,
 // and at an open end it meets the rim, where the force turns continuously
-// from the face's normal to the rim's.
+// from the face's normal to the rim's. And a mesh of triangles (an STL
+// file's, boundary/triangle_mesh.hpp), moved as a rigid body: translated,
+// and turned about its axis through its point.
 #pragma once
 
 #include <algorithm>
 #include <cmath>
 #include <cstddef>
 #include <cstdint>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "boundary/triangle_mesh.hpp"
 #include "core/vec3.hpp"
 
 namespace finepack {
@@ -29,7 +33,14 @@ namespace finepack {
 // history per wall.
 inline constexpr std::size_t kMaxWalls = 8;
 
-enum class WallShape : std::uint8_t { kPlane, kRevolution };
+// Each sphere's wall histories: one slot per wall (the floor first), then
+// per mesh wall the slots of its further contacts (kMeshContacts - 1) and
+// of each contact's last normal (kMeshContacts), which matches a contact
+// to the history it continues. At most this many slots.
+inline constexpr std::size_t kMaxWallSlots = 32;
+inline constexpr std::size_t kMeshExtraSlots = 2 * kMeshContacts - 1;
+
+enum class WallShape : std::uint8_t { kPlane, kRevolution, kMesh };
 
 // A wall's motion: the displacement velocity * t + amplitude * sin(2 pi
 // frequency t) * direction, plus the schedule's stretches (with tap_interval > 0 the sine runs one
@@ -71,6 +82,9 @@ struct Wall {
   // axis x first_side, centred on `point` (a blade, a lid).
   double size[2] = {0, 0};
   Vec3 first_side{};
+  // A mesh's triangles where it is at t = 0 (m); `point` and `axis` are
+  // then the pivot and axis of its spin.
+  std::shared_ptr<const TriangleMesh> mesh;
   WallMotion motion;
 };
 
@@ -96,13 +110,34 @@ struct PlacedWall {
   double half_u = 0, half_v = 0;  // m, its half side lengths (0: no plate)
   double spin = 0;                // rad/s about the axis
   bool moving = false;
+  // A mesh: its triangles at t = 0 about `pivot` (the wall's point at t =
+  // 0), turned by the angle whose cosine and sine are turn_cos, turn_sin
+  // about the axis and moved to `origin`; its first extra history slot.
+  const TriangleMesh* mesh = nullptr;
+  Vec3 pivot;
+  double turn_cos = 1, turn_sin = 0;
+  std::uint32_t extra_slot = 0;
 };
 
 [[nodiscard]] PlacedWall place(const Wall& w, double t);
 
+// The walls after the floor placed at time t, each mesh with its first
+// extra history slot (wall_slots' layout).
+void place_walls(const std::vector<Wall>& walls, double t, std::vector<PlacedWall>& out);
+// The history slots per sphere of the floor and these walls.
+[[nodiscard]] std::size_t wall_slots(const std::vector<Wall>& walls);
+
+// A mesh's contacts with a centre x closer than `within` (m), nearest
+// first, in the case's frame: their normals, distances and the surface's
+// velocities there; returns how many (at most kMeshContacts).
+std::size_t mesh_points(const PlacedWall& w, const Vec3& x, double within, WallPoint* out);
+// Where a point of a mesh at t = 0 (m) is now.
+[[nodiscard]] Vec3 mesh_moved(const PlacedWall& w, const Vec3& at_start);
+
 // A unit vector normal to the unit vector a.
 [[nodiscard]] Vec3 any_normal(const Vec3& a);
 
+// An analytic wall's nearest point (a mesh's: mesh_points).
 [[nodiscard]] inline WallPoint nearest_point(const PlacedWall& w, const Vec3& x) {
   const Vec3 rel = x - w.origin;
   WallPoint out;

@@ -40,6 +40,7 @@ struct InsertionConfig {
   double overlap_tolerance = 0.01;    // list: accepted overlap, fraction of R_i + R_j
   double region_radius = 0.0;         // m, lattice: keep the spheres inside this vertical cylinder
   std::vector<double> region_center;  // [x, y], m; empty: the box's centre
+  double base = 0.0;                  // m, lattice: the gap below its bottom layer
 };
 
 struct DomainConfig {
@@ -105,8 +106,19 @@ struct MaterialPairEntry {
 // One [[walls]] entry (docs/CONFIG.md, "Walls"): its shape, place and
 // motion as the case gives them (its directions need not be unit vectors:
 // set-up makes them so), and its material's name (empty: the spheres' first).
+// Where a mesh wall's triangles come from: an STL file's corners v, placed
+// at offset + R (scale v), R the turn by `angle` about `axis`.
+struct MeshSource {
+  std::string file;  // absolute: a case written back reads from anywhere
+  double scale = 1;  // from the file's units to m
+  Vec3 axis{0, 0, 1};
+  double angle = 0;  // rad
+  Vec3 offset{};     // m
+};
+
 struct WallEntry {
   Wall wall;
+  MeshSource mesh;  // a mesh's
   std::string material;
   std::string where;  // file:line of the entry, for messages
 };

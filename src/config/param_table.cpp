@@ -361,6 +361,11 @@ void insertion_rows(std::vector<ParamSpec>& t) {
       "insertion.region_center", "m",
       "lattice: the axis [x, y] of insertion.region_radius's cylinder (empty: the box's centre)",
       [](C& c) -> std::vector<double>& { return c.insertion.region_center; }, Bound::kAny, 2));
+  t.push_back(number(
+      "insertion.base", "m",
+      "lattice: a gap below its bottom layer (the spheres start above a hopper or a die's "
+      "piston; 0: on the floor)",
+      [](C& c) -> double& { return c.insertion.base; }, Bound::kNonNegative));
   t.push_back(integer<std::int64_t>(
       "insertion.seed", "-", "random seed (sizes, site assignment, jitter)",
       [](C& c) -> std::int64_t& { return c.insertion.seed; }, 0));

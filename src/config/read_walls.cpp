@@ -3,9 +3,12 @@
 #include <fmt/format.h>
 
 #include <cmath>
+#include <filesystem>
+#include <memory>
 
 #include "config/config_error.hpp"
 #include "config/param_table.hpp"
+#include "files/stl_file.hpp"
 
 namespace finepack {
 namespace {
@@ -49,8 +52,49 @@ const std::vector<std::string>& wall_keys() {
                                              "velocity",
                                              "velocity_schedule",
                                              "angular_velocity",
-                                             "oscillation"};
+                                             "oscillation",
+                                             "size",
+                                             "first_side",
+                                             "file",
+                                             "scale",
+                                             "rotation_axis",
+                                             "rotation_angle",
+                                             "offset"};
   return keys;
+}
+
+// A mesh wall's triangles: the file's (relative to the case file's
+// folder), placed as `source` says (the turn by Rodrigues' formula).
+std::shared_ptr<const TriangleMesh> load_mesh(MeshSource& source, const std::string& origin) {
+  std::filesystem::path file(source.file);
+  if (file.is_relative()) {
+    const std::filesystem::path folder = std::filesystem::path(origin).parent_path();
+    if (!origin.empty() && std::filesystem::exists(origin)) file = folder / file;
+  }
+  std::error_code ec;
+  const std::filesystem::path absolute = std::filesystem::absolute(file, ec);
+  source.file = (ec ? file : absolute).lexically_normal().string();
+  std::vector<Triangle> triangles;
+  try {
+    triangles = read_stl(source.file);
+  } catch (const StlError& e) {
+    throw ConfigError(e.what());
+  }
+  const Vec3 k = source.axis / norm(source.axis);
+  const double c = std::cos(source.angle), s = std::sin(source.angle);
+  for (Triangle& t : triangles) {
+    for (Vec3& v : t) {
+      const Vec3 u = source.scale * v;
+      const Vec3 turned =
+          source.angle == 0.0 ? u : c * u + s * cross(k, u) + ((1.0 - c) * dot(k, u)) * k;
+      v = source.offset + turned;
+    }
+  }
+  try {
+    return std::make_shared<const TriangleMesh>(triangles);
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(fmt::format("{}: {}", source.file, e.what()));
+  }
 }
 
 // [[t0, vx, vy, vz], [t1, ...]]: a velocity from each time on, the times
@@ -123,9 +167,14 @@ void read_walls(const toml::node& node, const std::string& origin, CaseConfig& c
       w.shape = WallShape::kPlane;
     } else if (type == "cylinder" || type == "cone") {
       w.shape = WallShape::kRevolution;
+    } else if (type == "mesh") {
+      w.shape = WallShape::kMesh;
     } else {
-      fail(t, fmt::format("'type' must be \"plane\", \"cylinder\" or \"cone\", got \"{}\"", type));
+      fail(t,
+           fmt::format("'type' must be \"plane\", \"cylinder\", \"cone\" or \"mesh\", got \"{}\"",
+                       type));
     }
+    const bool mesh = w.shape == WallShape::kMesh;
     bool has_radius = false, has_end = false, has_length = false, has_axis = false;
     for (const auto& [k, value] : t) {
       const std::string key(k.str());
@@ -139,14 +188,25 @@ void read_walls(const toml::node& node, const std::string& origin, CaseConfig& c
           w.point = read_vector(value);
         } else if (key == "normal" && w.shape == WallShape::kPlane) {
           w.axis = read_direction(value), has_axis = true;
-        } else if (key == "axis" && w.shape == WallShape::kRevolution) {
+        } else if (key == "axis" && w.shape != WallShape::kPlane) {
           w.axis = read_direction(value), has_axis = true;
+        } else if (key == "file" && mesh) {
+          if (!value.is_string()) throw ConfigError("must be the path of an STL file");
+          entry.mesh.file = *value.value<std::string>();
+        } else if (key == "scale" && mesh) {
+          entry.mesh.scale = read_number(value, laws::Bound::kPositive);
+        } else if (key == "rotation_axis" && mesh) {
+          entry.mesh.axis = read_direction(value);
+        } else if (key == "rotation_angle" && mesh) {
+          entry.mesh.angle = read_number(value, laws::Bound::kAny);
+        } else if (key == "offset" && mesh) {
+          entry.mesh.offset = read_vector(value);
         } else if (key == "size" && w.shape == WallShape::kPlane) {
           const Vec3 v = read_vector2(value);
           w.size[0] = v.x, w.size[1] = v.y;
         } else if (key == "first_side" && w.shape == WallShape::kPlane) {
           w.first_side = read_direction(value);
-        } else if (key == "radius") {  // a plane's: a disk
+        } else if (key == "radius" && !mesh) {  // a plane's: a disk
           w.radius = read_number(value, laws::Bound::kPositive), has_radius = true;
         } else if (key == "end_radius" && type == "cone") {
           w.end_radius = read_number(value, laws::Bound::kNonNegative), has_end = true;
@@ -176,7 +236,15 @@ void read_walls(const toml::node& node, const std::string& origin, CaseConfig& c
       if (other.wall.name == w.name) fail(t, fmt::format("a second wall named '{}'", w.name));
     }
     const char* direction = w.shape == WallShape::kPlane ? "normal" : "axis";
-    if (!has_axis) fail(t, fmt::format("a {} needs its '{}'", type, direction));
+    if (!has_axis && !mesh) fail(t, fmt::format("a {} needs its '{}'", type, direction));
+    if (mesh) {
+      if (entry.mesh.file.empty()) fail(t, "a mesh needs its 'file' (an STL file)");
+      try {
+        w.mesh = load_mesh(entry.mesh, origin);
+      } catch (const ConfigError& err) {
+        fail(*t.get("file"), err.what());
+      }
+    }
     if (w.shape == WallShape::kRevolution && !(has_length && has_radius))
       fail(t, fmt::format("a {} needs 'radius' and 'length'", type));
     if (type == "cone" && !has_end) fail(t, "a cone needs 'end_radius'");
@@ -198,14 +266,24 @@ nlohmann::json walls_to_json(const std::vector<WallEntry>& walls) {
     const Wall& w = entry.wall;
     const bool plane = w.shape == WallShape::kPlane;
     nlohmann::json e = {{"name", w.name}, {"point", vec(w.point)}};
-    e["type"] = plane ? "plane" : w.end_radius == w.radius ? "cylinder" : "cone";
-    e[plane ? "normal" : "axis"] = vec(w.axis);
+    if (w.shape == WallShape::kMesh) {
+      e["type"] = "mesh";
+      e["axis"] = vec(w.axis);
+      e["file"] = entry.mesh.file;
+      e["scale"] = entry.mesh.scale;
+      e["rotation_axis"] = vec(entry.mesh.axis);
+      e["rotation_angle"] = entry.mesh.angle;
+      e["offset"] = vec(entry.mesh.offset);
+    } else {
+      e["type"] = plane ? "plane" : w.end_radius == w.radius ? "cylinder" : "cone";
+      e[plane ? "normal" : "axis"] = vec(w.axis);
+    }
     if (plane && w.radius > 0.0) e["radius"] = w.radius;
     if (plane && w.size[0] > 0.0) {
       e["size"] = {w.size[0], w.size[1]};
       e["first_side"] = vec(w.first_side);
     }
-    if (!plane) {
+    if (w.shape == WallShape::kRevolution) {
       e["radius"] = w.radius;
       e["length"] = w.length;
       if (w.end_radius != w.radius) e["end_radius"] = w.end_radius;

@@ -5,6 +5,7 @@
 #include <optional>
 #include <vector>
 
+#include "engine/mesh_terms.hpp"
 #include "laws/rolling.hpp"
 #include "model/constants_table.hpp"
 #include "model/pair_evaluator.hpp"
@@ -41,7 +42,7 @@ class ReferencePass {
         walls_attract_(Model::Cohesion::kActsAtDistance && s.laws.vdw_floor),
         reach_of_walls_(walls_attract_ ? s.reaches.cutoff : 0.0),
         time_(time) {
-    for (const Wall& w : s.walls) placed_.push_back(place(w, time));
+    place_walls(s.walls, time, placed_);
   }
 
   // Every interacting pair and floor contact to `visit`; no state changes.
@@ -53,20 +54,22 @@ class ReferencePass {
         if (const auto t = pair(i, k); t && (!Model::Normal::kHoldsPastTouching || t->contact)) {
           visit({static_cast<std::uint32_t>(i), list_.partner(k), t->overlap,
                  t->normal_force * t->n, t->tangential, t->n * -t->attraction, t->contact,
-                 t->n * -t->adhesion});
+                 t->n * -t->adhesion, t->n});
         }
       }
-      for (std::size_t w = 0; w < list_.walls(); ++w) {
-        Vec3 shear = list_.wall_shear[list_.wall_slot(i, w)];
-        std::uint8_t contact = list_.wall_contact[list_.wall_slot(i, w)];
-        model::WallTerms fl;
-        Vec3 normal;
-        if (wall(i, w, shear, contact, fl, normal) &&
-            (fl.contact || norm2(fl.attraction_force) > 0.0)) {
+      // On copies of the sphere's wall histories: nothing changes.
+      const std::size_t slots = list_.wall_slots();
+      Vec3 shear[kMaxWallSlots];
+      std::uint8_t contact[kMaxWallSlots];
+      std::copy_n(&list_.wall_shear[list_.wall_slot(i, 0)], slots, shear);
+      std::copy_n(&list_.wall_contact[list_.wall_slot(i, 0)], slots, contact);
+      walls(i, shear, contact, [&](std::size_t w, const model::WallTerms& fl, const Vec3& normal) {
+        if (fl.contact || norm2(fl.attraction_force) > 0.0) {
           visit({static_cast<std::uint32_t>(i), PairRecord::wall(w), fl.overlap, fl.normal_force,
-                 fl.tangential_force, fl.attraction_force, fl.contact, normal * -fl.adhesion});
+                 fl.tangential_force, fl.attraction_force, fl.contact, normal * -fl.adhesion,
+                 normal});
         }
-      }
+      });
     }
     return stats_;
   }
@@ -91,18 +94,15 @@ class ReferencePass {
       Vec3 wall_f, t;
       double load = 0.0;
       bool on_wall = false;
-      for (std::size_t w = 0; w < list_.walls(); ++w) {
-        const std::size_t slot = list_.wall_slot(i, w);
-        model::WallTerms fl;
-        Vec3 normal;
-        if (!wall(i, w, list_.wall_shear[slot], list_.wall_contact[slot], fl, normal)) continue;
-        if (on_wall) {
-          wall_f += fl.force, t += fl.torque, load += fl.load;
-        } else {
-          wall_f = fl.force, t = fl.torque, load = fl.load;
-        }
-        on_wall = true;
-      }
+      walls(i, &list_.wall_shear[list_.wall_slot(i, 0)], &list_.wall_contact[list_.wall_slot(i, 0)],
+            [&](std::size_t, const model::WallTerms& fl, const Vec3&) {
+              if (on_wall) {
+                wall_f += fl.force, t += fl.torque, load += fl.load;
+              } else {
+                wall_f = fl.force, t = fl.torque, load = fl.load;
+              }
+              on_wall = true;
+            });
       if (on_wall) f += wall_f;
       f += sums_[i].force;
       t += sums_[i].torque;
@@ -175,38 +175,51 @@ class ReferencePass {
     }
   }
 
-  // Wall w's terms on sphere i (w = 0: the floor), if it is near the wall
-  // (inside its attraction's range, or in contact now or last step; the
-  // closing pass's test); `normal` the wall's at the sphere.
-  bool wall(std::size_t i, std::size_t w, Vec3& shear, std::uint8_t& contact, model::WallTerms& fl,
-            Vec3& normal) {
-    WallPoint at{kUp, p_.position[i].z, Vec3{}};
-    if (w == 0) {
-      if (!domain_.floor) return false;
-    } else {
-      at = nearest_point(placed_[w - 1], p_.position[i]);
+  // The walls' terms on sphere i, the floor first, each where the sphere
+  // is near the wall (inside its attraction's range, or in contact now or
+  // last step; the closing pass's test): add(w, terms, the wall's normal
+  // at the sphere) per wall w, and per contact of a mesh. `shear`,
+  // `contact`: the sphere's row of wall history slots, advanced.
+  template <class Add>
+  void walls(std::size_t i, Vec3* shear, std::uint8_t* contact, Add&& add) {
+    const Vec3 &x = p_.position[i], &v = p_.velocity[i], &omega = p_.omega[i];
+    const double r = p_.radius[i];
+    for (std::size_t w = 0; w < 1 + placed_.size(); ++w) {
+      const Constants& c = table_.wall(w, p_.material[i]);
+      const auto take = [&](model::WallTerms fl, const Vec3& normal) {
+        if (kMixed && !Model::Rolling::kPerContact) fl.load *= c.rolling.mu_r;
+        count(i, w, fl);
+        add(w, fl, normal);
+      };
+      if (w > 0 && placed_[w - 1].mesh) {
+        mesh_terms<Model>(placed_[w - 1], w, c, x, v, omega, r, p_.inertia[i], s_.dt,
+                          reach_of_walls_, walls_attract_, shear, contact, take);
+        continue;
+      }
+      WallPoint at{kUp, x.z, Vec3{}};
+      if (w == 0) {
+        if (!domain_.floor) continue;
+      } else {
+        at = nearest_point(placed_[w - 1], x);
+      }
+      const double gap = at.distance - r;
+      if (!(gap < reach_of_walls_) && contact[w] == 0) continue;
+      take(Eval::wall(c, at.normal, gap, v, at.velocity, omega, r, p_.inertia[i], s_.dt, shear[w],
+                      contact[w], walls_attract_),
+           at.normal);
     }
-    const double gap = at.distance - p_.radius[i];
-    if (!(gap < reach_of_walls_) && contact == 0) return false;
-    const Constants& c = table_.wall(w, p_.material[i]);
-    normal = at.normal;
-    fl = Eval::wall(c, at.normal, gap, p_.velocity[i], at.velocity, p_.omega[i], p_.radius[i],
-                    p_.inertia[i], s_.dt, shear, contact, walls_attract_);
-    if (kMixed && !Model::Rolling::kPerContact) fl.load *= c.rolling.mu_r;
-    if (!counts(i)) return true;
-    if (fl.contact && w > 0) {
-      ++stats_.wall_contacts;
-      stats_.clamped += fl.clamped;
-      stats_.sliding += fl.sliding;
-      stats_.max_overlap_ratio = std::max(stats_.max_overlap_ratio, fl.overlap / p_.radius[i]);
-    } else if (fl.contact) {
-      ++stats_.floor_contacts;
+  }
+
+  // A wall contact of sphere i with wall w into the statistics.
+  void count(std::size_t i, std::size_t w, const model::WallTerms& fl) {
+    if (!counts(i)) return;
+    if (fl.contact) {
+      ++(w > 0 ? stats_.wall_contacts : stats_.floor_contacts);
       stats_.clamped += fl.clamped;
       stats_.sliding += fl.sliding;
       stats_.max_overlap_ratio = std::max(stats_.max_overlap_ratio, fl.overlap / p_.radius[i]);
     }
     stats_.vdw_pairs += fl.attracts;
-    return true;
   }
 
   [[nodiscard]] bool counts(std::size_t row) const { return !counted_ || counted_[row] != 0; }

@@ -42,6 +42,7 @@
 #include "engine/closing_pass.hpp"
 #include "engine/contact_kernel.hpp"
 #include "engine/force_field.hpp"
+#include "engine/mesh_terms.hpp"
 #include "engine/pair_finder.hpp"
 #include "engine/pair_phase_handoff.hpp"
 #include "engine/pair_terms.hpp"
@@ -293,6 +294,7 @@ struct StepInputs {
   // one's surface interacts with it.
   const PlacedWall* walls_after_floor;
   std::size_t wall_count;
+  std::size_t wall_slots;  // each sphere's wall history slots (VerletList)
   double wall_reach;
   // Per chunk and wall after the floor, the lowest gap (m) as the pair
   // phase found it: chunk c, wall w at c * (wall_count - 1) + w - 1.
@@ -353,7 +355,8 @@ StepInputs<Model> step_inputs(const ForceSettings& s, const model::ConstantsTabl
           floor_attracts ? s.reaches.cutoff : 0.0,
           domain.floor,
           placed,
-          list.walls(),
+          1 + s.walls.size(),
+          list.wall_slots(),
           floor_attracts ? s.reaches.cutoff : 0.0,
           chunk_wall_gap,
           counted};
@@ -393,9 +396,16 @@ inline void wall_overlaps(const StepInputs<Model>& in, std::size_t first, std::s
     for (std::size_t chunk = first; chunk < last; chunk += FloorChunk::kSize) {
       const std::size_t chunk_end = std::min(last, chunk + FloorChunk::kSize);
       double lowest = std::numeric_limits<double>::infinity();
+      const PlacedWall& wall = in.walls_after_floor[w - 1];
       for (std::size_t i = chunk; i < chunk_end; ++i) {
-        const double gap =
-            nearest_point(in.walls_after_floor[w - 1], in.x[i]).distance - in.radius[i];
+        double gap = std::numeric_limits<double>::infinity();
+        if (wall.mesh) {  // its nearest contact within reach
+          WallPoint at[kMeshContacts];
+          if (mesh_points(wall, in.x[i], in.radius[i] + in.wall_reach, at) > 0)
+            gap = at[0].distance - in.radius[i];
+        } else {
+          gap = nearest_point(wall, in.x[i]).distance - in.radius[i];
+        }
         lowest = std::min(lowest, gap);
         max_overlap_ratio = std::max(max_overlap_ratio, -gap / in.radius[i]);
       }
@@ -587,32 +597,46 @@ template <class Model, bool kMixed>
 bool wall_terms(const StepInputs<Model>& in, FloorChunk& terms, bool floor_set, std::size_t chunk,
                 std::size_t chunk_end, ForceStats& counts) {
   using Eval = model::PairEvaluator<Model>;
-  const std::size_t walls = in.wall_count;
+  const std::size_t walls = in.wall_count, slots = in.wall_slots;
   bool any = floor_set;
+  const auto begin_terms = [&] {
+    if (!any) {
+      std::fill(std::begin(terms.on), std::end(terms.on), std::uint64_t{0});
+      any = true;
+    }
+  };
   for (std::size_t w = 1; w < walls; ++w) {
     const PlacedWall& wall = in.walls_after_floor[w - 1];
     const double lowest = in.chunk_wall_gap[(chunk / FloorChunk::kSize) * (walls - 1) + (w - 1)];
     bool held = false;  // a sphere of the chunk in contact with the wall last step
-    for (std::size_t j = chunk; j < chunk_end; ++j)
-      held |= in.list.wall_contact[j * walls + w] != 0;
+    for (std::size_t j = chunk; j < chunk_end; ++j) {
+      const std::uint8_t* row = &in.list.wall_contact[j * slots];
+      held |= wall.mesh ? mesh_held(wall, w, row) : row[w] != 0;
+    }
     if (!(lowest < in.wall_reach) && !held) continue;
     for (std::size_t j = chunk; j < chunk_end; ++j) {
-      const std::size_t q = j - chunk, slot = j * walls + w;
+      const std::size_t q = j - chunk, slot = j * slots + w;
+      const typename Model::Constants& c =
+          in.wall_constants[w * in.materials + (kMixed ? in.material[j] : in.first_material)];
+      const auto add = [&](const model::WallTerms& fl, const Vec3&) {
+        begin_terms();
+        put_wall_terms<Model, kMixed>(terms, q, fl, c, terms.on[q] != 0);
+        terms.on[q] = 1;
+        count_wall_terms(fl, in.counted == nullptr || in.counted[j], counts.wall_contacts, counts);
+      };
+      if (wall.mesh) {
+        mesh_terms<Model>(wall, w, c, in.x[j], in.v[j], in.w[j], in.radius[j], in.inertia[j], in.dt,
+                          in.wall_reach, in.floor_attracts, &in.list.wall_shear[j * slots],
+                          &in.list.wall_contact[j * slots], add);
+        continue;
+      }
       const WallPoint at = nearest_point(wall, in.x[j]);
       const double gap = at.distance - in.radius[j];
       if (!(gap < in.wall_reach) && in.list.wall_contact[slot] == 0) continue;
-      if (!any) {
-        std::fill(std::begin(terms.on), std::end(terms.on), std::uint64_t{0});
-        any = true;
-      }
-      const typename Model::Constants& c =
-          in.wall_constants[w * in.materials + (kMixed ? in.material[j] : in.first_material)];
       const model::WallTerms fl = Eval::wall(
           c, at.normal, gap, in.v[j], at.velocity, in.w[j], in.radius[j], in.inertia[j], in.dt,
           in.list.wall_shear[slot], in.list.wall_contact[slot], in.floor_attracts);
-      put_wall_terms<Model, kMixed>(terms, q, fl, c, terms.on[q] != 0);
-      terms.on[q] = 1;
-      count_wall_terms(fl, in.counted == nullptr || in.counted[j], counts.wall_contacts, counts);
+      add(fl, at.normal);
     }
   }
   return any;
@@ -641,7 +665,7 @@ template <class Model, bool kMixed>
   const Vec3 *const x = in.x, *const v = in.v, *const w = in.w;
   const double *const radius = in.radius, *const inertia = in.inertia;
   const double floor_reach = in.floor_reach;
-  const std::size_t walls = in.wall_count;
+  const std::size_t walls = in.wall_slots;  // the stride of the wall histories
 #if defined(__AVX2__)
   __m256d drift_speed2_four = _mm256_setzero_pd();
 #endif
@@ -679,8 +703,9 @@ template <class Model, bool kMixed>
     }
     // The other walls' terms, added to the floor's in wall order (the
     // reference's order).
-    const bool near_walls = walls > 1 && wall_terms<Model, kMixed>(in, floor_terms, near_floor,
-                                                                   chunk, chunk_end, counts);
+    const bool near_walls =
+        in.wall_count > 1 &&
+        wall_terms<Model, kMixed>(in, floor_terms, near_floor, chunk, chunk_end, counts);
     // A chunk far from every wall reads no walls' terms.
     const FloorChunk* const chunk_walls = near_floor || near_walls ? &floor_terms : nullptr;
     std::size_t j = chunk;
@@ -757,10 +782,8 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
   refresh_kick_factors(p, list);
 
   const auto& tables = *static_cast<const model::ConstantsTable<Model>*>(stepping_constants_.get());
-  pipe_.placed_walls.resize(s_.walls.size());
   pipe_.chunk_wall_gap.resize(pipe_.chunk_floor_gap.size() * s_.walls.size());
-  for (std::size_t w = 0; w < s_.walls.size(); ++w)
-    pipe_.placed_walls[w] = place(s_.walls[w], time_);
+  place_walls(s_.walls, time_, pipe_.placed_walls);
   const StepInputs<Model> in = step_inputs<Model>(
       s_, tables, p, domain, list, pipe_.shares, pipe_.sums.data(), pipe_.chunk_floor_gap.data(),
       counted_, pipe_.placed_walls.data(), pipe_.chunk_wall_gap.data());

@@ -13,13 +13,19 @@
 namespace finepack {
 namespace {
 
-// The floor (present or not) and the [[walls]]: each sphere's wall histories.
-std::size_t wall_count(const ForceSettings& s) {
+// The floor (present or not) and the [[walls]]: each sphere's wall history
+// slots.
+std::size_t history_slots(const ForceSettings& s) {
   if (s.materials.wall_count() != 1 + s.walls.size())
     throw std::invalid_argument("each wall needs a material (ForceSettings::materials.walls)");
   if (s.materials.wall_count() > kMaxWalls)
     throw std::invalid_argument(fmt::format("at most {} walls after the floor", kMaxWalls - 1));
-  return s.materials.wall_count();
+  const std::size_t slots = wall_slots(s.walls);
+  if (slots > kMaxWallSlots)
+    throw std::invalid_argument(
+        fmt::format("{} walls with {} history slots per sphere: at most {} (a mesh takes {})",
+                    s.walls.size(), slots, kMaxWallSlots, 1 + kMeshExtraSlots));
+  return slots;
 }
 
 }  // namespace
@@ -35,7 +41,7 @@ Simulation::Simulation(Particles all, Domain domain, ForceSettings forces,
   if (!partition_.whole() && !neighbor_.sort_particles) {
     throw std::invalid_argument("a run over several processes re-orders its particles by cell");
   }
-  list_.set_walls(wall_count(field_.settings()));
+  list_.set_wall_slots(history_slots(field_.settings()));
   for (Vec3& x : all.position) domain_.wrap(x);
   // The whole run's first rebuild, from the particles every process holds.
   if (neighbor_.skin.automatic) {
@@ -71,12 +77,12 @@ Simulation::Simulation(Saved saved, Domain domain, ForceSettings forces, Neighbo
   if (!partition_.whole() && !neighbor_.sort_particles) {
     throw std::invalid_argument("a run over several processes re-orders its particles by cell");
   }
-  list_.set_walls(wall_count(field_.settings()));
+  list_.set_wall_slots(history_slots(field_.settings()));
   const std::size_t n = saved.particles.size();
-  if (saved.list.wall_shear.size() != n * list_.walls()) {
+  if (saved.list.wall_shear.size() != n * list_.wall_slots()) {
     throw std::invalid_argument(
-        fmt::format("the saved state has {} wall histories per particle, the case {} walls",
-                    n > 0 ? saved.list.wall_shear.size() / n : 0, list_.walls()));
+        fmt::format("the saved state has {} wall histories per particle, the case's walls {}",
+                    n > 0 ? saved.list.wall_shear.size() / n : 0, list_.wall_slots()));
   }
   VerletListState list;
   list_.set_skin(saved.list.skin);
@@ -186,8 +192,8 @@ Energy Simulation::energy() const {
 }
 
 std::vector<WallLoad> Simulation::wall_loads() {
-  const std::size_t walls = list_.walls();
   const std::vector<Wall>& shapes = field_.settings().walls;
+  const std::size_t walls = 1 + shapes.size();
   std::vector<WallLoad> loads(walls);
   for (std::size_t w = 1; w < walls; ++w)
     loads[w].origin = shapes[w - 1].point + shapes[w - 1].motion.displacement(time_);
@@ -203,15 +209,16 @@ std::vector<WallLoad> Simulation::wall_loads() {
     if (!r.with_wall() || !partition_.owns(r.i)) return;
     const std::size_t w = r.wall_index();
     const Vec3& x = particles_.position[r.i];
-    // The point of the surface nearest the sphere's centre.
-    const Vec3 at = w == 0 ? Vec3{x.x, x.y, 0.0} : [&] {
-      const WallPoint p = nearest_point(shapes[w - 1], x, time_);
-      return x - p.distance * p.normal;
-    }();
+    // The point of the surface nearest the sphere's centre (a mesh's
+    // contacts each their own, summed).
+    const Vec3 at =
+        w == 0 ? Vec3{x.x, x.y, 0.0} : x - (particles_.radius[r.i] - r.overlap) * r.normal;
     const Vec3 f = -1.0 * (r.normal_force + r.tangential_force + r.vdw_force);
     const Vec3 t = cross(at - loads[w].origin, f);
-    force[w][owned_index[r.i]] = {f.x, f.y, f.z};
-    torque[w][owned_index[r.i]] = {t.x, t.y, t.z};
+    std::array<double, 3>& fw = force[w][owned_index[r.i]];
+    std::array<double, 3>& tw = torque[w][owned_index[r.i]];
+    fw = {fw[0] + f.x, fw[1] + f.y, fw[2] + f.z};
+    tw = {tw[0] + t.x, tw[1] + t.y, tw[2] + t.z};
   });
   for (std::size_t w = 0; w < walls; ++w) {
     double unused = 0.0;

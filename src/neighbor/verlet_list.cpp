@@ -168,7 +168,7 @@ void VerletList::load(VerletListState st) {
   if (st.row_start.empty() || st.partner.size() != st.row_start.back() ||
       st.shear.size() != st.partner.size() || st.contact.size() != st.partner.size() ||
       st.wall_shear.size() != st.wall_contact.size() ||
-      st.wall_shear.size() != st.built_at.size() * walls_ || !(st.skin > 0.0)) {
+      st.wall_shear.size() != st.built_at.size() * slots_ || !(st.skin > 0.0)) {
     throw std::invalid_argument("inconsistent neighbour list in checkpoint");
   }
   row_start_ = std::move(st.row_start);
@@ -201,8 +201,8 @@ RebuildStats VerletList::rebuild(Particles& particles, const Domain& domain, boo
   const std::vector<CarriedContact> own_carried =
       share ? std::vector<CarriedContact>{} : contacts(particles);
   const std::vector<CarriedContact>& carried = share ? share->carried : own_carried;
-  wall_shear.resize(n * walls_);
-  wall_contact.resize(n * walls_, 0);
+  wall_shear.resize(n * slots_);
+  wall_contact.resize(n * slots_, 0);
 
   const double range = 2.0 * (share ? share->max_radius : particles.max_radius()) + reach_ + skin_;
   if (domain.lx < 2.0 * range || domain.ly < 2.0 * range) {
@@ -228,10 +228,10 @@ RebuildStats VerletList::rebuild(Particles& particles, const Domain& domain, boo
   if (sort) {
     const std::vector<std::uint32_t>& order = grid.cell_order();
     particles.permute(order);
-    HotArray<Vec3> fs(n * walls_);
-    HotArray<std::uint8_t> ft(n * walls_);
+    HotArray<Vec3> fs(n * slots_);
+    HotArray<std::uint8_t> ft(n * slots_);
     for (std::size_t k = 0; k < n; ++k) {
-      for (std::size_t w = 0; w < walls_; ++w) {
+      for (std::size_t w = 0; w < slots_; ++w) {
         fs[wall_slot(k, w)] = wall_shear[wall_slot(order[k], w)];
         ft[wall_slot(k, w)] = wall_contact[wall_slot(order[k], w)];
       }

@@ -118,14 +118,15 @@ class VerletList {
   // Contact history, one per entry.
   HotArray<Vec3> shear;
   HotArray<std::uint8_t> contact;
-  // Sphere-wall history, walls() per particle slot: slot i's with wall w
-  // (0: the floor) at wall_slot(i, w).
+  // Sphere-wall history, wall_slots() per particle slot: slot i's with wall
+  // w (0: the floor) at wall_slot(i, w), a mesh's further contacts after
+  // the walls' (boundary/wall.hpp, kMaxWallSlots).
   HotArray<Vec3> wall_shear;
   HotArray<std::uint8_t> wall_contact;
-  [[nodiscard]] std::size_t walls() const { return walls_; }
-  [[nodiscard]] std::size_t wall_slot(std::size_t i, std::size_t w) const { return i * walls_ + w; }
-  // The number of walls, the floor first (before the first rebuild or load).
-  void set_walls(std::size_t walls) { walls_ = walls; }
+  [[nodiscard]] std::size_t wall_slots() const { return slots_; }
+  [[nodiscard]] std::size_t wall_slot(std::size_t i, std::size_t w) const { return i * slots_ + w; }
+  // The history slots per particle (before the first rebuild or load).
+  void set_wall_slots(std::size_t slots) { slots_ = slots; }
 
   [[nodiscard]] VerletListView view() const {
     return {row_start_, partner_,     built_at_, shear, wall_shear,
@@ -149,7 +150,7 @@ class VerletList {
   double reach_;
   double skin_;
   std::size_t builds_ = 0;
-  std::size_t walls_ = 1;
+  std::size_t slots_ = 1;
   HotArray<std::uint32_t> row_start_{0};
   HotArray<std::uint32_t> partner_;
   HotArray<std::uint32_t> row_of_;

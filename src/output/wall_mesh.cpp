@@ -60,6 +60,17 @@ void add_revolution(Mesh& m, const PlacedWall& w, std::size_t wall) {
   }
 }
 
+// A mesh's triangles where they are now.
+void add_triangles(Mesh& m, const PlacedWall& w, std::size_t wall) {
+  const std::size_t first = m.points.size();
+  for (const Vec3& v : w.mesh->vertices()) m.points.push_back(mesh_moved(w, v));
+  for (std::size_t t = 0; t < w.mesh->triangles(); ++t) {
+    const auto c = w.mesh->corners(t);
+    m.polygons.push_back({first + c[0], first + c[1], first + c[2]});
+    m.wall.push_back(wall);
+  }
+}
+
 }  // namespace
 
 void write_walls_vtp(const std::filesystem::path& file, const std::vector<Wall>& walls,
@@ -70,7 +81,9 @@ void write_walls_vtp(const std::filesystem::path& file, const std::vector<Wall>&
   if (domain.floor) add_square(m, box_centre, {0.0, 0.0, 1.0}, side, 0);
   for (std::size_t w = 0; w < walls.size(); ++w) {
     const PlacedWall p = place(walls[w], time);
-    if (p.shape == WallShape::kPlane && p.half_u > 0.0) {
+    if (p.mesh) {
+      add_triangles(m, p, w + 1);
+    } else if (p.shape == WallShape::kPlane && p.half_u > 0.0) {
       const std::size_t first = m.points.size();
       for (const auto& [a, b] : {std::pair{-1.0, -1.0}, {1.0, -1.0}, {1.0, 1.0}, {-1.0, 1.0}})
         m.points.push_back(p.origin + (a * p.half_u) * p.side_u + (b * p.half_v) * p.side_v);

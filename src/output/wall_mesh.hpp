@@ -2,7 +2,7 @@
 // snapshot with every wall's surface where it is at that time, as
 // polygons, and a cell array `wall` (0: the floor, then the [[walls]] in
 // order). A plane is drawn as a square that covers the box; a cylinder or
-// cone as 48 facets around its axis.
+// cone as 48 facets around its axis; a mesh as its triangles.
 #pragma once
 
 #include <filesystem>

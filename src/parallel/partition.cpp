@@ -37,8 +37,9 @@ double seconds_since(std::chrono::steady_clock::time_point t) {
 
 // Slot k's `walls` wall histories from a list's array of them.
 template <class T>
-std::array<T, kMaxWalls> wall_histories(const HotArray<T>& all, std::size_t walls, std::size_t k) {
-  std::array<T, kMaxWalls> out{};
+std::array<T, kMaxWallSlots> wall_histories(const HotArray<T>& all, std::size_t walls,
+                                            std::size_t k) {
+  std::array<T, kMaxWallSlots> out{};
   for (std::size_t w = 0; w < walls && (k + 1) * walls <= all.size(); ++w)
     out[w] = all[k * walls + w];
   return out;
@@ -51,9 +52,9 @@ struct Traveller {
   std::uint16_t material;
   double radius, mass, inertia;
   Vec3 position, velocity, omega, force, torque;
-  // The contact histories with the walls (the floor first), list.walls() of them.
-  std::array<Vec3, kMaxWalls> wall_shear;
-  std::array<std::uint8_t, kMaxWalls> wall_contact;
+  // The contact histories with the walls (the floor first), list.wall_slots() of them.
+  std::array<Vec3, kMaxWallSlots> wall_shear;
+  std::array<std::uint8_t, kMaxWallSlots> wall_contact;
 };
 
 Traveller traveller(const Particles& p, const VerletList& list, std::size_t k) {
@@ -68,8 +69,8 @@ Traveller traveller(const Particles& p, const VerletList& list, std::size_t k) {
           p.omega[k],
           p.force[k],
           p.torque[k],
-          wall_histories(list.wall_shear, list.walls(), k),
-          wall_histories(list.wall_contact, list.walls(), k)};
+          wall_histories(list.wall_shear, list.wall_slots(), k),
+          wall_histories(list.wall_contact, list.wall_slots(), k)};
 }
 
 // Appends slot k's wall histories from t to a list's (a copy's: none).
@@ -236,13 +237,13 @@ std::optional<ShareFrame> Partition::redistribute(Particles& particles, VerletLi
   double z_lo = std::numeric_limits<double>::infinity(), z_hi = -z_lo;
   for (const Traveller& t : mine) {
     append(next, t);
-    push_walls(list.wall_shear, list.wall_contact, list.walls(), &t);
+    push_walls(list.wall_shear, list.wall_contact, list.wall_slots(), &t);
     z_lo = std::min(z_lo, t.position.z);
     z_hi = std::max(z_hi, t.position.z);
   }
   for (const Traveller& t : copies) {
     append(next, t);
-    push_walls(list.wall_shear, list.wall_contact, list.walls(), nullptr);
+    push_walls(list.wall_shear, list.wall_contact, list.wall_slots(), nullptr);
   }
   particles = std::move(next);
 
@@ -490,7 +491,7 @@ std::optional<WholeState> Partition::gather(const Particles& p, const VerletList
   VerletListState& st = whole.list;
   st.row_start.assign(n + 1, 0);
   st.built_at.resize(n);
-  const std::size_t walls = list.walls();
+  const std::size_t walls = list.wall_slots();
   st.wall_shear.reserve(n * walls);
   st.wall_contact.reserve(n * walls);
   st.partner.reserve(entries);

@@ -23,6 +23,7 @@ LatticeSpec lattice_spec(const CaseConfig& c) {
   s.ny = c.insertion.cells[1];
   s.nz = c.insertion.cells[2];
   s.cell_factor = c.insertion.cell_factor;
+  s.z_offset = c.insertion.base;
   s.velocity_jitter = c.insertion.velocity_jitter;
   s.position_jitter = c.insertion.position_jitter;
   s.seed = static_cast<std::uint64_t>(c.insertion.seed);
@@ -138,12 +139,18 @@ Particles inside_region(const CaseConfig& c, const Particles& all, const Domain&
   return kept;
 }
 
-// The case's [[walls]] as the engine takes them: directions made unit vectors.
-std::vector<Wall> engine_walls(const CaseConfig& c) {
+// The case's [[walls]] as the engine takes them: directions made unit
+// vectors, meshes binned for queries `within` (m) of a centre.
+std::vector<Wall> engine_walls(const CaseConfig& c, double within) {
   std::vector<Wall> walls;
   for (const WallEntry& e : c.walls) {
     Wall w = e.wall;
     w.axis = w.axis / norm(w.axis);
+    if (w.mesh) {
+      auto binned = std::make_shared<TriangleMesh>(*w.mesh);
+      binned->bin(within);
+      w.mesh = std::move(binned);
+    }
     if (w.size[0] > 0.0) {  // the plate's first side, in its plane
       const Vec3 side = w.first_side - dot(w.first_side, w.axis) * w.axis;
       if (!(norm(side) > 1e-9 * norm(w.first_side))) {
@@ -161,15 +168,23 @@ std::vector<Wall> engine_walls(const CaseConfig& c) {
 
 // No sphere may start overlapping a wall: its first step would fire it off.
 void check_walls_clear(const CaseConfig& c, const std::vector<Wall>& walls, const Particles& p) {
+  std::vector<PlacedWall> at_start;
+  place_walls(walls, 0.0, at_start);
   for (std::size_t w = 0; w < walls.size(); ++w) {
-    const PlacedWall at_start = place(walls[w], 0.0);
     for (std::size_t i = 0; i < p.size(); ++i) {
-      const double gap = nearest_point(at_start, p.position[i]).distance - p.radius[i];
       // The overlap a particle list may have between two spheres
       // (insertion.overlap_tolerance, of the touching distance: here R), as
       // a settled bed has on its floor; at least the rounding of a sphere
       // set touching.
       const double accepted = std::max(c.insertion.overlap_tolerance, 1e-9) * p.radius[i];
+      double gap = 0.0;
+      if (walls[w].mesh) {
+        WallPoint near[kMeshContacts];
+        if (mesh_points(at_start[w], p.position[i], p.radius[i] - accepted, near) == 0) continue;
+        gap = near[0].distance - p.radius[i];
+      } else {
+        gap = nearest_point(at_start[w], p.position[i]).distance - p.radius[i];
+      }
       if (gap < -accepted) {
         throw ConfigError(fmt::format(
             "{}: wall '{}' overlaps particle {} at the start (its surface {:.4g} m inside the "
@@ -382,7 +397,9 @@ PreparedCase prepare_case(const CaseConfig& c) {
 
   out.forces = resolve_forces(c, materials, out.particles, out.r_min, out.r_max);
   ForceSettings& f = out.forces;
-  f.walls = engine_walls(c);
+  // A mesh is queried within a sphere's radius and the walls' reach (or,
+  // for a contact held past touching, a radius more).
+  f.walls = engine_walls(c, 2.0 * out.r_max + f.reaches.cutoff);
   check_walls_clear(c, f.walls, out.particles);
   const double g = c.laws.gravity ? c.domain.gravity : 0.0;
 

@@ -32,6 +32,7 @@ struct PairRecord {
   // 2 pi w R*) toward j (the floor: down), which normal_force includes;
   // zero for Hertz.
   Vec3 adhesion_force;
+  Vec3 normal;  // unit, from j (a wall's surface) to i
 
   [[nodiscard]] bool with_wall() const { return j > kFloor - kWallIds; }
   // The wall of a record with_wall() (0: the floor).

@@ -36,5 +36,6 @@ Family convergence_family();
 Family jkr_family();
 Family dmt_family();
 Family walls_family();
+Family mesh_walls_family();
 
 }  // namespace finepack::verify

@@ -14,7 +14,7 @@ std::vector<Family> all_families() {
   return {elastic_impact_family(), restitution_family(),   oblique_impact_family(),
           rolling_family(),        van_der_waals_family(), conservation_family(),
           convergence_family(),    jkr_family(),           dmt_family(),
-          walls_family()};
+          walls_family(),          mesh_walls_family()};
 }
 
 SuiteResult run_suite(const SuiteOptions& options) {
