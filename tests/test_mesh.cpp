@@ -352,15 +352,15 @@ TEST(MeshWall, AClosedMeshBoxRebondsASphereAsThreeAnalyticPlanesDo) {
       mesh_wall({{o, X, XY}, {o, XY, Y}, {o, Z, XZ}, {o, XZ, X}, {o, Y, YZ}, {o, YZ, Z}});
   const std::vector<Wall> planes = {plane_wall(o, {0, 0, 1}), plane_wall(o, {0, 1, 0}),
                                     plane_wall(o, {1, 0, 0})};
-  const Vec3 x = o + Vec3{30e-6, 31e-6, 32e-6}, v{-0.1, -0.1, -0.1}, spin{500.0, -200.0, 0.0};
+  const Vec3 x = o + Vec3{30e-6, 30.2e-6, 30.4e-6}, v{-0.1, -0.1, -0.1}, spin{500.0, -200.0, 0.0};
   const std::vector<Vec3> a = trajectory(planes, x, v, spin, 8000);
   const std::vector<Vec3> b = trajectory({box}, x, v, spin, 8000);
   double worst = 0.0, lowest = 1.0;
   for (std::size_t s = 0; s < a.size(); ++s) {
     worst = std::max(worst, norm(a[s] - b[s]));
-    lowest = std::min({lowest, a[s].x - c, a[s].y - c, a[s].z});
+    lowest = std::min(lowest, std::max({a[s].x - c, a[s].y - c, a[s].z}));
   }
-  EXPECT_LT(lowest, 25e-6);  // it touched
+  EXPECT_LT(lowest, 25e-6);  // it touched the three at once
   EXPECT_LT(worst, 1e-12 * 25e-6);
   // It comes back out of the corner.
   EXPECT_GT(a.back().z, a[a.size() - 2].z);

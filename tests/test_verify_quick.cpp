@@ -23,7 +23,7 @@ namespace {
 const std::vector<std::string> kFamilies{"elastic_impact", "restitution",   "oblique_impact",
                                          "rolling",        "van_der_waals", "conservation",
                                          "convergence",    "jkr",           "dmt",
-                                         "walls"};
+                                         "walls",          "mesh_walls"};
 
 class VerifyQuick : public ::testing::TestWithParam<std::string> {};
 

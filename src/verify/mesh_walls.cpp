@@ -155,7 +155,8 @@ void corner(const Context& ctx, CheckTable& table, CsvOut& csv) {
     ListCase lc = one_sphere(name);
     lc.set("run.end_time", 4e-4).set("output.energy_interval", 4e-4).set("output.trace_every", 10);
     lc.section(walls);
-    lc.add({1, kRadius, o + Vec3{30e-6, 31e-6, 32e-6}, {-0.1, -0.1, -0.1}, {500.0, -200.0, 0.0}});
+    lc.add(
+        {1, kRadius, o + Vec3{30e-6, 30.2e-6, 30.4e-6}, {-0.1, -0.1, -0.1}, {500.0, -200.0, 0.0}});
     return run_traced(lc, ctx.cases_dir());
   };
   const TracedRun planes = with("mesh_corner_planes", plane_entry("floor_plane", o, {0, 0, 1}) +
@@ -166,6 +167,12 @@ void corner(const Context& ctx, CheckTable& table, CsvOut& csv) {
            mesh_entry(ctx, "mesh_corner_box",
                       {{o, X, XY}, {o, XY, Y}, {o, Z, XZ}, {o, XZ, X}, {o, Y, YZ}, {o, YZ, Z}}));
   const double worst = largest_gap(planes, box);
+  // It met the three at once (the centre within R of each).
+  bool all_three = false;
+  for (const Vec3& x : box.trace.particle(1).x)
+    all_three |= std::max({x.x - o.x, x.y - o.y, x.z - o.z}) < kRadius;
+  table.absolute("thrown into a mesh box's corner: touches its three faces at once",
+                 all_three ? 1.0 : 0.0, 1.0, 0.0);
   table.absolute("thrown into a mesh box's corner: largest distance from three planes' trajectory",
                  worst / kRadius, 0.0, kSameTrajectory, "R");
   csv.row({2.0, 0.0, worst});
