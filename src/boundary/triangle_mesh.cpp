@@ -116,15 +116,16 @@ TriangleMesh::TriangleMesh(const std::vector<Triangle>& triangles) {
 }
 
 void TriangleMesh::bin(double within) {
-  // A cell about the query's reach, but not much smaller than a triangle:
-  // a query then reads a few cells, each with a few triangles.
+  // A cell of half the query's reach, but not smaller than a triangle: a
+  // query then reads a few cells near the centre, each with a few
+  // triangles.
   double area = 0.0;
   for (const Tri& t : tri_) {
     const Vec3& a = vertex_[t.v[0]];
     area += 0.5 * norm(cross(vertex_[t.v[1]] - a, vertex_[t.v[2]] - a));
   }
   const Vec3 span = hi_ - lo_;
-  h_ = std::max(within, 0.5 * std::sqrt(area / static_cast<double>(tri_.size())));
+  h_ = std::max(within, std::sqrt(area / static_cast<double>(tri_.size())));
   const double largest = std::max({span.x, span.y, span.z});
   if (!(h_ > 0.0)) h_ = largest > 0.0 ? largest : 1.0;
   const auto cells = [&] {
@@ -132,6 +133,7 @@ void TriangleMesh::bin(double within) {
            (std::floor(span.z / h_) + 1);
   };
   while (cells() > kMaxCells) h_ *= 2.0;
+  inv_h_ = 1.0 / h_;
   n_ = {static_cast<int>(span.x / h_) + 1, static_cast<int>(span.y / h_) + 1,
         static_cast<int>(span.z / h_) + 1};
   const auto flat = [&](int i, int j, int k) {
@@ -148,16 +150,20 @@ void TriangleMesh::bin(double within) {
   for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
   cell_tri_.assign(cell_start_.back(), 0);
   std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
-  for (std::uint32_t t = 0; t < tri_.size(); ++t)
+  for (std::uint32_t t = 0; t < tri_.size(); ++t) {
     each_cell(tri_[t], [&](std::size_t c) { cell_tri_[fill[c]++] = t; });
+    tri_[t].c0 = cell_of(tri_[t].lo);
+    tri_[t].c1 = cell_of(tri_[t].hi);
+  }
+}
+
+int TriangleMesh::axis_cell(double x, double lo, int n) const {
+  const double c = std::floor((x - lo) * inv_h_);
+  return c < 0.0 ? 0 : (c >= n ? n - 1 : static_cast<int>(c));
 }
 
 std::array<int, 3> TriangleMesh::cell_of(const Vec3& p) const {
-  const auto axis = [&](double x, double lo, int n) {
-    const double c = std::floor((x - lo) / h_);
-    return c < 0.0 ? 0 : (c >= n ? n - 1 : static_cast<int>(c));
-  };
-  return {axis(p.x, lo_.x, n_[0]), axis(p.y, lo_.y, n_[1]), axis(p.z, lo_.z, n_[2])};
+  return {axis_cell(p.x, lo_.x, n_[0]), axis_cell(p.y, lo_.y, n_[1]), axis_cell(p.z, lo_.z, n_[2])};
 }
 
 // The triangle's nearest point to x, by the region of x about it (Ericson,
@@ -230,20 +236,40 @@ std::size_t TriangleMesh::contacts(const Vec3& x, double within, MeshContact* ou
   constexpr std::size_t kKept = 4 * kMeshContacts;
   Candidate kept[kKept];
   std::size_t count = 0;
+  const double within2 = within * within;
+  // The squared distance from x to the part of cell c's slab along one
+  // axis that the mesh's box holds.
+  const auto slab2 = [&](double x, double lo, double hi, int c) {
+    const double a = std::max(lo, lo + c * h_), b = std::min(hi, lo + (c + 1) * h_);
+    const double d = x < a ? a - x : (x > b ? x - b : 0.0);
+    return d * d;
+  };
   for (int k = q0[2]; k <= q1[2]; ++k) {
+    const double dz2 = slab2(x.z, lo_.z, hi_.z, k);
     for (int j = q0[1]; j <= q1[1]; ++j) {
+      const double dyz2 = dz2 + slab2(x.y, lo_.y, hi_.y, j);
+      if (dyz2 >= within2) continue;
       for (int i = q0[0]; i <= q1[0]; ++i) {
+        // A cell farther than `within` holds nothing nearer.
+        if (dyz2 + slab2(x.x, lo_.x, hi_.x, i) >= within2) continue;
         const auto c = static_cast<std::size_t>((k * n_[1] + j) * n_[0] + i);
         for (std::uint32_t s = cell_start_[c]; s < cell_start_[c + 1]; ++s) {
           const std::uint32_t t = cell_tri_[s];
           const Tri& tri = tri_[t];
-          if (x.x < tri.lo.x - within || x.y < tri.lo.y - within || x.z < tri.lo.z - within ||
-              x.x > tri.hi.x + within || x.y > tri.hi.y + within || x.z > tri.hi.z + within)
-            continue;
-          // A triangle in several of the query's cells: read in the first.
-          const std::array<int, 3> first = cell_of(tri.lo);
-          if (i != std::max(first[0], q0[0]) || j != std::max(first[1], q0[1]) ||
-              k != std::max(first[2], q0[2]))
+          // The point of its box nearest x: no nearer than `within`, the
+          // triangle is not either.
+          const Vec3 box{std::clamp(x.x, tri.lo.x, tri.hi.x), std::clamp(x.y, tri.lo.y, tri.hi.y),
+                         std::clamp(x.z, tri.lo.z, tri.hi.z)};
+          if (norm2(x - box) >= within2) continue;
+          // Its plane no nearer either.
+          const double off = dot(x - vertex_[tri.v[0]], tri.n);
+          if (off * off >= within2) continue;
+          // A triangle in several cells: read in the one that holds that
+          // point (within reach, never passed over).
+          const auto own = [&](int a, double p, double lo, int at) {
+            return tri.c0[a] == tri.c1[a] || axis_cell(p, lo, n_[a]) == at;
+          };
+          if (!own(0, box.x, lo_.x, i) || !own(1, box.y, lo_.y, j) || !own(2, box.z, lo_.z, k))
             continue;
           const Candidate cand = nearest_on(t, x);
           if (!(cand.c.distance < within) || !local_minimum(cand, x)) continue;

@@ -67,6 +67,7 @@ class TriangleMesh {
     std::array<std::uint32_t, 3> e;  // edge k from corner k to corner k + 1
     Vec3 n;                          // unit normal (right-handed about v)
     Vec3 lo, hi;                     // its bounding box
+    std::array<int, 3> c0, c1;       // the cells it spans, per axis
   };
   enum class Feature : std::uint8_t { kFace, kEdge, kCorner };
   struct Candidate {
@@ -79,6 +80,7 @@ class TriangleMesh {
   [[nodiscard]] Candidate nearest_on(std::uint32_t t, const Vec3& x) const;
   [[nodiscard]] bool local_minimum(const Candidate& k, const Vec3& x) const;
   [[nodiscard]] std::array<int, 3> cell_of(const Vec3& p) const;
+  [[nodiscard]] int axis_cell(double x, double lo, int n) const;
 
   std::vector<Vec3> vertex_;
   std::vector<Tri> tri_;
@@ -93,7 +95,7 @@ class TriangleMesh {
   // The cells: n_ per axis of edge h_ from lo_; cell c's triangles at
   // cell_tri_[cell_start_[c] .. cell_start_[c + 1]).
   std::array<int, 3> n_{1, 1, 1};
-  double h_ = 0;
+  double h_ = 0, inv_h_ = 0;
   std::vector<std::uint32_t> cell_start_, cell_tri_;
 };
 

@@ -80,6 +80,16 @@ PlacedWall place(const Wall& w, double t) {
     const double angle = w.motion.angular_velocity * t;
     p.turn_cos = std::cos(angle);
     p.turn_sin = std::sin(angle);
+    const Vec3 lo = w.mesh->lower(), hi = w.mesh->upper();
+    if (w.motion.angular_velocity != 0.0) {  // the box of the sphere about it
+      const Vec3 centre = mesh_moved(p, 0.5 * (lo + hi));
+      const double r = 0.5 * norm(hi - lo);
+      p.box_lo = centre - Vec3{r, r, r};
+      p.box_hi = centre + Vec3{r, r, r};
+    } else {
+      p.box_lo = mesh_moved(p, lo);
+      p.box_hi = mesh_moved(p, hi);
+    }
   }
   if (w.size[0] > 0.0) {
     p.side_u = w.first_side;

@@ -117,6 +117,13 @@ struct PlacedWall {
   Vec3 pivot;
   double turn_cos = 1, turn_sin = 0;
   std::uint32_t extra_slot = 0;
+  // A box about the mesh where it is (m): no sphere farther from it
+  // meets it.
+  Vec3 box_lo, box_hi;
+  [[nodiscard]] bool near_box(const Vec3& x, double within) const {
+    return x.x > box_lo.x - within && x.y > box_lo.y - within && x.z > box_lo.z - within &&
+           x.x < box_hi.x + within && x.y < box_hi.y + within && x.z < box_hi.z + within;
+  }
 };
 
 [[nodiscard]] PlacedWall place(const Wall& w, double t);

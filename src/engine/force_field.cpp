@@ -41,6 +41,7 @@ class ReferencePass {
         table_(s.materials, s.laws, s.reaches, history_dt),
         walls_attract_(Model::Cohesion::kActsAtDistance && s.laws.vdw_floor),
         reach_of_walls_(walls_attract_ ? s.reaches.cutoff : 0.0),
+        reach_of_meshes_(std::max(reach_of_walls_, s.reaches.normal)),
         time_(time) {
     place_walls(s.walls, time, placed_);
   }
@@ -192,8 +193,10 @@ class ReferencePass {
         add(w, fl, normal);
       };
       if (w > 0 && placed_[w - 1].mesh) {
-        mesh_terms<Model>(placed_[w - 1], w, c, x, v, omega, r, p_.inertia[i], s_.dt,
-                          reach_of_walls_, walls_attract_, shear, contact, take);
+        WallPoint at[kMeshContacts];
+        const std::size_t n = mesh_contacts_of(placed_[w - 1], x, r, reach_of_meshes_, at);
+        mesh_terms<Model>(placed_[w - 1], w, c, at, n, v, omega, r, p_.inertia[i], s_.dt,
+                          walls_attract_, shear, contact, take);
         continue;
       }
       WallPoint at{kUp, x.z, Vec3{}};
@@ -244,7 +247,8 @@ class ReferencePass {
   const model::ConstantsTable<Model> table_;
   const bool walls_attract_;
   const double reach_of_walls_;
-  const double time_;  // s, where the moving walls are
+  const double reach_of_meshes_;  // a mesh's contacts are looked for this far past touching
+  const double time_;             // s, where the moving walls are
   std::vector<PlacedWall> placed_;
   std::vector<Sum> sums_;
   ForceStats stats_;

@@ -15,6 +15,7 @@
 #include "engine/apart_pairs.hpp"
 #include "engine/closing_pass.hpp"
 #include "engine/contact_kernel.hpp"
+#include "engine/mesh_hits.hpp"
 #include "engine/pair_phase_handoff.hpp"
 #include "engine/row_shares.hpp"
 #include "engine/seam_buffer.hpp"
@@ -157,6 +158,9 @@ class ForceField {
     // 4 kB, zeroed when made rather than on every step's entry to the
     // pass (a memset per step and thread).
     std::vector<FloorChunk> floor_chunk;
+    // Per thread, the mesh walls' contacts with its run's spheres, found in
+    // the pair phase and read in the closing pass.
+    std::vector<MeshHits> mesh_hits;
     // Per chunk of the closing pass (FloorChunk::kSize rows), the lowest
     // gap to the floor, z - R (m), as the pair phase found it: the closing
     // pass reads it instead of another pass over the chunk's spheres.

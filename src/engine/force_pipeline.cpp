@@ -296,6 +296,8 @@ struct StepInputs {
   std::size_t wall_count;
   std::size_t wall_slots;  // each sphere's wall history slots (VerletList)
   double wall_reach;
+  double mesh_reach;  // a mesh's contacts are looked for this far past touching
+  bool meshes;        // any wall a mesh
   // Per chunk and wall after the floor, the lowest gap (m) as the pair
   // phase found it: chunk c, wall w at c * (wall_count - 1) + w - 1.
   double* chunk_wall_gap;
@@ -312,6 +314,7 @@ struct ThreadScratch {
   std::vector<Vec3>& seam_roll;
   std::vector<std::uint8_t>& mostly_in_range;  // per block of the run, last step
   FloorChunk& floor_chunk;
+  MeshHits& mesh_hits;  // the mesh contacts of the run's rows
 };
 
 // The inputs of a step: s the force settings; shares, sums and
@@ -329,37 +332,40 @@ StepInputs<Model> step_inputs(const ForceSettings& s, const model::ConstantsTabl
                             domain.lx,         domain.ly,          reach,
                             list.shear.data(), list.contact.data()};
   const bool floor_attracts = Model::Cohesion::kActsAtDistance && s.laws.vdw_floor;
-  return {entries,
-          list,
-          constants,
-          tables.pairs.data(),
-          tables.walls.data(),
-          tables.wall(0, s.materials.sphere_materials[0]),
-          static_cast<std::uint32_t>(s.materials.size()),
-          p.material.data(),
-          s.materials.sphere_materials[0],
-          floor_attracts,
-          shares,
-          list.rows(),
-          list.partners(),
-          p.position.data(),
-          p.velocity.data(),
-          p.omega.data(),
-          p.radius.data(),
-          p.inertia.data(),
-          sums,
-          chunk_floor_gap,
-          p.size(),
-          constants.rolling.mu_r,
-          s.dt,
-          floor_attracts ? s.reaches.cutoff : 0.0,
-          domain.floor,
-          placed,
-          1 + s.walls.size(),
-          list.wall_slots(),
-          floor_attracts ? s.reaches.cutoff : 0.0,
-          chunk_wall_gap,
-          counted};
+  return {
+      entries,
+      list,
+      constants,
+      tables.pairs.data(),
+      tables.walls.data(),
+      tables.wall(0, s.materials.sphere_materials[0]),
+      static_cast<std::uint32_t>(s.materials.size()),
+      p.material.data(),
+      s.materials.sphere_materials[0],
+      floor_attracts,
+      shares,
+      list.rows(),
+      list.partners(),
+      p.position.data(),
+      p.velocity.data(),
+      p.omega.data(),
+      p.radius.data(),
+      p.inertia.data(),
+      sums,
+      chunk_floor_gap,
+      p.size(),
+      constants.rolling.mu_r,
+      s.dt,
+      floor_attracts ? s.reaches.cutoff : 0.0,
+      domain.floor,
+      placed,
+      1 + s.walls.size(),
+      list.wall_slots(),
+      floor_attracts ? s.reaches.cutoff : 0.0,
+      std::max(floor_attracts ? s.reaches.cutoff : 0.0, s.reaches.normal),
+      std::any_of(s.walls.begin(), s.walls.end(), [](const Wall& w) { return w.mesh != nullptr; }),
+      chunk_wall_gap,
+      counted};
 }
 
 // The floor's overlaps of rows [first, last), for the health check that
@@ -389,9 +395,10 @@ inline void floor_overlaps(const StepInputs<Model>& in, std::size_t first, std::
 // The same for the walls after the floor, whose lowest gaps per chunk are
 // kept as the floor's: the closing pass passes over the chunks clear of a
 // wall without a look at their spheres.
+// A mesh's contacts go to `hits`, for the closing pass.
 template <class Model>
 inline void wall_overlaps(const StepInputs<Model>& in, std::size_t first, std::size_t last,
-                          double& max_overlap_ratio) {
+                          double& max_overlap_ratio, MeshHits& hits) {
   for (std::size_t w = 1; w < in.wall_count; ++w) {
     for (std::size_t chunk = first; chunk < last; chunk += FloorChunk::kSize) {
       const std::size_t chunk_end = std::min(last, chunk + FloorChunk::kSize);
@@ -400,9 +407,12 @@ inline void wall_overlaps(const StepInputs<Model>& in, std::size_t first, std::s
       for (std::size_t i = chunk; i < chunk_end; ++i) {
         double gap = std::numeric_limits<double>::infinity();
         if (wall.mesh) {  // its nearest contact within reach
+          if (!wall.near_box(in.x[i], in.radius[i] + in.mesh_reach)) continue;
           WallPoint at[kMeshContacts];
-          if (mesh_points(wall, in.x[i], in.radius[i] + in.wall_reach, at) > 0)
-            gap = at[0].distance - in.radius[i];
+          const std::size_t n = mesh_contacts_of(wall, in.x[i], in.radius[i], in.mesh_reach, at);
+          if (n == 0) continue;
+          hits.put(i, w, at, n);
+          gap = at[0].distance - in.radius[i];
         } else {
           gap = nearest_point(wall, in.x[i]).distance - in.radius[i];
         }
@@ -534,7 +544,7 @@ void pair_phase(const StepInputs<Model>& inputs, ThreadScratch& own, std::size_t
       }
     }
     if (in.floor) floor_overlaps(in, first, last, counts.max_overlap_ratio);
-    wall_overlaps(in, first, last, counts.max_overlap_ratio);
+    wall_overlaps(in, first, last, counts.max_overlap_ratio, own.mesh_hits);
   }
 }
 
@@ -594,8 +604,8 @@ inline void count_wall_terms(const model::WallTerms& fl, bool counted, std::size
 // chunk_end), added to `terms` (which holds the floor's where `floor_set`,
 // else nothing yet); returns whether any sphere of the chunk meets one.
 template <class Model, bool kMixed>
-bool wall_terms(const StepInputs<Model>& in, FloorChunk& terms, bool floor_set, std::size_t chunk,
-                std::size_t chunk_end, ForceStats& counts) {
+bool wall_terms(const StepInputs<Model>& in, const MeshHits& hits, FloorChunk& terms,
+                bool floor_set, std::size_t chunk, std::size_t chunk_end, ForceStats& counts) {
   using Eval = model::PairEvaluator<Model>;
   const std::size_t walls = in.wall_count, slots = in.wall_slots;
   bool any = floor_set;
@@ -625,8 +635,10 @@ bool wall_terms(const StepInputs<Model>& in, FloorChunk& terms, bool floor_set, 
         count_wall_terms(fl, in.counted == nullptr || in.counted[j], counts.wall_contacts, counts);
       };
       if (wall.mesh) {
-        mesh_terms<Model>(wall, w, c, in.x[j], in.v[j], in.w[j], in.radius[j], in.inertia[j], in.dt,
-                          in.wall_reach, in.floor_attracts, &in.list.wall_shear[j * slots],
+        const WallPoint* at = nullptr;
+        const std::size_t n = hits.of(j, w, at);
+        mesh_terms<Model>(wall, w, c, at, n, in.v[j], in.w[j], in.radius[j], in.inertia[j], in.dt,
+                          in.floor_attracts, &in.list.wall_shear[j * slots],
                           &in.list.wall_contact[j * slots], add);
         continue;
       }
@@ -653,9 +665,10 @@ bool wall_terms(const StepInputs<Model>& in, FloorChunk& terms, bool floor_set, 
 template <class Model, bool kMixed>
 [[gnu::noinline]] bool closing_phase(const StepInputs<Model>& inputs,
                                      const ClosingPass<TermSums>& closing_pass,
-                                     FloorChunk& floor_terms, std::uint8_t* wall_contact,
-                                     Vec3* wall_shear, std::size_t first, std::size_t last,
-                                     ForceStats& counts, double& drift_speed2) {
+                                     FloorChunk& floor_terms, const MeshHits& hits,
+                                     std::uint8_t* wall_contact, Vec3* wall_shear,
+                                     std::size_t first, std::size_t last, ForceStats& counts,
+                                     double& drift_speed2) {
   using Eval = model::PairEvaluator<Model>;
   constexpr Vec3 kUp{0.0, 0.0, 1.0};  // the floor's normal
   constexpr Vec3 kAtRest{};           // the floor's velocity
@@ -705,7 +718,7 @@ template <class Model, bool kMixed>
     // reference's order).
     const bool near_walls =
         in.wall_count > 1 &&
-        wall_terms<Model, kMixed>(in, floor_terms, near_floor, chunk, chunk_end, counts);
+        wall_terms<Model, kMixed>(in, hits, floor_terms, near_floor, chunk, chunk_end, counts);
     // A chunk far from every wall reads no walls' terms.
     const FloorChunk* const chunk_walls = near_floor || near_walls ? &floor_terms : nullptr;
     std::size_t j = chunk;
@@ -740,6 +753,7 @@ void ForceField::size_pipeline(std::size_t particles) {
   pipe_.seam_roll.resize(threads);
   pipe_.mostly_in_range.resize(threads);
   pipe_.floor_chunk.resize(threads);
+  pipe_.mesh_hits.resize(threads);
   pipe_.chunk_floor_gap.resize((particles + FloorChunk::kSize - 1) / FloorChunk::kSize);
   pipe_.sums.resize(particles);
 }
@@ -752,6 +766,7 @@ void ForceField::release_stepping_scratch() {
   std::vector<double>().swap(pipe_.chunk_floor_gap);
   std::vector<double>().swap(pipe_.chunk_wall_gap);
   std::vector<FloorChunk>().swap(pipe_.floor_chunk);
+  std::vector<MeshHits>().swap(pipe_.mesh_hits);
   HotArray<TermSums>().swap(pipe_.sums);
   HotArray<double>().swap(pipe_.kick_v);  // recomputed, the same, when a step needs them
   HotArray<double>().swap(pipe_.kick_w);
@@ -816,9 +831,11 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
     const std::size_t run_end = pipe_.shares.begin(thread + 1, threads);
     // Per thread, as the packed arrays: a region has at most omp_get_max_threads().
     ThreadScratch own{pipe_.packed[t],    pipe_.apart[t],           pipe_.seam[t],
-                      pipe_.seam_roll[t], pipe_.mostly_in_range[t], pipe_.floor_chunk[t]};
+                      pipe_.seam_roll[t], pipe_.mostly_in_range[t], pipe_.floor_chunk[t],
+                      pipe_.mesh_hits[t]};
     own.seam.clear();
     own.seam_roll.clear();
+    if (in.meshes) own.mesh_hits.reset(run_begin, run_end - run_begin, in.wall_count - 1);
     pair_phase<Model, kMixed>(in, own, run_begin, run_end, counts);
     SeamBuffer::publish();
     const double pairs_time = omp_get_wtime() - pairs_started;
@@ -840,9 +857,9 @@ ForceStats ForceField::pipeline(Particles& p, const Domain& domain, VerletList& 
         closing_pass(p, list, domain, !Model::Rolling::kPerContact,
                      kMixed ? 1.0 : in.constants.rolling.mu_r, begin_next);
     double drift_speed2_own = 0.0;
-    moved = closing_phase<Model, kMixed>(in, closing, own.floor_chunk, list.wall_contact.data(),
-                                         list.wall_shear.data(), run_begin, run_end, counts,
-                                         drift_speed2_own) ||
+    moved = closing_phase<Model, kMixed>(in, closing, own.floor_chunk, own.mesh_hits,
+                                         list.wall_contact.data(), list.wall_shear.data(),
+                                         run_begin, run_end, counts, drift_speed2_own) ||
             moved;
     // Both phases in one: the same cut serves both.
     pipe_.shares.record(thread, pairs_time + (omp_get_wtime() - closing_started));

@@ -37,20 +37,25 @@ inline bool mesh_held(const PlacedWall& wall, std::size_t w, const std::uint8_t*
   return held;
 }
 
-// The sphere (centre x, velocity v, spin omega, radius r) with mesh wall
-// w of constants c: `shear`, `contact` its row of wall slots, advanced;
-// reach: how far past touching the wall acts (its attraction's cut-off).
-// add(terms, normal) per contact, nearest first. Returns whether any.
+// A mesh's contacts with a sphere of radius r are looked for within r +
+// reach, reach how far past touching the wall acts (its attraction's
+// cut-off, or the normal law's hold past touching: JKR's); farther, a
+// contact has ended (the evaluator would end it).
+inline std::size_t mesh_contacts_of(const PlacedWall& wall, const Vec3& x, double r, double reach,
+                                    WallPoint* at) {
+  return mesh_points(wall, x, r + reach, at);
+}
+
+// The sphere (velocity v, spin omega, radius r) with mesh wall w of
+// constants c, whose contacts with it (mesh_contacts_of) are at[0 ..
+// count): `shear`, `contact` its row of wall slots, advanced. add(terms,
+// normal) per contact, nearest first. Returns whether any.
 template <class Model, class Add>
 bool mesh_terms(const PlacedWall& wall, std::size_t w, const typename Model::Constants& c,
-                const Vec3& x, const Vec3& v, const Vec3& omega, double r, double inertia,
-                double dt, double reach, bool attract, Vec3* shear, std::uint8_t* contact,
+                const WallPoint* at, std::size_t count, const Vec3& v, const Vec3& omega, double r,
+                double inertia, double dt, bool attract, Vec3* shear, std::uint8_t* contact,
                 Add&& add) {
   const bool held = mesh_held(wall, w, contact);
-  // A contact held past touching (JKR's) is looked for up to a radius
-  // beyond it: the evaluator ends it there.
-  WallPoint at[kMeshContacts];
-  const std::size_t count = mesh_points(wall, x, r + reach + (held ? r : 0.0), at);
   if (count == 0 && !held) return false;
   int slot_of[kMeshContacts];
   bool taken[kMeshContacts] = {};

@@ -397,9 +397,8 @@ PreparedCase prepare_case(const CaseConfig& c) {
 
   out.forces = resolve_forces(c, materials, out.particles, out.r_min, out.r_max);
   ForceSettings& f = out.forces;
-  // A mesh is queried within a sphere's radius and the walls' reach (or,
-  // for a contact held past touching, a radius more).
-  f.walls = engine_walls(c, 2.0 * out.r_max + f.reaches.cutoff);
+  // A mesh is queried within a sphere's radius and the walls' reach.
+  f.walls = engine_walls(c, out.r_max + f.reaches.reach());
   check_walls_clear(c, f.walls, out.particles);
   const double g = c.laws.gravity ? c.domain.gravity : 0.0;
 
