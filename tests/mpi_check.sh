@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# Runs the small case (and two materials, and a tapping plate) over several
+# Runs the small case (and two materials, a tapping plate, a mesh hopper) over several
 # processes (mpirun) and checks that every decomposition gives the bits of
 # a one-process run: particles.csv,
 # energy.csv, contacts.csv, the analysis CSVs and summary.json's numbers
@@ -94,6 +94,11 @@ same_layouts "two materials" two "$src/examples/two_materials.toml" --quiet \
 # taps at t = 0 and 10 ms), its load in walls.csv.
 tap=("$src/examples/tap.toml" --quiet --set run.end_time=0.012)
 same_layouts "a tapping plate" tap "${tap[@]}"
+# A mesh wall (examples/hopper.toml's cone and cylinder of 256 triangles),
+# the lattice's bottom quarter falling into it: the mesh's contacts and
+# their histories.
+hop=("$src/examples/hopper.toml" --quiet --set run.end_time=0.006 --set "insertion.cells=[16, 16, 4]")
+same_layouts "a mesh hopper" hop "${hop[@]}"
 
 # Mid-fall (t = 6 ms), where some contacts slide: each pair across two
 # processes' columns must count once.
@@ -140,6 +145,10 @@ interrupt 2 "$dir/tap_c2" "${tap[@]}"
 "${mpi[@]}" -np 3 "$bin" run --resume "$dir/tap_c2" --quiet --threads 1
 same_as_reference "$dir/tap_c2" "a tapping plate's checkpoint of 2 processes resumed on 3" \
   "$dir/tap_ref"
+interrupt 2 "$dir/hop_c2" "${hop[@]}"
+"${mpi[@]}" -np 3 "$bin" run --resume "$dir/hop_c2" --quiet --threads 1
+same_as_reference "$dir/hop_c2" "a mesh hopper's checkpoint of 2 processes resumed on 3" \
+  "$dir/hop_ref"
 
 # A process that dies (SIGKILL to process 1, once the periodic checkpoint
 # of t = 5 ms is written): the job ends with mpirun's message instead of the others
