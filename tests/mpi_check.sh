@@ -97,7 +97,7 @@ same_layouts "a tapping plate" tap "${tap[@]}"
 # A mesh wall (examples/hopper.toml's cone and cylinder of 256 triangles),
 # the lattice's bottom quarter falling into it: the mesh's contacts and
 # their histories.
-hop=("$src/examples/hopper.toml" --quiet --set run.end_time=0.006 --set "insertion.cells=[16, 16, 4]")
+hop=("$src/examples/hopper.toml" --quiet --set run.end_time=0.02 --set "insertion.cells=[16, 16, 4]")
 same_layouts "a mesh hopper" hop "${hop[@]}"
 
 # Mid-fall (t = 6 ms), where some contacts slide: each pair across two

@@ -79,4 +79,12 @@ grep -q '^timesteps 3$' <<<"$out"
 tops=($(grep '^cells' <<<"$out" | awk '{print $4}'))
 "$(command -p -v python3)" -c "import sys; a, b = map(float, sys.argv[1:]); sys.exit(not (abs(a - 6e-4) < 1e-12 and abs(b - (6e-4 - 5e-3 * 0.002)) < 1e-12))" "${tops[@]}"
 echo "ParaView opens the walls' series"
+# A mesh wall (examples/hopper.toml's 256 triangles, beside the floor's
+# square): its triangles at each snapshot, its top at 1.9 mm.
+"$bin" run "$src/examples/hopper.toml" --quiet --out "$dir/mesh" --set run.end_time=0.001 \
+  --set output.vtu_interval=0.0005 --set "insertion.cells=[16, 16, 2]"
+out=$(xvfb-run -a pvbatch "$dir/walls.py" "$dir/mesh/walls.pvd" 2>&1) || { echo "$out"; exit 1; }
+echo "$out"
+[[ $(grep -c '^cells 257 top 0.0019' <<<"$out") == 2 ]]
+echo "ParaView opens a mesh wall's series"
 echo "ParaView check passed"

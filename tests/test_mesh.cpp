@@ -24,6 +24,7 @@
 #include "file_fixtures.hpp"
 #include "files/stl_file.hpp"
 #include "mesh_fixtures.hpp"
+#include "setup/case_info.hpp"
 
 namespace finepack {
 namespace {
@@ -254,7 +255,7 @@ TEST(MeshWall, ACaseReadsItsStlBesideItAndWritesItBackAbsolute) {
   const std::string wall =
       "[[walls]]\nname = \"plate\"\ntype = \"mesh\"\nfile = \"plate.stl\"\nscale = 1e-3\n"
       "rotation_axis = [1, 0, 0]\nrotation_angle = 3.141592653589793\n"
-      "offset = [0, 1e-3, 3e-4]\n";
+      "offset = [0, 1e-3, 2e-3]\n";
   std::ofstream(dir / "case.toml") << wall;
   const CaseConfig c = load_case((dir / "case.toml").string());
   ASSERT_EQ(c.walls.size(), 1u);
@@ -263,11 +264,15 @@ TEST(MeshWall, ACaseReadsItsStlBesideItAndWritesItBackAbsolute) {
   // Scaled to 1 mm, turned upside down about x (y -> -y), shifted up.
   EXPECT_NEAR(m.lower().y, 0.0, 1e-15);
   EXPECT_NEAR(m.upper().y, 1e-3, 1e-15);
-  EXPECT_NEAR(m.lower().z, 3e-4, 1e-15);
+  EXPECT_NEAR(m.lower().z, 2e-3, 1e-15);
   const CaseConfig back = config_from_json(config_to_json(c).dump(), "summary.json");
   EXPECT_EQ(back.walls[0].mesh.file, (dir / "plate.stl").lexically_normal().string());
   EXPECT_EQ(back.walls[0].wall.mesh->triangles(), 8u);
   EXPECT_EQ(back.walls[0].wall.mesh->lower().z, m.lower().z);
+  // `finepack info` names it with its triangles.
+  const nlohmann::json info = case_info(c);
+  ASSERT_EQ(info["walls"].size(), 1u);
+  EXPECT_MENTIONS(info["walls"][0]["shape"].get<std::string>(), "mesh of 8 triangles");
   // Faults: no file, a file that is not there, a degenerate triangle.
   const auto error = [&](const std::string& text) {
     std::ofstream(dir / "bad.toml") << text;

@@ -20,6 +20,12 @@ int command_info(const InfoArgs& args) {
              info["size_distribution"].get<std::string>());
   fmt::print("box: {:.5g} x {:.5g} m periodic, floor {}\n", info["box_m"][0].get<double>(),
              info["box_m"][1].get<double>(), info["floor"].get<bool>() ? "at z = 0" : "off");
+  for (const nlohmann::json& w : info["walls"]) {
+    fmt::print(
+        "wall '{}': {}{}{}\n", w["name"].get<std::string>(), w["shape"].get<std::string>(),
+        w["moves"].get<bool>() ? ", moving" : "",
+        w["material"].get<std::string>().empty() ? "" : ", of " + w["material"].get<std::string>());
+  }
   fmt::print("sizes (Bond number = {} over weight; pair of equal spheres / sphere on floor):\n",
              info["bond_adhesion"].get<std::string>());
   for (const nlohmann::json& s : info["sizes"]) {

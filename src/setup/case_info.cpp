@@ -1,5 +1,7 @@
 #include "setup/case_info.hpp"
 
+#include <fmt/format.h>
+
 #include <cctype>
 #include <cmath>
 #include <numbers>
@@ -90,6 +92,33 @@ nlohmann::json case_info(const CaseConfig& c) {
   info["size_distribution"] = prep.size_description;
   info["box_m"] = {prep.domain.lx, prep.domain.ly};
   info["floor"] = prep.domain.floor;
+  // The walls, each in one line: its shape, size and motion.
+  info["walls"] = nlohmann::json::array();
+  for (std::size_t w = 0; w < c.walls.size(); ++w) {
+    const Wall& wall = prep.forces.walls[w];
+    std::string what;
+    if (wall.mesh) {
+      const Vec3 lo = wall.mesh->lower(), hi = wall.mesh->upper();
+      what = fmt::format(
+          "mesh of {} triangles ({}), within [{:.4g}, {:.4g}] x [{:.4g}, {:.4g}] x "
+          "[{:.4g}, {:.4g}] m",
+          wall.mesh->triangles(), c.walls[w].mesh.file, lo.x, hi.x, lo.y, hi.y, lo.z, hi.z);
+    } else if (wall.shape == WallShape::kRevolution) {
+      what = fmt::format(
+          "{} of radius {:.4g}{} m, length {:.4g} m",
+          wall.radius == wall.end_radius ? "cylinder" : "cone", wall.radius,
+          wall.radius == wall.end_radius ? "" : fmt::format(" to {:.4g}", wall.end_radius),
+          wall.length);
+    } else if (wall.size[0] > 0.0) {
+      what = fmt::format("plate of {:.4g} x {:.4g} m", wall.size[0], wall.size[1]);
+    } else {
+      what = wall.radius > 0.0 ? fmt::format("disk of radius {:.4g} m", wall.radius) : "plane";
+    }
+    info["walls"].push_back({{"name", wall.name},
+                             {"shape", what},
+                             {"moves", wall.motion.moves()},
+                             {"material", c.walls[w].material}});
+  }
   info["bond_adhesion"] = adhesion_name(prep.forces);
   info["sizes"] = sizes(prep, c);
   if (c.laws.vdw) {

@@ -201,11 +201,8 @@ void attraction(const Context& ctx, double h, bool tilted, CheckTable& table, Cs
   const Simulation sim = make_simulation(lc);
   const double pull = -dot(sim.particles().force[0], n);
   const double gap = dot(sim.particles().position[0] - mid, n) - kRadius;
-  const double hc = std::max(gap, mat.min_separation);
-  const double expected = gap < kCutoff
-                              ? 2.0 * mat.hamaker * std::pow(kRadius, 3) /
-                                    (3.0 * hc * hc * (hc + 2.0 * kRadius) * (hc + 2.0 * kRadius))
-                              : 0.0;
+  const double expected =
+      theory::hamaker_pull_plane(mat.hamaker, mat.min_separation, kCutoff, kRadius, gap);
   const std::string label =
       fmt::format("Hamaker pull of a {} mesh at h = {:g} nm", tilted ? "tilted" : "flat", h * 1e9);
   if (expected > 0.0) {

@@ -1,5 +1,6 @@
 #include "verify/theory.hpp"
 
+#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -82,6 +83,12 @@ double hamaker_force_plane(double hamaker, double r, double h) {
   const double s = h + 2.0 * r;
   const double dw = -(hamaker / 6.0) * (-r / (h * h) - r / (s * s) + 1.0 / h - 1.0 / s);
   return dw;
+}
+
+double hamaker_pull_plane(double hamaker, double h_min, double cutoff, double r, double gap) {
+  if (!(gap < cutoff)) return 0.0;
+  const double h = std::max(gap, h_min);
+  return 2.0 * hamaker * r * r * r / (3.0 * h * h * (h + 2.0 * r) * (h + 2.0 * r));
 }
 
 }  // namespace finepack::verify::theory

@@ -45,5 +45,9 @@ double hamaker_energy_plane(double hamaker, double r, double h);
 // The attractive force magnitudes dW/dh (>= 0), differentiated from the energies above.
 double hamaker_force_spheres(double hamaker, double r1, double r2, double h);
 double hamaker_force_plane(double hamaker, double r, double h);
+// The sphere-plane force in the form of docs/PHYSICS.md eq. 10b,
+// 2 H R^3 / (3 h^2 (h + 2R)^2), at the gap clipped at h_min; none at or
+// beyond the cut-off.
+double hamaker_pull_plane(double hamaker, double h_min, double cutoff, double r, double gap);
 
 }  // namespace finepack::verify::theory

@@ -222,11 +222,8 @@ void attraction(const Context& /*ctx*/, double h, CheckTable& table, CsvOut& csv
   // The gap as the positions give it, clipped at h_min: the closed form
   // 2 H R^3 / (3 h^2 (h + 2R)^2) within the cut-off, none beyond.
   const double gap = dot(sim.particles().position[0] - mid, n) - kRadius;
-  const double hc = std::max(gap, mat.min_separation);
-  const double expected = gap < kCutoff
-                              ? 2.0 * mat.hamaker * std::pow(kRadius, 3) /
-                                    (3.0 * hc * hc * (hc + 2.0 * kRadius) * (hc + 2.0 * kRadius))
-                              : 0.0;
+  const double expected =
+      theory::hamaker_pull_plane(mat.hamaker, mat.min_separation, kCutoff, kRadius, gap);
   const std::string label = fmt::format("Hamaker pull of a tilted plane at h = {:g} nm", h * 1e9);
   if (expected > 0.0) {
     table.relative(label, pull, expected, kForceTol, "N");
