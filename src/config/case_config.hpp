@@ -82,6 +82,10 @@ struct OutputConfig {
   double rdf_bin = 0.02;  // in RDF length units
   int force_bins = 60;
   double bulk_margin = 3.0;  // mean diameters from floor and top
+  // A region measured besides the box (analysis/region.hpp), m: a box
+  // [x0, y0, z0, x1, y1, z1] or a vertical cylinder [x, y, radius, z0, z1];
+  // empty: none.
+  std::vector<double> region_box, region_cylinder;
 };
 
 // One [[materials]] entry (docs/CONFIG.md, "Several materials"): a named

@@ -312,6 +312,13 @@ void check_consistency(const CaseConfig& c, const std::string& origin) {
   if (c.vdw_cutoff && *c.vdw_cutoff <= c.material.min_separation)
     fail("'material.vdw_cutoff' must be larger than 'material.min_separation'");
   check_materials(c, origin);
+  const std::vector<double>&box = c.output.region_box, &cyl = c.output.region_cylinder;
+  if (!box.empty() && !cyl.empty())
+    fail("'output.region_box' and 'output.region_cylinder': one region at a time");
+  if (!box.empty() && !(box[3] > box[0] && box[4] > box[1] && box[5] > box[2]))
+    fail("'output.region_box' must be [x0, y0, z0, x1, y1, z1] with x1 > x0, y1 > y0, z1 > z0");
+  if (!cyl.empty() && !(cyl[2] > 0.0 && cyl[4] > cyl[3]))
+    fail("'output.region_cylinder' must be [x, y, radius, z0, z1] with radius > 0 and z1 > z0");
   if (c.walls.size() + 1 > kMaxWalls) {
     throw ConfigError(fmt::format("{}: {} [[walls]]; a case has at most {} besides the floor",
                                   c.walls[kMaxWalls - 1].where, c.walls.size(), kMaxWalls - 1));

@@ -489,6 +489,15 @@ void output_rows(std::vector<ParamSpec>& t) {
   t.push_back(number(
       "output.bulk_margin", "-", "bulk porosity slab: this many mean diameters from floor and top",
       [](C& c) -> double& { return c.output.bulk_margin; }, Bound::kNonNegative));
+  t.push_back(numbers(
+      "output.region_box", "m",
+      "measure porosity, coordination and sizes also inside this box [x0, y0, z0, x1, y1, z1] "
+      "(summary.json's region; empty: none)",
+      [](C& c) -> std::vector<double>& { return c.output.region_box; }, Bound::kAny, 6));
+  t.push_back(numbers(
+      "output.region_cylinder", "m",
+      "the same inside the vertical cylinder [x, y, radius, z0, z1] (a container's contents)",
+      [](C& c) -> std::vector<double>& { return c.output.region_cylinder; }, Bound::kAny, 5));
 }
 
 std::vector<ParamSpec> make_table() {

@@ -1,4 +1,5 @@
 #include <algorithm>
+#include <cmath>
 #include <optional>
 #include <vector>
 
@@ -6,6 +7,7 @@
 #include "analysis/force_distribution.hpp"
 #include "analysis/porosity.hpp"
 #include "analysis/rdf.hpp"
+#include "analysis/region.hpp"
 #include "output/result_files.hpp"
 #include "run/run_case.hpp"
 
@@ -14,6 +16,23 @@ namespace finepack {
 namespace fs = std::filesystem;
 
 namespace {
+
+// The region of output.region_box or output.region_cylinder, if any.
+std::optional<Region> region_of(const OutputConfig& o) {
+  Region g;
+  if (o.region_box.size() == 6) {
+    g.lo = {o.region_box[0], o.region_box[1], o.region_box[2]};
+    g.hi = {o.region_box[3], o.region_box[4], o.region_box[5]};
+    return g;
+  }
+  if (o.region_cylinder.size() == 5) {
+    g.kind = Region::Kind::kCylinder;
+    g.cx = o.region_cylinder[0], g.cy = o.region_cylinder[1], g.radius = o.region_cylinder[2];
+    g.lo.z = o.region_cylinder[3], g.hi.z = o.region_cylinder[4];
+    return g;
+  }
+  return std::nullopt;
+}
 
 // A case of several materials, per material: its spheres, their mass, the
 // share of the bulk slab and of the box they fill (solid fractions: the
@@ -85,6 +104,21 @@ nlohmann::json analyze_state(const Particles& p, const Domain& domain, const Pai
   s["bed_depth_small_diameters"] = por.depth;
 
   if (!config.materials.empty()) s["materials"] = by_material(p, domain, config, por);
+  if (const std::optional<Region> g = region_of(config.output)) {
+    const RegionMeasures m = measure_region(p, domain, *g, z);
+    const auto number = [](double v) {
+      return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v);
+    };
+    s["region"] = {{"shape", g->kind == Region::Kind::kBox ? "box" : "cylinder"},
+                   {"volume_m3", m.volume},
+                   {"solid_volume_m3", m.solid_volume},
+                   {"porosity", m.porosity},
+                   {"particles", m.centres},
+                   {"coordination", number(m.coordination)},
+                   {"d10_m", number(m.d10)},
+                   {"d50_m", number(m.d50)},
+                   {"d90_m", number(m.d90)}};
+  }
 
   const double unit = rdf_length_unit(p);
   const double half_box = 0.499 * std::min(domain.lx, domain.ly) / unit;
