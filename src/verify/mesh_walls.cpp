@@ -17,6 +17,7 @@
 #include "verify/measure.hpp"
 #include "verify/mesh_cases.hpp"
 #include "verify/theory.hpp"
+#include "verify/wall_cases.hpp"
 
 namespace finepack::verify {
 namespace {
@@ -50,12 +51,6 @@ std::string plane_entry(const std::string& name, const Vec3& point, const Vec3& 
                      vec(point), vec(normal));
 }
 
-ListCase one_sphere(const std::string& name) {
-  ListCase lc(name, kSide, kSide, false);
-  lc.set("forces.gravity", false).set("forces.vdw", false).set("forces.vdw_floor", false);
-  return lc;
-}
-
 // The square grid or fan of side kSquare about the point `centre` of the
 // plane of unit normal n (its first side along u).
 std::vector<Triangle> square_about(const std::vector<Triangle>& flat, const Vec3& centre,
@@ -77,13 +72,7 @@ void impact(const Context& ctx, bool fan, double speed, CheckTable& table, CsvOu
   const Vec3 e{0.0, 0.6, 0.8};
   const double lead = 0.5 * t_c * speed;
   const std::string name = fmt::format("mesh_impact_{}_{:g}", fan ? "fan" : "grid", speed);
-  ListCase lc = one_sphere(name);
-  lc.set("forces.damping", false)
-      .set("forces.tangential", false)
-      .set("forces.rolling", false)
-      .set("run.dt", std::string("\"auto\""))
-      .set("run.end_time", 3.0 * t_c)
-      .set("output.energy_interval", 3.0 * t_c);
+  ListCase lc = elastic_impact_case(name, kSide, t_c);
   const std::vector<Triangle> flat =
       fan ? fan_square(kSquare, 24, 0.0) : grid_square(kSquare, 8, 0.0);
   lc.section(mesh_entry(ctx, name, square_about(flat, mid, -1.0 * e, {1.0, 0.0, 0.0})));
@@ -119,7 +108,7 @@ double largest_gap(const TracedRun& a, const TracedRun& b) {
 void slide(const Context& ctx, CheckTable& table, CsvOut& csv) {
   const double z = 1e-3;
   const auto with = [&](const std::string& name, const std::string& wall) {
-    ListCase lc = one_sphere(name);
+    ListCase lc = one_sphere(name, kSide);
     lc.set("forces.gravity", true)
         .set("run.end_time", 2e-3)
         .set("output.energy_interval", 2e-3)
@@ -152,7 +141,7 @@ void corner(const Context& ctx, CheckTable& table, CsvOut& csv) {
                                         Z = o + Vec3{0, 0, L}, XY = o + Vec3{L, L, 0},
                                         XZ = o + Vec3{L, 0, L}, YZ = o + Vec3{0, L, L};
   const auto with = [&](const std::string& name, const std::string& walls) {
-    ListCase lc = one_sphere(name);
+    ListCase lc = one_sphere(name, kSide);
     lc.set("run.end_time", 4e-4).set("output.energy_interval", 4e-4).set("output.trace_every", 10);
     lc.section(walls);
     lc.add(
@@ -186,7 +175,7 @@ void attraction(const Context& ctx, double h, bool tilted, CheckTable& table, Cs
   const Vec3 mid{0.5 * kSide, 0.5 * kSide, 0.5 * kSide};
   const Vec3 n = tilted ? Vec3{0.0, -0.28, 0.96} : Vec3{0.0, 0.0, 1.0};
   const std::string name = fmt::format("mesh_vdw_{}_{:g}nm", tilted ? "tilted" : "flat", h * 1e9);
-  ListCase lc = one_sphere(name);
+  ListCase lc = one_sphere(name, kSide);
   lc.set("forces.vdw", true)
       .set("forces.vdw_floor", true)
       .set("material.vdw_cutoff", kCutoff)

@@ -13,6 +13,7 @@
 #include "verify/list_case.hpp"
 #include "verify/measure.hpp"
 #include "verify/theory.hpp"
+#include "verify/wall_cases.hpp"
 
 namespace finepack::verify {
 namespace {
@@ -38,13 +39,6 @@ std::string plane(const std::string& name, const Vec3& point, const Vec3& normal
                      name, vec(point), vec(normal), extra);
 }
 
-// A case of one sphere in a box without floor, gravity or vdW unless asked.
-ListCase one_sphere(const std::string& name) {
-  ListCase lc(name, kSide, kSide, false);
-  lc.set("forces.gravity", false).set("forces.vdw", false).set("forces.vdw_floor", false);
-  return lc;
-}
-
 struct Impact {
   std::string label, name;
   bool cylinder;
@@ -61,13 +55,7 @@ void impact(const Context& ctx, const Impact& imp, CheckTable& table, CsvOut& cs
   const Vec3 e{0.0, 0.6, 0.8};
   const double lead = 0.5 * t_c * imp.speed;  // the gap at the start
   constexpr double kTube = 200e-6;
-  ListCase lc = one_sphere(imp.name);
-  lc.set("forces.damping", false)
-      .set("forces.tangential", false)
-      .set("forces.rolling", false)
-      .set("run.dt", std::string("\"auto\""))
-      .set("run.end_time", 3.0 * t_c)
-      .set("output.energy_interval", 3.0 * t_c);
+  ListCase lc = elastic_impact_case(imp.name, kSide, t_c);
   Vec3 start;
   if (imp.cylinder) {
     start = mid + (kTube - kRadius - lead) * e;
@@ -118,7 +106,7 @@ void incline(const Context& ctx, const Incline& inc, CheckTable& table, CsvOut& 
   const Vec3 n{std::sin(theta), 0.0, std::cos(theta)};
   const Vec3 down{std::cos(theta), 0.0, -std::sin(theta)};
   const Vec3 mid{0.5 * kSide, 0.5 * kSide, 0.5 * kSide};
-  ListCase lc = one_sphere(inc.name);
+  ListCase lc = one_sphere(inc.name, kSide);
   lc.set("forces.gravity", true)
       .set("forces.rolling", inc.rolling_friction)
       .set("material.rolling_friction", inc.mu_r)
@@ -167,7 +155,7 @@ void plate(const Context& ctx, double gamma, CheckTable& table, CsvOut& csv) {
   const double f = 50.0, omega = 2.0 * std::numbers::pi * f;
   const double amplitude = gamma * kG / (omega * omega);
   const Vec3 mid{0.5 * kSide, 0.5 * kSide, 0.5 * kSide};
-  ListCase lc = one_sphere(fmt::format("walls_plate_{:g}", gamma));
+  ListCase lc = one_sphere(fmt::format("walls_plate_{:g}", gamma), kSide);
   const double end = gamma > 1.0 ? 0.25 / f : 1.0 / f;
   lc.set("forces.gravity", true)
       .set("run.end_time", end)
@@ -208,7 +196,7 @@ void attraction(const Context& /*ctx*/, double h, CheckTable& table, CsvOut& csv
   constexpr double kCutoff = 100e-9;
   const Vec3 mid{0.5 * kSide, 0.5 * kSide, 0.5 * kSide};
   const Vec3 n = Vec3{0.0, -0.28, 0.96};
-  ListCase lc = one_sphere(fmt::format("walls_vdw_{:g}nm", h * 1e9));
+  ListCase lc = one_sphere(fmt::format("walls_vdw_{:g}nm", h * 1e9), kSide);
   lc.set("forces.vdw", true)  // the Hamaker part, here between the sphere and the wall only
       .set("forces.vdw_floor", true)
       .set("material.vdw_cutoff", kCutoff)
