@@ -14,13 +14,11 @@ double oscillation_time(const WallMotion& m, double t) {
   return since < 1.0 / m.frequency ? since : 0.0;
 }
 
-// v turned about the unit axis k by the angle of cosine c and sine s
-// (Rodrigues).
+}  // namespace
+
 Vec3 turned(const Vec3& v, const Vec3& k, double c, double s) {
   return c * v + s * cross(k, v) + ((1.0 - c) * dot(k, v)) * k;
 }
-
-}  // namespace
 
 Vec3 any_normal(const Vec3& a) {
   const Vec3 c = std::abs(a.x) < 0.9 ? Vec3{1.0, 0.0, 0.0} : Vec3{0.0, 1.0, 0.0};

@@ -141,6 +141,10 @@ std::size_t mesh_points(const PlacedWall& w, const Vec3& x, double within, WallP
 // Where a point of a mesh at t = 0 (m) is now.
 [[nodiscard]] Vec3 mesh_moved(const PlacedWall& w, const Vec3& at_start);
 
+// v turned about the unit axis k by the angle of cosine c and sine s
+// (Rodrigues' formula).
+[[nodiscard]] Vec3 turned(const Vec3& v, const Vec3& k, double c, double s);
+
 // A unit vector normal to the unit vector a.
 [[nodiscard]] Vec3 any_normal(const Vec3& a);
 

@@ -64,7 +64,7 @@ const std::vector<std::string>& wall_keys() {
 }
 
 // A mesh wall's triangles: the file's (relative to the case file's
-// folder), placed as `source` says (the turn by Rodrigues' formula).
+// folder), placed as `source` says.
 std::shared_ptr<const TriangleMesh> load_mesh(MeshSource& source, const std::string& origin) {
   std::filesystem::path file(source.file);
   if (file.is_relative()) {
@@ -85,9 +85,7 @@ std::shared_ptr<const TriangleMesh> load_mesh(MeshSource& source, const std::str
   for (Triangle& t : triangles) {
     for (Vec3& v : t) {
       const Vec3 u = source.scale * v;
-      const Vec3 turned =
-          source.angle == 0.0 ? u : c * u + s * cross(k, u) + ((1.0 - c) * dot(k, u)) * k;
-      v = source.offset + turned;
+      v = source.offset + (source.angle == 0.0 ? u : finepack::turned(u, k, c, s));
     }
   }
   try {
