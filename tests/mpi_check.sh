@@ -1,5 +1,6 @@
 #!/usr/bin/env bash
-# Runs the small case (and two materials, a tapping plate, a mesh hopper) over several
+# Runs the small case (and two materials, a tapping plate, a mesh hopper, a
+# servo piston) over several
 # processes (mpirun) and checks that every decomposition gives the bits of
 # a one-process run: particles.csv,
 # energy.csv, contacts.csv, the analysis CSVs and summary.json's numbers
@@ -99,6 +100,15 @@ same_layouts "a tapping plate" tap "${tap[@]}"
 # their histories.
 hop=("$src/examples/hopper.toml" --quiet --set run.end_time=0.02 --set "insertion.cells=[16, 16, 4]")
 same_layouts "a mesh hopper" hop "${hop[@]}"
+# A servo piston (examples/piston.toml, started just above the falling
+# lattice at 3 cm/s: it presses the bed from 4 ms, at its target from 8 ms):
+# its speed from the load and stiffness summed over the processes.
+sed -e 's/^point = \[0.0, 0.0, 6e-4\]/point = [0.0, 0.0, 4.9e-4]/' \
+  -e 's/max_speed = 5e-3/max_speed = 3e-2/' "$src/examples/piston.toml" >"$dir/servo.toml"
+grep -q '^point = \[0.0, 0.0, 4.9e-4\]' "$dir/servo.toml"
+grep -q 'max_speed = 3e-2' "$dir/servo.toml"
+servo=("$dir/servo.toml" --quiet --set run.end_time=0.012)
+same_layouts "a servo piston" servo "${servo[@]}"
 
 # Mid-fall (t = 6 ms), where some contacts slide: each pair across two
 # processes' columns must count once.
@@ -149,6 +159,10 @@ interrupt 2 "$dir/hop_c2" "${hop[@]}"
 "${mpi[@]}" -np 3 "$bin" run --resume "$dir/hop_c2" --quiet --threads 1
 same_as_reference "$dir/hop_c2" "a mesh hopper's checkpoint of 2 processes resumed on 3" \
   "$dir/hop_ref"
+interrupt 2 "$dir/servo_c2" "${servo[@]}"
+"${mpi[@]}" -np 3 "$bin" run --resume "$dir/servo_c2" --quiet --threads 1
+same_as_reference "$dir/servo_c2" "a servo piston's checkpoint of 2 processes resumed on 3" \
+  "$dir/servo_ref"
 
 # A process that dies (SIGKILL to process 1, once the periodic checkpoint
 # of t = 5 ms is written): the job ends with mpirun's message instead of the others

@@ -218,6 +218,20 @@ TEST(WallConfig, EveryMistakeNamesTheFileTheWallAndTheKey) {
   EXPECT_MENTIONS(error_of("[[walls]]\nname = \"a\"\ntype = \"plane\"\nnormal = [0, 0, 1]\n"
                            "oscillation = { amplitude = 1e-5, frequency = 10.0 }\n"),
                   "needs a direction");
+  const std::string plane =
+      "[[walls]]\nname = \"a\"\ntype = \"plane\"\nnormal = [0, 0, -1]\n"
+      "point = [0, 0, 3e-4]\n";
+  EXPECT_MENTIONS(error_of(plane + "servo = { max_speed = 1e-3 }\n"), "needs one target");
+  EXPECT_MENTIONS(error_of(plane + "servo = { target_force = 1e-5, target_pressure = 10.0, "
+                                   "max_speed = 1e-3 }\n"),
+                  "needs one target");
+  EXPECT_MENTIONS(error_of(plane + "servo = { target_force = 1e-5 }\n"), "needs its 'max_speed'");
+  EXPECT_MENTIONS(error_of(plane + "servo = { target_pressure = 10.0, max_speed = 1e-3 }\n"),
+                  "'target_pressure' needs a disk");
+  EXPECT_MENTIONS(error_of(plane + "servo = { target_force = -1.0, max_speed = 1e-3 }\n"),
+                  "'target_force'");
+  EXPECT_MENTIONS(error_of(plane + "servo = { target_force = 1e-5, max_sped = 1e-3 }\n"),
+                  "'max_sped' is not a key of a servo");
   // A plane through the sphere at the start.
   const std::string m = error_of(
       "[[walls]]\nname = \"blade\"\ntype = \"plane\"\npoint = [0, 0, 1.1e-4]\n"
@@ -268,6 +282,50 @@ TEST(WallConfig, WallsSurviveTheCaseWrittenAsJson) {
   EXPECT_EQ(back.walls[1].wall.size[0], 2e-4);
   EXPECT_EQ(back.walls[1].wall.size[1], 1e-4);
   EXPECT_EQ(norm2(back.walls[1].wall.first_side - Vec3{1, 1, 0}), 0.0);
+}
+
+TEST(WallConfig, AServoSurvivesTheCaseWrittenAsJson) {
+  const CaseConfig c =
+      load_case_text(std::string(kList) +
+                         "[[walls]]\nname = \"piston\"\ntype = \"plane\"\nnormal = [0, 0, -1]\n"
+                         "point = [5e-4, 5e-4, 3e-4]\nradius = 2e-4\n"
+                         "servo = { target_pressure = 30.0, max_speed = 2e-3, interval = 1e-6 }\n"
+                         "[[walls]]\nname = \"ram\"\ntype = \"plane\"\nnormal = [0, 0, 1]\n"
+                         "servo = { target_force = 1e-5, max_speed = 1e-3, gain = 50.0 }\n",
+                     "case.toml");
+  const Servo& disk = c.walls[0].wall.motion.servo;
+  EXPECT_EQ(disk.target_force, 30.0 * (std::numbers::pi * 2e-4 * 2e-4));  // the disk's area
+  EXPECT_EQ(disk.gain, 0.0);  // from the contacts' stiffness
+  EXPECT_EQ(c.walls[1].wall.motion.servo.gain, 50.0);
+  const CaseConfig back = config_from_json(config_to_json(c).dump(), "summary.json");
+  for (std::size_t k = 0; k < 2; ++k) {
+    const Servo &a = c.walls[k].wall.motion.servo, &b = back.walls[k].wall.motion.servo;
+    EXPECT_EQ(a.target_force, b.target_force);
+    EXPECT_EQ(a.max_speed, b.max_speed);
+    EXPECT_EQ(a.gain, b.gain);
+    EXPECT_EQ(a.interval, b.interval);
+    EXPECT_EQ(c.walls[k].servo_pressure, back.walls[k].servo_pressure);
+  }
+}
+
+TEST(WallMotion, AServoMovesAtItsSpeedFromItsLastUpdate) {
+  WallMotion m;
+  m.servo = {2e-5, 1e-3, 0.0, 0.0, {0.0, 0.0, -1.0}};
+  // Nothing touches it: at its top speed toward the spheres, or back.
+  EXPECT_EQ(m.servo.speed_for(0.0, 0.0, 1e-6), 1e-3);
+  EXPECT_EQ(m.servo.speed_for(3e-5, 0.0, 1e-6), -1e-3);
+  // Half the error's step against 100 N/m of contacts in 1 us: 1e-5 N
+  // short is 5e-8 m, 0.05 m/s, at the limit; 1e-8 N short, 5e-5 m/s.
+  EXPECT_EQ(m.servo.speed_for(1e-5, 100.0, 1e-6), 1e-3);
+  EXPECT_NEAR(m.servo.speed_for(2e-5 - 1e-8, 100.0, 1e-6), 5e-5, 1e-15);
+  EXPECT_NEAR(m.servo.speed_for(2e-5 + 1e-8, 100.0, 1e-6), -5e-5, 1e-15);
+  m.servo.gain = 100.0;  // given: the stiffness does not enter
+  EXPECT_EQ(m.servo.speed_for(0.0, 1e9, 1e-6), 1e-3);
+  EXPECT_NEAR(m.servo.speed_for(1.5e-5, 1e9, 1e-6), 5e-4, 1e-18);
+  m.servo_state = {2e-6, 5e-4, 0.01};
+  EXPECT_TRUE(m.moves());
+  EXPECT_EQ(m.displacement(0.02).z, -(2e-6 + 5e-4 * (0.02 - 0.01)));
+  EXPECT_EQ(m.translation_velocity(0.02).z, -5e-4);
 }
 
 TEST(WallSnapshots, EachWallWhereItIsAtTheSnapshot) {

@@ -22,8 +22,11 @@ int command_info(const InfoArgs& args) {
              info["box_m"][1].get<double>(), info["floor"].get<bool>() ? "at z = 0" : "off");
   for (const nlohmann::json& w : info["walls"]) {
     fmt::print(
-        "wall '{}': {}{}{}\n", w["name"].get<std::string>(), w["shape"].get<std::string>(),
+        "wall '{}': {}{}{}{}\n", w["name"].get<std::string>(), w["shape"].get<std::string>(),
         w["moves"].get<bool>() ? ", moving" : "",
+        w.contains("servo_target_N")
+            ? fmt::format(", a servo holding {:.4g} N", w["servo_target_N"].get<double>())
+            : "",
         w["material"].get<std::string>().empty() ? "" : ", of " + w["material"].get<std::string>());
   }
   fmt::print("sizes (Bond number = {} over weight; pair of equal spheres / sphere on floor):\n",

@@ -37,6 +37,7 @@ Vec3 WallMotion::displacement(double t) const {
     const double tau = oscillation_time(*this, t);
     d += direction * (amplitude * std::sin(2.0 * std::numbers::pi * frequency * tau));
   }
+  if (servo.on()) d += servo.direction * servo_state.at(t);
   return d;
 }
 
@@ -54,11 +55,13 @@ Vec3 WallMotion::translation_velocity(double t) const {
     // At rest between taps the plate does not move.
     if (!(tap_interval > 0.0) || tau > 0.0) v += direction * (amplitude * w * std::cos(w * tau));
   }
+  if (servo.on()) v += servo.direction * servo_state.speed;
   return v;
 }
 
 bool WallMotion::moves() const {
-  return norm2(velocity) > 0.0 || !schedule.empty() || amplitude != 0.0 || angular_velocity != 0.0;
+  return norm2(velocity) > 0.0 || !schedule.empty() || amplitude != 0.0 ||
+         angular_velocity != 0.0 || servo.on();
 }
 
 PlacedWall place(const Wall& w, double t) {

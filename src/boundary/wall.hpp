@@ -43,13 +43,66 @@ inline constexpr std::size_t kMeshExtraSlots = 2 * kMeshContacts - 1;
 enum class WallShape : std::uint8_t { kPlane, kRevolution, kMesh };
 
 // A wall's motion: the displacement velocity * t + amplitude * sin(2 pi
-// frequency t) * direction, plus the schedule's stretches (with tap_interval > 0 the sine runs one
-// period at the start of each interval, then rests: a tap), and a spin about the wall's own axis (a
-// plane's normal, a cylinder's axis) that moves its surface but not its shape (a roller, a drum, a
-// turntable).
+// frequency t) * direction, plus a servo's offset and the schedule's stretches (with tap_interval >
+// 0 the sine runs one period at the start of each interval, then rests: a tap), and a spin about
+// the wall's own axis (a plane's normal, a cylinder's axis) that moves its surface but not its
+// shape (a roller, a drum, a turntable).
 struct VelocityFrom {
   double time;    // s
   Vec3 velocity;  // m/s, from `time` to the next entry's
+};
+
+// Steps between a servo's updates unless its interval says otherwise: a
+// walls-only evaluation per update costs about one step of a small bed.
+inline constexpr std::uint64_t kDefaultServoSteps = 20;
+
+// A servo: the wall moves along `direction` (its axis, toward the spheres)
+// at a speed set from the load the spheres put on it, so that it holds a
+// target (a piston at a set force or pressure). The load is the spheres'
+// push on the wall against its axis (N). Every `interval` the speed
+// becomes, within +-max_speed,
+//   gain * (target_force - load)                  with a gain given, or
+//   kServoShare * (target_force - load) / (k tau) without,
+// k the wall's contact stiffness (the sum over its contacts of dF/dxi,
+// N/m) and tau the interval: the step that would close the error's share
+// kServoShare against the wall's contacts alone, which are stiffer than
+// the bed behind them (springs in series), so the approach cannot
+// overshoot whatever the bed's stiffness (a fixed gain chatters where
+// gain k tau > 2). Between updates the speed holds: the displacement is
+// piecewise linear in time and exact given the updates (ServoState, which
+// checkpoints keep).
+inline constexpr double kServoShare = 0.5;
+struct Servo {
+  double target_force = 0;  // N
+  double max_speed = 0;     // m/s; 0: no servo
+  double gain = 0;          // m/s per N (0: from the contacts' stiffness)
+  double interval = 0;      // s between updates (0: kDefaultServoSteps steps)
+  Vec3 direction{};         // unit
+
+  [[nodiscard]] bool on() const { return max_speed > 0.0; }
+  // The speed (m/s) for a load (N) on contacts of stiffness k (N/m), for
+  // an interval tau (s).
+  [[nodiscard]] double speed_for(double load, double k, double tau) const {
+    const double error = target_force - load;
+    double v = 0.0;
+    if (gain > 0.0) {
+      v = gain * error;
+    } else if (k > 0.0) {
+      v = kServoShare * error / (k * tau);
+    } else {  // nothing touches it: toward the spheres, or back
+      v = error > 0.0 ? max_speed : -max_speed;
+    }
+    return std::clamp(v, -max_speed, max_speed);
+  }
+};
+// Where a servo is: `offset` (m) along its direction at time `since` (s),
+// moving at `speed` (m/s) since then.
+struct ServoState {
+  double offset = 0;
+  double speed = 0;
+  double since = 0;
+  // The offset at time t.
+  [[nodiscard]] double at(double t) const { return offset + speed * (t - since); }
 };
 
 struct WallMotion {
@@ -63,6 +116,8 @@ struct WallMotion {
   double frequency = 0;         // Hz
   double tap_interval = 0;      // s; 0: a continuous oscillation
   double angular_velocity = 0;  // rad/s, about the axis (right-handed)
+  Servo servo;
+  ServoState servo_state;  // the run's, set by Simulation at each update
 
   [[nodiscard]] Vec3 displacement(double t) const;
   [[nodiscard]] Vec3 translation_velocity(double t) const;

@@ -124,7 +124,8 @@ struct WallEntry {
   Wall wall;
   MeshSource mesh;  // a mesh's
   std::string material;
-  std::string where;  // file:line of the entry, for messages
+  std::string where;          // file:line of the entry, for messages
+  double servo_pressure = 0;  // Pa, a servo's target as given (0: a force)
 };
 
 struct CaseConfig {

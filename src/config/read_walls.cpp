@@ -5,6 +5,7 @@
 #include <cmath>
 #include <filesystem>
 #include <memory>
+#include <numbers>
 
 #include "config/config_error.hpp"
 #include "config/param_table.hpp"
@@ -53,6 +54,7 @@ const std::vector<std::string>& wall_keys() {
                                              "velocity_schedule",
                                              "angular_velocity",
                                              "oscillation",
+                                             "servo",
                                              "size",
                                              "first_side",
                                              "file",
@@ -146,6 +148,40 @@ void read_oscillation(const toml::node& node, WallMotion& m) {
                                   m.tap_interval, 1.0 / m.frequency));
 }
 
+// {target_force | target_pressure, max_speed[, gain, interval]}; a
+// pressure becomes a force over the plate's area in read_walls.
+void read_servo(const toml::node& node, Servo& servo, double& pressure) {
+  const toml::table* t = node.as_table();
+  if (!t)
+    throw ConfigError(
+        "must be a table: {target_force (N) or target_pressure (Pa), max_speed (m/s)[, gain "
+        "(m/s/N), interval (s)]}");
+  for (const auto& [k, value] : *t) {
+    const std::string key(k.str());
+    try {
+      if (key == "target_force") {
+        servo.target_force = read_number(value, laws::Bound::kPositive);
+      } else if (key == "target_pressure") {
+        pressure = read_number(value, laws::Bound::kPositive);
+      } else if (key == "max_speed") {
+        servo.max_speed = read_number(value, laws::Bound::kPositive);
+      } else if (key == "gain") {
+        servo.gain = read_number(value, laws::Bound::kPositive);
+      } else if (key == "interval") {
+        servo.interval = read_number(value, laws::Bound::kNonNegative);
+      } else {
+        throw ConfigError(
+            "is not a key of a servo (target_force, target_pressure, max_speed, gain, interval)");
+      }
+    } catch (const ConfigError& e) {
+      throw ConfigError(fmt::format("'{}' {}", key, e.what()));
+    }
+  }
+  if ((servo.target_force > 0.0) == (pressure > 0.0))
+    throw ConfigError("needs one target: 'target_force' (N) or 'target_pressure' (Pa)");
+  if (!(servo.max_speed > 0.0)) throw ConfigError("needs its 'max_speed' (m/s)");
+}
+
 }  // namespace
 
 void read_walls(const toml::node& node, const std::string& origin, CaseConfig& config) {
@@ -218,6 +254,8 @@ void read_walls(const toml::node& node, const std::string& origin, CaseConfig& c
           w.motion.angular_velocity = read_number(value, laws::Bound::kAny);
         } else if (key == "oscillation") {
           read_oscillation(value, w.motion);
+        } else if (key == "servo") {
+          read_servo(value, w.motion.servo, entry.servo_pressure);
         } else if (std::find(wall_keys().begin(), wall_keys().end(), key) != wall_keys().end()) {
           throw ConfigError(fmt::format("is not a key of a {}", type));
         } else {
@@ -253,6 +291,18 @@ void read_walls(const toml::node& node, const std::string& origin, CaseConfig& c
     if (w.size[0] > 0.0 && w.motion.angular_velocity != 0.0)
       fail(t, "a plate cannot spin about its normal (its shape would turn)");
     if (type == "cylinder") w.end_radius = w.radius;
+    Servo& servo = w.motion.servo;
+    if (entry.servo_pressure > 0.0) {  // over the plate's area
+      const double area = w.size[0] > 0.0 ? w.size[0] * w.size[1]
+                          : w.radius > 0.0 && w.shape == WallShape::kPlane
+                              ? std::numbers::pi * w.radius * w.radius
+                              : 0.0;
+      if (!(area > 0.0))
+        fail(*t.get("servo"),
+             "'servo' 'target_pressure' needs a disk ('radius') or a plate ('size') for its area; "
+             "give 'target_force' (N) instead");
+      servo.target_force = entry.servo_pressure * area;
+    }
     config.walls.push_back(std::move(entry));
   }
 }
@@ -301,6 +351,16 @@ nlohmann::json walls_to_json(const std::vector<WallEntry>& walls) {
                           {"amplitude", m.amplitude},
                           {"frequency", m.frequency},
                           {"tap_interval", m.tap_interval}};
+    }
+    if (m.servo.on()) {
+      nlohmann::json servo = {{"max_speed", m.servo.max_speed}, {"interval", m.servo.interval}};
+      if (m.servo.gain > 0.0) servo["gain"] = m.servo.gain;
+      if (entry.servo_pressure > 0.0) {
+        servo["target_pressure"] = entry.servo_pressure;
+      } else {
+        servo["target_force"] = m.servo.target_force;
+      }
+      e["servo"] = servo;
     }
     out.push_back(e);
   }

@@ -47,9 +47,9 @@ class ReferencePass {
   }
 
   // Every interacting pair and floor contact to `visit`; no state changes.
-  ForceStats record(const PairVisitor& visit) {
+  ForceStats record(const PairVisitor& visit, bool walls_only) {
     for (std::size_t i = 0; i < p_.size(); ++i) {
-      for (std::uint32_t k = list_.row_begin(i); k < list_.row_end(i); ++k) {
+      for (std::uint32_t k = list_.row_begin(i); !walls_only && k < list_.row_end(i); ++k) {
         // A reach beyond touching (JKR's) holds pairs that never touched:
         // those interact with nothing.
         if (const auto t = pair(i, k); t && (!Model::Normal::kHoldsPastTouching || t->contact)) {
@@ -257,13 +257,13 @@ class ReferencePass {
 }  // namespace
 
 ForceStats ForceField::compute(Particles& particles, const Domain& domain, VerletList& list,
-                               double history_dt, const PairVisitor* visit) {
+                               double history_dt, const PairVisitor* visit, bool walls_only) {
   const bool mixed = model::several_constants(s_.materials, s_.laws);
   return model::with_model(s_.laws, [&]<class Model>() {
     const auto evaluate = [&]<bool kMixed>() {
       ReferencePass<Model, kMixed> pass(s_, particles, domain, list, history_dt, visit != nullptr,
                                         counted_, time_);
-      return visit ? pass.record(*visit) : pass.forces();
+      return visit ? pass.record(*visit, walls_only) : pass.forces();
     };
     return mixed ? evaluate.template operator()<true>() : evaluate.template operator()<false>();
   });

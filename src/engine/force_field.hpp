@@ -72,8 +72,10 @@ class ForceField {
   // slot order of the rows (each row's partners, then its floor), and
   // nothing else changes: forces, torques and histories stay as they were
   // (the outputs' evaluation, Simulation::for_each_pair).
+  // With walls_only, `visit` sees the wall terms alone (a servo's load).
   ForceStats compute(Particles& particles, const Domain& domain, VerletList& list,
-                     double history_dt, const PairVisitor* visit = nullptr);
+                     double history_dt, const PairVisitor* visit = nullptr,
+                     bool walls_only = false);
 
   // The stepping path: the same forces as compute() with history advancing
   // by settings().dt (the same bits; a test checks it), evaluated in
@@ -103,6 +105,10 @@ class ForceField {
   void count_rows(const std::uint8_t* rows) { counted_ = rows; }
 
   [[nodiscard]] const ForceSettings& settings() const { return s_; }
+  // Where the servo of wall w (of settings().walls) is from now on.
+  void set_servo_state(std::size_t w, const ServoState& state) {
+    s_.walls[w].motion.servo_state = state;
+  }
   // The time of the next evaluation (s): where the moving walls are.
   void set_time(double t) { time_ = t; }
   [[nodiscard]] double time() const { return time_; }

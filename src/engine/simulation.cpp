@@ -28,6 +28,20 @@ std::size_t history_slots(const ForceSettings& s) {
   return slots;
 }
 
+// Per wall, the steps between its servo's updates: its interval in steps,
+// at least one (0: no servo).
+std::vector<std::uint64_t> servo_intervals(const ForceSettings& s) {
+  std::vector<std::uint64_t> every(s.walls.size(), 0);
+  for (std::size_t w = 0; w < s.walls.size(); ++w) {
+    const Servo& servo = s.walls[w].motion.servo;
+    if (!servo.on()) continue;
+    every[w] = servo.interval > 0.0
+                   ? std::max<std::uint64_t>(1, std::llround(servo.interval / s.dt))
+                   : kDefaultServoSteps;
+  }
+  return every;
+}
+
 }  // namespace
 
 Simulation::Simulation(Particles all, Domain domain, ForceSettings forces,
@@ -61,6 +75,8 @@ Simulation::Simulation(Particles all, Domain domain, ForceSettings forces,
   partition_.plan_copies(particles_, list_, range());
   field_.count_rows(partition_.counted_rows());
   stats_ = whole_stats(field_.compute(particles_, domain_, list_, 0.0));
+  servo_every_ = servo_intervals(field_.settings());
+  update_servos();  // the servos' first speeds, from the loads at the start
 }
 
 Simulation::Simulation(Saved saved, Domain domain, ForceSettings forces, NeighborSettings neighbor,
@@ -90,6 +106,11 @@ Simulation::Simulation(Saved saved, Domain domain, ForceSettings forces, Neighbo
                           range());
   list_.load(std::move(list));
   field_.count_rows(partition_.counted_rows());
+  servo_every_ = servo_intervals(field_.settings());
+  if (!saved.servos.empty() && saved.servos.size() != field_.settings().walls.size())
+    throw std::invalid_argument(fmt::format("the saved state has {} servos, the case {} walls",
+                                            saved.servos.size(), field_.settings().walls.size()));
+  for (std::size_t w = 0; w < saved.servos.size(); ++w) field_.set_servo_state(w, saved.servos[w]);
 }
 
 void Simulation::rebuild_neighbors() {
@@ -111,6 +132,52 @@ void Simulation::rebuild_neighbors() {
 }
 
 std::uint64_t Simulation::advance(std::uint64_t steps, double overlap_limit) {
+  std::uint64_t done = 0;
+  while (done < steps) {
+    const std::uint64_t to_update = steps_to_servo_update();
+    const std::uint64_t stretch = to_update > 0 ? std::min(steps - done, to_update) : steps - done;
+    const std::uint64_t did = advance_stretch(stretch, overlap_limit);
+    done += did;
+    if (did < stretch) break;
+    if (to_update > 0) update_servos();
+  }
+  return done;
+}
+
+std::uint64_t Simulation::steps_to_servo_update() const {
+  std::uint64_t next = 0;
+  for (const std::uint64_t every : servo_every_) {
+    if (every == 0) continue;
+    const std::uint64_t in = every - steps_ % every;
+    next = next == 0 ? in : std::min(next, in);
+  }
+  return next;
+}
+
+void Simulation::update_servos() {
+  if (std::none_of(servo_every_.begin(), servo_every_.end(), [](auto e) { return e > 0; })) return;
+  const std::vector<WallLoad> loads = wall_loads();
+  for (std::size_t w = 0; w < servo_every_.size(); ++w) {
+    if (servo_every_[w] == 0 || steps_ % servo_every_[w] != 0) continue;
+    const WallMotion& m = field_.settings().walls[w].motion;
+    // The spheres push the wall against its axis (their side).
+    const double load = -dot(loads[w + 1].force, m.servo.direction);
+    ServoState s;
+    s.offset = m.servo_state.at(time_);
+    s.since = time_;
+    s.speed = m.servo.speed_for(load, loads[w + 1].stiffness,
+                                static_cast<double>(servo_every_[w]) * dt());
+    field_.set_servo_state(w, s);
+  }
+}
+
+std::vector<ServoState> Simulation::servo_states() const {
+  std::vector<ServoState> out;
+  for (const Wall& w : field_.settings().walls) out.push_back(w.motion.servo_state);
+  return out;
+}
+
+std::uint64_t Simulation::advance_stretch(std::uint64_t steps, double overlap_limit) {
   if (steps == 0) return 0;
   // half kick + drift (+ the list's displacement check), forces, half kick:
   // kick_drift does what half_kick and drift do, bit for bit; compute_and_kick
@@ -204,8 +271,8 @@ std::vector<WallLoad> Simulation::wall_loads() {
   for (std::size_t i = 0; i < particles_.size(); ++i)
     if (partition_.owns(i)) owned_index[i] = owned++;
   using Terms = std::vector<std::array<double, 3>>;
-  std::vector<Terms> force(walls, Terms(owned, {0.0, 0.0, 0.0})), torque = force;
-  for_each_pair([&](const PairRecord& r) {
+  std::vector<Terms> force(walls, Terms(owned, {0.0, 0.0, 0.0})), torque = force, stiffness = force;
+  const PairVisitor add = [&](const PairRecord& r) {
     if (!r.with_wall() || !partition_.owns(r.i)) return;
     const std::size_t w = r.wall_index();
     const Vec3& x = particles_.position[r.i];
@@ -219,13 +286,25 @@ std::vector<WallLoad> Simulation::wall_loads() {
     std::array<double, 3>& tw = torque[w][owned_index[r.i]];
     fw = {fw[0] + f.x, fw[1] + f.y, fw[2] + f.z};
     tw = {tw[0] + t.x, tw[1] + t.y, tw[2] + t.z};
-  });
+    const double elastic = dot(r.normal_force - r.adhesion_force, r.normal);
+    if (r.overlap > 0.0 && elastic > 0.0)
+      stiffness[w][owned_index[r.i]][0] += 1.5 * elastic / r.overlap;
+  };
+  // The wall terms alone, evaluated as for_each_pair does (no state
+  // changes), the stepping scratch kept: a servo asks between steps.
+  field_.set_time(time_);
+  field_.compute(particles_, domain_, list_, 0.0, &add, true);
   for (std::size_t w = 0; w < walls; ++w) {
     double unused = 0.0;
     const std::array<double, 3> f = partition_.sum_in_order(force[w], unused);
     const std::array<double, 3> t = partition_.sum_in_order(torque[w], unused);
     loads[w].force = {f[0], f[1], f[2]};
     loads[w].torque = {t[0], t[1], t[2]};
+  }
+  for (std::size_t w = 1; w < walls; ++w) {  // for a servo
+    if (!shapes[w - 1].motion.servo.on()) continue;
+    double unused = 0.0;
+    loads[w].stiffness = partition_.sum_in_order(stiffness[w], unused)[0];
   }
   return loads;
 }
@@ -253,9 +332,9 @@ const Simulation* Simulation::whole(std::optional<Simulation>& gathered) const {
   if (partition_.whole()) return this;
   std::optional<parallel::WholeState> state = partition_.gather(particles_, list_);
   if (!state) return nullptr;
-  gathered.emplace(
-      Saved{std::move(state->particles), std::move(state->list), steps_, history_lost_}, domain_,
-      field_.settings(), neighbor_);
+  gathered.emplace(Saved{std::move(state->particles), std::move(state->list), steps_, history_lost_,
+                         servo_states()},
+                   domain_, field_.settings(), neighbor_);
   gathered->stats_ = stats_;
   return &*gathered;
 }

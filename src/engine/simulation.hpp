@@ -42,6 +42,9 @@ struct WallLoad {
   Vec3 force;   // N, on the wall
   Vec3 torque;  // N m, on the wall about `origin`
   Vec3 origin;  // m, the wall's point where it is now (the floor's: 0)
+  // N/m, the sum over its contacts of Hertz's dF/dxi = 3/2 F / xi, F the
+  // normal force less an adhesive law's pull (a servo's gain, Servo).
+  double stiffness = 0.0;
 };
 
 // A simulation holds its share of a run (parallel/partition.hpp): the whole
@@ -63,6 +66,7 @@ class Simulation {
     VerletListState list;
     std::uint64_t steps = 0;
     std::size_t history_lost = 0;
+    std::vector<ServoState> servos;  // per wall after the floor (empty: none moved yet)
   };
   Simulation(Saved saved, Domain domain, ForceSettings forces, NeighborSettings neighbor,
              parallel::Layout layout = {});
@@ -72,10 +76,13 @@ class Simulation {
     VerletListView list;
     std::uint64_t steps;
     std::size_t history_lost;
+    std::vector<ServoState> servos;
   };
   [[nodiscard]] SavedView saved_view() const {
-    return {particles_, list_.view(), steps_, history_lost_};
+    return {particles_, list_.view(), steps_, history_lost_, servo_states()};
   }
+  // Per wall after the floor, where its servo is (a wall without one: zeros).
+  [[nodiscard]] std::vector<ServoState> servo_states() const;
 
   // The share's partition (the identity for a whole run).
   [[nodiscard]] const parallel::Partition& partition() const { return partition_; }
@@ -97,7 +104,8 @@ class Simulation {
 
   // Advances `steps` steps, or fewer when a step ends with an overlap ratio
   // above `overlap_limit` (the run's health check then sees the failing
-  // step). Returns the steps done. Nothing reads the state between these
+  // step). Returns the steps done. A wall with a servo takes its new speed
+  // after each step its interval ends on (update_servos). Nothing reads the state between these
   // steps, so each step's closing pass also begins the next one: one sweep
   // over the particles per step instead of two, with the same arithmetic
   // in the same order, so the result is bit-identical with step() called
@@ -122,7 +130,8 @@ class Simulation {
   // whole run's, collective for a share.
   [[nodiscard]] Energy energy() const;
   // Per wall, the floor first: the load of the current state (collective
-  // for a share; evaluated as for_each_pair, so the same in any layout).
+  // for a share; the wall terms of for_each_pair, summed in the one-process
+  // order, so the same in any layout).
   [[nodiscard]] std::vector<WallLoad> wall_loads();
 
   [[nodiscard]] const Particles& particles() const { return particles_; }
@@ -147,6 +156,13 @@ class Simulation {
   [[nodiscard]] double range() const {
     return interaction_range(max_radius_, list_.reach(), list_.skin());
   }
+  // advance() between servo updates.
+  std::uint64_t advance_stretch(std::uint64_t steps, double overlap_limit);
+  // The steps from now to the next servo update (0: no servo).
+  [[nodiscard]] std::uint64_t steps_to_servo_update() const;
+  // Each servo whose interval ends at this step: its speed from the load
+  // of the current state (collective for a share).
+  void update_servos();
 
   Particles particles_;
   Domain domain_;
@@ -159,6 +175,9 @@ class Simulation {
   std::size_t history_lost_ = 0;
   parallel::Partition partition_;
   double max_radius_ = 0.0;  // m, of all the particles of the run
+  // Per wall after the floor, the steps between its servo's updates (0:
+  // no servo).
+  std::vector<std::uint64_t> servo_every_;
 };
 
 }  // namespace finepack

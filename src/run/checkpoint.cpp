@@ -13,9 +13,10 @@ namespace finepack {
 namespace {
 
 constexpr char kMagic[8] = {'F', 'P', 'C', 'K', 'P', 'T', '\r', '\n'};
-// 2: the list's skin; 3: no transposed index; 4: each sphere's material
-// (version 3 is still read: every sphere of the first material).
-constexpr std::uint32_t kVersion = 4;
+// 2: the list's skin; 3: no transposed index; 4: each sphere's material;
+// 5: the walls' servos (versions 3 and 4 are still read: every sphere of
+// the first material, no servo moved).
+constexpr std::uint32_t kVersion = 5;
 
 // FNV-1a, 64 bit: detects truncation and bit flips (not an adversary).
 constexpr std::uint64_t kChecksumStart = 1469598103934665603ull;
@@ -138,6 +139,7 @@ void encode(const CheckpointView& c, Writer& w) {
   w.pod(l.skin);
   w.pod<std::uint64_t>(c.state.steps);
   w.pod<std::uint64_t>(c.state.history_lost);
+  w.vec(c.state.servos);
   w.pod(c.run.pe_initial);
   w.pod(c.run.rest_hits);
   w.pod(c.run.wall_time);
@@ -181,6 +183,7 @@ Checkpoint decode(std::string_view payload, std::uint32_t version) {
   l.skin = r.pod<double>();
   c.state.steps = r.pod<std::uint64_t>();
   c.state.history_lost = r.pod<std::uint64_t>();
+  if (version >= 5) c.state.servos = r.vec<ServoState>();
   c.run.pe_initial = r.pod<double>();
   c.run.rest_hits = r.pod<std::int32_t>();
   c.run.wall_time = r.pod<double>();
@@ -237,9 +240,9 @@ Checkpoint read_checkpoint_file(const std::filesystem::path& file) {
     std::memcpy(&version, bytes.data() + 8, 4);
     std::memcpy(&size, bytes.data() + 12, 8);
     std::memcpy(&sum, bytes.data() + 20, 8);
-    if (version != kVersion && version != 3)
+    if (version < 3 || version > kVersion)
       throw CheckpointError(
-          fmt::format("format version {}, this finepack reads 3 and {}", version, kVersion));
+          fmt::format("format version {}, this finepack reads 3 to {}", version, kVersion));
     if (bytes.size() - header != size)
       throw CheckpointError(fmt::format("truncated: {} of {} bytes", bytes.size() - header, size));
     const std::string_view payload(bytes.data() + header, size);

@@ -114,10 +114,12 @@ nlohmann::json case_info(const CaseConfig& c) {
     } else {
       what = wall.radius > 0.0 ? fmt::format("disk of radius {:.4g} m", wall.radius) : "plane";
     }
-    info["walls"].push_back({{"name", wall.name},
-                             {"shape", what},
-                             {"moves", wall.motion.moves()},
-                             {"material", c.walls[w].material}});
+    nlohmann::json entry = {{"name", wall.name},
+                            {"shape", what},
+                            {"moves", wall.motion.moves()},
+                            {"material", c.walls[w].material}};
+    if (wall.motion.servo.on()) entry["servo_target_N"] = wall.motion.servo.target_force;
+    info["walls"].push_back(entry);
   }
   info["bond_adhesion"] = adhesion_name(prep.forces);
   info["sizes"] = sizes(prep, c);

@@ -161,6 +161,7 @@ std::vector<Wall> engine_walls(const CaseConfig& c, double within) {
     }
     if (norm2(w.motion.direction) > 0.0)
       w.motion.direction = w.motion.direction / norm(w.motion.direction);
+    w.motion.servo.direction = w.axis;
     walls.push_back(w);
   }
   return walls;

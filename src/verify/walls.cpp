@@ -1,7 +1,8 @@
 // Walls: a sphere's elastic impact on a tilted plane and on the inside of
 // a cylinder, a sphere on an incline (rolling, sliding, held by rolling
-// friction), a sphere on an oscillating plate, and the Hamaker attraction
-// of a tilted plane; each against its closed form.
+// friction), a sphere on an oscillating plate, the Hamaker attraction
+// of a tilted plane and a servo plate pressing a sphere; each against its
+// closed form.
 #include <fmt/format.h>
 
 #include <cmath>
@@ -221,6 +222,39 @@ void attraction(const Context& /*ctx*/, double h, CheckTable& table, CsvOut& csv
   csv.row({h, pull, expected});
 }
 
+// A servo plate coming down onto a sphere held by a plane below it: at
+// its top speed until it touches, then to rest at the target load, where
+// each contact's Hertz overlap (3 F / (2 E sqrt(R)))^(2/3) sets the gap.
+void servo(const Context& /*ctx*/, CheckTable& table, CsvOut& csv) {
+  const laws::Material mat;
+  constexpr double kTarget = 1e-5, kSpeed = 1e-3, kLead = 0.5e-6;  // N, m/s, m
+  const Vec3 mid{0.5 * kSide, 0.5 * kSide, 0.5 * kSide};
+  ListCase lc = one_sphere("walls_servo", kSide);
+  lc.set("forces.tangential", false).set("forces.rolling", false);
+  lc.section(plane("base", mid - Vec3{0.0, 0.0, kRadius}, {0.0, 0.0, 1.0}));
+  lc.section(
+      plane("piston", mid + Vec3{0.0, 0.0, kRadius + kLead}, {0.0, 0.0, -1.0},
+            fmt::format("servo = {{ target_force = {}, max_speed = {} }}", kTarget, kSpeed)));
+  lc.add({1, kRadius, mid, {}, {}});
+  Simulation sim = make_simulation(lc);
+  const double dt = sim.dt();
+  const auto piston_z = [&sim] { return sim.wall_loads()[2].origin.z; };
+  const auto half = static_cast<std::uint64_t>(std::llround(0.5 * kLead / kSpeed / dt));
+  sim.advance(half);
+  const double free_travel = mid.z + kRadius + kLead - piston_z();
+  table.relative("servo piston before contact: travel at max_speed", free_travel,
+                 kSpeed * sim.time(), 1e-9, "m");
+  // Closed on the target within some 3 ms of touching: at 15 ms, at rest.
+  sim.advance(60 * half);
+  const double load = sim.wall_loads()[2].force.z;
+  const double overlap =
+      std::pow(1.5 * kTarget / (mat.contact_modulus() * std::sqrt(kRadius)), 2.0 / 3.0);
+  const double squeeze = 2.0 * kRadius - (piston_z() - (mid.z - kRadius));
+  table.relative("servo piston at rest: load", load, kTarget, 1e-9, "N");
+  table.relative("servo piston at rest: the two Hertz overlaps", squeeze, 2.0 * overlap, 1e-9, "m");
+  csv.row({kTarget, load, squeeze, 2.0 * overlap});
+}
+
 void run(const Context& ctx, CheckTable& table) {
   CsvOut impacts(ctx.data_dir() / "walls_impact.csv",
                  "cylinder,speed_m_per_s,dt_s,duration_s,duration_hertz_s,max_overlap_m,"
@@ -249,6 +283,8 @@ void run(const Context& ctx, CheckTable& table) {
     plate(ctx, gamma, table, plates);
   CsvOut pulls(ctx.data_dir() / "walls_vdw.csv", "gap_m,pull_N,expected_N");
   for (const double h : {1e-9, 10e-9, 50e-9, 150e-9}) attraction(ctx, h, table, pulls);
+  CsvOut servos(ctx.data_dir() / "walls_servo.csv", "target_N,load_N,overlaps_m,overlaps_hertz_m");
+  servo(ctx, table, servos);
 }
 
 constexpr const char* kDoc = R"md(
@@ -295,6 +331,15 @@ force 2 H R^3 / (3 h^2 (h + 2R)^2) (docs/PHYSICS.md eq. 10b) at the gap the
 positions give, clipped at h_min = 2 nm (the 1 nm case), and none beyond a
 100 nm cut-off (150 nm). The two are the same arithmetic on the same
 numbers but for the wall's geometry: tolerance 1e-12.
+
+**Servo.** A plate 0.5 um above a sphere resting on a plane, its servo set
+to a 10 uN load at 1 mm/s at most, without gravity or friction: it comes
+down at its top speed (its travel at 0.25 ms against 1 mm/s times the time:
+the offset is a sum of steps, 1e-12 relative), then each update closes half
+the load's shortfall against its own contact's stiffness, a quarter against
+the two contacts in series; at 15 ms the load against the target and the
+two contacts' overlaps against Hertz's 2 (3 F / (2 E sqrt(R)))^(2/3), to
+1e-9 (the approach leaves some 1e-13).
 )md";
 
 }  // namespace
