@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
-# Runs the small case (and two materials, a tapping plate, a mesh hopper, a
-# servo piston) over several
+# Runs the small case (and two materials, a tapping plate, a mesh hopper,
+# the hopper over an outlet, a servo piston) over several
 # processes (mpirun) and checks that every decomposition gives the bits of
 # a one-process run: particles.csv,
 # energy.csv, contacts.csv, the analysis CSVs and summary.json's numbers
@@ -42,8 +42,8 @@ expect_refusal() {
 # same_as_reference RUN_DIR LABEL [REFERENCE_DIR]   (default: $dir/ref)
 same_as_reference() {
   local f ref=${3:-$dir/ref}
-  for f in particles.csv energy.csv contacts.csv rdf.csv coordination.csv walls.csv; do
-    [[ $f != walls.csv || -f "$ref/$f" ]] || continue
+  for f in particles.csv energy.csv contacts.csv rdf.csv coordination.csv walls.csv outflow.csv; do
+    [[ ($f != walls.csv && $f != outflow.csv) || -f "$ref/$f" ]] || continue
     if ! cmp -s "$ref/$f" "$1/$f"; then
       echo "FAIL ($2): $f differs from the one-process run's"
       exit 1
@@ -100,6 +100,14 @@ same_layouts "a tapping plate" tap "${tap[@]}"
 # their histories.
 hop=("$src/examples/hopper.toml" --quiet --set run.end_time=0.02 --set "insertion.cells=[16, 16, 4]")
 same_layouts "a mesh hopper" hop "${hop[@]}"
+# The same hopper over an outlet in place of the floor: the spheres that
+# leave from 11 ms (outflow.csv), each at the same step on every layout.
+hop_out=("${hop[@]}" --set domain.floor=false --set domain.outlet_z=1e-4)
+same_layouts "a hopper's outlet" hop_out "${hop_out[@]}"
+if [[ $(wc -l <"$dir/hop_out_ref/outflow.csv") -lt 100 ]]; then
+  echo "FAIL: fewer than 100 spheres left the hopper; the outlet's check checks little"
+  exit 1
+fi
 # A servo piston (examples/piston.toml, started just above the falling
 # lattice at 3 cm/s: it presses the bed from 4 ms, at its target from 8 ms):
 # its speed from the load and stiffness summed over the processes.
@@ -159,6 +167,10 @@ interrupt 2 "$dir/hop_c2" "${hop[@]}"
 "${mpi[@]}" -np 3 "$bin" run --resume "$dir/hop_c2" --quiet --threads 1
 same_as_reference "$dir/hop_c2" "a mesh hopper's checkpoint of 2 processes resumed on 3" \
   "$dir/hop_ref"
+interrupt 2 "$dir/hop_out_c2" "${hop_out[@]}"
+"${mpi[@]}" -np 3 "$bin" run --resume "$dir/hop_out_c2" --quiet --threads 1
+same_as_reference "$dir/hop_out_c2" "a hopper outlet's checkpoint of 2 processes resumed on 3" \
+  "$dir/hop_out_ref"
 interrupt 2 "$dir/servo_c2" "${servo[@]}"
 "${mpi[@]}" -np 3 "$bin" run --resume "$dir/servo_c2" --quiet --threads 1
 same_as_reference "$dir/servo_c2" "a servo piston's checkpoint of 2 processes resumed on 3" \

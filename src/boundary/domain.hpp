@@ -1,8 +1,10 @@
 // The simulation box: periodic in x and y with lengths lx, ly and the origin
-// at 0; open in z above an optional flat floor at z = 0 (docs/PHYSICS.md section 7).
+// at 0; open in z above an optional flat floor at z = 0 and an optional
+// outlet below which spheres leave (docs/PHYSICS.md section 7).
 #pragma once
 
 #include <cmath>
+#include <limits>
 
 #include "core/vec3.hpp"
 
@@ -12,6 +14,12 @@ struct Domain {
   double lx = 0.0;  // m, periodic length in x
   double ly = 0.0;  // m, periodic length in y
   bool floor = true;
+  // m: a sphere whose centre falls below it leaves the run (an open
+  // bottom: a hopper's discharge); -inf: none.
+  double outlet_z = -std::numeric_limits<double>::infinity();
+
+  [[nodiscard]] bool has_outlet() const { return std::isfinite(outlet_z); }
+  [[nodiscard]] bool leaves(const Vec3& x) const { return x.z < outlet_z; }
 
   // Minimum-image form of a separation vector across the periodic faces.
   [[nodiscard]] Vec3 minimum_image(Vec3 d) const {

@@ -46,8 +46,9 @@ struct InsertionConfig {
 struct DomainConfig {
   std::vector<double> box;  // [lx, ly], m; required for list insertion
   bool floor = true;
-  std::string floor_material;  // a [[materials]] name; empty: the spheres' (the first)
-  double gravity = 9.81;       // m/s^2
+  std::string floor_material;      // a [[materials]] name; empty: the spheres' (the first)
+  double gravity = 9.81;           // m/s^2
+  std::optional<double> outlet_z;  // m; spheres below it leave the run (empty: none)
 };
 
 struct RunConfig {

@@ -75,25 +75,32 @@ ParamSpec number(std::string key, std::string unit, std::string help, Access<dou
           [at](const CaseConfig& c) { return nlohmann::json(cref(at, c)); }};
 }
 
-// A number or the string "auto" (empty optional).
-ParamSpec number_or_auto(std::string key, std::string unit, std::string help,
-                         Access<std::optional<double>> at) {
+// A number within `bound` or the string `word` (empty optional).
+ParamSpec number_or_word(std::string key, std::string unit, std::string help,
+                         Access<std::optional<double>> at, std::string word, Bound bound) {
   return {std::move(key), std::move(unit), std::move(help),
-          [at](CaseConfig& c, const toml::node& n) {
+          [at, word, bound](CaseConfig& c, const toml::node& n) {
             if (auto s = n.value<std::string>(); s && n.is_string()) {
-              if (*s != "auto")
-                throw ConfigError(fmt::format("expected a number or \"auto\", got \"{}\"", *s));
+              if (*s != word)
+                throw ConfigError(fmt::format("expected a number or \"{}\", got \"{}\"", word, *s));
               at(c).reset();
               return;
             }
-            const double v = as_number(n, "a number or \"auto\"");
-            check_bound(v, Bound::kPositive);
+            const double v = as_number(n, fmt::format("a number or \"{}\"", word).c_str());
+            check_bound(v, bound);
             at(c) = v;
           },
-          [at](const CaseConfig& c) {
+          [at, word](const CaseConfig& c) {
             const auto& v = cref(at, c);
-            return v ? nlohmann::json(*v) : nlohmann::json("auto");
+            return v ? nlohmann::json(*v) : nlohmann::json(word);
           }};
+}
+
+// A positive number or the string "auto" (empty optional).
+ParamSpec number_or_auto(std::string key, std::string unit, std::string help,
+                         Access<std::optional<double>> at) {
+  return number_or_word(std::move(key), std::move(unit), std::move(help), std::move(at), "auto",
+                        Bound::kPositive);
 }
 
 template <class Int>
@@ -391,6 +398,11 @@ void insertion_rows(std::vector<ParamSpec>& t) {
   t.push_back(number(
       "domain.gravity", "m/s^2", "gravitational acceleration along -z",
       [](C& c) -> double& { return c.domain.gravity; }, Bound::kNonNegative));
+  t.push_back(number_or_word(
+      "domain.outlet_z", "m",
+      "spheres whose centre falls below this height leave the run, each a row of outflow.csv "
+      "(\"none\": no outlet)",
+      [](C& c) -> std::optional<double>& { return c.domain.outlet_z; }, "none", Bound::kAny));
 }
 
 // The rows of the run: time, step, rest, checkpoints.

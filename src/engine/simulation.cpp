@@ -56,6 +56,7 @@ Simulation::Simulation(Particles all, Domain domain, ForceSettings forces,
     throw std::invalid_argument("a run over several processes re-orders its particles by cell");
   }
   list_.set_wall_slots(history_slots(field_.settings()));
+  list_.set_largest_radius(max_radius_);
   for (Vec3& x : all.position) domain_.wrap(x);
   // The whole run's first rebuild, from the particles every process holds.
   if (neighbor_.skin.automatic) {
@@ -89,11 +90,12 @@ Simulation::Simulation(Saved saved, Domain domain, ForceSettings forces, Neighbo
       steps_(saved.steps),
       history_lost_(saved.history_lost),
       partition_(layout, domain, parallel::rank()),
-      max_radius_(saved.particles.max_radius()) {
+      max_radius_(saved.max_radius > 0.0 ? saved.max_radius : saved.particles.max_radius()) {
   if (!partition_.whole() && !neighbor_.sort_particles) {
     throw std::invalid_argument("a run over several processes re-orders its particles by cell");
   }
   list_.set_wall_slots(history_slots(field_.settings()));
+  list_.set_largest_radius(max_radius_);
   const std::size_t n = saved.particles.size();
   if (saved.list.wall_shear.size() != n * list_.wall_slots()) {
     throw std::invalid_argument(
@@ -111,9 +113,22 @@ Simulation::Simulation(Saved saved, Domain domain, ForceSettings forces, Neighbo
     throw std::invalid_argument(fmt::format("the saved state has {} servos, the case {} walls",
                                             saved.servos.size(), field_.settings().walls.size()));
   for (std::size_t w = 0; w < saved.servos.size(); ++w) field_.set_servo_state(w, saved.servos[w]);
+  outflow_count_ = saved.outflow_count;
+  outflow_mass_ = saved.outflow_mass;
 }
 
-void Simulation::rebuild_neighbors() {
+void Simulation::rebuild_neighbors(double t) {
+  // Owned spheres below the outlet leave the run here, recorded.
+  std::vector<std::uint8_t> gone;
+  if (domain_.has_outlet()) {
+    for (std::size_t k = 0; k < particles_.size(); ++k) {
+      if (!partition_.owns(k) || !domain_.leaves(particles_.position[k])) continue;
+      if (gone.empty()) gone.assign(particles_.size(), 0);
+      gone[k] = 1;
+      outflow_.push_back({t, particles_.tag[k], particles_.user_id[k], particles_.mass[k],
+                          particles_.position[k], particles_.velocity[k]});
+    }
+  }
   if (neighbor_.skin.automatic) {
     double v2_max = 0.0;
     for (std::size_t k = 0; k < particles_.size(); ++k) {
@@ -122,8 +137,9 @@ void Simulation::rebuild_neighbors() {
     list_.set_skin(
         neighbor_.skin.choose(std::sqrt(parallel::max_of(v2_max)), field_.settings().dt));
   }
-  const std::optional<ShareFrame> frame =
-      partition_.redistribute(particles_, list_, range(), max_radius_);
+  const std::optional<ShareFrame> frame = partition_.redistribute(
+      particles_, list_, range(), max_radius_, gone.empty() ? nullptr : &gone);
+  if (!gone.empty() && partition_.whole()) list_.drop(particles_, gone);
   const RebuildStats r =
       list_.rebuild(particles_, domain_, neighbor_.sort_particles, frame ? &*frame : nullptr);
   history_lost_ += parallel::sum_of(r.history_lost);
@@ -171,6 +187,33 @@ void Simulation::update_servos() {
   }
 }
 
+std::vector<Outflow> Simulation::take_outflow() {
+  std::vector<Outflow> all;
+  if (partition_.whole()) {
+    all = std::move(outflow_);
+  } else {
+    std::vector<std::byte> mine;
+    parallel::ByteWriter w(mine);
+    for (const Outflow& o : outflow_) w.put(o);
+    for (const std::vector<std::byte>& from : parallel::gather_to_root(std::move(mine))) {
+      parallel::ByteReader r(from);
+      while (!r.done()) all.push_back(r.get<Outflow>());
+    }
+  }
+  outflow_.clear();
+  std::sort(all.begin(), all.end(), [](const Outflow& a, const Outflow& b) {
+    return a.time != b.time ? a.time < b.time : a.tag < b.tag;
+  });
+  for (const Outflow& o : all) outflow_mass_ += o.mass;
+  outflow_count_ += all.size();
+  if (!partition_.whole()) {  // the root's sums on every process
+    outflow_mass_ = parallel::from_root(outflow_mass_);
+    outflow_count_ =
+        static_cast<std::uint64_t>(parallel::from_root(static_cast<double>(outflow_count_)));
+  }
+  return all;
+}
+
 std::vector<ServoState> Simulation::servo_states() const {
   std::vector<ServoState> out;
   for (const Wall& w : field_.settings().walls) out.push_back(w.motion.servo_state);
@@ -192,7 +235,7 @@ std::uint64_t Simulation::advance_stretch(std::uint64_t steps, double overlap_li
       partition_.moved_here(hint, particles_, list_.built_at(), list_.move_limit2()));
   for (std::uint64_t done = 1;; ++done) {
     partition_.update_copies(particles_);
-    if (rebuild) rebuild_neighbors();
+    if (rebuild) rebuild_neighbors(static_cast<double>(steps_ + 1) * dt);
     StepEnd end;
     // A process whose own overlaps are within the limit may begin the next
     // step where another's are not: the run then fails at this step, and
@@ -333,7 +376,7 @@ const Simulation* Simulation::whole(std::optional<Simulation>& gathered) const {
   std::optional<parallel::WholeState> state = partition_.gather(particles_, list_);
   if (!state) return nullptr;
   gathered.emplace(Saved{std::move(state->particles), std::move(state->list), steps_, history_lost_,
-                         servo_states()},
+                         servo_states(), outflow_count_, outflow_mass_, max_radius_},
                    domain_, field_.settings(), neighbor_);
   gathered->stats_ = stats_;
   return &*gathered;

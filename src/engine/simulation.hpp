@@ -47,6 +47,17 @@ struct WallLoad {
   double stiffness = 0.0;
 };
 
+// A sphere that left the run below the domain's outlet (Domain::outlet_z),
+// at the neighbour rebuild that found it there.
+struct Outflow {
+  double time = 0.0;  // s, of the rebuild
+  std::uint32_t tag = 0;
+  std::int64_t id = 0;  // the user's id
+  double mass = 0.0;    // kg
+  Vec3 position;        // m
+  Vec3 velocity;        // m/s (the step's half-kicked velocity)
+};
+
 // A simulation holds its share of a run (parallel/partition.hpp): the whole
 // run for one process (the identity partition, the default), or one
 // process's column under mpirun. Every method runs the same path for both;
@@ -66,7 +77,10 @@ class Simulation {
     VerletListState list;
     std::uint64_t steps = 0;
     std::size_t history_lost = 0;
-    std::vector<ServoState> servos;  // per wall after the floor (empty: none moved yet)
+    std::vector<ServoState> servos;   // per wall after the floor (empty: none moved yet)
+    std::uint64_t outflow_count = 0;  // spheres that left by the outlet
+    double outflow_mass = 0.0;        // kg, their mass
+    double max_radius = 0.0;          // m, of the run, left ones included (0: the particles')
   };
   Simulation(Saved saved, Domain domain, ForceSettings forces, NeighborSettings neighbor,
              parallel::Layout layout = {});
@@ -77,9 +91,13 @@ class Simulation {
     std::uint64_t steps;
     std::size_t history_lost;
     std::vector<ServoState> servos;
+    std::uint64_t outflow_count;
+    double outflow_mass;
+    double max_radius;
   };
   [[nodiscard]] SavedView saved_view() const {
-    return {particles_, list_.view(), steps_, history_lost_, servo_states()};
+    return {particles_,     list_.view(),   steps_,        history_lost_,
+            servo_states(), outflow_count_, outflow_mass_, max_radius_};
   }
   // Per wall after the floor, where its servo is (a wall without one: zeros).
   [[nodiscard]] std::vector<ServoState> servo_states() const;
@@ -148,7 +166,16 @@ class Simulation {
   [[nodiscard]] std::size_t history_lost() const { return history_lost_; }
 
   // Forces a neighbour rebuild now (tests use it to check history survival).
-  void rebuild_neighbors();
+  void rebuild_neighbors() { rebuild_neighbors(time_); }
+
+  // The spheres that left by the outlet since the last call, on the root
+  // (empty elsewhere), in the order of their times and tags; collective
+  // for a share. The counts below include them.
+  [[nodiscard]] std::vector<Outflow> take_outflow();
+  // The spheres that have left by the outlet since the start, and their
+  // mass (kg), as of the last take_outflow().
+  [[nodiscard]] std::uint64_t outflow_count() const { return outflow_count_; }
+  [[nodiscard]] double outflow_mass() const { return outflow_mass_; }
 
  private:
   // The share's statistics of the step just taken, as a whole run's.
@@ -156,6 +183,9 @@ class Simulation {
   [[nodiscard]] double range() const {
     return interaction_range(max_radius_, list_.reach(), list_.skin());
   }
+  // The rebuild, the positions being those of time t (s): spheres below
+  // the outlet leave first.
+  void rebuild_neighbors(double t);
   // advance() between servo updates.
   std::uint64_t advance_stretch(std::uint64_t steps, double overlap_limit);
   // The steps from now to the next servo update (0: no servo).
@@ -178,6 +208,9 @@ class Simulation {
   // Per wall after the floor, the steps between its servo's updates (0:
   // no servo).
   std::vector<std::uint64_t> servo_every_;
+  std::vector<Outflow> outflow_;  // this share's, since take_outflow()
+  std::uint64_t outflow_count_ = 0;
+  double outflow_mass_ = 0.0;  // kg
 };
 
 }  // namespace finepack

@@ -283,14 +283,14 @@ namespace {
 template <class Sink>
 void write_particle_rows(const Particles& p, const std::vector<std::string>& names, Sink&& sink) {
   constexpr std::size_t kPiece = 1 << 16;
-  const std::size_t n = p.size();
-  std::vector<std::size_t> slot_of_tag(n, n);
-  for (std::size_t i = 0; i < n; ++i) {
-    if (p.tag[i] >= n || slot_of_tag[p.tag[i]] != n) {
-      throw std::logic_error("format_particle_csv: particle tags are not a permutation of 0..N-1");
-    }
-    slot_of_tag[p.tag[i]] = i;
-  }
+  // In the order of the tags (those of spheres that left the run are
+  // missing).
+  std::vector<std::size_t> slot_of_tag;
+  slot_of_tag.reserve(p.size());
+  for (const std::uint32_t k : p.slots_by_tag())
+    if (k != UINT32_MAX) slot_of_tag.push_back(k);
+  if (slot_of_tag.size() != p.size())
+    throw std::logic_error("format_particle_csv: two particles with one tag");
   // No comment line: the header comes first so that spreadsheets, pandas and
   // numpy's genfromtxt(names=True) read the columns (units: docs/OUTPUTS.md).
   fmt::memory_buffer out;

@@ -194,17 +194,63 @@ std::vector<CarriedContact> VerletList::contacts(const Particles& particles) con
   return carried;
 }
 
+void VerletList::drop(Particles& particles, const std::vector<std::uint8_t>& gone) {
+  std::vector<CarriedContact> carried = contacts(particles);
+  std::vector<std::uint8_t> gone_tag;
+  const std::size_t n = particles.size();
+  for (std::size_t k = 0; k < n; ++k) {
+    if (!gone[k]) continue;
+    if (particles.tag[k] >= gone_tag.size()) gone_tag.resize(particles.tag[k] + 1, 0);
+    gone_tag[particles.tag[k]] = 1;
+  }
+  const auto left = [&](std::uint32_t tag) { return tag < gone_tag.size() && gone_tag[tag]; };
+  std::erase_if(carried, [&](const CarriedContact& c) { return left(c.tag_i) || left(c.tag_j); });
+  if (pending_) {  // a second drop before the rebuild: the first's histories
+    std::erase_if(*pending_,
+                  [&](const CarriedContact& c) { return left(c.tag_i) || left(c.tag_j); });
+  } else {
+    pending_ = std::move(carried);
+  }
+  std::size_t kept = 0;
+  std::vector<std::uint8_t> keep(n);
+  for (std::size_t k = 0; k < n; ++k) {
+    keep[k] = gone[k] ? 0 : 1;
+    if (!keep[k]) continue;
+    for (std::size_t w = 0; w < slots_; ++w) {
+      wall_shear[wall_slot(kept, w)] = wall_shear[wall_slot(k, w)];
+      wall_contact[wall_slot(kept, w)] = wall_contact[wall_slot(k, w)];
+    }
+    ++kept;
+  }
+  wall_shear.resize(kept * slots_);
+  wall_contact.resize(kept * slots_);
+  particles.keep(keep);
+  // The rows named the old slots: none until the rebuild.
+  row_start_.assign(1, 0);
+  partner_.clear();
+  row_of_.clear();
+  shear.clear();
+  contact.clear();
+}
+
 RebuildStats VerletList::rebuild(Particles& particles, const Domain& domain, bool sort,
                                  const ShareFrame* share) {
   const std::size_t n = particles.size();
   // Keep the old list's contacts, keyed by tags, before anything moves.
-  const std::vector<CarriedContact> own_carried =
-      share ? std::vector<CarriedContact>{} : contacts(particles);
+  std::vector<CarriedContact> own_carried;
+  if (pending_) {
+    own_carried = std::move(*pending_);
+    pending_.reset();
+  } else if (!share) {
+    own_carried = contacts(particles);
+  }
   const std::vector<CarriedContact>& carried = share ? share->carried : own_carried;
   wall_shear.resize(n * slots_);
   wall_contact.resize(n * slots_, 0);
 
-  const double range = 2.0 * (share ? share->max_radius : particles.max_radius()) + reach_ + skin_;
+  const double largest =
+      share ? share->max_radius : std::max(particles.max_radius(), largest_radius_);
+  const double range = 2.0 * largest + reach_ + skin_;
   if (domain.lx < 2.0 * range || domain.ly < 2.0 * range) {
     throw std::invalid_argument(fmt::format(
         "periodic box {:.4g} x {:.4g} m is smaller than twice the interaction range {:.4g} m; "

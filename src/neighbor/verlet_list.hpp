@@ -7,6 +7,7 @@
 #pragma once
 
 #include <cstdint>
+#include <optional>
 #include <vector>
 
 #include "boundary/domain.hpp"
@@ -94,6 +95,14 @@ class VerletList {
                        const ShareFrame* share = nullptr);
   // The touching pairs with their histories, by tag.
   [[nodiscard]] std::vector<CarriedContact> contacts(const Particles& particles) const;
+  // Removes the particles whose `gone` is nonzero (slots), with their wall
+  // histories; the other pairs' histories wait for the rebuild, which must
+  // come next, before any force is evaluated.
+  void drop(Particles& particles, const std::vector<std::uint8_t>& gone);
+  // The largest radius of the run (m): a rebuild's range takes it even when
+  // that sphere has left, so that the grid, and the order of the slots,
+  // stays that of a decomposed run's (ShareFrame::max_radius).
+  void set_largest_radius(double r) { largest_radius_ = r; }
   // Per slot, the number of its cell at the last rebuild with a ShareFrame
   // (the order of a one-process run's slots: cell, then tag).
   [[nodiscard]] const std::vector<std::uint32_t>& cell_of() const { return cell_of_; }
@@ -156,6 +165,9 @@ class VerletList {
   HotArray<std::uint32_t> row_of_;
   HotArray<Vec3> built_at_;
   std::vector<std::uint32_t> cell_of_;
+  double largest_radius_ = 0.0;
+  // After drop(): the histories the next rebuild carries over.
+  std::optional<std::vector<CarriedContact>> pending_;
 };
 
 }  // namespace finepack

@@ -177,13 +177,15 @@ std::optional<ShareFrame> Partition::first_frame(double max_radius, double z_lo,
 }
 
 std::optional<ShareFrame> Partition::redistribute(Particles& particles, VerletList& list,
-                                                  double range, double max_radius) {
+                                                  double range, double max_radius,
+                                                  const std::vector<std::uint8_t>* gone) {
   if (whole()) return std::nullopt;
   const auto start = std::chrono::steady_clock::now();
   const std::size_t n = particles.size();
   const auto processes = static_cast<std::size_t>(layout_.processes());
-  std::vector<int> owner(n);
-  for (std::size_t k = 0; k < n; ++k) owner[k] = layout_.owner(particles.position[k]);
+  std::vector<int> owner(n);  // -1: an owned particle that leaves the run
+  for (std::size_t k = 0; k < n; ++k)
+    owner[k] = gone && (*gone)[k] && owned_[k] ? -1 : layout_.owner(particles.position[k]);
 
   // Contacts to the new owners of their particles. Every pair listed here
   // has a particle owned here, whose history is right.
@@ -193,6 +195,7 @@ std::optional<ShareFrame> Partition::redistribute(Particles& particles, VerletLi
     Packets out(processes);
     for (const CarriedContact& c : carried) {
       const int a = owner[slot_of_tag[c.tag_i]], b = owner[slot_of_tag[c.tag_j]];
+      if (a < 0 || b < 0) continue;  // with a particle that leaves
       if (a != rank_) ByteWriter(out[static_cast<std::size_t>(a)]).put(c);
       if (b != rank_ && b != a) ByteWriter(out[static_cast<std::size_t>(b)]).put(c);
     }
@@ -204,7 +207,7 @@ std::optional<ShareFrame> Partition::redistribute(Particles& particles, VerletLi
   {
     Packets out(processes);
     for (std::size_t k = 0; k < n; ++k) {
-      if (!owned_[k]) continue;
+      if (!owned_[k] || owner[k] < 0) continue;
       const Traveller t = traveller(particles, list, k);
       if (owner[k] == rank_) {
         mine.push_back(t);
@@ -481,10 +484,12 @@ std::optional<WholeState> Partition::gather(const Particles& p, const VerletList
   };
   WholeState whole;
   const std::size_t n = places.size();
-  std::vector<std::uint32_t> slot_of_tag(n, UINT32_MAX);
+  // By tag (those of spheres that left the run are missing).
+  std::vector<std::uint32_t> slot_of_tag;
   for (std::size_t k = 0; k < n; ++k) {
     const std::uint32_t tag = row_at(places[k]).t.tag;
-    if (tag >= n) throw std::logic_error("particle tags are not dense");
+    if (tag >= slot_of_tag.size()) slot_of_tag.resize(tag + 1, UINT32_MAX);
+    if (slot_of_tag[tag] != UINT32_MAX) throw std::logic_error("two particles with one tag");
     slot_of_tag[tag] = static_cast<std::uint32_t>(k);
   }
   whole.particles.reserve(n);

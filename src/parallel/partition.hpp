@@ -109,10 +109,12 @@ class Partition {
   // At a rebuild, before the list's: owned particles that left the column
   // go to their new owner with their floor histories and contacts, copies
   // are dropped and made anew from the neighbours' particles within
-  // `range`. Returns what the list's rebuild needs (ShareFrame; none for
-  // the whole run).
+  // `range`. Owned particles whose `gone` (per slot; null: none) is
+  // nonzero leave the run. Returns what the list's rebuild needs
+  // (ShareFrame; none for the whole run, which drops its own).
   std::optional<ShareFrame> redistribute(Particles& particles, VerletList& list, double range,
-                                         double max_radius);
+                                         double max_radius,
+                                         const std::vector<std::uint8_t>* gone = nullptr);
   // After the list's rebuild: the order key of each slot and which slots
   // go to which process each step.
   void plan_copies(const Particles& particles, const VerletList& list, double range);

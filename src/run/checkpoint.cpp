@@ -14,8 +14,8 @@ namespace {
 
 constexpr char kMagic[8] = {'F', 'P', 'C', 'K', 'P', 'T', '\r', '\n'};
 // 2: the list's skin; 3: no transposed index; 4: each sphere's material;
-// 5: the walls' servos (versions 3 and 4 are still read: every sphere of
-// the first material, no servo moved).
+// 5: the walls' servos and the outlet (versions 3 and 4 are still read:
+// every sphere of the first material, no servo moved, no outlet).
 constexpr std::uint32_t kVersion = 5;
 
 // FNV-1a, 64 bit: detects truncation and bit flips (not an adversary).
@@ -115,6 +115,7 @@ void encode(const CheckpointView& c, Writer& w) {
   w.pod(c.domain.lx);
   w.pod(c.domain.ly);
   w.pod<std::uint8_t>(c.domain.floor);
+  w.pod(c.domain.outlet_z);
   const Particles& p = c.state.particles;
   w.vec(p.tag);
   w.vec(p.user_id);
@@ -140,6 +141,9 @@ void encode(const CheckpointView& c, Writer& w) {
   w.pod<std::uint64_t>(c.state.steps);
   w.pod<std::uint64_t>(c.state.history_lost);
   w.vec(c.state.servos);
+  w.pod(c.state.outflow_count);
+  w.pod(c.state.outflow_mass);
+  w.pod(c.state.max_radius);
   w.pod(c.run.pe_initial);
   w.pod(c.run.rest_hits);
   w.pod(c.run.wall_time);
@@ -155,6 +159,7 @@ Checkpoint decode(std::string_view payload, std::uint32_t version) {
   c.domain.lx = r.pod<double>();
   c.domain.ly = r.pod<double>();
   c.domain.floor = r.pod<std::uint8_t>() != 0;
+  if (version >= 5) c.domain.outlet_z = r.pod<double>();
   Particles& p = c.state.particles;
   p.tag = r.vec<std::uint32_t>();
   p.user_id = r.vec<std::int64_t>();
@@ -183,7 +188,12 @@ Checkpoint decode(std::string_view payload, std::uint32_t version) {
   l.skin = r.pod<double>();
   c.state.steps = r.pod<std::uint64_t>();
   c.state.history_lost = r.pod<std::uint64_t>();
-  if (version >= 5) c.state.servos = r.vec<ServoState>();
+  if (version >= 5) {
+    c.state.servos = r.vec<ServoState>();
+    c.state.outflow_count = r.pod<std::uint64_t>();
+    c.state.outflow_mass = r.pod<double>();
+    c.state.max_radius = r.pod<double>();
+  }
   c.run.pe_initial = r.pod<double>();
   c.run.rest_hits = r.pod<std::int32_t>();
   c.run.wall_time = r.pod<double>();

@@ -45,6 +45,22 @@ void WallLog::write(double t, const std::vector<WallLoad>& loads) {
   if (!out_) throw std::runtime_error("cannot write walls.csv (disk full?)");
 }
 
+OutflowLog::OutflowLog(const fs::path& file, bool append)
+    : out_(file, append ? std::ios::app : std::ios::trunc) {
+  if (!out_) throw std::runtime_error("cannot write " + file.string());
+  if (!append) out_ << "t_s,id,mass_kg,x_m,y_m,z_m,vx_m_per_s,vy_m_per_s,vz_m_per_s\n";
+}
+
+void OutflowLog::write(const std::vector<Outflow>& rows) {
+  if (rows.empty()) return;
+  for (const Outflow& o : rows) {
+    out_ << fmt::format("{},{},{},{},{},{},{},{},{}\n", o.time, o.id, o.mass, o.position.x,
+                        o.position.y, o.position.z, o.velocity.x, o.velocity.y, o.velocity.z);
+  }
+  out_.flush();
+  if (!out_) throw std::runtime_error("cannot write outflow.csv (disk full?)");
+}
+
 TraceLog::TraceLog(const fs::path& file, bool append)
     : out_(file, append ? std::ios::app : std::ios::trunc) {
   if (!out_) throw std::runtime_error("cannot write " + file.string());
@@ -56,9 +72,8 @@ TraceLog::TraceLog(const fs::path& file, bool append)
 }
 
 void TraceLog::write(std::uint64_t step, double t, const Particles& p) {
-  std::vector<std::size_t> slot(p.size());
-  for (std::size_t s = 0; s < p.size(); ++s) slot[p.tag[s]] = s;
-  for (std::size_t s : slot) {
+  for (const std::uint32_t s : p.slots_by_tag()) {
+    if (s == UINT32_MAX) continue;  // a sphere that left the run
     out_ << fmt::format("{},{},{},{},{},{},{},{},{},{},{},{},{}\n", step, t, p.user_id[s],
                         p.radius[s], p.position[s].x, p.position[s].y, p.position[s].z,
                         p.velocity[s].x, p.velocity[s].y, p.velocity[s].z, p.omega[s].x,

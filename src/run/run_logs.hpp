@@ -1,5 +1,6 @@
 // The CSV logs a run appends to as it goes: energy.csv and walls.csv at
-// the energy interval and trace.csv (every particle every k steps), and the cut of a
+// the energy interval, outflow.csv as spheres leave, and trace.csv (every
+// particle every k steps), and the cut of a
 // log back to a checkpoint's time when a run resumes. Units in each
 // column's name (docs/OUTPUTS.md).
 #pragma once
@@ -35,6 +36,17 @@ class WallLog {
  private:
   std::ofstream out_;
   std::vector<std::string> names_;  // per wall; empty: not written (no floor)
+};
+
+// outflow.csv: each sphere that left by the outlet, in the order of times
+// and tags (Simulation::take_outflow).
+class OutflowLog {
+ public:
+  OutflowLog(const std::filesystem::path& file, bool append);
+  void write(const std::vector<Outflow>& rows);
+
+ private:
+  std::ofstream out_;
 };
 
 class TraceLog {

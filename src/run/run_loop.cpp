@@ -94,6 +94,10 @@ RunLoop::RunLoop(const CaseConfig& config, const PreparedCase& prep, Simulation&
       }
     }
     if (every_.trace > 0) trace_.emplace(dir / "trace.csv", resume != nullptr);
+    if (sim.domain().has_outlet()) {
+      if (resume) truncate_log(dir / "outflow.csv", sim.time(), 0);
+      outflow_log_.emplace(dir / "outflow.csv", resume != nullptr);
+    }
     if (!resume) energy_log_->write(0.0, energy_, sim.last_stats());
   }
   if (!dir.empty() && !resume) log_walls();
@@ -155,6 +159,10 @@ RunLoop::End RunLoop::step_until(std::uint64_t target, bool stop_at_rest, const 
     const std::uint64_t from = sim_.steps();
     sim_.advance(every_.stretch_end(from, cap, target, hooks.every) - from,
                  config_.run.max_overlap_fraction);
+    if (sim_.domain().has_outlet()) {  // collective: the root writes
+      const std::vector<Outflow> left = sim_.take_outflow();
+      if (outflow_log_) outflow_log_->write(left);
+    }
     const std::uint64_t s = sim_.steps();
     const bool energy_due = s % every_.energy == 0;
     const bool settle_due = s % every_.settle == 0;

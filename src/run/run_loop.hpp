@@ -114,6 +114,7 @@ class RunLoop {
   std::optional<WallLog> wall_log_;    // a case with [[walls]]
   std::optional<PvdSeries> wall_vtp_;  // the same: walls.pvd, a .vtp per snapshot
   std::optional<TraceLog> trace_;
+  std::optional<OutflowLog> outflow_log_;  // a case with an outlet
   Energy energy_;
   const double pe_initial_;
   RestCriterion rest_;

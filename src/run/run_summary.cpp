@@ -38,6 +38,9 @@ nlohmann::json run_summary(const CaseConfig& config, const PreparedCase& prep,
   s["threads"] = omp_get_max_threads();
   s["peak_memory_stepping_bytes"] = memory_stepping;
   s["vtu_snapshots"] = snapshots;
+  if (sim.domain().has_outlet()) {
+    s["outflow"] = {{"count", sim.outflow_count()}, {"mass_kg", sim.outflow_mass()}};
+  }
   s["config"] = config_to_json(config);
   s["units"] = {
       {"box_lengths", "m"},
@@ -55,6 +58,7 @@ nlohmann::json run_summary(const CaseConfig& config, const PreparedCase& prep,
       {"coordination_volume_weighted", "-"},
       {"coordination_by_species", "diameter_m in m; counts and neighbours per sphere -"},
       {"vdw_cutoff_m", "m"},
+      {"outflow", "count -; mass_kg in kg"},
       {"processes",
        "exchange_s, wait_s in s; copy_bytes_per_step, resident_bytes, peak_memory_bytes in "
        "B; imbalance -"}};

@@ -375,6 +375,15 @@ PreparedCase prepare_case(const CaseConfig& c) {
   out.domain.floor = c.domain.floor;
   if (out.particles.size() == 0)
     throw ConfigError(fmt::format("{}: the case has no particles", c.source));
+  if (c.domain.outlet_z) {
+    out.domain.outlet_z = *c.domain.outlet_z;
+    for (std::size_t i = 0; i < out.particles.size(); ++i) {
+      if (out.domain.leaves(out.particles.position[i]))
+        throw ConfigError(fmt::format(
+            "{}: particle {} starts below domain.outlet_z = {:g} m (its centre at z = {:g} m)",
+            c.source, out.particles.user_id[i], *c.domain.outlet_z, out.particles.position[i].z));
+    }
+  }
 
   const auto [rmin, rmax] =
       std::minmax_element(out.particles.radius.begin(), out.particles.radius.end());
