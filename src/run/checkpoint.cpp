@@ -103,6 +103,7 @@ class Reader {
  private:
   void take(void* out, std::size_t n) {
     if (n > in_.size() - pos_) throw CheckpointError("truncated");
+    if (n == 0) return;  // an empty array's data() may be null, which memcpy may not take
     std::memcpy(out, in_.data() + pos_, n);
     pos_ += n;
   }
