@@ -158,23 +158,22 @@ same_as_reference "$dir/c2" "checkpoint of 2 processes resumed on 3"
 interrupt 3 "$dir/c3"
 "$bin" run --resume "$dir/c3" --quiet --threads 1
 same_as_reference "$dir/c3" "checkpoint of 3 processes resumed on 1"
+# resumed_on_three LABEL NAME CASE_ARGS...: the case (run by same_layouts
+# as NAME) interrupted on 2 processes and resumed on 3 gives the bits of
+# its one-process run.
+resumed_on_three() {
+  local label=$1 name=$2
+  shift 2
+  interrupt 2 "$dir/${name}_c2" "$@"
+  "${mpi[@]}" -np 3 "$bin" run --resume "$dir/${name}_c2" --quiet --threads 1
+  same_as_reference "$dir/${name}_c2" "$label's checkpoint of 2 processes resumed on 3" \
+    "$dir/${name}_ref"
+}
 # With a tapping plate: the walls' contact histories and walls.csv.
-interrupt 2 "$dir/tap_c2" "${tap[@]}"
-"${mpi[@]}" -np 3 "$bin" run --resume "$dir/tap_c2" --quiet --threads 1
-same_as_reference "$dir/tap_c2" "a tapping plate's checkpoint of 2 processes resumed on 3" \
-  "$dir/tap_ref"
-interrupt 2 "$dir/hop_c2" "${hop[@]}"
-"${mpi[@]}" -np 3 "$bin" run --resume "$dir/hop_c2" --quiet --threads 1
-same_as_reference "$dir/hop_c2" "a mesh hopper's checkpoint of 2 processes resumed on 3" \
-  "$dir/hop_ref"
-interrupt 2 "$dir/hop_out_c2" "${hop_out[@]}"
-"${mpi[@]}" -np 3 "$bin" run --resume "$dir/hop_out_c2" --quiet --threads 1
-same_as_reference "$dir/hop_out_c2" "a hopper outlet's checkpoint of 2 processes resumed on 3" \
-  "$dir/hop_out_ref"
-interrupt 2 "$dir/servo_c2" "${servo[@]}"
-"${mpi[@]}" -np 3 "$bin" run --resume "$dir/servo_c2" --quiet --threads 1
-same_as_reference "$dir/servo_c2" "a servo piston's checkpoint of 2 processes resumed on 3" \
-  "$dir/servo_ref"
+resumed_on_three "a tapping plate" tap "${tap[@]}"
+resumed_on_three "a mesh hopper" hop "${hop[@]}"
+resumed_on_three "a hopper outlet" hop_out "${hop_out[@]}"
+resumed_on_three "a servo piston" servo "${servo[@]}"
 
 # A process that dies (SIGKILL to process 1, once the periodic checkpoint
 # of t = 5 ms is written): the job ends with mpirun's message instead of the others

@@ -66,6 +66,19 @@ TEST(Outlet, ASphereBelowItLeavesAndTheOthersGoOnAsWithoutIt) {
   EXPECT_EQ(pw[0].tangential_force.y, po[0].tangential_force.y);
 }
 
+TEST(Outlet, ItsKeyTakesAHeightOrNone) {
+  EXPECT_FALSE(load_case_text("domain.outlet_z = \"none\"\n", "case.toml").domain.outlet_z);
+  EXPECT_EQ(load_case_text("domain.outlet_z = -2e-4\n", "case.toml").domain.outlet_z, -2e-4);
+  try {
+    (void)load_case_text("domain.outlet_z = \"off\"\n", "case.toml");
+    FAIL() << "no error";
+  } catch (const ConfigError& e) {
+    EXPECT_NE(std::string(e.what()).find("expected a number or \"none\", got \"off\""),
+              std::string::npos)
+        << e.what();
+  }
+}
+
 TEST(Outlet, ASphereThatStartsBelowItIsRefused) {
   const std::string list =
       "domain.box = [1e-3, 1e-3]\ndomain.floor = false\ndomain.outlet_z = 1e-4\n"

@@ -188,6 +188,7 @@ void Simulation::update_servos() {
 }
 
 std::vector<Outflow> Simulation::take_outflow() {
+  outflow_count_ += parallel::sum_of(static_cast<std::uint64_t>(outflow_.size()));
   std::vector<Outflow> all;
   if (partition_.whole()) {
     all = std::move(outflow_);
@@ -204,13 +205,9 @@ std::vector<Outflow> Simulation::take_outflow() {
   std::sort(all.begin(), all.end(), [](const Outflow& a, const Outflow& b) {
     return a.time != b.time ? a.time < b.time : a.tag < b.tag;
   });
+  // Added on the root in that order: the same sum for any layout.
   for (const Outflow& o : all) outflow_mass_ += o.mass;
-  outflow_count_ += all.size();
-  if (!partition_.whole()) {  // the root's sums on every process
-    outflow_mass_ = parallel::from_root(outflow_mass_);
-    outflow_count_ =
-        static_cast<std::uint64_t>(parallel::from_root(static_cast<double>(outflow_count_)));
-  }
+  if (!partition_.whole()) outflow_mass_ = parallel::from_root(outflow_mass_);
   return all;
 }
 
@@ -314,7 +311,11 @@ std::vector<WallLoad> Simulation::wall_loads() {
   for (std::size_t i = 0; i < particles_.size(); ++i)
     if (partition_.owns(i)) owned_index[i] = owned++;
   using Terms = std::vector<std::array<double, 3>>;
-  std::vector<Terms> force(walls, Terms(owned, {0.0, 0.0, 0.0})), torque = force, stiffness = force;
+  std::vector<Terms> force(walls, Terms(owned, {0.0, 0.0, 0.0})), torque = force;
+  // A servo's wall's contact stiffness, in the first of each term's three.
+  std::vector<Terms> stiffness(walls);
+  for (std::size_t w = 1; w < walls; ++w)
+    if (shapes[w - 1].motion.servo.on()) stiffness[w].assign(owned, {0.0, 0.0, 0.0});
   const PairVisitor add = [&](const PairRecord& r) {
     if (!r.with_wall() || !partition_.owns(r.i)) return;
     const std::size_t w = r.wall_index();
@@ -330,7 +331,7 @@ std::vector<WallLoad> Simulation::wall_loads() {
     fw = {fw[0] + f.x, fw[1] + f.y, fw[2] + f.z};
     tw = {tw[0] + t.x, tw[1] + t.y, tw[2] + t.z};
     const double elastic = dot(r.normal_force - r.adhesion_force, r.normal);
-    if (r.overlap > 0.0 && elastic > 0.0)
+    if (!stiffness[w].empty() && r.overlap > 0.0 && elastic > 0.0)
       stiffness[w][owned_index[r.i]][0] += 1.5 * elastic / r.overlap;
   };
   // The wall terms alone, evaluated as for_each_pair does (no state
@@ -344,8 +345,8 @@ std::vector<WallLoad> Simulation::wall_loads() {
     loads[w].force = {f[0], f[1], f[2]};
     loads[w].torque = {t[0], t[1], t[2]};
   }
-  for (std::size_t w = 1; w < walls; ++w) {  // for a servo
-    if (!shapes[w - 1].motion.servo.on()) continue;
+  for (std::size_t w = 1; w < walls; ++w) {
+    if (stiffness[w].empty()) continue;
     double unused = 0.0;
     loads[w].stiffness = partition_.sum_in_order(stiffness[w], unused)[0];
   }

@@ -195,6 +195,9 @@ std::vector<CarriedContact> VerletList::contacts(const Particles& particles) con
 }
 
 void VerletList::drop(Particles& particles, const std::vector<std::uint8_t>& gone) {
+  // The rows name the slots of the last rebuild: a second drop before the
+  // next rebuild would find none of their histories.
+  if (pending_) throw std::logic_error("VerletList::drop twice without a rebuild between");
   std::vector<CarriedContact> carried = contacts(particles);
   std::vector<std::uint8_t> gone_tag;
   const std::size_t n = particles.size();
@@ -205,12 +208,7 @@ void VerletList::drop(Particles& particles, const std::vector<std::uint8_t>& gon
   }
   const auto left = [&](std::uint32_t tag) { return tag < gone_tag.size() && gone_tag[tag]; };
   std::erase_if(carried, [&](const CarriedContact& c) { return left(c.tag_i) || left(c.tag_j); });
-  if (pending_) {  // a second drop before the rebuild: the first's histories
-    std::erase_if(*pending_,
-                  [&](const CarriedContact& c) { return left(c.tag_i) || left(c.tag_j); });
-  } else {
-    pending_ = std::move(carried);
-  }
+  pending_ = std::move(carried);
   std::size_t kept = 0;
   std::vector<std::uint8_t> keep(n);
   for (std::size_t k = 0; k < n; ++k) {
