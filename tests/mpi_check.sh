@@ -1,6 +1,6 @@
 #!/usr/bin/env bash
 # Runs the small case (and two materials, a tapping plate, a mesh hopper,
-# the hopper over an outlet, a servo piston) over several
+# the hopper over an outlet, a servo piston, live edits) over several
 # processes (mpirun) and checks that every decomposition gives the bits of
 # a one-process run: particles.csv,
 # energy.csv, contacts.csv, the analysis CSVs and summary.json's numbers
@@ -117,6 +117,22 @@ grep -q '^point = \[0.0, 0.0, 4.9e-4\]' "$dir/servo.toml"
 grep -q 'max_speed = 3e-2' "$dir/servo.toml"
 servo=("$dir/servo.toml" --quiet --set run.end_time=0.012)
 same_layouts "a servo piston" servo "${servo[@]}"
+# Live edits ([[events]]): gravity off and more friction at 4 ms, gravity
+# back and a wider cut-off at 8 ms (a new reach: the list rebuilt on every
+# process at the same step).
+cp "$case_file" "$dir/events.toml"
+cat >>"$dir/events.toml" <<'TOML'
+
+[[events]]
+time = 0.004
+set = { "forces.gravity" = false, "material.friction" = 0.5 }
+
+[[events]]
+time = 0.008
+set = { "forces.gravity" = true, "material.vdw_cutoff" = 1e-6 }
+TOML
+events=("$dir/events.toml" --quiet --set run.end_time=0.012)
+same_layouts "live edits" events "${events[@]}"
 
 # Mid-fall (t = 6 ms), where some contacts slide: each pair across two
 # processes' columns must count once.
@@ -174,6 +190,7 @@ resumed_on_three "a tapping plate" tap "${tap[@]}"
 resumed_on_three "a mesh hopper" hop "${hop[@]}"
 resumed_on_three "a hopper outlet" hop_out "${hop_out[@]}"
 resumed_on_three "a servo piston" servo "${servo[@]}"
+resumed_on_three "live edits" events "${events[@]}"
 
 # A process that dies (SIGKILL to process 1, once the periodic checkpoint
 # of t = 5 ms is written): the job ends with mpirun's message instead of the others

@@ -42,6 +42,7 @@ struct Variant {
   bool materials = false;  // three materials (engine_fixtures.hpp): each pair its constants
   bool walls = false;      // a spinning post and a descending, spinning plate besides the floor
   bool mesh = false;       // the plate a descending, turning mesh with ridges and valleys
+  bool external = false;   // an external force and torque on every sphere but each third
 };
 
 // The first index at which two vector series differ in any bit (the size
@@ -141,6 +142,15 @@ TEST_P(PipelineAgreesWithReference, ForcesKickAndHistory) {
       const Vec3 d = domain.minimum_image(a.position[i] - a.position[list_a.partner(k)]);
       list_a.shear[k] += (0.3 * norm(list_a.shear[k]) / norm(d)) * d;
       ++tilted;
+    }
+  }
+  if (var.external) {  // of the order of the weight
+    std::mt19937_64 rng(7);
+    std::uniform_real_distribution<double> u(-2e-9, 2e-9);
+    for (std::size_t i = 0; i < a.size(); ++i) {
+      const bool on = i % 3 != 0;
+      a.external_force.push_back(on ? Vec3{u(rng), u(rng), u(rng)} : Vec3{});
+      a.external_torque.push_back(on ? Vec3{u(rng), u(rng), u(rng)} * 25e-6 : Vec3{});
     }
   }
   Particles b = a;
@@ -243,7 +253,10 @@ INSTANTIATE_TEST_SUITE_P(
         Variant{"jkr_walls", false, "absolute", true, true, "jkr", false, true},
         Variant{"mesh", true, "absolute", true, true, "hertz", false, true, true},
         Variant{"mesh_jkr", false, "relative", true, true, "jkr", false, true, true},
-        Variant{"mesh_materials", true, "absolute", true, true, "hertz", true, true, true}),
+        Variant{"mesh_materials", true, "absolute", true, true, "hertz", true, true, true},
+        Variant{"external", true, "absolute", true, true, "hertz", false, false, false, true},
+        Variant{"walls_external", false, "relative", true, true, "hertz", false, true, false,
+                true}),
     [](const ::testing::TestParamInfo<Variant>& info) { return info.param.name; });
 
 // The kernel as the pipeline calls it on one block: the series pass, then

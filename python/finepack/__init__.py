@@ -147,6 +147,30 @@ class Simulation(_Simulation):
         called after every `every` steps. Returns the simulation."""
         return self._run(until, steps, settle, callback, every)
 
+    def set(self, values):
+        """Changes keys of the running case, keeping time, step and every
+        contact's history: set({"forces.gravity": False, "material.friction":
+        0.5}) (nested dicts or dotted keys, as Case.with_values). Each key is
+        checked as in a case file (ConfigError); a key that cannot change
+        mid-run (sizes, insertion, box, walls, time step, outputs, density,
+        the normal law) is refused with the reason, the run left as it was.
+        The forces of the current state are evaluated again under the new
+        settings; a checkpoint keeps them, so a resumed run continues alike.
+        An [[events]] entry of the case file makes the same edit at a time."""
+        self._set(_assignments(values))
+        return self
+
+    def set_external_force(self, forces, torques=None):
+        """A force (N) and torque (N m) on each sphere at every step from
+        now on, besides the contacts and gravity: (n, 3) arrays in the rows'
+        order (as sim.positions; the engine keeps each with its sphere when
+        the rows re-order). torques=None: none. forces=None takes every
+        external load off. The forces of the current state are evaluated
+        again with them; checkpoints keep them. sim.external_forces and
+        sim.external_torques read them back (copies; None when off)."""
+        self._set_external(forces, torques)
+        return self
+
     def contacts(self):
         """The interacting pairs (and sphere-wall pairs: j = -1 the floor, -2,
         -3 ... the [[walls]] in order) as a numpy

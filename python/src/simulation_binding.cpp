@@ -6,6 +6,7 @@
 #include <pybind11/stl/filesystem.h>
 
 #include <cmath>
+#include <cstring>
 #include <exception>
 #include <filesystem>
 #include <memory>
@@ -118,6 +119,14 @@ class PySimulation {
       throw py::value_error("write() needs a folder: this simulation has no out= folder");
     if (!loop_->is_folder(to)) prepare_out_dir(to, overwrite);  // another run's is refused
     return to_python(write_final_outputs(config_, prep_, sim_for_work(), *loop_, resumed_, to));
+  }
+
+  // A live edit: (key, TOML text) pairs on top of the running case.
+  void set(const std::vector<std::pair<std::string, std::string>>& values) {
+    std::vector<Override> set;
+    for (const auto& [key, text] : values) set.push_back({key, text, "Simulation.set"});
+    sim_for_work();  // not while another thread steps
+    loop_->edit(set, "Simulation.set");
   }
 
   void checkpoint(const fs::path& dir) {
@@ -265,6 +274,14 @@ void set_vectors(HotArray<Vec3>& to, const py::array_t<double, py::array::forcec
   for (py::ssize_t i = 0; i < r.shape(0); ++i) to[i] = {r(i, 0), r(i, 1), r(i, 2)};
 }
 
+// An (n, 3) array of finite numbers as vectors.
+std::vector<Vec3> vectors(const py::array_t<double, py::array::forcecast>& a, std::size_t n,
+                          const char* what) {
+  HotArray<Vec3> v(n);
+  set_vectors(v, a, what);
+  return {v.begin(), v.end()};
+}
+
 // The pair records as columns: ids (j = -1 for the floor), overlap (m),
 // forces on i (N), whether in contact ("touching": overlapping, or held past touching by a JKR
 // contact).
@@ -324,6 +341,7 @@ void bind_simulation(py::module_& m) {
           py::arg("until"), py::arg("steps"), py::arg("settle"), py::arg("callback"),
           py::arg("every"))
       .def("_write", &Self::write, py::arg("dir"), py::arg("overwrite"))
+      .def("_set", &Self::set, py::arg("values"))
       .def("checkpoint", &Self::checkpoint, py::arg("path"),
            "Writes a checkpoint of the current state into the folder `path`.")
       .def_property_readonly("steps", [](Self& s) { return s.sim().steps(); })
@@ -353,6 +371,39 @@ void bind_simulation(py::module_& m) {
             set_vectors(s.sim().particles_mutable().omega, a, "angular velocities");
           },
           py::arg("angular_velocities"))
+      .def(
+          "_set_external",
+          [](Self& s, const py::object& force, const py::object& torque) {
+            Simulation& sim = s.sim_for_work();
+            const std::size_t n = sim.particles().size();
+            if (force.is_none()) {
+              sim.set_external({}, {});
+              return;
+            }
+            std::vector<Vec3> f = vectors(force, n, "external forces");
+            std::vector<Vec3> t =
+                torque.is_none() ? std::vector<Vec3>(n) : vectors(torque, n, "external torques");
+            sim.set_external(std::move(f), std::move(t));
+          },
+          py::arg("forces"), py::arg("torques"))
+      .def_property_readonly("external_forces",
+                             [](Self& s) -> py::object {
+                               const Particles& p = s.sim().particles();
+                               if (!p.has_external()) return py::none();
+                               py::array_t<double> a({p.size(), std::size_t{3}});
+                               std::memcpy(a.mutable_data(), p.external_force.data(),
+                                           p.size() * sizeof(Vec3));
+                               return a;
+                             })
+      .def_property_readonly("external_torques",
+                             [](Self& s) -> py::object {
+                               const Particles& p = s.sim().particles();
+                               if (!p.has_external()) return py::none();
+                               py::array_t<double> a({p.size(), std::size_t{3}});
+                               std::memcpy(a.mutable_data(), p.external_torque.data(),
+                                           p.size() * sizeof(Vec3));
+                               return a;
+                             })
       .def("_contacts", [](Self& s) { return contacts(s.sim_for_work()); })
       .def("energy",
            [](Self& s) {

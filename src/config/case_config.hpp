@@ -7,6 +7,7 @@
 #include <cstdint>
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 #include "boundary/wall.hpp"
@@ -129,6 +130,15 @@ struct WallEntry {
   double servo_pressure = 0;  // Pa, a servo's target as given (0: a force)
 };
 
+// One [[events]] entry: at `time`, the keys of `set` take their values, as a
+// live edit of the running case (config/live_edit.hpp says which may).
+struct EventEntry {
+  double time = 0.0;  // s
+  // Each key and its value as TOML text.
+  std::vector<std::pair<std::string, std::string>> set;
+  std::string where;  // file:line of the entry, for messages
+};
+
 struct CaseConfig {
   std::string name = "mono50";
   std::string source;                             // file it was read from, for messages
@@ -137,6 +147,7 @@ struct CaseConfig {
   std::vector<MaterialEntry> materials;           // [[materials]]: several, in place of [material]
   std::vector<MaterialPairEntry> material_pairs;  // [[material_pairs]]
   std::vector<WallEntry> walls;                   // [[walls]], after the floor
+  std::vector<EventEntry> events;                 // [[events]], in order of time
   std::optional<double> vdw_cutoff;               // m; empty = "auto"
   laws::LawSwitches laws;
   ParticleConfig particles;

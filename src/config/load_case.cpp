@@ -8,7 +8,9 @@
 #include <nlohmann/json.hpp>
 
 #include "config/config_error.hpp"
+#include "config/live_edit.hpp"
 #include "config/param_table.hpp"
+#include "config/read_events.hpp"
 #include "config/read_walls.hpp"
 #include "files/whole_file.hpp"
 #include "model/contact_model.hpp"
@@ -143,6 +145,10 @@ void apply_table(const toml::table& table, const std::string& prefix, const std:
     }
     if (key == "walls") {
       read_walls(node, origin, config);
+      continue;
+    }
+    if (key == "events") {
+      read_events(node, origin, config);
       continue;
     }
     if (const toml::table* sub = node.as_table(); sub && !find_param(key)) {
@@ -335,6 +341,8 @@ CaseConfig finish(toml::table root, const std::string& origin,
   apply_table(root, "", origin, config);
   if (resolved && !config.materials.empty()) config.material_keys.clear();
   check_consistency(config, origin);
+  // A resolved config's events were checked when it was first read.
+  if (!resolved) check_events(config);
   return config;
 }
 
@@ -400,7 +408,8 @@ CaseConfig load_case_text(const std::string& text, const std::string& origin,
   return finish(std::move(root), origin, overrides);
 }
 
-CaseConfig config_from_json(const std::string& json_text, const std::string& origin) {
+CaseConfig config_from_json(const std::string& json_text, const std::string& origin,
+                            const std::vector<Override>& on_top) {
   nlohmann::json j;
   try {
     j = nlohmann::json::parse(json_text);
@@ -410,12 +419,13 @@ CaseConfig config_from_json(const std::string& json_text, const std::string& ori
   std::vector<Override> overrides;
   toml::table root;
   for (const auto& [key, value] : j.items()) {
-    if (key == "materials" || key == "material_pairs" || key == "walls") {
+    if (key == "materials" || key == "material_pairs" || key == "walls" || key == "events") {
       root.insert(key, json_array_to_toml(value));
     } else {
       overrides.push_back({key, value.dump(), origin});
     }
   }
+  overrides.insert(overrides.end(), on_top.begin(), on_top.end());
   return finish(std::move(root), origin, overrides, true);
 }
 

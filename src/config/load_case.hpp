@@ -23,8 +23,9 @@ Override parse_override(const std::string& assignment);
 CaseConfig load_case(const std::string& path, const std::vector<Override>& overrides = {});
 
 // The config that config_to_json (param_table.hpp) wrote, read back through
-// the same table (summary.json, checkpoints).
-CaseConfig config_from_json(const std::string& json_text, const std::string& origin);
+// the same table (summary.json, checkpoints), with `overrides` on top.
+CaseConfig config_from_json(const std::string& json_text, const std::string& origin,
+                            const std::vector<Override>& overrides = {});
 
 // The same from TOML text (tests, fuzzing); `origin` names it in messages.
 CaseConfig load_case_text(const std::string& text, const std::string& origin,

@@ -7,6 +7,7 @@
 #include <limits>
 
 #include "config/config_error.hpp"
+#include "config/read_events.hpp"
 #include "config/read_walls.hpp"
 #include "model/parts.hpp"
 
@@ -663,6 +664,7 @@ nlohmann::json config_to_json(const CaseConfig& config) {
     out["material_pairs"] = pairs;
   }
   if (!config.walls.empty()) out["walls"] = walls_to_json(config.walls);
+  if (!config.events.empty()) out["events"] = events_to_json(config.events);
   return out;
 }
 

@@ -104,6 +104,15 @@ class ReferencePass {
               }
               on_wall = true;
             });
+      // The external load after the walls (the stepping path's order).
+      if (p_.has_external()) {
+        if (on_wall) {
+          wall_f += p_.external_force[i], t += p_.external_torque[i];
+        } else {
+          wall_f = p_.external_force[i], t = p_.external_torque[i];
+        }
+        on_wall = true;
+      }
       if (on_wall) f += wall_f;
       f += sums_[i].force;
       t += sums_[i].torque;

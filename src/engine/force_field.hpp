@@ -105,6 +105,9 @@ class ForceField {
   void count_rows(const std::uint8_t* rows) { counted_ = rows; }
 
   [[nodiscard]] const ForceSettings& settings() const { return s_; }
+  // New settings from the next evaluation on (a live edit): the stepping
+  // path and its constants chosen again, as the constructor does.
+  void set_settings(ForceSettings settings);
   // Where the servo of wall w (of settings().walls) is from now on.
   void set_servo_state(std::size_t w, const ServoState& state) {
     s_.walls[w].motion.servo_state = state;
@@ -120,6 +123,8 @@ class ForceField {
   template <class Model, bool kMixed>
   ForceStats pipeline(Particles& particles, const Domain& domain, VerletList& list, NextStep next,
                       StepEnd* end);
+  // The stepping path and its constants for s_.
+  void choose_stepping_path();
   void size_pipeline(std::size_t particles);
   void refresh_kick_factors(const Particles& particles, const VerletList& list);
   // rolling_abs: absolute rolling friction applies (when rolling is on),

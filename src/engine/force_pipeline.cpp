@@ -304,6 +304,8 @@ struct StepInputs {
   // Per slot, whether its pairs and floor contact count in the statistics
   // (a share's owned rows); null: all.
   const std::uint8_t* counted;
+  // Per slot, the external force and torque (null: none).
+  const Vec3 *external_force, *external_torque;
 };
 
 // One thread's scratch of the stepping path (ForceField::Pipeline, per thread).
@@ -365,7 +367,9 @@ StepInputs<Model> step_inputs(const ForceSettings& s, const model::ConstantsTabl
       std::max(floor_attracts ? s.reaches.cutoff : 0.0, s.reaches.normal),
       std::any_of(s.walls.begin(), s.walls.end(), [](const Wall& w) { return w.mesh != nullptr; }),
       chunk_wall_gap,
-      counted};
+      counted,
+      p.has_external() ? p.external_force.data() : nullptr,
+      p.has_external() ? p.external_torque.data() : nullptr};
 }
 
 // The floor's overlaps of rows [first, last), for the health check that
@@ -588,6 +592,19 @@ inline void put_wall_terms(FloorChunk& t, std::size_t q, const model::WallTerms&
   }
 }
 
+// A sphere's external load on slot q of a chunk, after its walls' terms.
+inline void add_external(FloorChunk& t, std::size_t q, const Vec3& f, const Vec3& torque) {
+  if (t.on[q]) {
+    t.fx[q] += f.x, t.fy[q] += f.y, t.fz[q] += f.z;
+    t.tx[q] += torque.x, t.ty[q] += torque.y, t.tz[q] += torque.z;
+  } else {
+    t.fx[q] = f.x, t.fy[q] = f.y, t.fz[q] = f.z;
+    t.tx[q] = torque.x, t.ty[q] = torque.y, t.tz[q] = torque.z;
+    t.fn[q] = 0.0;
+    t.on[q] = 1;
+  }
+}
+
 // A wall's contact into `contacts` (the floor's or the other walls'), where
 // its sphere counts, and its attraction into the vdW count.
 inline void count_wall_terms(const model::WallTerms& fl, bool counted, std::size_t& contacts,
@@ -719,8 +736,17 @@ template <class Model, bool kMixed>
     const bool near_walls =
         in.wall_count > 1 &&
         wall_terms<Model, kMixed>(in, hits, floor_terms, near_floor, chunk, chunk_end, counts);
+    // The external loads join the walls' terms, after them (the
+    // reference's order).
+    if (in.external_force) {
+      if (!near_floor && !near_walls)
+        std::fill(std::begin(floor_terms.on), std::end(floor_terms.on), std::uint64_t{0});
+      for (std::size_t j = chunk; j < chunk_end; ++j)
+        add_external(floor_terms, j - chunk, in.external_force[j], in.external_torque[j]);
+    }
     // A chunk far from every wall reads no walls' terms.
-    const FloorChunk* const chunk_walls = near_floor || near_walls ? &floor_terms : nullptr;
+    const FloorChunk* const chunk_walls =
+        near_floor || near_walls || in.external_force ? &floor_terms : nullptr;
     std::size_t j = chunk;
 #if defined(__AVX2__)
     if (chunk_walls) {
@@ -772,7 +798,18 @@ void ForceField::release_stepping_scratch() {
   HotArray<double>().swap(pipe_.kick_w);
 }
 
-ForceField::ForceField(ForceSettings settings) : s_(std::move(settings)) {
+ForceField::ForceField(ForceSettings settings) : s_(std::move(settings)) { choose_stepping_path(); }
+
+void ForceField::set_settings(ForceSettings settings) {
+  s_ = std::move(settings);
+  choose_stepping_path();
+  // The bound came from the last step under the old laws; the kick factors
+  // are made again from the (unchanged) masses and time step.
+  pipe_.overlap_bound = std::numeric_limits<double>::infinity();
+  pipe_.kick_for_build = SIZE_MAX;
+}
+
+void ForceField::choose_stepping_path() {
   // One instantiation per contact model (model/contact_model.hpp), with
   // one set of constants for every pair or each pair its own, chosen here
   // rather than at every step.

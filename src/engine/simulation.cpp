@@ -94,6 +94,12 @@ Simulation::Simulation(Saved saved, Domain domain, ForceSettings forces, Neighbo
   if (!partition_.whole() && !neighbor_.sort_particles) {
     throw std::invalid_argument("a run over several processes re-orders its particles by cell");
   }
+  if (saved.particles.has_external() && !partition_.whole())
+    throw std::invalid_argument("a saved state with external loads continues on one process");
+  if (saved.dt > 0.0 && saved.dt != field_.settings().dt) {
+    throw std::invalid_argument(fmt::format("the saved state's time step is {} s, the case's {} s",
+                                            saved.dt, field_.settings().dt));
+  }
   list_.set_wall_slots(history_slots(field_.settings()));
   list_.set_largest_radius(max_radius_);
   const std::size_t n = saved.particles.size();
@@ -185,6 +191,49 @@ void Simulation::update_servos() {
                                 static_cast<double>(servo_every_[w]) * dt());
     field_.set_servo_state(w, s);
   }
+}
+
+void Simulation::change_forces(ForceSettings forces) {
+  const ForceSettings& now = field_.settings();
+  if (forces.dt != now.dt || forces.walls.size() != now.walls.size())
+    throw std::invalid_argument("a live edit keeps the time step and the walls");
+  const double reach = forces.reaches.reach();
+  if (!partition_.whole()) {
+    const parallel::Layout& l = partition_.layout();
+    const double range = interaction_range(max_radius_, reach, neighbor_.skin.max_skin);
+    if ((l.px > 1 && l.lx / l.px < range) || (l.py > 1 && l.ly / l.py < range)) {
+      throw std::invalid_argument(fmt::format(
+          "the edit's interaction range, {:.4g} m, is wider than the processes' columns: run "
+          "it on fewer processes",
+          range));
+    }
+  }
+  field_.set_settings(std::move(forces));
+  if (reach != list_.reach()) {
+    list_.set_reach(reach);
+    rebuild_neighbors(time_);
+  }
+  evaluate_again();
+}
+
+void Simulation::set_external(std::vector<Vec3> force, std::vector<Vec3> torque) {
+  if (!partition_.whole())
+    throw std::invalid_argument("external loads are set on a whole run (not under mpirun)");
+  if (force.size() != torque.size() || (!force.empty() && force.size() != particles_.size()))
+    throw std::invalid_argument(
+        fmt::format("external loads: {} forces and {} torques for {} spheres", force.size(),
+                    torque.size(), particles_.size()));
+  particles_.external_force = std::move(force);
+  particles_.external_torque = std::move(torque);
+  evaluate_again();
+}
+
+void Simulation::evaluate_again() {
+  // The copies' velocities are their owners' of the last drift; the
+  // closing half kick has moved on since.
+  partition_.update_copies(particles_);
+  field_.set_time(time_);
+  stats_ = whole_stats(field_.compute(particles_, domain_, list_, 0.0));
 }
 
 std::vector<Outflow> Simulation::take_outflow() {
@@ -377,7 +426,7 @@ const Simulation* Simulation::whole(std::optional<Simulation>& gathered) const {
   std::optional<parallel::WholeState> state = partition_.gather(particles_, list_);
   if (!state) return nullptr;
   gathered.emplace(Saved{std::move(state->particles), std::move(state->list), steps_, history_lost_,
-                         servo_states(), outflow_count_, outflow_mass_, max_radius_},
+                         servo_states(), outflow_count_, outflow_mass_, max_radius_, dt()},
                    domain_, field_.settings(), neighbor_);
   gathered->stats_ = stats_;
   return &*gathered;

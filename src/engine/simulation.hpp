@@ -81,6 +81,7 @@ class Simulation {
     std::uint64_t outflow_count = 0;  // spheres that left by the outlet
     double outflow_mass = 0.0;        // kg, their mass
     double max_radius = 0.0;          // m, of the run, left ones included (0: the particles')
+    double dt = 0.0;                  // s, the run's time step (0: the case's)
   };
   Simulation(Saved saved, Domain domain, ForceSettings forces, NeighborSettings neighbor,
              parallel::Layout layout = {});
@@ -94,10 +95,11 @@ class Simulation {
     std::uint64_t outflow_count;
     double outflow_mass;
     double max_radius;
+    double dt;
   };
   [[nodiscard]] SavedView saved_view() const {
-    return {particles_,     list_.view(),   steps_,        history_lost_,
-            servo_states(), outflow_count_, outflow_mass_, max_radius_};
+    return {particles_,     list_.view(),  steps_,      history_lost_, servo_states(),
+            outflow_count_, outflow_mass_, max_radius_, dt()};
   }
   // Per wall after the floor, where its servo is (a wall without one: zeros).
   [[nodiscard]] std::vector<ServoState> servo_states() const;
@@ -165,6 +167,21 @@ class Simulation {
   [[nodiscard]] std::size_t rebuilds() const { return list_.builds(); }
   [[nodiscard]] std::size_t history_lost() const { return history_lost_; }
 
+  // New force settings from now on (a live edit, setup::live_forces): the
+  // same time step and walls; a new reach rebuilds the neighbour list, every
+  // pair still in range keeping its history; the forces of the current
+  // state are evaluated again under them (no history advances). Throws
+  // std::invalid_argument where the run's processes' columns are narrower
+  // than the new interaction range. Collective for a share.
+  void change_forces(ForceSettings forces);
+
+  // A force and torque on each sphere at every step from now on (N, N m),
+  // by slot (the rows of particles(), which carry them through re-orders);
+  // empty arrays take them off. The forces of the current state are
+  // evaluated again with them. A whole run's only (std::invalid_argument
+  // for a share, or arrays of another length).
+  void set_external(std::vector<Vec3> force, std::vector<Vec3> torque);
+
   // Forces a neighbour rebuild now (tests use it to check history survival).
   void rebuild_neighbors() { rebuild_neighbors(time_); }
 
@@ -186,6 +203,9 @@ class Simulation {
   // The rebuild, the positions being those of time t (s): spheres below
   // the outlet leave first.
   void rebuild_neighbors(double t);
+  // The forces of the current state evaluated again (after an edit),
+  // advancing no history. Collective for a share.
+  void evaluate_again();
   // advance() between servo updates.
   std::uint64_t advance_stretch(std::uint64_t steps, double overlap_limit);
   // The steps from now to the next servo update (0: no servo).

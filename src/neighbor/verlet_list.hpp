@@ -147,6 +147,9 @@ class VerletList {
   // The skin of the next rebuild (and of the list from then on).
   void set_skin(double skin) { skin_ = skin; }
   [[nodiscard]] double reach() const { return reach_; }
+  // The reach of the next rebuild (a live edit's new cut-off), which must
+  // come before the next evaluation.
+  void set_reach(double reach) { reach_ = reach; }
   [[nodiscard]] std::size_t builds() const { return builds_; }
 
  private:

@@ -14,9 +14,10 @@ namespace {
 
 constexpr char kMagic[8] = {'F', 'P', 'C', 'K', 'P', 'T', '\r', '\n'};
 // 2: the list's skin; 3: no transposed index; 4: each sphere's material;
-// 5: the walls' servos and the outlet (versions 3 and 4 are still read:
-// every sphere of the first material, no servo moved, no outlet).
-constexpr std::uint32_t kVersion = 5;
+// 5: the walls' servos and the outlet; 6: the time step, the events made
+// and the spheres' external loads (versions 3 to 5 are still read: every sphere of the first
+// material, no servo moved, no outlet, the case's time step, no event).
+constexpr std::uint32_t kVersion = 6;
 
 // FNV-1a, 64 bit: detects truncation and bit flips (not an adversary).
 constexpr std::uint64_t kChecksumStart = 1469598103934665603ull;
@@ -129,6 +130,8 @@ void encode(const CheckpointView& c, Writer& w) {
   w.vec(p.omega);
   w.vec(p.force);
   w.vec(p.torque);
+  w.vec(p.external_force);
+  w.vec(p.external_torque);
   const VerletListView& l = c.state.list;
   w.vec(l.row_start);
   w.vec(l.partner);
@@ -145,6 +148,8 @@ void encode(const CheckpointView& c, Writer& w) {
   w.pod(c.state.outflow_count);
   w.pod(c.state.outflow_mass);
   w.pod(c.state.max_radius);
+  w.pod(c.state.dt);
+  w.pod(c.run.events_made);
   w.pod(c.run.pe_initial);
   w.pod(c.run.rest_hits);
   w.pod(c.run.wall_time);
@@ -177,6 +182,10 @@ Checkpoint decode(std::string_view payload, std::uint32_t version) {
   r.vec_into(p.omega);
   r.vec_into(p.force);
   r.vec_into(p.torque);
+  if (version >= 6) {
+    p.external_force = r.vec<Vec3>();
+    p.external_torque = r.vec<Vec3>();
+  }
   VerletListState& l = c.state.list;
   r.vec_into(l.row_start);
   r.vec_into(l.partner);
@@ -195,6 +204,10 @@ Checkpoint decode(std::string_view payload, std::uint32_t version) {
     c.state.outflow_mass = r.pod<double>();
     c.state.max_radius = r.pod<double>();
   }
+  if (version >= 6) {
+    c.state.dt = r.pod<double>();
+    c.run.events_made = r.pod<std::uint64_t>();
+  }
   c.run.pe_initial = r.pod<double>();
   c.run.rest_hits = r.pod<std::int32_t>();
   c.run.wall_time = r.pod<double>();
@@ -208,6 +221,9 @@ Checkpoint decode(std::string_view payload, std::uint32_t version) {
         p.velocity.size(), p.omega.size(), p.force.size(), p.torque.size()}) {
     if (s != n) throw CheckpointError("particle arrays of different lengths");
   }
+  if (p.external_force.size() != p.external_torque.size() ||
+      (!p.external_force.empty() && p.external_force.size() != n))
+    throw CheckpointError("external loads of another length than the particles");
   // The wall histories: a whole number per particle (the case's walls,
   // which Simulation checks against the case).
   if (n > 0 ? l.wall_shear.size() % n != 0 : !l.wall_shear.empty())

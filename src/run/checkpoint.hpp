@@ -28,6 +28,7 @@ struct RunBookkeeping {
   double wall_time = 0.0;         // s spent stepping before this checkpoint
   std::vector<double> vtu_times;  // s, snapshots written so far
   std::vector<std::string> vtu_files;
+  std::uint64_t events_made = 0;  // the case's [[events]] made so far
 };
 
 struct Checkpoint {

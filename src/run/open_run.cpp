@@ -6,6 +6,7 @@
 #include <stdexcept>
 
 #include "config/config_error.hpp"
+#include "config/live_edit.hpp"
 #include "config/load_case.hpp"
 #include "parallel/comm.hpp"
 #include "parallel/partition.hpp"
@@ -42,6 +43,14 @@ OpenRun open_case(const CaseConfig& config, int threads) {
   OpenRun run;
   run.config = config;
   run.prep = prepare_case(run.config);
+  // Each [[events]] entry's settings, resolved now: a mistake in one is
+  // found before the run starts.
+  CaseConfig edited = run.config;
+  ForceSettings forces = run.prep.forces;
+  for (const EventEntry& e : run.config.events) {
+    edited = edited_config(edited, event_overrides(e));
+    forces = live_forces(edited, run.prep, forces);
+  }
   use_threads(run.config, threads, run.prep.particles.size());
   const parallel::Layout layout = layout_of(run.prep, run.prep.particles, run.prep.domain);
   run.sim = std::make_unique<Simulation>(std::move(run.prep.particles), run.prep.domain,
@@ -57,6 +66,9 @@ Reopened open_checkpoint(const fs::path& dir, int threads) {
   OpenRun run;
   run.config = config_from_json(c.config_json, (dir / kCheckpointFile).string());
   run.prep = prepare_case(run.config);
+  // The time step the run began with, kept through its live edits (an
+  // automatic one of the edited case may differ).
+  if (c.state.dt > 0.0) run.prep.forces.dt = c.state.dt;
   use_threads(run.config, threads, c.state.particles.size());
   const parallel::Layout layout = layout_of(run.prep, c.state.particles, c.domain);
   run.sim =

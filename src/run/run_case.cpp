@@ -31,7 +31,7 @@ namespace fs = std::filesystem;
 RunResult run_opened(OpenRun& run, const RunOptions& options, const fs::path& dir) {
   RunResult result;
   result.out_dir = dir;
-  const CaseConfig& config = run.config;
+  CaseConfig& config = run.config;  // a live edit ([[events]]) changes it
   PreparedCase& prep = run.prep;
   Simulation& sim = *run.sim;
   const Checkpoint* resume = run.resumed ? &*run.resumed : nullptr;

@@ -7,6 +7,8 @@
 #include <utility>
 
 #include "analysis/coordination.hpp"
+#include "config/config_error.hpp"
+#include "config/live_edit.hpp"
 #include "config/param_table.hpp"
 #include "files/atomic_file.hpp"
 #include "insertion/particle_csv.hpp"
@@ -56,9 +58,10 @@ std::uint64_t Schedule::stretch_end(std::uint64_t from, std::uint64_t cap, std::
   return until;
 }
 
-RunLoop::RunLoop(const CaseConfig& config, const PreparedCase& prep, Simulation& sim,
-                 Options options, const Checkpoint* resume)
+RunLoop::RunLoop(CaseConfig& config, const PreparedCase& prep, Simulation& sim, Options options,
+                 const Checkpoint* resume)
     : config_(config),
+      prep_(prep),
       sim_(sim),
       options_(std::move(options)),
       every_(config, sim.dt()),
@@ -67,7 +70,8 @@ RunLoop::RunLoop(const CaseConfig& config, const PreparedCase& prep, Simulation&
       rest_(config.run, pe_initial_, resume ? resume->run.rest_hits : 0),
       health_{config.run.max_overlap_fraction, 10.0 * prep.time_step.impact_speed, sim.dt(),
               prep.time_step.safe_dt},
-      wall_before_(resume ? resume->run.wall_time : 0.0) {
+      wall_before_(resume ? resume->run.wall_time : 0.0),
+      events_made_(resume ? resume->run.events_made : 0) {
   const fs::path& dir = options_.dir;
   // A run over several processes: every process steps and gathers, the
   // root writes.
@@ -155,9 +159,12 @@ RunLoop::End RunLoop::step_until(std::uint64_t target, bool stop_at_rest, const 
   progress_.emplace(options_.progress && parallel::is_root(), sim_.time(), sim_.steps(),
                     static_cast<double>(target) * sim_.dt(), options_.progress_sink);
   Energy& e = energy_;  // the last computed; progress shows it between the checks
+  make_due_events();
   while (sim_.steps() < target) {
     const std::uint64_t from = sim_.steps();
-    sim_.advance(every_.stretch_end(from, cap, target, hooks.every) - from,
+    const std::uint64_t until =
+        events_made_ < config_.events.size() ? std::min(target, event_step(events_made_)) : target;
+    sim_.advance(every_.stretch_end(from, cap, until, hooks.every) - from,
                  config_.run.max_overlap_fraction);
     if (sim_.domain().has_outlet()) {  // collective: the root writes
       const std::vector<Outflow> left = sim_.take_outflow();
@@ -198,10 +205,35 @@ RunLoop::End RunLoop::step_until(std::uint64_t target, bool stop_at_rest, const 
       end = End::kStopped;
       break;
     }
+    make_due_events();
   }
   wall_stepping_ = stepping_wall();
   progress_->finish();
   return end;
+}
+
+std::uint64_t RunLoop::event_step(std::size_t e) const {
+  return static_cast<std::uint64_t>(std::ceil(config_.events[e].time / sim_.dt() - 1e-9));
+}
+
+void RunLoop::make_due_events() {
+  for (; events_made_ < config_.events.size() && event_step(events_made_) <= sim_.steps();
+       ++events_made_) {
+    const EventEntry& event = config_.events[events_made_];
+    edit(event_overrides(event), event.where);
+  }
+}
+
+void RunLoop::edit(const std::vector<Override>& set, const std::string& origin) {
+  CaseConfig next = edited_config(config_, set);
+  check_live_change(config_, next, origin);
+  ForceSettings forces = live_forces(next, prep_, sim_.force_settings());
+  try {
+    sim_.change_forces(std::move(forces));
+  } catch (const std::invalid_argument& e) {
+    throw ConfigError(fmt::format("{}: {}", origin, e.what()));
+  }
+  config_ = std::move(next);
 }
 
 void RunLoop::finish(const Energy& e) {
@@ -243,9 +275,12 @@ void RunLoop::snapshot() {
 
 void RunLoop::save(const fs::path& dir) const {
   const std::string config_json = config_to_json(config_).dump();
-  const RunBookkeeping run{pe_initial_, rest_.hits(), wall_time(),
+  const RunBookkeeping run{pe_initial_,
+                           rest_.hits(),
+                           wall_time(),
                            vtu_ ? vtu_->times() : std::vector<double>{},
-                           vtu_ ? vtu_->files() : std::vector<std::string>{}};
+                           vtu_ ? vtu_->files() : std::vector<std::string>{},
+                           events_made_};
   std::optional<Simulation> whole;
   if (const Simulation* w = sim_.whole(whole))
     write_checkpoint(dir, {config_json, w->domain(), w->saved_view(), run});

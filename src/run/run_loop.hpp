@@ -10,8 +10,10 @@
 #include <functional>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include "config/case_config.hpp"
+#include "config/load_case.hpp"
 #include "engine/simulation.hpp"
 #include "output/vtu_writer.hpp"
 #include "run/checkpoint.hpp"
@@ -52,8 +54,9 @@ class RunLoop {
 
   // `resume`: the checkpoint the simulation was made from (its logs are cut
   // back to it and appended to), or null for a new run, which writes the
-  // first row of its logs and the first snapshot here.
-  RunLoop(const CaseConfig& config, const PreparedCase& prep, Simulation& sim, Options options,
+  // first row of its logs and the first snapshot here. `config` and `prep`
+  // are the caller's and outlive the loop; a live edit changes `config`.
+  RunLoop(CaseConfig& config, const PreparedCase& prep, Simulation& sim, Options options,
           const Checkpoint* resume);
 
   // What a caller adds to the stepping: `at_every` is called after each
@@ -89,6 +92,15 @@ class RunLoop {
            std::filesystem::equivalent(dir, options_.dir);
   }
 
+  // A live edit of the running case (config/live_edit.hpp): `set` on top of
+  // the case, checked as a case file is, the forces of the current state
+  // evaluated again under it; `origin` names it in a ConfigError, which
+  // leaves the run as it was. The case's [[events]] are such edits, each
+  // made by step_until once the run has reached its time.
+  void edit(const std::vector<Override>& set, const std::string& origin);
+  // The [[events]] made so far.
+  [[nodiscard]] std::size_t events_made() const { return events_made_; }
+
   // Writes a checkpoint of the current state into `dir`.
   void save(const std::filesystem::path& dir) const;
   // In the loop's folder: logs the final energy, takes the last snapshot and
@@ -99,13 +111,18 @@ class RunLoop {
  private:
   void snapshot();
   void trace();
+  // The step of event e: the first at or after its time.
+  [[nodiscard]] std::uint64_t event_step(std::size_t e) const;
+  // Makes the events whose step the run has reached.
+  void make_due_events();
   // walls.csv: the walls' loads now (a case with [[walls]]).
   void log_walls();
   // The health checks: of the overlaps, or with `e` of the energy.
   std::optional<std::string> check(const Energy* e);
   [[noreturn]] void fail(const std::string& why);
 
-  const CaseConfig& config_;
+  CaseConfig& config_;
+  const PreparedCase& prep_;
   Simulation& sim_;
   const Options options_;
   const Schedule every_;
@@ -125,6 +142,7 @@ class RunLoop {
   double last_wall_checkpoint_ = 0.0;
   bool settled_ = false;
   std::size_t snapshots_taken_ = 0;  // on every process (the root's vtu_ lists them)
+  std::size_t events_made_ = 0;
 };
 
 }  // namespace finepack

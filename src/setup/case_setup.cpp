@@ -267,19 +267,17 @@ SizeDistribution size_distribution(const ParticleConfig& p, const std::string& w
 // The force settings of the case with its reaches resolved: the vdW
 // cut-off (given, or where the attraction falls to a small fraction of the
 // smallest weight) and the normal part's reach (JKR's: the break overlap of
-// the largest pair, or of the largest sphere on the floor).
+// the largest pair, or of the largest sphere on the floor), for spheres of
+// radii r_min..r_max (m) of the materials `sphere_materials`.
 ForceSettings resolve_forces(const CaseConfig& c, model::MaterialSet materials,
-                             const Particles& particles, double r_min, double r_max) {
+                             std::vector<std::uint16_t> sphere_materials, double r_min,
+                             double r_max) {
   ForceSettings f;
   f.laws = c.laws;
   f.gravity = c.domain.gravity;
   f.materials = std::move(materials);
   model::MaterialSet& set = f.materials;
-  std::vector<std::uint8_t> used(set.size(), 0);
-  for (const std::uint16_t m : particles.material) used[m] = 1;
-  set.sphere_materials.clear();
-  for (std::size_t m = 0; m < set.size(); ++m)
-    if (used[m]) set.sphere_materials.push_back(static_cast<std::uint16_t>(m));
+  set.sphere_materials = std::move(sphere_materials);
   model::NormalParts::visit(c.laws.normal_law, [&]<class N>() {
     if (N::kAdhesive && c.laws.vdw) {
       throw ConfigError(
@@ -405,7 +403,12 @@ PreparedCase prepare_case(const CaseConfig& c) {
   }
   out.monosized = out.r_max - out.r_min <= 1e-12 * out.r_max;
 
-  out.forces = resolve_forces(c, materials, out.particles, out.r_min, out.r_max);
+  std::vector<std::uint8_t> used(materials.size(), 0);
+  for (const std::uint16_t m : out.particles.material) used[m] = 1;
+  std::vector<std::uint16_t> sphere_materials;
+  for (std::size_t m = 0; m < used.size(); ++m)
+    if (used[m]) sphere_materials.push_back(static_cast<std::uint16_t>(m));
+  out.forces = resolve_forces(c, materials, std::move(sphere_materials), out.r_min, out.r_max);
   ForceSettings& f = out.forces;
   // A mesh is queried within a sphere's radius and the walls' reach.
   f.walls = engine_walls(c, out.r_max + f.reaches.reach());
@@ -418,7 +421,8 @@ PreparedCase prepare_case(const CaseConfig& c) {
     z_top = std::max(z_top, out.particles.position[i].z);
     v_max = std::max(v_max, norm(out.particles.velocity[i]));
   }
-  TimeStepInputs ts{out.r_min, out.r_max, v_max + std::sqrt(2.0 * g * z_top), c.domain.floor,
+  out.fall_speed = v_max + std::sqrt(2.0 * g * z_top);
+  TimeStepInputs ts{out.r_min, out.r_max, out.fall_speed, c.domain.floor,
                     f.materials.sphere_materials};
   out.time_step = safe_time_step(f.materials, c.laws, f.reaches, ts);
   if (c.run.dt) {
@@ -452,6 +456,29 @@ PreparedCase prepare_case(const CaseConfig& c) {
                     c.source, out.domain.lx, out.domain.ly, 2.0 * out.r_max, 2.0 * range));
   }
   return out;
+}
+
+ForceSettings live_forces(const CaseConfig& c, const PreparedCase& prep,
+                          const ForceSettings& running) {
+  ForceSettings f = resolve_forces(c, material_set(c), running.materials.sphere_materials,
+                                   prep.r_min, prep.r_max);
+  f.walls = engine_walls(c, prep.r_max + f.reaches.reach());
+  if (f.walls.size() != running.walls.size())
+    throw ConfigError(fmt::format("{}: the walls are set at the start", c.source));
+  for (std::size_t w = 0; w < f.walls.size(); ++w)
+    f.walls[w].motion.servo_state = running.walls[w].motion.servo_state;
+  f.dt = running.dt;
+  const TimeStepReport safe = safe_time_step(
+      f.materials, c.laws, f.reaches,
+      {prep.r_min, prep.r_max, prep.fall_speed, c.domain.floor, f.materials.sphere_materials});
+  if (f.dt > safe.safe_dt && !c.run.force_dt) {
+    throw ConfigError(fmt::format(
+        "{}: with this edit the run's time step {:.4g} s is above the safe one, {:.4g} s (set "
+        "by the {}); the time step cannot change mid-run: start the case with a smaller "
+        "run.dt, or set run.force_dt = true",
+        c.source, f.dt, safe.safe_dt, safe.limited_by));
+  }
+  return f;
 }
 
 }  // namespace finepack

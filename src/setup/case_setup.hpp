@@ -23,6 +23,9 @@ struct PreparedCase {
   TimeStepReport time_step;
   std::string size_description;
   double r_min = 0.0, r_max = 0.0;  // m
+  // m/s, the largest impact speed expected at the start: the initial
+  // speeds and a fall from the top (the safe time step's input).
+  double fall_speed = 0.0;
   bool monosized = true;
 };
 
@@ -46,5 +49,13 @@ ParticleCsvOptions particle_list_options(const CaseConfig& config);
 // Builds everything; throws ConfigError for inconsistent input, including a
 // time step above the safe one unless run.force_dt is set.
 PreparedCase prepare_case(const CaseConfig& config);
+
+// The force settings of `config` for a run under way (a live edit,
+// config/live_edit.hpp): its spheres' sizes and materials those of `prep`
+// and `running`, its time step and its servos' states kept, the time step
+// checked against the safe one of the new settings as at the start
+// (ConfigError).
+ForceSettings live_forces(const CaseConfig& config, const PreparedCase& prep,
+                          const ForceSettings& running);
 
 }  // namespace finepack

@@ -35,6 +35,10 @@ void Particles::keep(const std::vector<std::uint8_t>& kept) {
   keep_in(omega, kept);
   keep_in(force, kept);
   keep_in(torque, kept);
+  if (has_external()) {
+    keep_in(external_force, kept);
+    keep_in(external_torque, kept);
+  }
 }
 
 void Particles::permute(const std::vector<std::uint32_t>& order) {
@@ -49,6 +53,10 @@ void Particles::permute(const std::vector<std::uint32_t>& order) {
   apply_order(omega, order);
   apply_order(force, order);
   apply_order(torque, order);
+  if (has_external()) {
+    apply_order(external_force, order);
+    apply_order(external_torque, order);
+  }
 }
 
 }  // namespace finepack

@@ -32,6 +32,9 @@ struct Particles {
   HotArray<Vec3> omega;      // rad/s
   HotArray<Vec3> force;      // N, total force of the last force evaluation
   HotArray<Vec3> torque;     // N m
+  // A force and torque applied to each sphere at every step besides the
+  // contacts and gravity (N, N m); both empty (the rule) or of size().
+  std::vector<Vec3> external_force, external_torque;
 
   [[nodiscard]] std::size_t size() const { return radius.size(); }
   // m, the largest radius (0 for none).
@@ -57,8 +60,15 @@ struct Particles {
     omega.push_back(w);
     force.push_back({});
     torque.push_back({});
+    if (has_external()) {
+      external_force.push_back({});
+      external_torque.push_back({});
+    }
     return i;
   }
+
+  // Whether the spheres carry external loads.
+  [[nodiscard]] bool has_external() const { return !external_force.empty(); }
 
   // Per tag, the slot holding it (UINT32_MAX for a tag not held: a share of
   // a run over several processes holds some), up to the largest tag held.

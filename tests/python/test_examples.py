@@ -70,3 +70,14 @@ def test_analyze_lammps_reads_a_data_file(tmp_path, small_at_rest):
     assert result["n_particles"] == len(sim)
     for key in ("porosity", "coordination_number", "porosity_below_surface"):
         assert result[key] == pytest.approx(measured[key], rel=1e-12), key
+
+
+def test_gravity_switch_shears_the_bed_and_keeps_the_live_edit_calm(tmp_path):
+    out = run_example("gravity_switch.py", "--case", SMALL, "--out", tmp_path)
+    m = re.search(r"2 ms later: (\S+) J after a live edit, (\S+) J after the rebuild", out)
+    assert m, out
+    live, rebuilt = float(m[1]), float(m[2])
+    assert live < rebuilt, out  # the lost histories set the rebuilt bed moving
+    rows = list(csv.DictReader(open(tmp_path / "stages.csv")))
+    sheared = [float(r["mean_vx_m_per_s"]) for r in rows if r["stage"] == "sheared"]
+    assert all(v > 0.0 for v in sheared[-5:]), out  # the bed creeps along the push, +x
