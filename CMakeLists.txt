@@ -39,7 +39,17 @@ find_package(MPI REQUIRED COMPONENTS CXX)
 # The engine: every source under src/ except the command-line front end.
 file(GLOB_RECURSE FINEPACK_LIB_SOURCES CONFIGURE_DEPENDS src/*.cpp)
 list(FILTER FINEPACK_LIB_SOURCES EXCLUDE REGEX "/src/app/")
-add_library(finepack_core STATIC ${FINEPACK_LIB_SOURCES})
+# The build's version, commit and type (core/build_info.hpp), written at
+# every build and changed only with them.
+set(FINEPACK_BUILD_INFO ${CMAKE_BINARY_DIR}/generated/build_info.cpp)
+add_custom_target(finepack_build_info
+  COMMAND ${CMAKE_COMMAND} -DSOURCE_DIR=${CMAKE_SOURCE_DIR} -DOUT=${FINEPACK_BUILD_INFO}
+          -DVERSION=${PROJECT_VERSION} -DBUILD_TYPE=$<IF:$<CONFIG:>,none,$<CONFIG>>
+          -P ${CMAKE_SOURCE_DIR}/cmake/build_info.cmake
+  BYPRODUCTS ${FINEPACK_BUILD_INFO}
+  COMMENT "finepack build info")
+add_library(finepack_core STATIC ${FINEPACK_LIB_SOURCES} ${FINEPACK_BUILD_INFO})
+add_dependencies(finepack_core finepack_build_info)
 target_include_directories(finepack_core PUBLIC src)
 target_compile_options(finepack_core PUBLIC -Wall -Wextra -Wpedantic)
 # No -ffast-math: results must be reproducible and IEEE-exact across thread counts.

@@ -25,8 +25,9 @@ set(FINEPACK_PYTHON_DIR ${CMAKE_BINARY_DIR}/python)
 set_target_properties(_finepack PROPERTIES LIBRARY_OUTPUT_DIRECTORY ${FINEPACK_PYTHON_DIR}/finepack
                                            CXX_VISIBILITY_PRESET hidden)
 
-# The pure-Python part, copied beside the compiled one at each build.
-file(GLOB FINEPACK_PYTHON_FILES CONFIGURE_DEPENDS finepack/*.py)
+# The pure-Python part, its type stubs and their marker (PEP 561), copied
+# beside the compiled one at each build.
+file(GLOB FINEPACK_PYTHON_FILES CONFIGURE_DEPENDS finepack/*.py finepack/*.pyi finepack/py.typed)
 foreach(f ${FINEPACK_PYTHON_FILES})
   get_filename_component(name ${f} NAME)
   add_custom_command(OUTPUT ${FINEPACK_PYTHON_DIR}/finepack/${name}

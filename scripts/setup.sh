@@ -9,7 +9,8 @@ shift $(($# > 0 ? 1 : 0))
 
 packages=(build-essential cmake libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libfmt-dev
           libgtest-dev libgmock-dev libbenchmark-dev python3-numpy python3-matplotlib clang-format
-          pybind11-dev python3-dev python3-pytest libopenmpi-dev openmpi-bin)
+          pybind11-dev python3-dev python3-pytest python3-venv python3-pip libopenmpi-dev
+          openmpi-bin)
 missing=()
 for p in "${packages[@]}"; do
   dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")
@@ -26,12 +27,18 @@ cmake -S "$here" -B "$build" -DCMAKE_BUILD_TYPE=Release "$@"
 cmake --build "$build" -j"$(nproc)"
 
 # `import finepack` in Debian's python3: a .pth file in its user site folder
-# names the module built here (the last clone set up wins). Not for builds
+# adds the module built here to its path (the last clone set up wins). The
+# line is code so that only Debian's interpreter takes it: another python3
+# of the same version (pyenv, a local build) reads the same user site
+# folder, and without Debian's numpy the module would not import there
+# (`pip install ./python` installs it into any interpreter). Not for builds
 # without the module (-DFINEPACK_PYTHON=OFF).
 if [ -d "$build/python/finepack" ]; then
   python=$(command -p -v python3)
   site=$("$python" -m site --user-site)
   mkdir -p "$site"
-  echo "$(cd "$build/python" && pwd)" >"$site/finepack.pth"
+  dir=$(cd "$build/python" && pwd)
+  base=$("$python" -c 'import sys; print(sys.base_prefix)')
+  echo "import sys; sys.base_prefix == '$base' and sys.path.append('$dir')" >"$site/finepack.pth"
   echo "setup: $python imports finepack from $build/python (listed in $site/finepack.pth)"
 fi

@@ -12,12 +12,14 @@
 #include "file_fixtures.hpp"
 #include "run/checkpoint.hpp"
 #include "run/run_case.hpp"
+#include "run_fixtures.hpp"
 
 namespace finepack {
 namespace {
 
 namespace fs = std::filesystem;
 
+using testing::quiet;
 using testing::slurp;
 
 fs::path fresh(const std::string& name) { return testing::fresh_dir("ckpt_" + name); }
@@ -28,14 +30,6 @@ CaseConfig small_case() {
                         {"run.end_time", "0.003"},
                         {"run.checkpoint_interval", "0.0005"},
                         {"output.vtu_interval", "0.001"}});
-}
-
-RunOptions quiet(const fs::path& dir, int threads) {
-  RunOptions o;
-  o.out_dir = dir;
-  o.quiet = true;
-  o.threads = threads;
-  return o;
 }
 
 TEST(Checkpoint, ResumedRunIsBitIdenticalForAnotherThreadCount) {

@@ -18,12 +18,14 @@
 #include "engine_fixtures.hpp"
 #include "file_fixtures.hpp"
 #include "run/run_case.hpp"
+#include "run_fixtures.hpp"
 
 namespace finepack {
 namespace {
 
 namespace fs = std::filesystem;
 
+using testing::quiet;
 using testing::slurp;
 
 std::string error_of(const std::string& text) {
@@ -108,11 +110,7 @@ set = { "forces.gravity" = false }
 )",
                                       "fall.toml");
   const fs::path dir = testing::fresh_dir("live_fall");
-  RunOptions o;
-  o.out_dir = dir;
-  o.quiet = true;
-  o.threads = 1;
-  run_case(c, o);
+  run_case(c, quiet(dir, 1));
   std::istringstream rows(slurp(dir / "particles.csv"));
   std::string header, row;
   std::getline(rows, header);
@@ -175,14 +173,6 @@ CaseConfig settling_with_events() {
   c.events.push_back({0.002, {{"forces.gravity", "true"}, {"material.vdw_cutoff", "5e-7"}}, "t2"});
   check_events(c);
   return c;
-}
-
-RunOptions quiet(const fs::path& dir, int threads) {
-  RunOptions o;
-  o.out_dir = dir;
-  o.quiet = true;
-  o.threads = threads;
-  return o;
 }
 
 TEST(LiveEdit, ARunResumedBeforeOrAtAnEventEndsAsTheWholeRun) {

@@ -14,9 +14,20 @@ import numpy as _np
 
 from ._finepack import Case, CheckpointError, ConfigError, NumericalFailure
 from ._finepack import _Simulation
+from ._finepack import _build
 from ._finepack import analyze as _analyze
 
+# The engine's build: its version, git commit ("+dirty": changed files;
+# "unknown": not built from git) and CMake build type, as summary.json's
+# "build" records it.
+build_info = dict(_build)
+# PEP 440: the version, with the commit as its local part.
+__version__ = _build["version"] + (
+    "" if _build["commit"] == "unknown" else "+g" + _build["commit"].replace("+dirty", ".dirty"))
+
 __all__ = [
+    "__version__",
+    "build_info",
     "Case",
     "CheckpointError",
     "ConfigError",
@@ -91,10 +102,12 @@ Case.with_values = _with_values
 _CSV_COLUMNS = "id,radius,x,y,z,vx,vy,vz,wx,wy,wz"
 
 
-def _with_particles(case, particles):
+def _with_particles(case, particles, box=None):
     """The case with its insertion replaced by the given spheres (a dict of
     arrays: positions (n, 3) m, radii (n,) m; optional velocities and
-    angular_velocities (n, 3) and ids (n,)); the box stays the case's."""
+    angular_velocities (n, 3) and ids (n,), whole numbers), in the periodic
+    box `box` = (lx, ly) m: the case's domain.box where it sets one (a
+    different `box` is a ConfigError), else the case's own (its lattice's)."""
     x = _np.asarray(particles["positions"], dtype=float)
     r = _np.asarray(particles["radii"], dtype=float)
     if x.ndim != 2 or x.shape[1] != 3 or r.shape != (x.shape[0],):
@@ -106,36 +119,69 @@ def _with_particles(case, particles):
     if v.shape != (n, 3) or w.shape != (n, 3) or ids.shape != (n,):
         raise ValueError("particles: velocities and angular_velocities must have shape (n, 3), "
                          "ids (n,)")
+    if ids.dtype.kind not in "iu":
+        whole = _np.isfinite(ids.astype(float)) & (ids.astype(float) == _np.round(ids.astype(float)))
+        if ids.dtype.kind != "f" or not whole.all():
+            k = int(_np.argmin(whole)) if ids.dtype.kind == "f" else 0
+            raise ValueError(f"particles: ids must be whole numbers; row {k} has {ids[k]!r}")
+        ids = ids.astype(_np.int64)
+    given = case.to_dict()["domain.box"]
+    if box is None:
+        box = given if given else case.info()["box_m"]
+    elif given and [float(b) for b in box] != [float(b) for b in given]:
+        raise ConfigError(f"box={tuple(box)!r} disagrees with the case's domain.box = {given!r} "
+                          "(m); give one of them")
+    lx, ly = (float(b) for b in box)
+    outside = (x[:, 0] < 0.0) | (x[:, 0] >= lx) | (x[:, 1] < 0.0) | (x[:, 1] >= ly)
+    if outside.any():
+        k = int(_np.argmax(outside))
+        raise ValueError(f"particles: row {k} (id {int(ids[k])}) lies outside the periodic box "
+                         f"[0, {lx!r}) x [0, {ly!r}) m at x = {x[k, 0]!r}, y = {x[k, 1]!r}")
     rows = [_CSV_COLUMNS]
     for k in range(n):
         values = [r[k], *x[k], *v[k], *w[k]]
         rows.append(f"{int(ids[k])}," + ",".join(repr(float(a)) for a in values))
-    box = case.info()["box_m"]
     return case.with_values({"insertion.method": "list", "insertion.inline_csv": "\n".join(rows),
-                             "insertion.file": "", "domain.box": box})
+                             "insertion.file": "", "domain.box": [lx, ly]})
+
+
+def _check_threads(threads):
+    if not isinstance(threads, _numbers.Integral) or threads < 0:
+        raise ValueError(f"threads must be a whole number >= 0 (0: the case's run.threads), "
+                         f"got {threads!r}")
 
 
 class Simulation(_Simulation):
     """A run of a case: Simulation(case, threads=0, out=None, overwrite=False,
-    progress=False, particles=None).
+    progress=False, particles=None, box=None).
 
     threads: OpenMP threads (0: the case's run.threads). out: a folder for
     the CLI's logs, snapshots and checkpoints while running (None: no files
     until write()). progress: True prints the CLI's progress line, a callable
     receives each line. particles: spheres to start from instead of the
-    case's insertion (see _with_particles).
+    case's insertion, a dict of arrays: positions (n, 3) m, radii (n,) m,
+    optional velocities (n, 3) m/s, angular_velocities (n, 3) rad/s, ids (n,)
+    whole numbers; every centre inside the box. box: (lx, ly) m, the periodic
+    box of those spheres (default: the case's domain.box, else its own; a
+    box that disagrees with the case's domain.box is a ConfigError).
+    SI units throughout; docs/PYTHON.md.
     """
 
     def __init__(self, case, threads=0, out=None, overwrite=False, progress=False,
-                 particles=None):
+                 particles=None, box=None):
+        _check_threads(threads)
         if particles is not None:
-            case = _with_particles(case, particles)
+            case = _with_particles(case, particles, box)
+        elif box is not None:
+            raise ValueError("box=(lx, ly) goes with particles=...; a case's own box is "
+                             "domain.box")
         super().__init__(case, threads, None if out is None else _pathlib.Path(out), overwrite,
                          progress)
 
     @classmethod
     def resume(cls, path, threads=0, out=None, progress=False):
         """The run saved in the checkpoint folder `path`, ready to continue."""
+        _check_threads(threads)
         sim = cls.__new__(cls)
         _Simulation.__init__(sim, _pathlib.Path(path), threads,
                              None if out is None else _pathlib.Path(out), progress)
@@ -145,6 +191,10 @@ class Simulation(_Simulation):
         """Steps to time `until` (s), by `steps` steps, or with settle=True to
         rest or the case's end_time (as `finepack run`). callback(sim) is
         called after every `every` steps. Returns the simulation."""
+        if steps is not None and (not isinstance(steps, _numbers.Integral) or steps < 0):
+            raise ValueError(f"run(steps=n) needs a whole number n >= 0, got {steps!r}")
+        if not isinstance(every, _numbers.Integral) or every < 1:
+            raise ValueError(f"run(every=k) needs a whole number k >= 1, got {every!r}")
         return self._run(until, steps, settle, callback, every)
 
     def set(self, values):

@@ -1,9 +1,11 @@
+#include <fmt/format.h>
 #include <pybind11/numpy.h>
 #include <pybind11/stl.h>
 
 #include <cmath>
 
 #include "bindings.hpp"
+#include "insertion/overlap_check.hpp"
 #include "run/run_case.hpp"
 
 namespace finepack::python {
@@ -39,6 +41,14 @@ py::object analyze(const py::array_t<double, py::array::forcecast>& positions,
                             ": positions must be finite and radii finite and > 0");
     p.add(r(i), config.material.density, xi);
   }
+  // What a Simulation refuses, this refuses too (a list's rule).
+  if (const auto i = find_floor_penetration(p.position, p.radius, domain,
+                                            config.insertion.overlap_tolerance)) {
+    throw py::value_error(fmt::format(
+        "row {}: the sphere reaches below the floor at z = 0 (z = {} m, radius {} m); pass "
+        "floor=False for a packing without one",
+        *i, p.position[*i].z, p.radius[*i]));
+  }
   nlohmann::json s = analyze_state(p, domain, nullptr, config, {});
   s["n_particles"] = p.size();
   s["box_lengths"] = box;
@@ -50,7 +60,8 @@ py::object analyze(const py::array_t<double, py::array::forcecast>& positions,
 void bind_analysis(py::module_& m) {
   m.def("analyze", &analyze, py::arg("positions"), py::arg("radii"), py::arg("box"),
         py::arg("floor") = true, py::arg("case") = nullptr,
-        "Measures a packing from any code: porosity, coordination, RDF (SI units).");
+        "Measures a packing from any code: porosity (box, bulk, below the surface), "
+        "coordination, sizes, as summary.json has them (SI units; docs/OUTPUTS.md).");
 }
 
 }  // namespace finepack::python

@@ -1,5 +1,7 @@
 #include <pybind11/stl.h>
 
+#include <stdexcept>
+#include <tuple>
 #include <utility>
 
 #include "bindings.hpp"
@@ -36,14 +38,40 @@ void bind_case(py::module_& m) {
             return load(c.path, set, origin, c.overrides);
           },
           py::arg("set"), py::arg("origin"))
-      .def_property_readonly("name", [](const Case& c) { return c.config.name; })
-      .def_property_readonly("source", [](const Case& c) { return c.config.source; })
+      .def_property_readonly(
+          "name", [](const Case& c) { return c.config.name; },
+          "The case's name (its `name` key), as summaries and plots show it.")
+      .def_property_readonly(
+          "source", [](const Case& c) { return c.config.source; },
+          "The file the case was read from (\"<default case>\" for the built-in one).")
       .def(
           "info", [](const Case& c) { return to_python(case_info(c.config)); },
           "What `finepack info` prints, as a dict (SI units).")
       .def(
           "to_dict", [](const Case& c) { return to_python(config_to_json(c.config)); },
           "Every key of the resolved case, dotted, with its value.")
+      // Pickled as its source, overrides and resolved keys: unpickled (in
+      // another process of a pool), it is the same case even where its
+      // file has changed since.
+      .def(py::pickle(
+          [](const Case& c) {
+            std::vector<py::tuple> overrides;
+            for (const Override& o : c.overrides)
+              overrides.push_back(py::make_tuple(o.key, o.value, o.origin));
+            return py::make_tuple(c.path, overrides, config_to_json(c.config).dump(),
+                                  c.config.source);
+          },
+          [](const py::tuple& t) {
+            if (t.size() != 4) throw std::runtime_error("not a pickled finepack.Case");
+            Case c{t[0].cast<std::string>(), {}, {}};
+            for (const py::handle o : t[1].cast<py::list>()) {
+              const auto [key, value, origin] =
+                  o.cast<std::tuple<std::string, std::string, std::string>>();
+              c.overrides.push_back({key, value, origin});
+            }
+            c.config = config_from_json(t[2].cast<std::string>(), t[3].cast<std::string>());
+            return c;
+          }))
       .def("__repr__", [](const Case& c) {
         return "<finepack.Case '" + c.config.name + "' from " + c.config.source + ">";
       });

@@ -2,6 +2,7 @@
 
 #include "bindings.hpp"
 #include "config/config_error.hpp"
+#include "core/build_info.hpp"
 #include "run/checkpoint.hpp"
 #include "run/health_check.hpp"
 
@@ -27,4 +28,10 @@ PYBIND11_MODULE(_finepack, m) {
   finepack::python::bind_case(m);
   finepack::python::bind_simulation(m);
   finepack::python::bind_analysis(m);
+  const finepack::BuildInfo& b = finepack::build_info();
+  pybind11::dict build;
+  build["version"] = b.version;
+  build["commit"] = b.commit;
+  build["type"] = b.build_type;
+  m.attr("_build") = build;
 }

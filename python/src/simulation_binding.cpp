@@ -282,6 +282,14 @@ std::vector<Vec3> vectors(const py::array_t<double, py::array::forcecast>& a, st
   return {v.begin(), v.end()};
 }
 
+// An (n, 3) copy of vectors, or None for none.
+py::object copy_of(const std::vector<Vec3>& v) {
+  if (v.empty()) return py::none();
+  py::array_t<double> a({v.size(), std::size_t{3}});
+  std::memcpy(a.mutable_data(), v.data(), v.size() * sizeof(Vec3));
+  return a;
+}
+
 // The pair records as columns: ids (j = -1 for the floor), overlap (m),
 // forces on i (N), whether in contact ("touching": overlapping, or held past touching by a JKR
 // contact).
@@ -344,33 +352,56 @@ void bind_simulation(py::module_& m) {
       .def("_set", &Self::set, py::arg("values"))
       .def("checkpoint", &Self::checkpoint, py::arg("path"),
            "Writes a checkpoint of the current state into the folder `path`.")
-      .def_property_readonly("steps", [](Self& s) { return s.sim().steps(); })
-      .def_property_readonly("time", [](Self& s) { return s.sim().time(); })
-      .def_property_readonly("dt", [](Self& s) { return s.sim().dt(); })
-      .def_property_readonly("settled", &Self::settled)
-      .def_property_readonly("rebuilds", [](Self& s) { return s.sim().rebuilds(); })
-      .def_property_readonly("wall_time", &Self::wall_time)
       .def_property_readonly(
-          "box", [](Self& s) { return py::make_tuple(s.sim().domain().lx, s.sim().domain().ly); })
-      .def("__len__", [](Self& s) { return s.sim().particles().size(); })
-      .def_property_readonly("positions", view_of(&Particles::position))
-      .def_property_readonly("velocities", view_of(&Particles::velocity))
-      .def_property_readonly("angular_velocities", view_of(&Particles::omega))
-      .def_property_readonly("forces", view_of(&Particles::force))
-      .def_property_readonly("radii", view_of(&Particles::radius))
-      .def_property_readonly("ids", view_of(&Particles::user_id))
+          "steps", [](Self& s) { return s.sim().steps(); }, "Steps taken since the start (int).")
+      .def_property_readonly(
+          "time", [](Self& s) { return s.sim().time(); }, "Simulated time, steps x dt (s).")
+      .def_property_readonly(
+          "dt", [](Self& s) { return s.sim().dt(); }, "The time step (s).")
+      .def_property_readonly("settled", &Self::settled,
+                             "Whether the last run() ended at rest (the case's rest criterion).")
+      .def_property_readonly(
+          "rebuilds", [](Self& s) { return s.sim().rebuilds(); },
+          "Neighbour-list rebuilds so far (int); the rows re-order at each.")
+      .def_property_readonly("wall_time", &Self::wall_time,
+                             "Wall-clock time spent stepping, earlier runs of a resumed one "
+                             "included (s).")
+      .def_property_readonly(
+          "box", [](Self& s) { return py::make_tuple(s.sim().domain().lx, s.sim().domain().ly); },
+          "The periodic box (lx, ly) (m).")
+      .def(
+          "__len__", [](Self& s) { return s.sim().particles().size(); }, "The number of spheres.")
+      .def_property_readonly("positions", view_of(&Particles::position),
+                             "Sphere centres, (n, 3) m, a read-only view in the rows' order "
+                             "(x, y wrapped into the box); see ids.")
+      .def_property_readonly("velocities", view_of(&Particles::velocity),
+                             "Velocities, (n, 3) m/s, a read-only view in the rows' order.")
+      .def_property_readonly("angular_velocities", view_of(&Particles::omega),
+                             "Angular velocities, (n, 3) rad/s, a read-only view in the rows' "
+                             "order.")
+      .def_property_readonly("forces", view_of(&Particles::force),
+                             "Total force on each sphere at the last evaluation, (n, 3) N, a "
+                             "read-only view in the rows' order.")
+      .def_property_readonly("radii", view_of(&Particles::radius),
+                             "Radii, (n,) m, a read-only view in the rows' order.")
+      .def_property_readonly("ids", view_of(&Particles::user_id),
+                             "Each row's sphere id, (n,) int64: the rows re-order at neighbour "
+                             "rebuilds, the ids stay with their spheres.")
       .def(
           "set_velocities",
           [](Self& s, const py::array_t<double, py::array::forcecast>& a) {
             set_vectors(s.sim().particles_mutable().velocity, a, "velocities");
           },
-          py::arg("velocities"))
+          py::arg("velocities"),
+          "Replaces every sphere's velocity: an (n, 3) array in m/s, in the rows' order.")
       .def(
           "set_angular_velocities",
           [](Self& s, const py::array_t<double, py::array::forcecast>& a) {
             set_vectors(s.sim().particles_mutable().omega, a, "angular velocities");
           },
-          py::arg("angular_velocities"))
+          py::arg("angular_velocities"),
+          "Replaces every sphere's angular velocity: an (n, 3) array in rad/s, in the rows' "
+          "order.")
       .def(
           "_set_external",
           [](Self& s, const py::object& force, const py::object& torque) {
@@ -386,64 +417,64 @@ void bind_simulation(py::module_& m) {
             sim.set_external(std::move(f), std::move(t));
           },
           py::arg("forces"), py::arg("torques"))
-      .def_property_readonly("external_forces",
-                             [](Self& s) -> py::object {
-                               const Particles& p = s.sim().particles();
-                               if (!p.has_external()) return py::none();
-                               py::array_t<double> a({p.size(), std::size_t{3}});
-                               std::memcpy(a.mutable_data(), p.external_force.data(),
-                                           p.size() * sizeof(Vec3));
-                               return a;
-                             })
-      .def_property_readonly("external_torques",
-                             [](Self& s) -> py::object {
-                               const Particles& p = s.sim().particles();
-                               if (!p.has_external()) return py::none();
-                               py::array_t<double> a({p.size(), std::size_t{3}});
-                               std::memcpy(a.mutable_data(), p.external_torque.data(),
-                                           p.size() * sizeof(Vec3));
-                               return a;
-                             })
+      .def_property_readonly(
+          "external_forces", [](Self& s) { return copy_of(s.sim().particles().external_force); },
+          "The external forces set by set_external_force, (n, 3) N in the rows' order (a "
+          "copy), or None.")
+      .def_property_readonly(
+          "external_torques", [](Self& s) { return copy_of(s.sim().particles().external_torque); },
+          "The external torques set by set_external_force, (n, 3) N m in the "
+          "rows' order (a copy), or None.")
       .def("_contacts", [](Self& s) { return contacts(s.sim_for_work()); })
-      .def("energy",
-           [](Self& s) {
-             const Energy e = s.sim().energy();
-             py::dict d;
-             d["kinetic_translational"] = e.kinetic_translational;
-             d["kinetic_rotational"] = e.kinetic_rotational;
-             d["potential_gravity"] = e.potential_gravity;
-             d["max_speed"] = e.max_speed;
-             return d;
-           })
-      .def("wall_loads",
-           [](Self& s) {
-             // Per wall, the floor first where there is one: name, the
-             // spheres' force on it (N), its torque about its point (N m)
-             // and that point now (m), as walls.csv has them.
-             const std::vector<WallLoad> loads = s.sim_for_work().wall_loads();
-             const auto vec = [](const Vec3& v) {
-               py::array_t<double> a(3);
-               auto m = a.mutable_unchecked<1>();
-               m(0) = v.x, m(1) = v.y, m(2) = v.z;
-               return a;
-             };
-             py::list out;
-             for (std::size_t w = 0; w < loads.size(); ++w) {
-               if (w == 0 && !s.config().domain.floor) continue;
-               py::dict d;
-               d["name"] = w == 0 ? std::string("floor") : s.config().walls[w - 1].wall.name;
-               d["force"] = vec(loads[w].force);
-               d["torque"] = vec(loads[w].torque);
-               d["point"] = vec(loads[w].origin);
-               out.append(d);
-             }
-             return out;
-           })
-      .def("measure", [](Self& s) {
-        Simulation& sim = s.sim_for_work();
-        const PairSource pairs = [&sim](const PairVisitor& visit) { sim.for_each_pair(visit); };
-        return to_python(analyze_state(sim.particles(), sim.domain(), &pairs, s.config(), {}));
-      });
+      .def(
+          "energy",
+          [](Self& s) {
+            const Energy e = s.sim().energy();
+            py::dict d;
+            d["kinetic_translational"] = e.kinetic_translational;
+            d["kinetic_rotational"] = e.kinetic_rotational;
+            d["potential_gravity"] = e.potential_gravity;
+            d["max_speed"] = e.max_speed;
+            return d;
+          },
+          "The energies of the current state: kinetic_translational, kinetic_rotational (J), "
+          "potential_gravity (J, sum of m g z) and max_speed (m/s).")
+      .def(
+          "wall_loads",
+          [](Self& s) {
+            // Per wall, the floor first where there is one: name, the
+            // spheres' force on it (N), its torque about its point (N m)
+            // and that point now (m), as walls.csv has them.
+            const std::vector<WallLoad> loads = s.sim_for_work().wall_loads();
+            const auto vec = [](const Vec3& v) {
+              py::array_t<double> a(3);
+              auto m = a.mutable_unchecked<1>();
+              m(0) = v.x, m(1) = v.y, m(2) = v.z;
+              return a;
+            };
+            py::list out;
+            for (std::size_t w = 0; w < loads.size(); ++w) {
+              if (w == 0 && !s.config().domain.floor) continue;
+              py::dict d;
+              d["name"] = w == 0 ? std::string("floor") : s.config().walls[w - 1].wall.name;
+              d["force"] = vec(loads[w].force);
+              d["torque"] = vec(loads[w].torque);
+              d["point"] = vec(loads[w].origin);
+              out.append(d);
+            }
+            return out;
+          },
+          "Per wall (the floor first, where there is one), a dict: name, force (N, the "
+          "spheres' on it), torque (N m, about point), point (m, where the wall is now).")
+      .def(
+          "measure",
+          [](Self& s) {
+            Simulation& sim = s.sim_for_work();
+            const PairSource pairs = [&sim](const PairVisitor& visit) { sim.for_each_pair(visit); };
+            return to_python(analyze_state(sim.particles(), sim.domain(), &pairs, s.config(), {}));
+          },
+          "What summary.json reports of the current state (porosity, coordination, ...), as a "
+          "dict; docs/OUTPUTS.md gives each key's unit.");
 }
 
 }  // namespace finepack::python

@@ -90,7 +90,10 @@ Porosity porosity(const Particles& particles, const Domain& domain, double margi
   const double margin = margin_diameters * diameter_sum / static_cast<double>(count);
   p.slab_lo = p.base + margin;
   p.slab_hi = p.h_top - margin;
-  p.bulk_valid = p.slab_hi > p.slab_lo;
+  // A slab thinner than a mean diameter samples a few planes of the bed,
+  // not a volume of it (a lattice's gives anything from its densest plane
+  // to its emptiest): none then, as for a bed too thin for the margins.
+  p.bulk_valid = p.slab_hi - p.slab_lo >= diameter_sum / static_cast<double>(count);
   p.bulk = p.bulk_valid ? slab_porosity(particles, domain, p.slab_lo, p.slab_hi) : kNaN;
 
   const double mean_diameter = diameter_sum / static_cast<double>(count);

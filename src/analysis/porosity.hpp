@@ -34,7 +34,8 @@ struct Porosity {
   double bulk = 0.0;        // porosity in [slab_lo, slab_hi]; NaN when !bulk_valid
   double slab_lo = 0.0;     // m
   double slab_hi = 0.0;     // m
-  bool bulk_valid = false;  // false when the slab is empty (packing too thin for the margin)
+  bool bulk_valid = false;  // false when the slab is thinner than a mean diameter (a bed too
+                            // thin for the margins)
   double h_surface = 0.0;   // m, the mean of the columns' tops
   double below_surface = 0.0;  // porosity in [base, h_surface]
   double depth = 0.0;          // (h_surface - base) over the smallest diameter

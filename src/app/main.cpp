@@ -12,6 +12,7 @@
 
 #include "app/commands.hpp"
 #include "config/config_error.hpp"
+#include "core/build_info.hpp"
 #include "parallel/comm.hpp"
 #include "run/health_check.hpp"
 #include "run/run_case.hpp"
@@ -45,6 +46,7 @@ int main(int argc, char** argv) {
   return_large_blocks();
   parallel::start_if_launched(argc, argv);
   CLI::App app{"finepack: DEM packing of fine cohesive powders (Jia et al., Powder Technol. 2012)"};
+  app.set_version_flag("--version", "finepack " + build_description());
   app.require_subcommand(1);
 
   RunArgs run;

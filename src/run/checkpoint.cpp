@@ -6,6 +6,7 @@
 #include <cstring>
 #include <type_traits>
 
+#include "core/build_info.hpp"
 #include "files/atomic_file.hpp"
 #include "files/whole_file.hpp"
 
@@ -15,8 +16,8 @@ namespace {
 constexpr char kMagic[8] = {'F', 'P', 'C', 'K', 'P', 'T', '\r', '\n'};
 // 2: the list's skin; 3: no transposed index; 4: each sphere's material;
 // 5: the walls' servos and the outlet; 6: the time step, the events made
-// and the spheres' external loads (versions 3 to 5 are still read: every sphere of the first
-// material, no servo moved, no outlet, the case's time step, no event).
+// and the spheres' external loads, the build that wrote it (versions 3 to 5 are still read: every
+// sphere of the first material, no servo moved, no outlet, the case's time step, no event).
 constexpr std::uint32_t kVersion = 6;
 
 // FNV-1a, 64 bit: detects truncation and bit flips (not an adversary).
@@ -156,6 +157,7 @@ void encode(const CheckpointView& c, Writer& w) {
   w.vec(c.run.vtu_times);
   w.pod<std::uint64_t>(c.run.vtu_files.size());
   for (const std::string& f : c.run.vtu_files) w.str(f);
+  w.str(build_description());
 }
 
 Checkpoint decode(std::string_view payload, std::uint32_t version) {
@@ -214,6 +216,7 @@ Checkpoint decode(std::string_view payload, std::uint32_t version) {
   c.run.vtu_times = r.vec<double>();
   const auto files = r.pod<std::uint64_t>();
   for (std::uint64_t k = 0; k < files; ++k) c.run.vtu_files.push_back(r.str());
+  if (version >= 6) c.build = r.str();
   if (!r.done()) throw CheckpointError("trailing bytes after the last field");
   const std::size_t n = p.radius.size();
   for (std::size_t s :

@@ -33,6 +33,7 @@ struct RunBookkeeping {
 
 struct Checkpoint {
   std::string config_json;  // config_to_json of the case
+  std::string build;        // the finepack that wrote it (build_description; "" before version 6)
   Domain domain;
   Simulation::Saved state;
   RunBookkeeping run;

@@ -7,6 +7,7 @@
 #include <span>
 
 #include "config/param_table.hpp"
+#include "core/build_info.hpp"
 #include "parallel/comm.hpp"
 #include "run/memory_probe.hpp"
 
@@ -16,6 +17,8 @@ nlohmann::json run_summary(const CaseConfig& config, const PreparedCase& prep,
                            const Simulation& sim, const Energy& e, double wall, bool settled,
                            bool resumed, std::size_t memory_stepping, std::size_t snapshots) {
   nlohmann::json s;
+  const BuildInfo& build = build_info();
+  s["build"] = {{"version", build.version}, {"commit", build.commit}, {"type", build.build_type}};
   s["steps"] = sim.steps();
   s["dt"] = sim.dt();
   s["safe_dt"] = prep.time_step.safe_dt;

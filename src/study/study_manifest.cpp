@@ -2,6 +2,7 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/build_info.hpp"
 #include "files/atomic_file.hpp"
 
 namespace finepack {
@@ -16,6 +17,7 @@ void write_study_manifest(const std::filesystem::path& study_dir, const Study& s
   };
   json m;
   m["study"] = study.name;
+  m["build"] = build_description();
   m["base_file"] = study.base_file.empty() ? json(nullptr) : json(study.base_file);
   m["set"] = pairs(extra);
   m["cases"] = json::array();

@@ -1,11 +1,13 @@
 #include "study/study_table.hpp"
 
 #include <fmt/format.h>
+#include <fmt/ranges.h>
 
 #include <cmath>
 #include <map>
 #include <nlohmann/json.hpp>
 #include <optional>
+#include <set>
 
 #include "files/atomic_file.hpp"
 #include "files/json_file.hpp"
@@ -165,7 +167,8 @@ void write_study_table(const fs::path& study_dir, const Study& study) {
   std::string csv = "case,group,seed,distribution,n_particles";
   md += measure_headers(csv, false) + " simulated (s) | settled | wall (s) |\n|---|---|---:|" +
         measure_rule() + "---:|---|---:|\n";
-  csv += ",simulated_time_s,settled,wall_time_s\n";
+  csv += ",simulated_time_s,settled,wall_time_s,build\n";
+  std::set<std::string> builds;  // the finepacks that wrote the cases
   std::map<std::string, json> summaries;
   for (const StudyCase& c : study.cases) {
     const std::optional<json> s = read_json_file(study_dir / c.name / "summary.json");
@@ -187,10 +190,23 @@ void write_study_table(const fs::path& study_dir, const Study& study) {
     }
     md += fmt::format(" {} | {} | {} |\n", number(value_at(*s, "simulated_time"), 4, "-"),
                       settled ? "yes" : "no", number(value_at(*s, "wall_time_s"), 1, "-"));
-    csv += fmt::format(",{},{},{}\n", number(value_at(*s, "simulated_time"), 6, ""),
-                       settled ? "true" : "false", number(value_at(*s, "wall_time_s"), 2, ""));
+    // A summary from before builds were recorded: "unrecorded".
+    const std::string build =
+        s->contains("build") ? (*s)["build"].value("commit", "?") : std::string("unrecorded");
+    builds.insert(build);
+    csv +=
+        fmt::format(",{},{},{},{}\n", number(value_at(*s, "simulated_time"), 6, ""),
+                    settled ? "true" : "false", number(value_at(*s, "wall_time_s"), 2, ""), build);
   }
   md += fmt::format("\n{} of {} cases finished.\n", summaries.size(), study.cases.size());
+  if (builds.size() > 1) {
+    md += fmt::format(
+        "\n**The cases were run by {} builds** (study.csv's `build` column): {}. Rerun the "
+        "older ones before comparing them.\n",
+        builds.size(), fmt::join(builds, ", "));
+  } else if (!builds.empty()) {
+    md += fmt::format("\nAll run by finepack commit {}.\n", *builds.begin());
+  }
   if (study.seeds > 1) {
     md += seed_tables(study_dir, study, summaries);
   } else {  // those of an earlier invocation with more seeds would be stale

@@ -1,0 +1,117 @@
+# Type stubs of the finepack package, written by scripts/make_stubs.py from
+# the built module: run it again after changing the binding or the package
+# (tests/python/test_stubs.py checks that this file is current).
+import os
+from typing import Any, Callable, Dict, List, Optional, Tuple, Union
+
+import numpy as np
+
+__version__: str
+build_info: Dict[str, str]
+CONTACT_DTYPE: np.dtype
+
+class ConfigError(ValueError): ...
+class NumericalFailure(RuntimeError): ...
+class CheckpointError(ValueError): ...
+
+class Case:
+    """A case: the settings of one run (docs/CONFIG.md lists the keys)."""
+    @staticmethod
+    def default(set=None) -> Any:
+        """The paper's default case (monosized 50 um), with `set` on top."""
+    @staticmethod
+    def from_dict(values) -> Any:
+        """A case from a dict, nested ({"run": {"end_time": 0.05}}) or dotted ({"run.end_time": 0.05}); keys it does not name keep their defaults."""
+    def info(self) -> Any:
+        """What `finepack info` prints, as a dict (SI units)."""
+    @property
+    def name(self) -> str:
+        """The case's name (its `name` key), as summaries and plots show it."""
+    @property
+    def source(self) -> str:
+        """The file the case was read from ("<default case>" for the built-in one)."""
+    def to_dict(self) -> Any:
+        """Every key of the resolved case, dotted, with its value."""
+    def with_values(self, values) -> Any:
+        """The same case with more keys set (a new Case; this one is unchanged)."""
+
+class Simulation:
+    """A run of a case: Simulation(case, threads=0, out=None, overwrite=False, progress=False, particles=None, box=None)."""
+    def __init__(self, case, threads=0, out=None, overwrite=False, progress=False, particles=None, box=None) -> Any: ...
+    def __len__(self) -> int:
+        """The number of spheres."""
+    @property
+    def angular_velocities(self) -> np.ndarray:
+        """Angular velocities, (n, 3) rad/s, a read-only view in the rows' order."""
+    @property
+    def box(self) -> tuple:
+        """The periodic box (lx, ly) (m)."""
+    def checkpoint(self, path: os.PathLike) -> None:
+        """Writes a checkpoint of the current state into the folder `path`."""
+    def contacts(self) -> Any:
+        """The interacting pairs (and sphere-wall pairs: j = -1 the floor, -2, -3 ... the [[walls]] in order) as a numpy structured array: i, j (ids), overlap (m, negative: a gap), normal_force, tangential_force, vdw_force (N, on i), touching."""
+    @property
+    def dt(self) -> float:
+        """The time step (s)."""
+    def energy(self) -> Dict[str, Any]:
+        """The energies of the current state: kinetic_translational, kinetic_rotational (J), potential_gravity (J, sum of m g z) and max_speed (m/s)."""
+    @property
+    def external_forces(self) -> Any:
+        """The external forces set by set_external_force, (n, 3) N in the rows' order (a copy), or None."""
+    @property
+    def external_torques(self) -> Any:
+        """The external torques set by set_external_force, (n, 3) N m in the rows' order (a copy), or None."""
+    @property
+    def forces(self) -> np.ndarray:
+        """Total force on each sphere at the last evaluation, (n, 3) N, a read-only view in the rows' order."""
+    @property
+    def ids(self) -> np.ndarray:
+        """Each row's sphere id, (n,) int64: the rows re-order at neighbour rebuilds, the ids stay with their spheres."""
+    def measure(self) -> Any:
+        """What summary.json reports of the current state (porosity, coordination, ...), as a dict; docs/OUTPUTS.md gives each key's unit."""
+    @property
+    def positions(self) -> np.ndarray:
+        """Sphere centres, (n, 3) m, a read-only view in the rows' order (x, y wrapped into the box); see ids."""
+    @property
+    def radii(self) -> np.ndarray:
+        """Radii, (n,) m, a read-only view in the rows' order."""
+    @property
+    def rebuilds(self) -> int:
+        """Neighbour-list rebuilds so far (int); the rows re-order at each."""
+    @classmethod
+    def resume(cls, path, threads=0, out=None, progress=False) -> Any:
+        """The run saved in the checkpoint folder `path`, ready to continue."""
+    def run(self, until=None, steps=None, settle=False, callback=None, every=1) -> Any:
+        """Steps to time `until` (s), by `steps` steps, or with settle=True to rest or the case's end_time (as `finepack run`). callback(sim) is called after every `every` steps. Returns the simulation."""
+    def set(self, values) -> Any:
+        """Changes keys of the running case, keeping time, step and every contact's history: set({"forces.gravity": False, "material.friction": 0.5}) (nested dicts or dotted keys, as Case.with_values). Each key is checked as in a case file (ConfigError); a key that cannot change mid-run (sizes, insertion, box, walls, time step, outputs, density, the normal law) is refused with the reason, the run left as it was. The forces of the current state are evaluated again under the new settings; a checkpoint keeps them, so a resumed run continues alike. An [[events]] entry of the case file makes the same edit at a time."""
+    def set_angular_velocities(self, angular_velocities: np.ndarray) -> None:
+        """Replaces every sphere's angular velocity: an (n, 3) array in rad/s, in the rows' order."""
+    def set_external_force(self, forces, torques=None) -> Any:
+        """A force (N) and torque (N m) on each sphere at every step from now on, besides the contacts and gravity: (n, 3) arrays in the rows' order (as sim.positions; the engine keeps each with its sphere when the rows re-order). torques=None: none. forces=None takes every external load off. The forces of the current state are evaluated again with them; checkpoints keep them. sim.external_forces and sim.external_torques read them back (copies; None when off)."""
+    def set_velocities(self, velocities: np.ndarray) -> None:
+        """Replaces every sphere's velocity: an (n, 3) array in m/s, in the rows' order."""
+    @property
+    def settled(self) -> bool:
+        """Whether the last run() ended at rest (the case's rest criterion)."""
+    @property
+    def steps(self) -> int:
+        """Steps taken since the start (int)."""
+    @property
+    def time(self) -> float:
+        """Simulated time, steps x dt (s)."""
+    @property
+    def velocities(self) -> np.ndarray:
+        """Velocities, (n, 3) m/s, a read-only view in the rows' order."""
+    def wall_loads(self) -> List[Any]:
+        """Per wall (the floor first, where there is one), a dict: name, force (N, the spheres' on it), torque (N m, about point), point (m, where the wall is now)."""
+    @property
+    def wall_time(self) -> float:
+        """Wall-clock time spent stepping, earlier runs of a resumed one included (s)."""
+    def write(self, dir=None, overwrite=False) -> Any:
+        """Writes the CLI's final files (particles.csv, summary.json, the analysis files, a snapshot) into `dir` (None: the out= folder); returns the summary. A folder other than out= that holds a run is refused unless overwrite=True."""
+
+def load_case(path, set=None) -> Any:
+    """Reads a case file (TOML), with `set` = {"dotted.key": value} on top."""
+def analyze(positions, radii, box, floor=True, case=None) -> Any:
+    """Measures any packing (positions (n, 3) m, radii (n,) m, box (lx, ly) m periodic, a floor at z = 0): what `finepack analyze` reports, as a dict. `case` gives the analysis settings (the default case's if None)."""
