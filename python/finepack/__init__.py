@@ -221,6 +221,34 @@ class Simulation(_Simulation):
         self._set_external(forces, torques)
         return self
 
+    def state(self, order="rows", unwrapped=False):
+        """The state as a dict of copies: ids (n,), positions (n, 3) m,
+        velocities (n, 3) m/s, angular_velocities (n, 3) rad/s, radii (n,) m,
+        forces (n, 3) N, and images (n, 2): how many times each sphere has
+        crossed the periodic faces along x and y since the start (+1 toward
+        +x). order="rows": the rows' order (which changes at neighbour
+        rebuilds); order="id": sorted by id, the same from call to call.
+        unwrapped=True: positions + images x (lx, ly), continuous in time (a
+        mean square displacement needs them). A run continued from a
+        checkpoint written under mpirun counts from where it continued."""
+        if order not in ("rows", "id"):
+            raise ValueError(f'state(order=...) is "rows" or "id", got {order!r}')
+        images = self._image_counts()
+        if images is None:
+            raise RuntimeError("periodic crossings are counted by a run on one process")
+        out = {"ids": self.ids.copy(), "positions": self.positions.copy(),
+               "velocities": self.velocities.copy(),
+               "angular_velocities": self.angular_velocities.copy(),
+               "radii": self.radii.copy(), "forces": self.forces.copy(), "images": images}
+        if unwrapped:
+            lx, ly = self.box
+            out["positions"][:, 0] += images[:, 0] * lx
+            out["positions"][:, 1] += images[:, 1] * ly
+        if order == "id":
+            by_id = _np.argsort(out["ids"], kind="stable")
+            out = {k: v[by_id] for k, v in out.items()}
+        return out
+
     def contacts(self):
         """The interacting pairs (and sphere-wall pairs: j = -1 the floor, -2,
         -3 ... the [[walls]] in order) as a numpy

@@ -50,6 +50,8 @@ class Simulation:
         """Writes a checkpoint of the current state into the folder `path`."""
     def contacts(self) -> Any:
         """The interacting pairs (and sphere-wall pairs: j = -1 the floor, -2, -3 ... the [[walls]] in order) as a numpy structured array: i, j (ids), overlap (m, negative: a gap), normal_force, tangential_force, vdw_force (N, on i), touching."""
+    def coordination(self) -> np.ndarray:
+        """Each sphere's coordination number, (n,) in the rows' order, by the paper's rule: the spheres whose centres lie within 1.01 (d_i + d_j) / 2 (measure()'s coordination_number is their mean). It counts near neighbours by distance, so it is not contacts()'s count of touching pairs: a gap below 1 % of the mean diameter counts, a JKR contact held in tension beyond it does not."""
     @property
     def dt(self) -> float:
         """The time step (s)."""
@@ -61,6 +63,8 @@ class Simulation:
     @property
     def external_torques(self) -> Any:
         """The external torques set by set_external_force, (n, 3) N m in the rows' order (a copy), or None."""
+    def fabric(self) -> np.ndarray:
+        """The fabric tensor of the touching sphere pairs, a (3, 3) array: the mean of n n over them, n the unit branch vector (trace 1; 1/3 on the diagonal when isotropic). Wall contacts are not in it."""
     @property
     def forces(self) -> np.ndarray:
         """Total force on each sphere at the last evaluation, (n, 3) N, a read-only view in the rows' order."""
@@ -75,6 +79,8 @@ class Simulation:
     @property
     def radii(self) -> np.ndarray:
         """Radii, (n,) m, a read-only view in the rows' order."""
+    def rdf(self, r_max: Optional[float] = None, bin: Optional[float] = None) -> Dict[str, Any]:
+        """The radial distribution function g(r) of the current state, with the slab correction of rdf.csv (docs/PHYSICS.md section 8): a dict of r (m, the bins' centres), g, and length_unit (m: the diameter of a monosized bed, the smallest radius otherwise). r_max, bin: m (default: the case's output.rdf_max and rdf_bin, in length units)."""
     @property
     def rebuilds(self) -> int:
         """Neighbour-list rebuilds so far (int); the rows re-order at each."""
@@ -94,9 +100,13 @@ class Simulation:
     @property
     def settled(self) -> bool:
         """Whether the last run() ended at rest (the case's rest criterion)."""
+    def state(self, order="rows", unwrapped=False) -> Any:
+        """The state as a dict of copies: ids (n,), positions (n, 3) m, velocities (n, 3) m/s, angular_velocities (n, 3) rad/s, radii (n,) m, forces (n, 3) N, and images (n, 2): how many times each sphere has crossed the periodic faces along x and y since the start (+1 toward +x). order="rows": the rows' order (which changes at neighbour rebuilds); order="id": sorted by id, the same from call to call. unwrapped=True: positions + images x (lx, ly), continuous in time (a mean square displacement needs them). A run continued from a checkpoint written under mpirun counts from where it continued."""
     @property
     def steps(self) -> int:
         """Steps taken since the start (int)."""
+    def stress(self, volume: Optional[float] = None) -> np.ndarray:
+        """The bed's stress tensor from its interactions (Love-Weber), a (3, 3) array in Pa, compression positive: sigma_ab = -(1/V) sum over spheres and their interactions (contacts, friction, Hamaker; walls at their nearest point) of (x_c - x_p)_a f_b. volume: V in m^3 (default: the paper's box, lx ly times the top of the highest sphere). At rest on the floor sigma_zz V = sum of m g z."""
     @property
     def time(self) -> float:
         """Simulated time, steps x dt (s)."""

@@ -5,6 +5,7 @@
 #include <pybind11/stl.h>
 #include <pybind11/stl/filesystem.h>
 
+#include <array>
 #include <cmath>
 #include <cstring>
 #include <exception>
@@ -16,6 +17,9 @@
 #include <type_traits>
 #include <utility>
 
+#include "analysis/contact_tensors.hpp"
+#include "analysis/coordination.hpp"
+#include "analysis/rdf.hpp"
 #include "bindings.hpp"
 #include "run/checkpoint.hpp"
 #include "run/open_run.hpp"
@@ -290,6 +294,27 @@ py::object copy_of(const std::vector<Vec3>& v) {
   return a;
 }
 
+// A 3 x 3 numpy array of a tensor.
+py::array_t<double> matrix(const Tensor3& t) {
+  py::array_t<double> a({3, 3});
+  auto m = a.mutable_unchecked<2>();
+  for (int r = 0; r < 3; ++r)
+    for (int c = 0; c < 3; ++c) m(r, c) = t[r][c];
+  return a;
+}
+
+// The stress and fabric tensors of the current state, in `volume` (m^3;
+// none: the paper's box, lx ly h_top).
+ContactTensors tensors(Simulation& sim, std::optional<double> volume) {
+  const Particles& p = sim.particles();
+  double top = 0.0;
+  for (std::size_t i = 0; i < p.size(); ++i) top = std::max(top, p.position[i].z + p.radius[i]);
+  const double v = volume ? *volume : sim.domain().lx * sim.domain().ly * top;
+  if (!(v > 0.0) || !std::isfinite(v)) throw py::value_error("volume must be finite and > 0 (m^3)");
+  return contact_tensors(
+      p, sim.domain(), [&sim](const PairVisitor& f) { sim.for_each_pair(f); }, v);
+}
+
 // The pair records as columns: ids (j = -1 for the floor), overlap (m),
 // forces on i (N), whether in contact ("touching": overlapping, or held past touching by a JKR
 // contact).
@@ -426,6 +451,72 @@ void bind_simulation(py::module_& m) {
           "The external torques set by set_external_force, (n, 3) N m in the "
           "rows' order (a copy), or None.")
       .def("_contacts", [](Self& s) { return contacts(s.sim_for_work()); })
+      .def("_image_counts",
+           [](Self& s) -> py::object {
+             const std::vector<std::array<std::int32_t, 2>> n = s.sim().image_counts();
+             if (n.empty() && s.sim().particles().size() > 0) return py::none();
+             py::array_t<std::int32_t> a({n.size(), std::size_t{2}});
+             std::memcpy(a.mutable_data(), n.data(), n.size() * sizeof(n[0]));
+             return a;
+           })
+      .def(
+          "stress",
+          [](Self& s, std::optional<double> volume) {
+            return matrix(tensors(s.sim_for_work(), volume).stress);
+          },
+          py::arg("volume") = py::none(),
+          "The bed's stress tensor from its interactions (Love-Weber), a (3, 3) array in Pa, "
+          "compression positive: sigma_ab = -(1/V) sum over spheres and their interactions "
+          "(contacts, friction, Hamaker; walls at their nearest point) of (x_c - x_p)_a f_b. "
+          "volume: V in m^3 (default: the paper's box, lx ly times the top of the highest "
+          "sphere). At rest on the floor sigma_zz V = sum of m g z.")
+      .def(
+          "fabric", [](Self& s) { return matrix(tensors(s.sim_for_work(), std::nullopt).fabric); },
+          "The fabric tensor of the touching sphere pairs, a (3, 3) array: the mean of n n "
+          "over them, n the unit branch vector (trace 1; 1/3 on the diagonal when "
+          "isotropic). Wall contacts are not in it.")
+      .def(
+          "coordination",
+          [](Self& s) {
+            Simulation& sim = s.sim_for_work();
+            const std::vector<int> z = coordination_numbers(sim.particles(), sim.domain());
+            py::array_t<std::int64_t> a(static_cast<py::ssize_t>(z.size()));
+            auto m = a.mutable_unchecked<1>();
+            for (std::size_t i = 0; i < z.size(); ++i) m(static_cast<py::ssize_t>(i)) = z[i];
+            return a;
+          },
+          "Each sphere's coordination number, (n,) in the rows' order, by the paper's rule: "
+          "the spheres whose centres lie within 1.01 (d_i + d_j) / 2 (measure()'s "
+          "coordination_number is their mean). It counts near neighbours by distance, so it "
+          "is not contacts()'s count of touching pairs: a gap below 1 % of the mean "
+          "diameter counts, a JKR contact held in tension beyond it does not.")
+      .def(
+          "rdf",
+          [](Self& s, std::optional<double> r_max, std::optional<double> bin) {
+            Simulation& sim = s.sim_for_work();
+            const Particles& p = sim.particles();
+            const double unit = rdf_length_unit(p);
+            const double half_box = 0.499 * std::min(sim.domain().lx, sim.domain().ly) / unit;
+            const double most =
+                r_max ? *r_max / unit : std::min(s.config().output.rdf_max, half_box);
+            const double width = bin ? *bin / unit : s.config().output.rdf_bin;
+            if (!(most > 0.0) || !(width > 0.0) || most > half_box)
+              throw py::value_error(
+                  fmt::format("rdf(r_max, bin): both > 0 (m), r_max at most half the box, {:.4g} m",
+                              half_box * unit));
+            const Rdf rdf = radial_distribution(p, sim.domain(), unit, most, width);
+            py::dict d;
+            d["r"] = py::array_t<double>(rdf.r.size(), rdf.r.data());
+            d["g"] = py::array_t<double>(rdf.g.size(), rdf.g.data());
+            d["length_unit"] = unit;
+            return d;
+          },
+          py::arg("r_max") = py::none(), py::arg("bin") = py::none(),
+          "The radial distribution function g(r) of the current state, with the slab "
+          "correction of rdf.csv (docs/PHYSICS.md section 8): a dict of r (m, the bins' "
+          "centres), g, and length_unit (m: the diameter of a monosized bed, the smallest "
+          "radius otherwise). r_max, bin: m (default: the case's output.rdf_max and rdf_bin, "
+          "in length units).")
       .def(
           "energy",
           [](Self& s) {

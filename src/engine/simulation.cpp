@@ -69,6 +69,7 @@ Simulation::Simulation(Particles all, Domain domain, ForceSettings forces,
   if (all.size() == 0) z_lo = z_hi = 0.0;
   partition_.select(all, range());
   particles_ = std::move(all);
+  if (partition_.whole()) images_.assign(particles_.slots_by_tag().size(), {0, 0});
   const std::optional<ShareFrame> frame = partition_.first_frame(max_radius_, z_lo, z_hi);
   const RebuildStats r =
       list_.rebuild(particles_, domain_, neighbor_.sort_particles, frame ? &*frame : nullptr);
@@ -121,9 +122,37 @@ Simulation::Simulation(Saved saved, Domain domain, ForceSettings forces, Neighbo
   for (std::size_t w = 0; w < saved.servos.size(); ++w) field_.set_servo_state(w, saved.servos[w]);
   outflow_count_ = saved.outflow_count;
   outflow_mass_ = saved.outflow_mass;
+  // A run saved by several processes counted none: from here on.
+  if (partition_.whole()) {
+    images_ = std::move(saved.images);
+    images_.resize(particles_.slots_by_tag().size(), {0, 0});
+  }
+}
+
+void Simulation::count_crossings(std::vector<std::array<std::int32_t, 2>>& images) const {
+  const HotArray<Vec3>& at = list_.built_at();
+  if (!partition_.whole() || at.size() != particles_.size()) return;
+  for (std::size_t k = 0; k < particles_.size(); ++k) {
+    // Less than half the skin since the build, so a jump of about a box
+    // length is a crossing: toward +x when x fell from near lx to near 0.
+    const Vec3 d = particles_.position[k] - at[k];
+    std::array<std::int32_t, 2>& n = images[particles_.tag[k]];
+    n[0] += d.x < -0.5 * domain_.lx ? 1 : d.x > 0.5 * domain_.lx ? -1 : 0;
+    n[1] += d.y < -0.5 * domain_.ly ? 1 : d.y > 0.5 * domain_.ly ? -1 : 0;
+  }
+}
+
+std::vector<std::array<std::int32_t, 2>> Simulation::image_counts() const {
+  if (!partition_.whole()) return {};
+  std::vector<std::array<std::int32_t, 2>> now = images_;
+  count_crossings(now);
+  std::vector<std::array<std::int32_t, 2>> by_slot(particles_.size());
+  for (std::size_t k = 0; k < particles_.size(); ++k) by_slot[k] = now[particles_.tag[k]];
+  return by_slot;
 }
 
 void Simulation::rebuild_neighbors(double t) {
+  count_crossings(images_);
   // Owned spheres below the outlet leave the run here, recorded.
   std::vector<std::uint8_t> gone;
   if (domain_.has_outlet()) {
@@ -425,8 +454,16 @@ const Simulation* Simulation::whole(std::optional<Simulation>& gathered) const {
   if (partition_.whole()) return this;
   std::optional<parallel::WholeState> state = partition_.gather(particles_, list_);
   if (!state) return nullptr;
-  gathered.emplace(Saved{std::move(state->particles), std::move(state->list), steps_, history_lost_,
-                         servo_states(), outflow_count_, outflow_mass_, max_radius_, dt()},
+  gathered.emplace(Saved{std::move(state->particles),
+                         std::move(state->list),
+                         steps_,
+                         history_lost_,
+                         servo_states(),
+                         outflow_count_,
+                         outflow_mass_,
+                         max_radius_,
+                         dt(),
+                         {}},
                    domain_, field_.settings(), neighbor_);
   gathered->stats_ = stats_;
   return &*gathered;

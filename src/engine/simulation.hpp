@@ -6,6 +6,7 @@
 //               half kick and drift
 #pragma once
 
+#include <array>
 #include <cstdint>
 #include <limits>
 #include <memory>
@@ -82,6 +83,8 @@ class Simulation {
     double outflow_mass = 0.0;        // kg, their mass
     double max_radius = 0.0;          // m, of the run, left ones included (0: the particles')
     double dt = 0.0;                  // s, the run's time step (0: the case's)
+    // Per tag, the periodic crossings along x and y (empty: none counted).
+    std::vector<std::array<std::int32_t, 2>> images;
   };
   Simulation(Saved saved, Domain domain, ForceSettings forces, NeighborSettings neighbor,
              parallel::Layout layout = {});
@@ -96,10 +99,11 @@ class Simulation {
     double outflow_mass;
     double max_radius;
     double dt;
+    const std::vector<std::array<std::int32_t, 2>>& images;
   };
   [[nodiscard]] SavedView saved_view() const {
     return {particles_,     list_.view(),  steps_,      history_lost_, servo_states(),
-            outflow_count_, outflow_mass_, max_radius_, dt()};
+            outflow_count_, outflow_mass_, max_radius_, dt(),          images_};
   }
   // Per wall after the floor, where its servo is (a wall without one: zeros).
   [[nodiscard]] std::vector<ServoState> servo_states() const;
@@ -182,6 +186,13 @@ class Simulation {
   // for a share, or arrays of another length).
   void set_external(std::vector<Vec3> force, std::vector<Vec3> torque);
 
+  // Per slot, how many times its sphere has crossed the periodic faces
+  // since the start, along x and y (+1 for each crossing toward +x): the
+  // unwrapped position is position + (ix lx, iy ly, 0). A whole run's only
+  // (empty for a share); counted at each rebuild, when no sphere has moved
+  // more than half the skin since the last, and up to now here.
+  [[nodiscard]] std::vector<std::array<std::int32_t, 2>> image_counts() const;
+
   // Forces a neighbour rebuild now (tests use it to check history survival).
   void rebuild_neighbors() { rebuild_neighbors(time_); }
 
@@ -203,6 +214,8 @@ class Simulation {
   // The rebuild, the positions being those of time t (s): spheres below
   // the outlet leave first.
   void rebuild_neighbors(double t);
+  // Adds to `images` (per tag) the crossings since the last rebuild.
+  void count_crossings(std::vector<std::array<std::int32_t, 2>>& images) const;
   // The forces of the current state evaluated again (after an edit),
   // advancing no history. Collective for a share.
   void evaluate_again();
@@ -231,6 +244,9 @@ class Simulation {
   std::vector<Outflow> outflow_;  // this share's, since take_outflow()
   std::uint64_t outflow_count_ = 0;
   double outflow_mass_ = 0.0;  // kg
+  // Per tag, the periodic crossings counted up to the last rebuild (whole
+  // runs; image_counts()).
+  std::vector<std::array<std::int32_t, 2>> images_;
 };
 
 }  // namespace finepack

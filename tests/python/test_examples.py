@@ -81,3 +81,15 @@ def test_gravity_switch_shears_the_bed_and_keeps_the_live_edit_calm(tmp_path):
     rows = list(csv.DictReader(open(tmp_path / "stages.csv")))
     sheared = [float(r["mean_vx_m_per_s"]) for r in rows if r["stage"] == "sheared"]
     assert all(v > 0.0 for v in sheared[-5:]), out  # the bed creeps along the push, +x
+
+
+def test_stress_tensor_of_the_pressed_bed_balances_the_piston(tmp_path):
+    out = run_example("stress_tensor.py", "--until", 0.06, "--out", tmp_path)
+    m = re.search(r"sigma_zz V / \(h F \+ sum m g z\) = ([\d.]+)", out)
+    assert m, out
+    # At rest between floor and piston the identity is exact; the pressed
+    # bed creeps, its residual accelerations a part in 1e4 at most.
+    assert float(m[1]) == pytest.approx(1.0, abs=1e-4), out
+    rows = list(csv.DictReader(open(tmp_path / "stress.csv")))
+    assert float(rows[-1]["piston_load_N"]) > 4e-6  # the piston is pressing
+    assert float(rows[-1]["sigma_zz_Pa"]) > float(rows[-1]["piston_pressure_Pa"])  # + weight
