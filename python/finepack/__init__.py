@@ -210,6 +210,73 @@ class Simulation(_Simulation):
         self._set(_assignments(values))
         return self
 
+    def _rows(self, ids, what):
+        """The rows of the spheres `ids` (each present, once)."""
+        ids = _np.asarray(ids).reshape(-1)
+        if ids.dtype.kind not in "iu":
+            raise ValueError(f"{what}: ids must be whole numbers")
+        row_of = {int(i): k for k, i in enumerate(self.ids)}
+        rows = []
+        for i in ids:
+            if int(i) not in row_of:
+                raise ValueError(f"{what}: no sphere has id {int(i)}")
+            rows.append(row_of[int(i)])
+        if len(set(rows)) != len(rows):
+            raise ValueError(f"{what}: an id is given twice")
+        return rows
+
+    def add_particles(self, particles):
+        """Adds spheres to the running simulation: a dict of positions (n, 3)
+        m, radii (n,) m and optional velocities (n, 3) m/s,
+        angular_velocities (n, 3) rad/s, ids (n,) (default: after the
+        largest id) and materials (n,) names (a case of several; default:
+        the first). Each must lie inside the box and above the floor, overlap
+        no sphere beyond the case's insertion.overlap_tolerance, and have a
+        radius within the case's sizes (the time step and cut-off were set
+        for them); a row that does not is refused, named, and nothing is
+        added. Time, step and every contact's history carry on; the new
+        spheres have none. Returns their ids."""
+        x = _np.asarray(particles["positions"], dtype=float).reshape(-1, 3)
+        r = _np.asarray(particles["radii"], dtype=float).reshape(-1)
+        n = len(r)
+        if x.shape != (n, 3):
+            raise ValueError("add_particles: positions must have shape (n, 3) and radii (n,)")
+        v = _np.asarray(particles.get("velocities", _np.zeros((n, 3))), dtype=float)
+        w = _np.asarray(particles.get("angular_velocities", _np.zeros((n, 3))), dtype=float)
+        first = int(self.ids.max()) + 1 if len(self) else 1
+        ids = _np.asarray(particles.get("ids", _np.arange(first, first + n)))
+        if ids.shape != (n,) or ids.dtype.kind not in "iu":
+            raise ValueError("add_particles: ids must be (n,) whole numbers")
+        materials = [str(m) for m in particles.get("materials", [])]
+        if materials and len(materials) != n:
+            raise ValueError("add_particles: one material per sphere")
+        self._add(x, r, v, w, ids.astype(_np.int64), materials)
+        return ids
+
+    def remove(self, ids):
+        """Removes the spheres `ids` from the running simulation; every other
+        pair keeps its contact history. (Not outflow: outflow.csv lists the
+        outlet's.)"""
+        self._remove(self._rows(ids, "remove"))
+        return self
+
+    def set_positions(self, ids, positions):
+        """Moves the spheres `ids` to `positions` ((n, 3) m, wrapped into the
+        box); the neighbour list is rebuilt, pairs still in range keeping
+        their histories, and the forces evaluated again."""
+        self._move(self._rows(ids, "set_positions"), _np.asarray(positions, dtype=float))
+        return self
+
+    def set_radii(self, ids, radii):
+        """Gives the spheres `ids` new radii ((n,) m, within the case's sizes),
+        their masses and moments of inertia from their densities."""
+        radii = [float(r) for r in _np.asarray(radii, dtype=float).reshape(-1)]
+        rows = self._rows(ids, "set_radii")
+        if len(radii) != len(rows):
+            raise ValueError("set_radii: one radius per id")
+        self._resize(rows, radii)
+        return self
+
     def set_external_force(self, forces, torques=None):
         """A force (N) and torque (N m) on each sphere at every step from
         now on, besides the contacts and gravity: (n, 3) arrays in the rows'

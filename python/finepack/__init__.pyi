@@ -40,6 +40,8 @@ class Simulation:
     def __init__(self, case, threads=0, out=None, overwrite=False, progress=False, particles=None, box=None) -> Any: ...
     def __len__(self) -> int:
         """The number of spheres."""
+    def add_particles(self, particles) -> Any:
+        """Adds spheres to the running simulation: a dict of positions (n, 3) m, radii (n,) m and optional velocities (n, 3) m/s, angular_velocities (n, 3) rad/s, ids (n,) (default: after the largest id) and materials (n,) names (a case of several; default: the first). Each must lie inside the box and above the floor, overlap no sphere beyond the case's insertion.overlap_tolerance, and have a radius within the case's sizes (the time step and cut-off were set for them); a row that does not is refused, named, and nothing is added. Time, step and every contact's history carry on; the new spheres have none. Returns their ids."""
     @property
     def angular_velocities(self) -> np.ndarray:
         """Angular velocities, (n, 3) rad/s, a read-only view in the rows' order."""
@@ -84,6 +86,8 @@ class Simulation:
     @property
     def rebuilds(self) -> int:
         """Neighbour-list rebuilds so far (int); the rows re-order at each."""
+    def remove(self, ids) -> Any:
+        """Removes the spheres `ids` from the running simulation; every other pair keeps its contact history. (Not outflow: outflow.csv lists the outlet's.)"""
     @classmethod
     def resume(cls, path, threads=0, out=None, progress=False) -> Any:
         """The run saved in the checkpoint folder `path`, ready to continue."""
@@ -95,6 +99,10 @@ class Simulation:
         """Replaces every sphere's angular velocity: an (n, 3) array in rad/s, in the rows' order."""
     def set_external_force(self, forces, torques=None) -> Any:
         """A force (N) and torque (N m) on each sphere at every step from now on, besides the contacts and gravity: (n, 3) arrays in the rows' order (as sim.positions; the engine keeps each with its sphere when the rows re-order). torques=None: none. forces=None takes every external load off. The forces of the current state are evaluated again with them; checkpoints keep them. sim.external_forces and sim.external_torques read them back (copies; None when off)."""
+    def set_positions(self, ids, positions) -> Any:
+        """Moves the spheres `ids` to `positions` ((n, 3) m, wrapped into the box); the neighbour list is rebuilt, pairs still in range keeping their histories, and the forces evaluated again."""
+    def set_radii(self, ids, radii) -> Any:
+        """Gives the spheres `ids` new radii ((n,) m, within the case's sizes), their masses and moments of inertia from their densities."""
     def set_velocities(self, velocities: np.ndarray) -> None:
         """Replaces every sphere's velocity: an (n, 3) array in m/s, in the rows' order."""
     @property

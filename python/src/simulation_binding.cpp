@@ -12,6 +12,7 @@
 #include <filesystem>
 #include <memory>
 #include <optional>
+#include <set>
 #include <stdexcept>
 #include <thread>
 #include <type_traits>
@@ -38,6 +39,10 @@ namespace fs = std::filesystem;
 // automatic thread count uses (another run's count set since must not leak
 // into it).
 const int available_threads = omp_get_max_threads();
+
+// Copies an (n, 3) array of finite numbers into `to` (defined below).
+void set_vectors(HotArray<Vec3>& to, const py::array_t<double, py::array::forcecast>& a,
+                 const char* what);
 
 // A run driven from Python: the case, its set-up, the simulation and the
 // same RunLoop as `finepack run`, stepped in calls of run().
@@ -133,6 +138,69 @@ class PySimulation {
     loop_->edit(set, "Simulation.set");
   }
 
+  // Spheres joining the run: checked as a particle list's are (inside the
+  // box, above the floor, not overlapping any sphere beyond the case's
+  // insertion.overlap_tolerance), their radii within the case's sizes (the
+  // time step and cut-off were set for them), each of a material by name.
+  void add(const py::array_t<double, py::array::forcecast>& x,
+           const py::array_t<double, py::array::forcecast>& r,
+           const py::array_t<double, py::array::forcecast>& v,
+           const py::array_t<double, py::array::forcecast>& w,
+           const py::array_t<std::int64_t, py::array::forcecast>& ids,
+           const std::vector<std::string>& materials) {
+    Simulation& s = sim_for_work();
+    const auto n = static_cast<std::size_t>(r.shape(0));
+    HotArray<Vec3> xs(n), vs(n), ws(n);
+    set_vectors(xs, x, "positions");
+    set_vectors(vs, v, "velocities");
+    set_vectors(ws, w, "angular_velocities");
+    const std::vector<std::string> names = material_names(config_);
+    const Particles& p = s.particles();
+    const Domain& d = s.domain();
+    const double tol = config_.insertion.overlap_tolerance;
+    std::set<std::int64_t> taken(p.user_id.begin(), p.user_id.end());
+    Particles more;
+    for (std::size_t k = 0; k < n; ++k) {
+      const auto row = [k](const std::string& why) {
+        return py::value_error(fmt::format("add_particles: row {}: {}", k, why));
+      };
+      const double rk = r.at(k);
+      const std::int64_t id = ids.at(k);
+      if (!(rk >= prep_.r_min * (1.0 - 1e-12) && rk <= prep_.r_max * (1.0 + 1e-12)))
+        throw row(
+            fmt::format("radius {:.4g} m is outside the case's sizes, {:.4g} .. {:.4g} m "
+                        "(the time step and the cut-off were set for them)",
+                        rk, prep_.r_min, prep_.r_max));
+      if (!taken.insert(id).second) throw row(fmt::format("id {} is taken", id));
+      if (xs[k].x < 0.0 || xs[k].x >= d.lx || xs[k].y < 0.0 || xs[k].y >= d.ly)
+        throw row(
+            fmt::format("({:.4g}, {:.4g}) m lies outside the periodic box", xs[k].x, xs[k].y));
+      if (d.floor && xs[k].z - rk < -tol * rk) throw row("it reaches below the floor");
+      std::uint16_t m = 0;
+      if (!materials.empty()) {
+        const auto at = std::find(names.begin(), names.end(), materials.at(k));
+        if (at == names.end()) throw row(fmt::format("no material named '{}'", materials.at(k)));
+        m = static_cast<std::uint16_t>(at - names.begin());
+      }
+      const auto overlaps = [&](const Vec3& y, double ry) {
+        const double gap = norm(d.minimum_image(xs[k] - y)) - rk - ry;
+        return gap < -tol * (rk + ry);
+      };
+      for (std::size_t i = 0; i < p.size(); ++i)
+        if (overlaps(p.position[i], p.radius[i]))
+          throw row(fmt::format("it overlaps sphere {}", p.user_id[i]));
+      for (std::size_t i = 0; i < more.size(); ++i)
+        if (overlaps(more.position[i], more.radius[i]))
+          throw row(fmt::format("it overlaps row {}", i));
+      more.add(rk, s.force_settings().materials.materials[m].density, xs[k], vs[k], ws[k], id, m);
+    }
+    try {
+      s.add(more);
+    } catch (const std::invalid_argument& e) {
+      throw py::value_error(e.what());
+    }
+  }
+
   void checkpoint(const fs::path& dir) {
     sim();  // not while another thread steps
     fs::create_directories(dir);
@@ -154,6 +222,7 @@ class PySimulation {
     return s;
   }
   const CaseConfig& config() const { return config_; }
+  const PreparedCase& prepared() const { return prep_; }
   bool settled() const { return loop_->settled(); }
   double wall_time() const { return loop_->wall_time(); }
 
@@ -451,6 +520,41 @@ void bind_simulation(py::module_& m) {
           "The external torques set by set_external_force, (n, 3) N m in the "
           "rows' order (a copy), or None.")
       .def("_contacts", [](Self& s) { return contacts(s.sim_for_work()); })
+      .def("_add", &Self::add, py::arg("positions"), py::arg("radii"), py::arg("velocities"),
+           py::arg("angular_velocities"), py::arg("ids"), py::arg("materials"))
+      .def(
+          "_remove",
+          [](Self& s, const std::vector<std::uint32_t>& rows) {
+            Simulation& sim = s.sim_for_work();
+            std::vector<std::uint8_t> gone(sim.particles().size(), 0);
+            for (const std::uint32_t k : rows) gone.at(k) = 1;
+            sim.remove(gone);
+          },
+          py::arg("rows"))
+      .def(
+          "_move",
+          [](Self& s, const std::vector<std::uint32_t>& rows,
+             const py::array_t<double, py::array::forcecast>& to) {
+            Simulation& sim = s.sim_for_work();
+            HotArray<Vec3> xs(rows.size());
+            set_vectors(xs, to, "positions");
+            sim.move(rows, {xs.begin(), xs.end()});
+          },
+          py::arg("rows"), py::arg("positions"))
+      .def(
+          "_resize",
+          [](Self& s, const std::vector<std::uint32_t>& rows, const std::vector<double>& radii) {
+            for (const double r : radii) {
+              if (!(r >= s.prepared().r_min * (1.0 - 1e-12) &&
+                    r <= s.prepared().r_max * (1.0 + 1e-12)))
+                throw py::value_error(fmt::format(
+                    "set_radii: {:.4g} m is outside the case's sizes, {:.4g} .. {:.4g} m (the "
+                    "time step and the cut-off were set for them)",
+                    r, s.prepared().r_min, s.prepared().r_max));
+            }
+            s.sim_for_work().resize(rows, radii);
+          },
+          py::arg("rows"), py::arg("radii"))
       .def("_image_counts",
            [](Self& s) -> py::object {
              const std::vector<std::array<std::int32_t, 2>> n = s.sim().image_counts();

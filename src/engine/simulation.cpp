@@ -151,10 +151,11 @@ std::vector<std::array<std::int32_t, 2>> Simulation::image_counts() const {
   return by_slot;
 }
 
-void Simulation::rebuild_neighbors(double t) {
-  count_crossings(images_);
+void Simulation::rebuild_neighbors(double t, const std::vector<std::uint8_t>* removed, bool count) {
+  if (count) count_crossings(images_);
   // Owned spheres below the outlet leave the run here, recorded.
   std::vector<std::uint8_t> gone;
+  if (removed && std::find(removed->begin(), removed->end(), 1) != removed->end()) gone = *removed;
   if (domain_.has_outlet()) {
     for (std::size_t k = 0; k < particles_.size(); ++k) {
       if (!partition_.owns(k) || !domain_.leaves(particles_.position[k])) continue;
@@ -242,6 +243,72 @@ void Simulation::change_forces(ForceSettings forces) {
     list_.set_reach(reach);
     rebuild_neighbors(time_);
   }
+  evaluate_again();
+}
+
+void Simulation::whole_only(const char* what) const {
+  if (!partition_.whole())
+    throw std::invalid_argument(fmt::format("{}: a whole run's (not under mpirun)", what));
+}
+
+void Simulation::remove(const std::vector<std::uint8_t>& gone) {
+  whole_only("removing spheres");
+  if (gone.size() != particles_.size()) throw std::invalid_argument("remove: one flag per sphere");
+  rebuild_neighbors(time_, &gone);
+  evaluate_again();
+}
+
+void Simulation::add(const Particles& more) {
+  whole_only("adding spheres");
+  if (more.max_radius() > max_radius_)
+    throw std::invalid_argument(fmt::format(
+        "adding spheres: a radius of {:.4g} m is above the run's largest, {:.4g} m, which sets "
+        "its neighbour grid",
+        more.max_radius(), max_radius_));
+  count_crossings(images_);  // the old spheres' since the last rebuild
+  for (std::size_t k = 0; k < more.size(); ++k) {
+    const std::size_t i = particles_.add(more.radius[k], 1.0, more.position[k], more.velocity[k],
+                                         more.omega[k], more.user_id[k], more.material[k]);
+    particles_.mass[i] = more.mass[k];
+    particles_.inertia[i] = more.inertia[k];
+    particles_.tag[i] = static_cast<std::uint32_t>(images_.size());
+    images_.push_back({0, 0});
+    domain_.wrap(particles_.position[i]);
+  }
+  rebuild_neighbors(time_, nullptr, false);
+  evaluate_again();
+}
+
+void Simulation::move(const std::vector<std::uint32_t>& slots, const std::vector<Vec3>& to) {
+  whole_only("moving spheres");
+  if (slots.size() != to.size()) throw std::invalid_argument("move: one place per sphere");
+  count_crossings(images_);
+  for (std::size_t k = 0; k < slots.size(); ++k) {
+    Vec3 x = to[k];
+    domain_.wrap(x);
+    particles_.position.at(slots[k]) = x;
+  }
+  rebuild_neighbors(time_, nullptr, false);
+  evaluate_again();
+}
+
+void Simulation::resize(const std::vector<std::uint32_t>& slots, const std::vector<double>& radii) {
+  whole_only("resizing spheres");
+  if (slots.size() != radii.size()) throw std::invalid_argument("resize: one radius per sphere");
+  for (std::size_t k = 0; k < slots.size(); ++k) {
+    if (!(radii[k] > 0.0) || radii[k] > max_radius_)
+      throw std::invalid_argument(fmt::format(
+          "resizing spheres: a radius of {:.4g} m is not in (0, {:.4g}] m, the run's largest",
+          radii[k], max_radius_));
+  }
+  for (std::size_t k = 0; k < slots.size(); ++k) {
+    const std::size_t i = slots.at(k);
+    const double scale = std::pow(radii[k] / particles_.radius[i], 3);
+    particles_.radius[i] = radii[k];
+    particles_.mass[i] *= scale;  // the same density
+    particles_.inertia[i] = 0.4 * particles_.mass[i] * radii[k] * radii[k];
+  }
+  rebuild_neighbors(time_);
   evaluate_again();
 }
 

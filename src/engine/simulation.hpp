@@ -193,6 +193,20 @@ class Simulation {
   // more than half the skin since the last, and up to now here.
   [[nodiscard]] std::vector<std::array<std::int32_t, 2>> image_counts() const;
 
+  // Live changes of the spheres, a whole run's (std::invalid_argument for a
+  // share): each rebuilds the neighbour list now, every pair still in range
+  // keeping its history, and evaluates the forces again. The spheres whose
+  // `gone` (per slot) is nonzero leave (not as outflow). `more` joins with
+  // tags after every tag the run has had, its ids and materials as given,
+  // no history; its radii must not exceed the run's largest (which sets the
+  // neighbour grid). `move` puts the spheres of `slots` at `to` (wrapped
+  // into the box; their crossing counts kept); `resize` gives them new
+  // radii, masses and moments of inertia from their densities as they were.
+  void remove(const std::vector<std::uint8_t>& gone);
+  void add(const Particles& more);
+  void move(const std::vector<std::uint32_t>& slots, const std::vector<Vec3>& to);
+  void resize(const std::vector<std::uint32_t>& slots, const std::vector<double>& radii);
+
   // Forces a neighbour rebuild now (tests use it to check history survival).
   void rebuild_neighbors() { rebuild_neighbors(time_); }
 
@@ -212,8 +226,14 @@ class Simulation {
     return interaction_range(max_radius_, list_.reach(), list_.skin());
   }
   // The rebuild, the positions being those of time t (s): spheres below
-  // the outlet leave first.
-  void rebuild_neighbors(double t);
+  // the outlet leave first, and those `removed` (per slot) with them. With
+  // `count`, the periodic crossings since the last rebuild are counted
+  // first (not after a live change has moved spheres: move() counts them
+  // before it moves).
+  void rebuild_neighbors(double t, const std::vector<std::uint8_t>* removed = nullptr,
+                         bool count = true);
+  // Refuses a live change of the spheres in a share.
+  void whole_only(const char* what) const;
   // Adds to `images` (per tag) the crossings since the last rebuild.
   void count_crossings(std::vector<std::array<std::int32_t, 2>>& images) const;
   // The forces of the current state evaluated again (after an edit),

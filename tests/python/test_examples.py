@@ -93,3 +93,12 @@ def test_stress_tensor_of_the_pressed_bed_balances_the_piston(tmp_path):
     rows = list(csv.DictReader(open(tmp_path / "stress.csv")))
     assert float(rows[-1]["piston_load_N"]) > 4e-6  # the piston is pressing
     assert float(rows[-1]["sigma_zz_Pa"]) > float(rows[-1]["piston_pressure_Pa"])  # + weight
+
+
+def test_add_remove_scrapes_and_refills_the_bed(tmp_path):
+    out = run_example("add_remove.py", "--case", SMALL, "--out", tmp_path)
+    m = re.search(r"contacts below the scraped layer: (\d+) of (\d+) still touching", out)
+    assert m and int(m[1]) == int(m[2]) > 100, out
+    rows = list(csv.DictReader(open(tmp_path / "stages.csv")))
+    counts = [int(r["n_particles"]) for r in rows]
+    assert counts[0] == 288 and counts[1] < 288 and counts[2] == counts[1] + 25, out
