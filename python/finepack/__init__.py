@@ -277,6 +277,20 @@ class Simulation(_Simulation):
         self._resize(rows, radii)
         return self
 
+    def drive_wall(self, name, velocity):
+        """Wall `name` (a [[walls]] entry) moves at `velocity` ((3,) m/s)
+        besides its case's motions, from where it is now until the next
+        drive_wall: in a callback, a servo or any motion of your own.
+        Checkpoints keep it. sim.walls shows where each wall is."""
+        names = [w["name"] for w in self.walls]
+        if name not in names:
+            raise ValueError(f"drive_wall: no wall named {name!r}; the case's: {names}")
+        v = _np.asarray(velocity, dtype=float).reshape(-1)
+        if v.shape != (3,):
+            raise ValueError("drive_wall: velocity is (vx, vy, vz), m/s")
+        self._drive_wall(names.index(name), v.tolist())
+        return self
+
     def set_external_force(self, forces, torques=None):
         """A force (N) and torque (N m) on each sphere at every step from
         now on, besides the contacts and gravity: (n, 3) arrays in the rows'

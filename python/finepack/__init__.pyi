@@ -54,6 +54,8 @@ class Simulation:
         """The interacting pairs (and sphere-wall pairs: j = -1 the floor, -2, -3 ... the [[walls]] in order) as a numpy structured array: i, j (ids), overlap (m, negative: a gap), normal_force, tangential_force, vdw_force (N, on i), touching."""
     def coordination(self) -> np.ndarray:
         """Each sphere's coordination number, (n,) in the rows' order, by the paper's rule: the spheres whose centres lie within 1.01 (d_i + d_j) / 2 (measure()'s coordination_number is their mean). It counts near neighbours by distance, so it is not contacts()'s count of touching pairs: a gap below 1 % of the mean diameter counts, a JKR contact held in tension beyond it does not."""
+    def drive_wall(self, name, velocity) -> Any:
+        """Wall `name` (a [[walls]] entry) moves at `velocity` ((3,) m/s) besides its case's motions, from where it is now until the next drive_wall: in a callback, a servo or any motion of your own. Checkpoints keep it. sim.walls shows where each wall is."""
     @property
     def dt(self) -> float:
         """The time step (s)."""
@@ -126,6 +128,9 @@ class Simulation:
     @property
     def wall_time(self) -> float:
         """Wall-clock time spent stepping, earlier runs of a resumed one included (s)."""
+    @property
+    def walls(self) -> List[Any]:
+        """The [[walls]] (the floor not among them) as they are now, a list of dicts: name, type, point (m, its reference point now), velocity (m/s, its translation now, every motion included) and driven_velocity (m/s, what drive_wall set)."""
     def write(self, dir=None, overwrite=False) -> Any:
         """Writes the CLI's final files (particles.csv, summary.json, the analysis files, a snapshot) into `dir` (None: the out= folder); returns the summary. A folder other than out= that holds a run is refused unless overwrite=True."""
 

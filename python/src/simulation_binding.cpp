@@ -520,6 +520,41 @@ void bind_simulation(py::module_& m) {
           "The external torques set by set_external_force, (n, 3) N m in the "
           "rows' order (a copy), or None.")
       .def("_contacts", [](Self& s) { return contacts(s.sim_for_work()); })
+      .def(
+          "_drive_wall",
+          [](Self& s, std::size_t w, const std::array<double, 3>& v) {
+            if (!std::isfinite(v[0]) || !std::isfinite(v[1]) || !std::isfinite(v[2]))
+              throw py::value_error("drive_wall: the velocity must be finite (m/s)");
+            s.sim_for_work().drive_wall(w, {v[0], v[1], v[2]});
+          },
+          py::arg("wall"), py::arg("velocity"))
+      .def_property_readonly(
+          "walls",
+          [](Self& s) {
+            Simulation& sim = s.sim();
+            py::list out;
+            const std::vector<Wall>& walls = sim.force_settings().walls;
+            for (std::size_t w = 0; w < walls.size(); ++w) {
+              const PlacedWall at = place(walls[w], sim.time());
+              py::dict d;
+              d["name"] = walls[w].name;
+              const Wall& wall = walls[w];
+              d["type"] = wall.shape == WallShape::kMesh    ? "mesh"
+                          : wall.shape == WallShape::kPlane ? "plane"
+                          : wall.end_radius == wall.radius  ? "cylinder"
+                                                            : "cone";
+              d["point"] = py::make_tuple(at.origin.x, at.origin.y, at.origin.z);
+              d["velocity"] = py::make_tuple(at.velocity.x, at.velocity.y, at.velocity.z);
+              d["driven_velocity"] =
+                  py::make_tuple(walls[w].motion.drive.velocity.x, walls[w].motion.drive.velocity.y,
+                                 walls[w].motion.drive.velocity.z);
+              out.append(d);
+            }
+            return out;
+          },
+          "The [[walls]] (the floor not among them) as they are now, a list of dicts: name, "
+          "type, point (m, its reference point now), velocity (m/s, its translation now, "
+          "every motion included) and driven_velocity (m/s, what drive_wall set).")
       .def("_add", &Self::add, py::arg("positions"), py::arg("radii"), py::arg("velocities"),
            py::arg("angular_velocities"), py::arg("ids"), py::arg("materials"))
       .def(

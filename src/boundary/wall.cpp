@@ -38,6 +38,7 @@ Vec3 WallMotion::displacement(double t) const {
     d += direction * (amplitude * std::sin(2.0 * std::numbers::pi * frequency * tau));
   }
   if (servo.on()) d += servo.direction * servo_state.at(t);
+  if (drive.on()) d += drive.at(t);
   return d;
 }
 
@@ -56,12 +57,13 @@ Vec3 WallMotion::translation_velocity(double t) const {
     if (!(tap_interval > 0.0) || tau > 0.0) v += direction * (amplitude * w * std::cos(w * tau));
   }
   if (servo.on()) v += servo.direction * servo_state.speed;
+  v += drive.velocity;
   return v;
 }
 
 bool WallMotion::moves() const {
   return norm2(velocity) > 0.0 || !schedule.empty() || amplitude != 0.0 ||
-         angular_velocity != 0.0 || servo.on();
+         angular_velocity != 0.0 || servo.on() || drive.on();
 }
 
 PlacedWall place(const Wall& w, double t) {

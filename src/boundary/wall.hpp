@@ -105,6 +105,17 @@ struct ServoState {
   [[nodiscard]] double at(double t) const { return offset + speed * (t - since); }
 };
 
+// A motion given as the run goes (Simulation::drive_wall; from Python):
+// the wall is `offset` (m) away at time `since` (s) and moves at `velocity`
+// (m/s) since then, besides the case's motions.
+struct Drive {
+  Vec3 offset{};
+  Vec3 velocity{};
+  double since = 0;
+  [[nodiscard]] Vec3 at(double t) const { return offset + velocity * (t - since); }
+  [[nodiscard]] bool on() const { return norm2(offset) > 0.0 || norm2(velocity) > 0.0; }
+};
+
 struct WallMotion {
   Vec3 velocity{};  // m/s
   // A velocity by stretches of time, added to `velocity` (empty: none):
@@ -118,6 +129,7 @@ struct WallMotion {
   double angular_velocity = 0;  // rad/s, about the axis (right-handed)
   Servo servo;
   ServoState servo_state;  // the run's, set by Simulation at each update
+  Drive drive;             // the run's, set by Simulation::drive_wall
 
   [[nodiscard]] Vec3 displacement(double t) const;
   [[nodiscard]] Vec3 translation_velocity(double t) const;

@@ -112,6 +112,8 @@ class ForceField {
   void set_servo_state(std::size_t w, const ServoState& state) {
     s_.walls[w].motion.servo_state = state;
   }
+  // How wall w (of settings().walls) is driven from now on.
+  void set_drive(std::size_t w, const Drive& drive) { s_.walls[w].motion.drive = drive; }
   // The time of the next evaluation (s): where the moving walls are.
   void set_time(double t) { time_ = t; }
   [[nodiscard]] double time() const { return time_; }

@@ -120,6 +120,10 @@ Simulation::Simulation(Saved saved, Domain domain, ForceSettings forces, Neighbo
     throw std::invalid_argument(fmt::format("the saved state has {} servos, the case {} walls",
                                             saved.servos.size(), field_.settings().walls.size()));
   for (std::size_t w = 0; w < saved.servos.size(); ++w) field_.set_servo_state(w, saved.servos[w]);
+  if (!saved.drives.empty() && saved.drives.size() != field_.settings().walls.size())
+    throw std::invalid_argument(fmt::format("the saved state drives {} walls, the case has {}",
+                                            saved.drives.size(), field_.settings().walls.size()));
+  for (std::size_t w = 0; w < saved.drives.size(); ++w) field_.set_drive(w, saved.drives[w]);
   outflow_count_ = saved.outflow_count;
   outflow_mass_ = saved.outflow_mass;
   // A run saved by several processes counted none: from here on.
@@ -356,6 +360,21 @@ std::vector<Outflow> Simulation::take_outflow() {
   return all;
 }
 
+std::vector<Drive> Simulation::drives() const {
+  std::vector<Drive> out;
+  for (const Wall& w : field_.settings().walls) out.push_back(w.motion.drive);
+  return out;
+}
+
+void Simulation::drive_wall(std::size_t w, const Vec3& velocity) {
+  if (w >= field_.settings().walls.size())
+    throw std::invalid_argument(fmt::format("no wall {} (the case has {} after the floor)", w,
+                                            field_.settings().walls.size()));
+  const Drive now = field_.settings().walls[w].motion.drive;
+  field_.set_drive(w, {now.at(time_), velocity, time_});
+  evaluate_again();
+}
+
 std::vector<ServoState> Simulation::servo_states() const {
   std::vector<ServoState> out;
   for (const Wall& w : field_.settings().walls) out.push_back(w.motion.servo_state);
@@ -530,7 +549,8 @@ const Simulation* Simulation::whole(std::optional<Simulation>& gathered) const {
                          outflow_mass_,
                          max_radius_,
                          dt(),
-                         {}},
+                         {},
+                         drives()},
                    domain_, field_.settings(), neighbor_);
   gathered->stats_ = stats_;
   return &*gathered;

@@ -85,6 +85,7 @@ class Simulation {
     double dt = 0.0;                  // s, the run's time step (0: the case's)
     // Per tag, the periodic crossings along x and y (empty: none counted).
     std::vector<std::array<std::int32_t, 2>> images;
+    std::vector<Drive> drives;  // per wall after the floor (empty: none driven)
   };
   Simulation(Saved saved, Domain domain, ForceSettings forces, NeighborSettings neighbor,
              parallel::Layout layout = {});
@@ -100,13 +101,20 @@ class Simulation {
     double max_radius;
     double dt;
     const std::vector<std::array<std::int32_t, 2>>& images;
+    std::vector<Drive> drives;
   };
   [[nodiscard]] SavedView saved_view() const {
-    return {particles_,     list_.view(),  steps_,      history_lost_, servo_states(),
-            outflow_count_, outflow_mass_, max_radius_, dt(),          images_};
+    return {particles_,    list_.view(), steps_, history_lost_, servo_states(), outflow_count_,
+            outflow_mass_, max_radius_,  dt(),   images_,       drives()};
   }
   // Per wall after the floor, where its servo is (a wall without one: zeros).
   [[nodiscard]] std::vector<ServoState> servo_states() const;
+  // Per wall after the floor, how it is driven (drive_wall; zeros: not).
+  [[nodiscard]] std::vector<Drive> drives() const;
+  // Wall w (of the [[walls]], 0 the first) moves at `velocity` (m/s)
+  // besides its case's motions from now on, from where it is; the forces
+  // of the current state are evaluated again.
+  void drive_wall(std::size_t w, const Vec3& velocity);
 
   // The share's partition (the identity for a whole run).
   [[nodiscard]] const parallel::Partition& partition() const { return partition_; }

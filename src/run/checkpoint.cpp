@@ -16,7 +16,8 @@ namespace {
 constexpr char kMagic[8] = {'F', 'P', 'C', 'K', 'P', 'T', '\r', '\n'};
 // 2: the list's skin; 3: no transposed index; 4: each sphere's material;
 // 5: the walls' servos and the outlet; 6: the time step, the events made
-// and the spheres' external loads and periodic crossings, the build that wrote it (versions 3 to 5
+// and the spheres' external loads and periodic crossings, the walls' drives,
+// the build that wrote it (versions 3 to 5
 // are still read: every sphere of the first material, no servo moved, no outlet, the case's time
 // step, no event).
 constexpr std::uint32_t kVersion = 6;
@@ -152,6 +153,7 @@ void encode(const CheckpointView& c, Writer& w) {
   w.pod(c.state.max_radius);
   w.pod(c.state.dt);
   w.vec(c.state.images);
+  w.vec(c.state.drives);
   w.pod(c.run.events_made);
   w.pod(c.run.pe_initial);
   w.pod(c.run.rest_hits);
@@ -211,6 +213,7 @@ Checkpoint decode(std::string_view payload, std::uint32_t version) {
   if (version >= 6) {
     c.state.dt = r.pod<double>();
     c.state.images = r.vec<std::array<std::int32_t, 2>>();
+    c.state.drives = r.vec<Drive>();
     c.run.events_made = r.pod<std::uint64_t>();
   }
   c.run.pe_initial = r.pod<double>();

@@ -465,8 +465,10 @@ ForceSettings live_forces(const CaseConfig& c, const PreparedCase& prep,
   f.walls = engine_walls(c, prep.r_max + f.reaches.reach());
   if (f.walls.size() != running.walls.size())
     throw ConfigError(fmt::format("{}: the walls are set at the start", c.source));
-  for (std::size_t w = 0; w < f.walls.size(); ++w)
+  for (std::size_t w = 0; w < f.walls.size(); ++w) {
     f.walls[w].motion.servo_state = running.walls[w].motion.servo_state;
+    f.walls[w].motion.drive = running.walls[w].motion.drive;
+  }
   f.dt = running.dt;
   const TimeStepReport safe = safe_time_step(
       f.materials, c.laws, f.reaches,

@@ -52,7 +52,7 @@ PreparedCase prepare_case(const CaseConfig& config);
 
 // The force settings of `config` for a run under way (a live edit,
 // config/live_edit.hpp): its spheres' sizes and materials those of `prep`
-// and `running`, its time step and its servos' states kept, the time step
+// and `running`, its time step and its walls' servos and drives kept, the time step
 // checked against the safe one of the new settings as at the start
 // (ConfigError).
 ForceSettings live_forces(const CaseConfig& config, const PreparedCase& prep,
