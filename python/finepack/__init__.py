@@ -191,10 +191,16 @@ class Simulation(_Simulation):
         """Steps to time `until` (s), by `steps` steps, or with settle=True to
         rest or the case's end_time (as `finepack run`). callback(sim) is
         called after every `every` steps. Returns the simulation."""
-        if steps is not None and (not isinstance(steps, _numbers.Integral) or steps < 0):
-            raise ValueError(f"run(steps=n) needs a whole number n >= 0, got {steps!r}")
-        if not isinstance(every, _numbers.Integral) or every < 1:
-            raise ValueError(f"run(every=k) needs a whole number k >= 1, got {every!r}")
+        # The checks cost a one-step call little: a plain int passes the
+        # first test (numpy's integers the second).
+        if steps is not None and not (type(steps) is int and steps >= 0):
+            if not isinstance(steps, _numbers.Integral) or steps < 0:
+                raise ValueError(f"run(steps=n) needs a whole number n >= 0, got {steps!r}")
+            steps = int(steps)
+        if not (type(every) is int and every >= 1):
+            if not isinstance(every, _numbers.Integral) or every < 1:
+                raise ValueError(f"run(every=k) needs a whole number k >= 1, got {every!r}")
+            every = int(every)
         return self._run(until, steps, settle, callback, every)
 
     def set(self, values):
@@ -235,7 +241,8 @@ class Simulation(_Simulation):
         radius within the case's sizes (the time step and cut-off were set
         for them); a row that does not is refused, named, and nothing is
         added. Time, step and every contact's history carry on; the new
-        spheres have none. Returns their ids."""
+        spheres have none. Views taken before (sim.positions, ...) must be
+        taken again: the arrays are made anew. Returns their ids."""
         x = _np.asarray(particles["positions"], dtype=float).reshape(-1, 3)
         r = _np.asarray(particles["radii"], dtype=float).reshape(-1)
         n = len(r)
@@ -256,7 +263,7 @@ class Simulation(_Simulation):
     def remove(self, ids):
         """Removes the spheres `ids` from the running simulation; every other
         pair keeps its contact history. (Not outflow: outflow.csv lists the
-        outlet's.)"""
+        outlet's.) Views taken before must be taken again."""
         self._remove(self._rows(ids, "remove"))
         return self
 

@@ -41,7 +41,7 @@ class Simulation:
     def __len__(self) -> int:
         """The number of spheres."""
     def add_particles(self, particles) -> Any:
-        """Adds spheres to the running simulation: a dict of positions (n, 3) m, radii (n,) m and optional velocities (n, 3) m/s, angular_velocities (n, 3) rad/s, ids (n,) (default: after the largest id) and materials (n,) names (a case of several; default: the first). Each must lie inside the box and above the floor, overlap no sphere beyond the case's insertion.overlap_tolerance, and have a radius within the case's sizes (the time step and cut-off were set for them); a row that does not is refused, named, and nothing is added. Time, step and every contact's history carry on; the new spheres have none. Returns their ids."""
+        """Adds spheres to the running simulation: a dict of positions (n, 3) m, radii (n,) m and optional velocities (n, 3) m/s, angular_velocities (n, 3) rad/s, ids (n,) (default: after the largest id) and materials (n,) names (a case of several; default: the first). Each must lie inside the box and above the floor, overlap no sphere beyond the case's insertion.overlap_tolerance, and have a radius within the case's sizes (the time step and cut-off were set for them); a row that does not is refused, named, and nothing is added. Time, step and every contact's history carry on; the new spheres have none. Views taken before (sim.positions, ...) must be taken again: the arrays are made anew. Returns their ids."""
     @property
     def angular_velocities(self) -> np.ndarray:
         """Angular velocities, (n, 3) rad/s, a read-only view in the rows' order."""
@@ -89,7 +89,7 @@ class Simulation:
     def rebuilds(self) -> int:
         """Neighbour-list rebuilds so far (int); the rows re-order at each."""
     def remove(self, ids) -> Any:
-        """Removes the spheres `ids` from the running simulation; every other pair keeps its contact history. (Not outflow: outflow.csv lists the outlet's.)"""
+        """Removes the spheres `ids` from the running simulation; every other pair keeps its contact history. (Not outflow: outflow.csv lists the outlet's.) Views taken before must be taken again."""
     @classmethod
     def resume(cls, path, threads=0, out=None, progress=False) -> Any:
         """The run saved in the checkpoint folder `path`, ready to continue."""

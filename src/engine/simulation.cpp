@@ -126,10 +126,13 @@ Simulation::Simulation(Saved saved, Domain domain, ForceSettings forces, Neighbo
   for (std::size_t w = 0; w < saved.drives.size(); ++w) field_.set_drive(w, saved.drives[w]);
   outflow_count_ = saved.outflow_count;
   outflow_mass_ = saved.outflow_mass;
-  // A run saved by several processes counted none: from here on.
+  // A run saved by several processes counted none: from here on. The
+  // counts of spheres that have left stay: the next added sphere's tag
+  // comes after theirs, as in the run that was not interrupted.
   if (partition_.whole()) {
     images_ = std::move(saved.images);
-    images_.resize(particles_.slots_by_tag().size(), {0, 0});
+    if (images_.size() < particles_.slots_by_tag().size())
+      images_.resize(particles_.slots_by_tag().size(), {0, 0});
   }
 }
 
@@ -271,6 +274,7 @@ void Simulation::add(const Particles& more) {
         more.max_radius(), max_radius_));
   count_crossings(images_);  // the old spheres' since the last rebuild
   for (std::size_t k = 0; k < more.size(); ++k) {
+    // Its mass and inertia as given (made from its density by the caller).
     const std::size_t i = particles_.add(more.radius[k], 1.0, more.position[k], more.velocity[k],
                                          more.omega[k], more.user_id[k], more.material[k]);
     particles_.mass[i] = more.mass[k];

@@ -273,7 +273,8 @@ class Simulation {
   std::uint64_t outflow_count_ = 0;
   double outflow_mass_ = 0.0;  // kg
   // Per tag, the periodic crossings counted up to the last rebuild (whole
-  // runs; image_counts()).
+  // runs; image_counts()), of every tag the run has had: its size is the
+  // next added sphere's tag.
   std::vector<std::array<std::int32_t, 2>> images_;
 };
 

@@ -219,7 +219,8 @@ std::uint64_t RunLoop::event_step(std::size_t e) const {
 void RunLoop::make_due_events() {
   for (; events_made_ < config_.events.size() && event_step(events_made_) <= sim_.steps();
        ++events_made_) {
-    const EventEntry& event = config_.events[events_made_];
+    // Copies: the edit replaces config_, the event's home.
+    const EventEntry event = config_.events[events_made_];
     edit(event_overrides(event), event.where);
   }
 }

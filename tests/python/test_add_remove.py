@@ -87,3 +87,19 @@ def test_moving_and_resizing_spheres(small_case):
     with pytest.raises(ValueError, match="outside the case's sizes"):
         sim.set_radii([small], [20e-6])
     sim.run(steps=100)
+
+
+def test_spheres_added_after_a_removal_and_a_resume_step_as_without_it(settled, tmp_path):
+    # Spheres leave, the state is saved, and one joins: resumed or not, the
+    # same run.
+    settled.remove(settled.ids[np.argsort(settled.ids)[-3:]])
+    settled.checkpoint(tmp_path / "ck")
+    lx, ly = settled.box
+    top = float(np.max(settled.positions[:, 2] + settled.radii))
+    r = float(settled.radii[0])
+    more = {"positions": [[0.5 * lx, 0.5 * ly, top + 2 * r]], "radii": [r]}
+    later = finepack.Simulation.resume(tmp_path / "ck")
+    for sim in (settled, later):
+        sim.add_particles(more)
+        sim.run(until=sim.time + 0.003)
+    assert (later.positions == settled.positions).all()
