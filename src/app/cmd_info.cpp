@@ -29,6 +29,8 @@ int command_info(const InfoArgs& args) {
             : "",
         w["material"].get<std::string>().empty() ? "" : ", of " + w["material"].get<std::string>());
   }
+  for (const nlohmann::json& e : info["events"])
+    fmt::print("event at {:.6g} s: {}\n", e["time_s"].get<double>(), e["set"].get<std::string>());
   fmt::print("sizes (Bond number = {} over weight; pair of equal spheres / sphere on floor):\n",
              info["bond_adhesion"].get<std::string>());
   for (const nlohmann::json& s : info["sizes"]) {

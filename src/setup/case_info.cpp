@@ -10,6 +10,7 @@
 #include <utility>
 #include <vector>
 
+#include "config/read_events.hpp"
 #include "laws/hamaker.hpp"
 #include "model/parts.hpp"
 #include "setup/case_setup.hpp"
@@ -120,6 +121,14 @@ nlohmann::json case_info(const CaseConfig& c) {
                             {"material", c.walls[w].material}};
     if (wall.motion.servo.on()) entry["servo_target_N"] = wall.motion.servo.target_force;
     info["walls"].push_back(entry);
+  }
+  // The live edits of its [[events]], in order: the time and the keys set.
+  info["events"] = nlohmann::json::array();
+  for (const nlohmann::json& e : events_to_json(c.events)) {
+    std::string set;  // JSON's numbers: the shortest text that reads back alike
+    for (const auto& [key, value] : e["set"].items())
+      set += (set.empty() ? "" : ", ") + key + " = " + value.dump();
+    info["events"].push_back({{"time_s", e["time"]}, {"set", set}});
   }
   info["bond_adhesion"] = adhesion_name(prep.forces);
   info["sizes"] = sizes(prep, c);
