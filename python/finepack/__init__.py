@@ -120,9 +120,11 @@ def _with_particles(case, particles, box=None):
         raise ValueError("particles: velocities and angular_velocities must have shape (n, 3), "
                          "ids (n,)")
     if ids.dtype.kind not in "iu":
-        whole = _np.isfinite(ids.astype(float)) & (ids.astype(float) == _np.round(ids.astype(float)))
-        if ids.dtype.kind != "f" or not whole.all():
-            k = int(_np.argmin(whole)) if ids.dtype.kind == "f" else 0
+        # Floats that are whole numbers are taken; no other kind is.
+        whole = _np.isfinite(ids) & (ids == _np.round(ids)) if ids.dtype.kind == "f" else \
+            _np.zeros(n, dtype=bool)
+        if not whole.all():
+            k = int(_np.argmin(whole))
             raise ValueError(f"particles: ids must be whole numbers; row {k} has {ids[k]!r}")
         ids = ids.astype(_np.int64)
     given = case.to_dict()["domain.box"]

@@ -22,6 +22,7 @@
 #include "analysis/coordination.hpp"
 #include "analysis/rdf.hpp"
 #include "bindings.hpp"
+#include "insertion/overlap_check.hpp"
 #include "run/checkpoint.hpp"
 #include "run/open_run.hpp"
 #include "run/run_case.hpp"
@@ -166,16 +167,13 @@ class PySimulation {
       };
       const double rk = r.at(k);
       const std::int64_t id = ids.at(k);
-      if (!(rk >= prep_.r_min * (1.0 - 1e-12) && rk <= prep_.r_max * (1.0 + 1e-12)))
-        throw row(
-            fmt::format("radius {:.4g} m is outside the case's sizes, {:.4g} .. {:.4g} m "
-                        "(the time step and the cut-off were set for them)",
-                        rk, prep_.r_min, prep_.r_max));
+      check_size(rk, fmt::format("add_particles: row {}: ", k));
       if (!taken.insert(id).second) throw row(fmt::format("id {} is taken", id));
       if (xs[k].x < 0.0 || xs[k].x >= d.lx || xs[k].y < 0.0 || xs[k].y >= d.ly)
         throw row(
             fmt::format("({:.4g}, {:.4g}) m lies outside the periodic box", xs[k].x, xs[k].y));
-      if (d.floor && xs[k].z - rk < -tol * rk) throw row("it reaches below the floor");
+      if (find_floor_penetration({&xs[k], 1}, {&rk, 1}, d, tol))
+        throw row("it reaches below the floor");
       std::uint16_t m = 0;
       if (!materials.empty()) {
         const auto at = std::find(names.begin(), names.end(), materials.at(k));
@@ -222,7 +220,15 @@ class PySimulation {
     return s;
   }
   const CaseConfig& config() const { return config_; }
-  const PreparedCase& prepared() const { return prep_; }
+  // Refuses a radius outside the case's sizes, for which its time step and
+  // cut-off were set (`what` names the call).
+  void check_size(double r, const std::string& what) const {
+    if (r >= prep_.r_min * (1.0 - 1e-12) && r <= prep_.r_max * (1.0 + 1e-12)) return;
+    throw py::value_error(fmt::format(
+        "{}radius {:.4g} m is outside the case's sizes, {:.4g} .. {:.4g} m (the time step and "
+        "the cut-off were set for them)",
+        what, r, prep_.r_min, prep_.r_max));
+  }
   bool settled() const { return loop_->settled(); }
   double wall_time() const { return loop_->wall_time(); }
 
@@ -538,11 +544,7 @@ void bind_simulation(py::module_& m) {
               const PlacedWall at = place(walls[w], sim.time());
               py::dict d;
               d["name"] = walls[w].name;
-              const Wall& wall = walls[w];
-              d["type"] = wall.shape == WallShape::kMesh    ? "mesh"
-                          : wall.shape == WallShape::kPlane ? "plane"
-                          : wall.end_radius == wall.radius  ? "cylinder"
-                                                            : "cone";
+              d["type"] = wall_type(walls[w]);
               d["point"] = py::make_tuple(at.origin.x, at.origin.y, at.origin.z);
               d["velocity"] = py::make_tuple(at.velocity.x, at.velocity.y, at.velocity.z);
               d["driven_velocity"] =
@@ -579,14 +581,7 @@ void bind_simulation(py::module_& m) {
       .def(
           "_resize",
           [](Self& s, const std::vector<std::uint32_t>& rows, const std::vector<double>& radii) {
-            for (const double r : radii) {
-              if (!(r >= s.prepared().r_min * (1.0 - 1e-12) &&
-                    r <= s.prepared().r_max * (1.0 + 1e-12)))
-                throw py::value_error(fmt::format(
-                    "set_radii: {:.4g} m is outside the case's sizes, {:.4g} .. {:.4g} m (the "
-                    "time step and the cut-off were set for them)",
-                    r, s.prepared().r_min, s.prepared().r_max));
-            }
+            for (const double r : radii) s.check_size(r, "set_radii: ");
             s.sim_for_work().resize(rows, radii);
           },
           py::arg("rows"), py::arg("radii"))
@@ -635,7 +630,7 @@ void bind_simulation(py::module_& m) {
             Simulation& sim = s.sim_for_work();
             const Particles& p = sim.particles();
             const double unit = rdf_length_unit(p);
-            const double half_box = 0.499 * std::min(sim.domain().lx, sim.domain().ly) / unit;
+            const double half_box = rdf_largest_range(sim.domain(), unit);
             const double most =
                 r_max ? *r_max / unit : std::min(s.config().output.rdf_max, half_box);
             const double width = bin ? *bin / unit : s.config().output.rdf_bin;

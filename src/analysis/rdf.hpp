@@ -17,6 +17,7 @@
 // (4 pi r^2 dr to first order; exact keeps the first bins unbiased).
 #pragma once
 
+#include <algorithm>
 #include <cstddef>
 #include <vector>
 
@@ -41,6 +42,12 @@ struct Rdf {
 // The diameter when all radii agree to 1e-12 relative, else the smallest
 // radius (docs/PHYSICS.md section 8). Throws std::invalid_argument when empty.
 [[nodiscard]] double rdf_length_unit(const Particles& particles);
+
+// The largest RDF distance the periodic box allows, in units of
+// `length_unit`: just under half its shorter side (one image per pair).
+[[nodiscard]] inline double rdf_largest_range(const Domain& domain, double length_unit) {
+  return 0.499 * std::min(domain.lx, domain.ly) / length_unit;
+}
 
 // g(r) on bins of width bin_width_units * length_unit up to
 // r_max_units * length_unit (rounded up to whole bins, or down where up would

@@ -195,6 +195,13 @@ struct PlacedWall {
 
 [[nodiscard]] PlacedWall place(const Wall& w, double t);
 
+// The case file's `type` of a wall: "plane", "cylinder", "cone" or "mesh".
+[[nodiscard]] inline const char* wall_type(const Wall& w) {
+  if (w.shape == WallShape::kMesh) return "mesh";
+  if (w.shape == WallShape::kPlane) return "plane";
+  return w.end_radius == w.radius ? "cylinder" : "cone";
+}
+
 // The walls after the floor placed at time t, each mesh with its first
 // extra history slot (wall_slots' layout).
 void place_walls(const std::vector<Wall>& walls, double t, std::vector<PlacedWall>& out);

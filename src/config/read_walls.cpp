@@ -313,9 +313,8 @@ nlohmann::json walls_to_json(const std::vector<WallEntry>& walls) {
   for (const WallEntry& entry : walls) {
     const Wall& w = entry.wall;
     const bool plane = w.shape == WallShape::kPlane;
-    nlohmann::json e = {{"name", w.name}, {"point", vec(w.point)}};
+    nlohmann::json e = {{"name", w.name}, {"point", vec(w.point)}, {"type", wall_type(w)}};
     if (w.shape == WallShape::kMesh) {
-      e["type"] = "mesh";
       e["axis"] = vec(w.axis);
       e["file"] = entry.mesh.file;
       e["scale"] = entry.mesh.scale;
@@ -323,7 +322,6 @@ nlohmann::json walls_to_json(const std::vector<WallEntry>& walls) {
       e["rotation_angle"] = entry.mesh.angle;
       e["offset"] = vec(entry.mesh.offset);
     } else {
-      e["type"] = plane ? "plane" : w.end_radius == w.radius ? "cylinder" : "cone";
       e[plane ? "normal" : "axis"] = vec(w.axis);
     }
     if (plane && w.radius > 0.0) e["radius"] = w.radius;

@@ -121,7 +121,7 @@ nlohmann::json analyze_state(const Particles& p, const Domain& domain, const Pai
   }
 
   const double unit = rdf_length_unit(p);
-  const double half_box = 0.499 * std::min(domain.lx, domain.ly) / unit;
+  const double half_box = rdf_largest_range(domain, unit);
   const Rdf rdf = radial_distribution(p, domain, unit, std::min(config.output.rdf_max, half_box),
                                       config.output.rdf_bin);
   if (files) write_rdf_csv(out_dir / "rdf.csv", rdf);

@@ -462,12 +462,18 @@ ForceSettings live_forces(const CaseConfig& c, const PreparedCase& prep,
                           const ForceSettings& running) {
   ForceSettings f = resolve_forces(c, material_set(c), running.materials.sphere_materials,
                                    prep.r_min, prep.r_max);
-  f.walls = engine_walls(c, prep.r_max + f.reaches.reach());
-  if (f.walls.size() != running.walls.size())
-    throw ConfigError(fmt::format("{}: the walls are set at the start", c.source));
-  for (std::size_t w = 0; w < f.walls.size(); ++w) {
-    f.walls[w].motion.servo_state = running.walls[w].motion.servo_state;
-    f.walls[w].motion.drive = running.walls[w].motion.drive;
+  // The walls are the run's (an edit cannot change them): a mesh is read
+  // and binned again only where the reach it is queried within changed.
+  if (f.reaches.reach() == running.reaches.reach()) {
+    f.walls = running.walls;
+  } else {
+    f.walls = engine_walls(c, prep.r_max + f.reaches.reach());
+    if (f.walls.size() != running.walls.size())
+      throw ConfigError(fmt::format("{}: the walls are set at the start", c.source));
+    for (std::size_t w = 0; w < f.walls.size(); ++w) {
+      f.walls[w].motion.servo_state = running.walls[w].motion.servo_state;
+      f.walls[w].motion.drive = running.walls[w].motion.drive;
+    }
   }
   f.dt = running.dt;
   const TimeStepReport safe = safe_time_step(
