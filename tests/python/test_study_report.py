@@ -69,14 +69,14 @@ def test_an_ordering_beyond_the_seeds_holds_and_its_reverse_is_opposite(tmp_path
     assert v[("monosized: porosity rises as d falls from 100 to 50 um", "box porosity")] == "holds"
     assert v[("monosized: coordination falls as d falls", "Z")] == "holds"
     assert v[("monosized RDF: a peak at r = sqrt(3) d only for 100 um",
-              "g(1.73d) over the line 1.62d-1.90d")] == "holds"
-    assert v[("monosized RDF: a peak at r = 2d for every size", "g(2d) over the line 1.90d-2.20d")] == "holds"
+              report.shoulder_label(math.sqrt(3)))] == "holds"
+    assert v[("monosized RDF: a peak at r = 2d for every size", report.shoulder_label(2.0))] == "holds"
     make_study(tmp_path / "b", lambda d, k: 0.4 + 0.001 * d + rng.gauss(0, 0.002),
                lambda d: 0.01 * (d - 40))
     v = verdicts(tmp_path / "b", capsys)
     assert v[("monosized: porosity rises as d falls from 100 to 50 um", "box porosity")] == "opposite"
     assert v[("monosized RDF: a peak at r = sqrt(3) d only for 100 um",
-              "g(1.73d) over the line 1.62d-1.90d")].startswith("does not hold; the shoulder grows with d: holds")
+              report.shoulder_label(math.sqrt(3)))].startswith("does not hold; the shoulder grows with d: holds")
 
 
 def test_a_difference_within_the_seed_spread_is_unresolved(tmp_path, capsys):
@@ -101,14 +101,16 @@ def test_a_resolved_but_broken_ordering_is_weak(tmp_path, capsys):
     values = {50: 0.40, 60: 0.50, 70: 0.49, 80: 0.48, 90: 0.47, 100: 0.46}
     make_study(tmp_path, lambda d, k: values[d] + rng.gauss(0, 0.001), lambda d: 0.0)
     v = verdicts(tmp_path, capsys)
-    assert v[("monosized: porosity rises as d falls from 100 to 50 um", "box porosity")] == "weak (holds)"
+    # Five of six sizes fall with d, but 50 um's low value tilts the fitted
+    # slope the other way: resolved, and far from monotone (rho -0.14).
+    assert v[("monosized: porosity rises as d falls from 100 to 50 um", "box porosity")] == "weak (opposite)"
 
 
 def test_one_seed_finds_the_shoulder_and_says_so(tmp_path, capsys):
     make_study(tmp_path, lambda d, k: 0.6 - 0.001 * d, lambda d: 0.5 if d == 100 else 0.0, seeds=1)
     v = verdicts(tmp_path, capsys)
     assert v[("monosized RDF: a peak at r = sqrt(3) d only for 100 um",
-              "g(1.73d) over the line 1.62d-1.90d")] == "holds (one seed)"
+              report.shoulder_label(math.sqrt(3)))] == "holds (one seed)"
 
 
 def test_the_equal_depth_control_is_judged_as_its_own_family(tmp_path, capsys):
