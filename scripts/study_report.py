@@ -177,12 +177,16 @@ def slope_t(xs, means, s2, df, counts, sign):
     df, p_side and p_other (the two one-sided p values)."""
     x = np.asarray(xs, dtype=float)
     w = (x - x.mean()) / ((x - x.mean()) ** 2).sum()  # slope = sum w_k mean_k
-    slope = (np.asarray(means) * w).sum(axis=-1)
+    means = np.asarray(means, dtype=float)
+    centred = means - means.mean(axis=-1, keepdims=True)  # equal cases give a slope of exactly 0
+    slope = (centred * w).sum(axis=-1)
     se = np.sqrt(np.asarray(s2) * (w ** 2 / counts).sum())
+    # Below rounding (runs that agree to the last bits) there is no spread:
+    # a change is then certain, and no change is no trend.
+    tiny = 1e-12 * (np.abs(means).max(axis=-1) + 1e-300) * np.sqrt((w ** 2).sum())
     with np.errstate(divide="ignore", invalid="ignore"):
-        # No spread at all: a change is certain, no change is no trend.
-        t = np.where(se > 0, slope / np.where(se > 0, se, 1.0),
-                     np.where(slope != 0, np.sign(slope) * np.inf, np.nan))
+        t = np.where(se > tiny, slope / np.where(se > tiny, se, 1.0),
+                     np.where(np.abs(slope) > tiny, np.sign(slope) * np.inf, np.nan))
     span = x.max() - x.min()
     return {"change": slope * span, "error": se * span, "t": t, "df": df,
             "p_side": scipy.stats.t.sf(sign * t, df), "p_other": scipy.stats.t.cdf(sign * t, df)}
@@ -251,7 +255,8 @@ def ordering(xs, samples, sign):
     if verdict != "unresolved" and abs(rho) < 0.7:
         verdict = f"weak ({verdict})"
     p = float(test["p_side"])
-    p_text = "p < 0.001" if p < 0.001 else "p > 0.999" if p > 0.999 else f"p {p:.3f}"
+    p_text = ("p n/a" if math.isnan(p) else "p < 0.001" if p < 0.001 else "p > 0.999" if p > 0.999
+              else f"p {p:.3f}")
     return verdict, (f"t {float(test['t']):+.2f} ({test['df']} df), {p_text}; rho {rho:+.2f}; "
                      f"{end_text}")
 
@@ -305,17 +310,26 @@ def bin_holding(r, at):
     return int(math.floor((at - (r[0] - 0.5 * w)) / w + 1e-9))
 
 
+def shoulder_bins(r, at, half=CUSP_HALF, reach=FLANK_REACH):
+    """The indices of a peak's own bins (the one holding `at` and
+    bins_for(half) each side) and of its flanks' (the next ones out to
+    bins_for(reach) each side); None when they leave the RDF."""
+    i0, h, reach_bins = bin_holding(r, at), bins_for(r, half), bins_for(r, reach)
+    if reach_bins <= h or i0 - reach_bins < 0 or i0 + reach_bins >= len(r):
+        return None
+    offset = np.arange(-reach_bins, reach_bins + 1)
+    return i0 + offset[np.abs(offset) <= h], i0 + offset[np.abs(offset) > h]
+
+
 def shoulder_excess(r, g, at, half=CUSP_HALF, reach=FLANK_REACH, degree=BASELINE_DEGREE):
     """The mean of g over the bins within `half` of `at` above a polynomial
     of `degree` fitted to the bins beyond them, out to `reach` each side;
     NaN when the window leaves the RDF or the flanks have too few bins."""
     r, g = np.asarray(r, dtype=float), np.asarray(g, dtype=float)
-    i0, h, reach_bins = bin_holding(r, at), bins_for(r, half), bins_for(r, reach)
-    if reach_bins <= h or i0 - reach_bins < 0 or i0 + reach_bins >= len(r):
+    window = shoulder_bins(r, at, half, reach)
+    if window is None:
         return float("nan")
-    offset = np.arange(-reach_bins, reach_bins + 1)
-    idx = i0 + offset
-    cusp, flank = idx[np.abs(offset) <= h], idx[np.abs(offset) > h]
+    cusp, flank = window
     flank = flank[np.isfinite(g[flank])]
     cusp = cusp[np.isfinite(g[cusp])]
     if len(flank) < degree + 2 or not len(cusp):
