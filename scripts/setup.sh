@@ -8,9 +8,9 @@ build=${1:-"$here/build"}
 shift $(($# > 0 ? 1 : 0))
 
 packages=(build-essential cmake libtomlplusplus-dev libcli11-dev nlohmann-json3-dev libfmt-dev
-          libgtest-dev libgmock-dev libbenchmark-dev python3-numpy python3-matplotlib clang-format
-          pybind11-dev python3-dev python3-pytest python3-venv python3-pip libopenmpi-dev
-          openmpi-bin)
+          libgtest-dev libgmock-dev libbenchmark-dev python3-numpy python3-scipy python3-matplotlib
+          clang-format pybind11-dev python3-dev python3-pytest python3-venv python3-pip
+          libopenmpi-dev openmpi-bin)
 missing=()
 for p in "${packages[@]}"; do
   dpkg -s "$p" >/dev/null 2>&1 || missing+=("$p")
