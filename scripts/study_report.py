@@ -130,12 +130,12 @@ class Study:
         return [v for v in out if not math.isnan(v)]
 
 
-ALPHA = 0.05  # each one-sided test's level: the paper's direction, and the other one apart
+ALPHA = 0.05  # the level of each one-sided test (the paper's direction and the other, apart)
 
 # "Neither changes much" (bimodal 1:1.2): the paper gives no scale, so
 # "much" is half of what the monosized family changes from 50 to 100 um
-# (0.038 in porosity, 0.56 in Z, five seeds), fixed here before a 1:1.2
-# bed is read.
+# (0.038 in porosity, 0.56 in Z, five seeds): constants, not taken from
+# the 1:1.2 beds' data.
 EQUIVALENCE_BOUND = {"porosity": 0.019, "porosity_bulk": 0.019, "coordination_number": 0.28}
 
 
@@ -158,8 +158,8 @@ def block_fit(y):
 def pooled_fit(samples):
     """Case means and the error variance of one run from runs that are not
     paired (a case lost a run): the within-case variance, N - K degrees of
-    freedom. A seed's offset then counts as noise, which can only widen
-    the error. Returns (means[K], s2, df, runs per case[K])."""
+    freedom. A seed's offset then counts as noise and widens the error:
+    the test is conservative. Returns (means[K], s2, df, runs per case[K])."""
     counts = np.array([len(s) for s in samples], dtype=float)
     means = np.array([mean(s) for s in samples])
     df = int(counts.sum()) - len(samples)
@@ -262,7 +262,7 @@ def ordering(xs, samples, sign):
 
 
 # A peak lower than this over its baseline is no peak worth the name (1 %
-# of g = 1, the RDF far away); fixed before a study is read.
+# of g = 1, the RDF far away); a constant, not taken from a study.
 PEAK_MIN = 0.01
 
 
