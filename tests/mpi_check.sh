@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Runs the small case (and two materials, a tapping plate, a mesh hopper,
-# the hopper over an outlet, a servo piston, live edits) over several
+# the hopper over an outlet, open sides, a pour, a servo piston, live
+# edits) over several
 # processes (mpirun) and checks that every decomposition gives the bits of
 # a one-process run: particles.csv,
 # energy.csv, contacts.csv, the analysis CSVs and summary.json's numbers
@@ -108,6 +109,22 @@ if [[ $(wc -l <"$dir/hop_out_ref/outflow.csv") -lt 100 ]]; then
   echo "FAIL: fewer than 100 spheres left the hopper; the outlet's check checks little"
   exit 1
 fi
+# The small case open in x, its spheres shot at up to 0.1 m/s: some 190 of
+# the 288 leave through its sides at x = 0 and lx (outflow.csv) while the
+# rest meet no image across them.
+open_x=("$case_file" --quiet --set domain.x=open --set insertion.velocity_jitter=0.1
+  --set run.end_time=0.03)
+same_layouts "open sides" open_x "${open_x[@]}"
+if [[ $(wc -l <"$dir/open_x_ref/outflow.csv") -lt 100 ]]; then
+  echo "FAIL: fewer than 100 spheres left by the open sides; the check checks little"
+  exit 1
+fi
+# A pour (examples/pour.toml: batches of 40 spheres every millisecond
+# into an empty die, 10 of them): each batch's places decided once from
+# every process's spheres near the region, the spheres added where they
+# fall in the columns, their tags and ids the one-process run's.
+pour=("$src/examples/pour.toml" --quiet --set run.end_time=0.012 --set pour.stop=0.01)
+same_layouts "a pour" pour "${pour[@]}"
 # A servo piston (examples/piston.toml, started just above the falling
 # lattice at 3 cm/s: it presses the bed from 4 ms, at its target from 8 ms):
 # its speed from the load and stiffness summed over the processes.
@@ -189,6 +206,8 @@ resumed_on_three() {
 resumed_on_three "a tapping plate" tap "${tap[@]}"
 resumed_on_three "a mesh hopper" hop "${hop[@]}"
 resumed_on_three "a hopper outlet" hop_out "${hop_out[@]}"
+resumed_on_three "open sides" open_x "${open_x[@]}"
+resumed_on_three "a pour" pour "${pour[@]}"
 resumed_on_three "a servo piston" servo "${servo[@]}"
 resumed_on_three "live edits" events "${events[@]}"
 

@@ -43,6 +43,7 @@ struct Variant {
   bool walls = false;      // a spinning post and a descending, spinning plate besides the floor
   bool mesh = false;       // the plate a descending, turning mesh with ridges and valleys
   bool external = false;   // an external force and torque on every sphere but each third
+  bool open = false;       // the box open in x and y: no pair across its sides
 };
 
 // The first index at which two vector series differ in any bit (the size
@@ -76,6 +77,7 @@ TEST_P(PipelineAgreesWithReference, ForcesKickAndHistory) {
   Domain domain;
   domain.lx = domain.ly = 6 * spacing;
   domain.floor = true;
+  domain.periodic_x = domain.periodic_y = !var.open;
   Particles gas = testing::random_gas(6, 6, 6, spacing, 24e-6, 25.9e-6, 0.3, 11);
   if (var.materials) {
     testing::use_three_materials(f, gas);
@@ -255,7 +257,9 @@ INSTANTIATE_TEST_SUITE_P(
         Variant{"mesh_jkr", false, "relative", true, true, "jkr", false, true, true},
         Variant{"mesh_materials", true, "absolute", true, true, "hertz", true, true, true},
         Variant{"external", true, "absolute", true, true, "hertz", false, false, false, true},
-        Variant{"walls_external", false, "relative", true, true, "hertz", false, true, false,
+        Variant{"walls_external", false, "relative", true, true, "hertz", false, true, false, true},
+        Variant{"open", true, "absolute", true, true, "hertz", true, false, false, false, true},
+        Variant{"open_walls", false, "relative", true, true, "hertz", true, true, true, false,
                 true}),
     [](const ::testing::TestParamInfo<Variant>& info) { return info.param.name; });
 
@@ -711,61 +715,68 @@ void expect_same_bits(std::span<const Vec3> a, std::span<const Vec3> b, const ch
 
 TEST(ClosingPassForms, FourWideFormGivesTheBitsOfOneAtATime) {
   // Without AVX2 there is only one form and the test checks nothing new.
-  Domain domain;
-  domain.lx = 3e-4;
-  domain.ly = 2e-4;
   constexpr std::size_t kParticles = FloorChunk::kSize;
-  for (const bool rolling : {false, true}) {
-    for (const bool begin_next : {false, true}) {
-      ClosingState one(kParticles, domain), four(kParticles, domain);
-      const ClosingPass<ClosingState::Sum> pass_one = one.pass(domain, rolling, begin_next);
-      const ClosingPass<ClosingState::Sum> pass_four = four.pass(domain, rolling, begin_next);
-      std::size_t moved_one = 0, moved_four = 0;
-      double drift_one = 0.0, drift_four = 0.0;
-      for (std::size_t j = 0; j < kParticles; ++j)
-        moved_one += close_one(pass_one, &one.floor, j, j, drift_one);
-      std::size_t j = 0;
+  for (const bool open_x : {false, true}) {
+    // Open in x: a drift across x = 0 or lx stays where it went, unwrapped.
+    Domain domain;
+    domain.lx = 3e-4;
+    domain.ly = 2e-4;
+    domain.periodic_x = !open_x;
+    for (const bool rolling : {false, true}) {
+      for (const bool begin_next : {false, true}) {
+        ClosingState one(kParticles, domain), four(kParticles, domain);
+        const ClosingPass<ClosingState::Sum> pass_one = one.pass(domain, rolling, begin_next);
+        const ClosingPass<ClosingState::Sum> pass_four = four.pass(domain, rolling, begin_next);
+        std::size_t moved_one = 0, moved_four = 0;
+        double drift_one = 0.0, drift_four = 0.0;
+        for (std::size_t j = 0; j < kParticles; ++j)
+          moved_one += close_one(pass_one, &one.floor, j, j, drift_one);
+        std::size_t j = 0;
 #if defined(__AVX2__)
-      __m256d drift_lanes = _mm256_setzero_pd();
-      for (; j + 4 <= kParticles; j += 4)
-        moved_four += avx2::close_four<true>(pass_four, &four.floor, j, j, drift_lanes);
-      avx2::raise_to_max_lane(drift_four, drift_lanes);
+        __m256d drift_lanes = _mm256_setzero_pd();
+        for (; j + 4 <= kParticles; j += 4)
+          moved_four += avx2::close_four<true>(pass_four, &four.floor, j, j, drift_lanes);
+        avx2::raise_to_max_lane(drift_four, drift_lanes);
 #endif
-      for (; j < kParticles; ++j) moved_four += close_one(pass_four, &four.floor, j, j, drift_four);
-      SCOPED_TRACE(std::string("rolling ") + (rolling ? "on" : "off") + ", begin_next " +
-                   (begin_next ? "on" : "off"));
-      expect_same_bits(one.velocity, four.velocity, "velocity");
-      expect_same_bits(one.omega, four.omega, "omega");
-      expect_same_bits(one.position, four.position, "position");
-      expect_same_bits(one.force, four.force, "force");
-      expect_same_bits(one.torque, four.torque, "torque");
-      // "moved" is one flag per four particles in the wide form: compare
-      // whether any moved, and make sure both outcomes occur across groups.
-      EXPECT_EQ(moved_one > 0, moved_four > 0);
-      // The drift's largest squared speed, for the next step's overlap
-      // bound: the drift's own velocities, the same in both forms.
-      EXPECT_EQ(bits(drift_one), bits(drift_four));
-      // Both leave every sums record zero (+0) for the next step's pairs.
-      for (const ClosingState* state : {&one, &four}) {
-        for (const ClosingState::Sum& sum : state->sums) {
-          const double fields[] = {sum.force.x,  sum.force.y,  sum.force.z, sum.torque.x,
-                                   sum.torque.y, sum.torque.z, sum.fn,      sum.unused};
-          for (const double d : fields)
-            ASSERT_EQ(bits(d), 0u) << (state == &one ? "one at a time" : "four wide");
+        for (; j < kParticles; ++j)
+          moved_four += close_one(pass_four, &four.floor, j, j, drift_four);
+        SCOPED_TRACE(std::string("rolling ") + (rolling ? "on" : "off") + ", begin_next " +
+                     (begin_next ? "on" : "off") + (open_x ? ", open in x" : ""));
+        expect_same_bits(one.velocity, four.velocity, "velocity");
+        expect_same_bits(one.omega, four.omega, "omega");
+        expect_same_bits(one.position, four.position, "position");
+        expect_same_bits(one.force, four.force, "force");
+        expect_same_bits(one.torque, four.torque, "torque");
+        // "moved" is one flag per four particles in the wide form: compare
+        // whether any moved, and make sure both outcomes occur across groups.
+        EXPECT_EQ(moved_one > 0, moved_four > 0);
+        // The drift's largest squared speed, for the next step's overlap
+        // bound: the drift's own velocities, the same in both forms.
+        EXPECT_EQ(bits(drift_one), bits(drift_four));
+        // Both leave every sums record zero (+0) for the next step's pairs.
+        for (const ClosingState* state : {&one, &four}) {
+          for (const ClosingState::Sum& sum : state->sums) {
+            const double fields[] = {sum.force.x,  sum.force.y,  sum.force.z, sum.torque.x,
+                                     sum.torque.y, sum.torque.z, sum.fn,      sum.unused};
+            for (const double d : fields)
+              ASSERT_EQ(bits(d), 0u) << (state == &one ? "one at a time" : "four wide");
+          }
         }
-      }
-      double speed2 = 0.0;
-      for (const Vec3& v : one.velocity) speed2 = std::max(speed2, norm2(v));
-      EXPECT_EQ(drift_one, begin_next ? speed2 : 0.0);
-      if (begin_next) {
-        EXPECT_GT(moved_one, 0u);
-        EXPECT_LT(moved_one, kParticles);
-        std::size_t wrapped = 0;
-        ClosingState start(kParticles, domain);
-        for (std::size_t i = 0; i < kParticles; ++i) {
-          wrapped += std::abs(one.position[i].x - start.position[i].x) > 0.5 * domain.lx;
+        double speed2 = 0.0;
+        for (const Vec3& v : one.velocity) speed2 = std::max(speed2, norm2(v));
+        EXPECT_EQ(drift_one, begin_next ? speed2 : 0.0);
+        if (begin_next) {
+          EXPECT_GT(moved_one, 0u);
+          EXPECT_LT(moved_one, kParticles);
+          std::size_t wrapped = 0, beyond = 0;
+          ClosingState start(kParticles, domain);
+          for (std::size_t i = 0; i < kParticles; ++i) {
+            wrapped += std::abs(one.position[i].x - start.position[i].x) > 0.5 * domain.lx;
+            beyond += one.position[i].x < 0.0 || one.position[i].x >= domain.lx;
+          }
+          EXPECT_EQ(wrapped > 0, !open_x);
+          EXPECT_EQ(beyond > 0, open_x);
         }
-        EXPECT_GT(wrapped, 0u);
       }
     }
   }

@@ -161,18 +161,6 @@ double quantile(const std::vector<double>& sorted, double q) {
 
 }  // namespace
 
-double Region::volume() const {
-  const double h = hi.z - lo.z;
-  if (kind == Kind::kCylinder) return kPi * radius * radius * h;
-  return (hi.x - lo.x) * (hi.y - lo.y) * h;
-}
-
-bool Region::contains(const Vec3& x) const {
-  if (x.z < lo.z || x.z > hi.z) return false;
-  if (kind == Kind::kCylinder) return std::hypot(x.x - cx, x.y - cy) <= radius;
-  return x.x >= lo.x && x.x <= hi.x && x.y >= lo.y && x.y <= hi.y;
-}
-
 double sphere_volume_in(const Region& region, const Vec3& c, double r, double lx, double ly) {
   double v = 0.0;
   each_image(lx, ly, [&](const Vec3& shift) { v += image_volume(region, c + shift, r); });
@@ -183,12 +171,14 @@ RegionMeasures measure_region(const Particles& p, const Domain& domain, const Re
                               const std::vector<int>& coordination) {
   RegionMeasures m;
   m.volume = region.volume();
+  // An open side has no images (each_image takes 0 for none).
+  const double lx = domain.periodic_x ? domain.lx : 0.0, ly = domain.periodic_y ? domain.ly : 0.0;
   std::vector<double> diameters;
   double contacts = 0.0;
   for (std::size_t i = 0; i < p.size(); ++i) {
-    m.solid_volume += sphere_volume_in(region, p.position[i], p.radius[i], domain.lx, domain.ly);
+    m.solid_volume += sphere_volume_in(region, p.position[i], p.radius[i], lx, ly);
     bool in = false;
-    each_image(domain.lx, domain.ly,
+    each_image(lx, ly,
                [&](const Vec3& shift) { in = in || region.contains(p.position[i] + shift); });
     if (!in) continue;
     ++m.centres;

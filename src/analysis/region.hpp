@@ -21,18 +21,11 @@
 #include <vector>
 
 #include "boundary/domain.hpp"
+#include "boundary/region.hpp"
 #include "core/vec3.hpp"
 #include "state/particles.hpp"
 
 namespace finepack {
-
-struct Region {
-  enum class Kind { kBox, kCylinder } kind = Kind::kBox;
-  Vec3 lo, hi;                        // m, a box's corners; a cylinder's height range in lo.z, hi.z
-  double cx = 0, cy = 0, radius = 0;  // m, a cylinder's axis and radius
-  [[nodiscard]] double volume() const;
-  [[nodiscard]] bool contains(const Vec3& x) const;
-};
 
 struct RegionMeasures {
   double volume = 0;        // m^3

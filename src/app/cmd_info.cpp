@@ -18,8 +18,11 @@ int command_info(const InfoArgs& args) {
   fmt::print("case {} ({})\n", info["name"].get<std::string>(), info["source"].get<std::string>());
   fmt::print("particles: {} ({})\n", info["particles"].get<std::size_t>(),
              info["size_distribution"].get<std::string>());
-  fmt::print("box: {:.5g} x {:.5g} m periodic, floor {}\n", info["box_m"][0].get<double>(),
-             info["box_m"][1].get<double>(), info["floor"].get<bool>() ? "at z = 0" : "off");
+  const std::string x = info["sides"][0], y = info["sides"][1];
+  fmt::print("box: {:.5g} x {:.5g} m, {}, floor {}\n", info["box_m"][0].get<double>(),
+             info["box_m"][1].get<double>(),
+             x == y ? fmt::format("{} in x and y", x) : fmt::format("{} in x, {} in y", x, y),
+             info["floor"].get<bool>() ? "at z = 0" : "off");
   for (const nlohmann::json& w : info["walls"]) {
     fmt::print(
         "wall '{}': {}{}{}{}\n", w["name"].get<std::string>(), w["shape"].get<std::string>(),

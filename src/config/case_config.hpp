@@ -50,6 +50,24 @@ struct DomainConfig {
   std::string floor_material;      // a [[materials]] name; empty: the spheres' (the first)
   double gravity = 9.81;           // m/s^2
   std::optional<double> outlet_z;  // m; spheres below it leave the run (empty: none)
+  std::string x = "periodic";      // the sides at x = 0 and lx: "periodic" or "open"
+  std::string y = "periodic";
+};
+
+// Insertion over time ([pour]): batches of spheres from the case's size
+// distribution and materials, placed at random without overlaps in a
+// region at a rate, from `start` to `stop` (docs/CONFIG.md, "Pouring").
+struct PourConfig {
+  double rate = 0.0;                               // 1/s, spheres; 0 with mass_rate 0: no pour
+  double mass_rate = 0.0;                          // kg/s, in place of rate
+  double start = 0.0;                              // s
+  std::optional<double> stop;                      // s; empty: the run's end
+  double interval = 1e-3;                          // s, between batches
+  std::vector<double> region_box;                  // [x0, y0, z0, x1, y1, z1], m
+  std::vector<double> region_cylinder;             // [x, y, radius, z0, z1], m
+  std::vector<double> velocity = {0.0, 0.0, 0.0};  // m/s, each sphere's at its placing
+  std::int64_t seed = -1;                          // -1: insertion.seed
+  [[nodiscard]] bool on() const { return rate > 0.0 || mass_rate > 0.0; }
 };
 
 struct RunConfig {
@@ -146,6 +164,7 @@ struct CaseConfig {
   std::vector<std::string> material_keys;         // the [material] keys the case sets
   std::vector<MaterialEntry> materials;           // [[materials]]: several, in place of [material]
   std::vector<MaterialPairEntry> material_pairs;  // [[material_pairs]]
+  PourConfig pour;                                // [pour]
   std::vector<WallEntry> walls;                   // [[walls]], after the floor
   std::vector<EventEntry> events;                 // [[events]], in order of time
   std::optional<double> vdw_cutoff;               // m; empty = "auto"

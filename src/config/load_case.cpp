@@ -285,7 +285,7 @@ void check_materials(const CaseConfig& c, const std::string& origin) {
           m.where, m.name, k.key, k.help, k.unit, c.laws.normal_law, c.laws.vdw));
     }
   }
-  if (c.insertion.method == "lattice") {
+  if (c.insertion.method == "lattice" || c.pour.on()) {
     double sum = 0.0;
     for (const MaterialEntry& m : c.materials) sum += m.fraction > 0.0 ? m.fraction : 0.0;
     const bool one_unset = c.materials.size() == 1 && c.materials[0].fraction < 0.0;
@@ -315,16 +315,39 @@ void check_consistency(const CaseConfig& c, const std::string& origin) {
       fail("list insertion needs exactly one of 'insertion.file' and 'insertion.inline_csv'");
     if (c.domain.box.size() != 2) fail("list insertion needs 'domain.box = [lx, ly]' (m)");
   }
+  if (c.insertion.method == "none") {
+    if (!c.pour.on())
+      fail("'insertion.method = \"none\"' starts without spheres: it needs a [pour]");
+    if (c.domain.box.size() != 2)
+      fail("'insertion.method = \"none\"' needs 'domain.box = [lx, ly]' (m)");
+  }
   if (c.vdw_cutoff && *c.vdw_cutoff <= c.material.min_separation)
     fail("'material.vdw_cutoff' must be larger than 'material.min_separation'");
   check_materials(c, origin);
-  const std::vector<double>&box = c.output.region_box, &cyl = c.output.region_cylinder;
-  if (!box.empty() && !cyl.empty())
-    fail("'output.region_box' and 'output.region_cylinder': one region at a time");
-  if (!box.empty() && !(box[3] > box[0] && box[4] > box[1] && box[5] > box[2]))
-    fail("'output.region_box' must be [x0, y0, z0, x1, y1, z1] with x1 > x0, y1 > y0, z1 > z0");
-  if (!cyl.empty() && !(cyl[2] > 0.0 && cyl[4] > cyl[3]))
-    fail("'output.region_cylinder' must be [x, y, radius, z0, z1] with radius > 0 and z1 > z0");
+  // A region's keys, PREFIX.region_box or PREFIX.region_cylinder.
+  const auto check_region = [&](const char* prefix, const std::vector<double>& box,
+                                const std::vector<double>& cyl) {
+    if (!box.empty() && !cyl.empty())
+      fail(fmt::format("'{0}.region_box' and '{0}.region_cylinder': one region at a time", prefix));
+    if (!box.empty() && !(box[3] > box[0] && box[4] > box[1] && box[5] > box[2]))
+      fail(fmt::format(
+          "'{}.region_box' must be [x0, y0, z0, x1, y1, z1] with x1 > x0, y1 > y0, z1 > z0",
+          prefix));
+    if (!cyl.empty() && !(cyl[2] > 0.0 && cyl[4] > cyl[3]))
+      fail(fmt::format(
+          "'{}.region_cylinder' must be [x, y, radius, z0, z1] with radius > 0 and z1 > z0",
+          prefix));
+  };
+  check_region("output", c.output.region_box, c.output.region_cylinder);
+  check_region("pour", c.pour.region_box, c.pour.region_cylinder);
+  const PourConfig& pour = c.pour;
+  if (pour.rate > 0.0 && pour.mass_rate > 0.0)
+    fail("'pour.rate' and 'pour.mass_rate': one rate at a time");
+  if (pour.on() && pour.region_box.empty() && pour.region_cylinder.empty())
+    fail("a pour needs its region: 'pour.region_box' or 'pour.region_cylinder' (m)");
+  if (pour.on() && pour.stop && *pour.stop <= pour.start)
+    fail(fmt::format("'pour.stop' ({} s) must come after 'pour.start' ({} s)", *pour.stop,
+                     pour.start));
   if (c.walls.size() + 1 > kMaxWalls) {
     throw ConfigError(fmt::format("{}: {} [[walls]]; a case has at most {} besides the floor",
                                   c.walls[kMaxWalls - 1].where, c.walls.size(), kMaxWalls - 1));

@@ -346,8 +346,11 @@ void insertion_rows(std::vector<ParamSpec>& t) {
   using C = CaseConfig;
 
   // Insertion, docs/PHYSICS.md section 7.
-  t.push_back(text("insertion.method", "\"lattice\" (the paper) or \"list\" (explicit particles)",
-                   [](C& c) -> std::string& { return c.insertion.method; }, {"lattice", "list"}));
+  t.push_back(text("insertion.method",
+                   "\"lattice\" (the paper), \"list\" (explicit particles) or \"none\" (no "
+                   "spheres at the start: a [pour] brings them)",
+                   [](C& c) -> std::string& { return c.insertion.method; },
+                   {"lattice", "list", "none"}));
   t.push_back(cells("insertion.cells",
                     "lattice cells [nx, ny, nz]; the particle count is their product",
                     [](C& c) -> std::array<int, 3>& { return c.insertion.cells; }));
@@ -389,7 +392,7 @@ void insertion_rows(std::vector<ParamSpec>& t) {
       "has small contact overlaps)",
       [](C& c) -> double& { return c.insertion.overlap_tolerance; }, Bound::kNonNegative));
   t.push_back(numbers(
-      "domain.box", "m", "periodic lengths [lx, ly] (list insertion; the lattice sets its own)",
+      "domain.box", "m", "the box's lengths [lx, ly] (list insertion; the lattice sets its own)",
       [](C& c) -> std::vector<double>& { return c.domain.box; }, Bound::kPositive, 2));
   t.push_back(
       boolean("domain.floor", "flat floor at z = 0", [](C& c) -> bool& { return c.domain.floor; }));
@@ -404,6 +407,13 @@ void insertion_rows(std::vector<ParamSpec>& t) {
       "spheres whose centre falls below this height leave the run, each a row of outflow.csv "
       "(\"none\": no outlet)",
       [](C& c) -> std::optional<double>& { return c.domain.outlet_z; }, "none", Bound::kAny));
+  t.push_back(text("domain.x",
+                   "the sides at x = 0 and x = lx: \"periodic\", or \"open\" (a sphere whose "
+                   "centre crosses one leaves the run, a row of outflow.csv; [[walls]] planes "
+                   "there make a walled side)",
+                   [](C& c) -> std::string& { return c.domain.x; }, {"periodic", "open"}));
+  t.push_back(text("domain.y", "the sides at y = 0 and y = ly, as domain.x",
+                   [](C& c) -> std::string& { return c.domain.y; }, {"periodic", "open"}));
 }
 
 // The rows of the run: time, step, rest, checkpoints.
@@ -513,6 +523,42 @@ void output_rows(std::vector<ParamSpec>& t) {
       [](C& c) -> std::vector<double>& { return c.output.region_cylinder; }, Bound::kAny, 5));
 }
 
+// The rows of [pour]: insertion over time.
+void pour_rows(std::vector<ParamSpec>& t) {
+  using C = CaseConfig;
+
+  t.push_back(number(
+      "pour.rate", "1/s",
+      "spheres placed per second, in batches, from the case's sizes and materials (0: no pour)",
+      [](C& c) -> double& { return c.pour.rate; }, Bound::kNonNegative));
+  t.push_back(number(
+      "pour.mass_rate", "kg/s", "the same as a mass per second, in place of pour.rate",
+      [](C& c) -> double& { return c.pour.mass_rate; }, Bound::kNonNegative));
+  t.push_back(number(
+      "pour.start", "s", "the first batch's time", [](C& c) -> double& { return c.pour.start; },
+      Bound::kNonNegative));
+  t.push_back(number_or_word(
+      "pour.stop", "s", "no batch from this time on (\"end\": the run's end)",
+      [](C& c) -> std::optional<double>& { return c.pour.stop; }, "end", Bound::kPositive));
+  t.push_back(number(
+      "pour.interval", "s", "between batches; each places what the rate has made due since",
+      [](C& c) -> double& { return c.pour.interval; }, Bound::kPositive));
+  t.push_back(numbers(
+      "pour.region_box", "m",
+      "the spheres are placed wholly inside this box [x0, y0, z0, x1, y1, z1] (or "
+      "pour.region_cylinder)",
+      [](C& c) -> std::vector<double>& { return c.pour.region_box; }, Bound::kAny, 6));
+  t.push_back(numbers(
+      "pour.region_cylinder", "m", "or inside this vertical cylinder [x, y, radius, z0, z1]",
+      [](C& c) -> std::vector<double>& { return c.pour.region_cylinder; }, Bound::kAny, 5));
+  t.push_back(numbers(
+      "pour.velocity", "m/s", "each poured sphere's velocity [vx, vy, vz] when placed",
+      [](C& c) -> std::vector<double>& { return c.pour.velocity; }, Bound::kAny, 3));
+  t.push_back(integer<std::int64_t>(
+      "pour.seed", "-", "the pour's random seed (sizes, order, places; -1: insertion.seed)",
+      [](C& c) -> std::int64_t& { return c.pour.seed; }, -1));
+}
+
 std::vector<ParamSpec> make_table() {
   std::vector<ParamSpec> t;
   name_and_material_rows(t);
@@ -523,6 +569,7 @@ std::vector<ParamSpec> make_table() {
   gravity_rows(t);
   size_rows(t);
   insertion_rows(t);
+  pour_rows(t);
   run_rows(t);
   output_rows(t);
   return t;

@@ -331,7 +331,7 @@ StepInputs<Model> step_inputs(const ForceSettings& s, const model::ConstantsTabl
   const auto constants = tables.pairs[tables.first];
   const EntryArrays entries{list.rows(),       list.partners(),    p.position.data(),
                             p.velocity.data(), p.omega.data(),     p.radius.data(),
-                            domain.lx,         domain.ly,          reach,
+                            domain.period_x(), domain.period_y(),  reach,
                             list.shear.data(), list.contact.data()};
   const bool floor_attracts = Model::Cohesion::kActsAtDistance && s.laws.vdw_floor;
   return {

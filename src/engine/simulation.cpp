@@ -44,14 +44,26 @@ std::vector<std::uint64_t> servo_intervals(const ForceSettings& s) {
 
 }  // namespace
 
+namespace {
+
+// One past the largest tag of `p` (0 for none).
+std::uint32_t after_tags(const Particles& p) {
+  std::uint32_t next = 0;
+  for (const std::uint32_t t : p.tag) next = std::max(next, t + 1);
+  return next;
+}
+
+}  // namespace
+
 Simulation::Simulation(Particles all, Domain domain, ForceSettings forces,
-                       NeighborSettings neighbor, parallel::Layout layout)
+                       NeighborSettings neighbor, parallel::Layout layout, double max_radius)
     : domain_(domain),
       field_(std::move(forces)),
       neighbor_(neighbor),
       list_(field_.reach(), neighbor.skin.max_skin),
       partition_(layout, domain, parallel::rank()),
-      max_radius_(all.max_radius()) {
+      max_radius_(std::max(all.max_radius(), max_radius)),
+      next_tag_(after_tags(all)) {
   if (!partition_.whole() && !neighbor_.sort_particles) {
     throw std::invalid_argument("a run over several processes re-orders its particles by cell");
   }
@@ -69,7 +81,7 @@ Simulation::Simulation(Particles all, Domain domain, ForceSettings forces,
   if (all.size() == 0) z_lo = z_hi = 0.0;
   partition_.select(all, range());
   particles_ = std::move(all);
-  if (partition_.whole()) images_.assign(particles_.slots_by_tag().size(), {0, 0});
+  if (partition_.whole()) images_.assign(next_tag_, {0, 0});
   const std::optional<ShareFrame> frame = partition_.first_frame(max_radius_, z_lo, z_hi);
   const RebuildStats r =
       list_.rebuild(particles_, domain_, neighbor_.sort_particles, frame ? &*frame : nullptr);
@@ -104,6 +116,8 @@ Simulation::Simulation(Saved saved, Domain domain, ForceSettings forces, Neighbo
   list_.set_wall_slots(history_slots(field_.settings()));
   list_.set_largest_radius(max_radius_);
   const std::size_t n = saved.particles.size();
+  next_tag_ = std::max({saved.next_tag, after_tags(saved.particles),
+                        static_cast<std::uint32_t>(saved.images.size())});
   if (saved.list.wall_shear.size() != n * list_.wall_slots()) {
     throw std::invalid_argument(
         fmt::format("the saved state has {} wall histories per particle, the case's walls {}",
@@ -131,8 +145,7 @@ Simulation::Simulation(Saved saved, Domain domain, ForceSettings forces, Neighbo
   // comes after theirs, as in the run that was not interrupted.
   if (partition_.whole()) {
     images_ = std::move(saved.images);
-    if (images_.size() < particles_.slots_by_tag().size())
-      images_.resize(particles_.slots_by_tag().size(), {0, 0});
+    images_.resize(next_tag_, {0, 0});
   }
 }
 
@@ -160,10 +173,11 @@ std::vector<std::array<std::int32_t, 2>> Simulation::image_counts() const {
 
 void Simulation::rebuild_neighbors(double t, const std::vector<std::uint8_t>* removed, bool count) {
   if (count) count_crossings(images_);
-  // Owned spheres below the outlet leave the run here, recorded.
+  // Owned spheres below the outlet or beyond an open side leave the run
+  // here, recorded.
   std::vector<std::uint8_t> gone;
   if (removed && std::find(removed->begin(), removed->end(), 1) != removed->end()) gone = *removed;
-  if (domain_.has_outlet()) {
+  if (domain_.has_exits()) {
     for (std::size_t k = 0; k < particles_.size(); ++k) {
       if (!partition_.owns(k) || !domain_.leaves(particles_.position[k])) continue;
       if (gone.empty()) gone.assign(particles_.size(), 0);
@@ -265,8 +279,7 @@ void Simulation::remove(const std::vector<std::uint8_t>& gone) {
   evaluate_again();
 }
 
-void Simulation::add(const Particles& more) {
-  whole_only("adding spheres");
+void Simulation::insert(const Particles& more) {
   if (more.max_radius() > max_radius_)
     throw std::invalid_argument(fmt::format(
         "adding spheres: a radius of {:.4g} m is above the run's largest, {:.4g} m, which sets "
@@ -274,17 +287,50 @@ void Simulation::add(const Particles& more) {
         more.max_radius(), max_radius_));
   count_crossings(images_);  // the old spheres' since the last rebuild
   for (std::size_t k = 0; k < more.size(); ++k) {
+    const std::uint32_t tag = next_tag_++;
+    if (partition_.whole()) images_.push_back({0, 0});
+    Vec3 x = more.position[k];
+    domain_.wrap(x);
+    // A share keeps the spheres of its column; the rebuild makes their
+    // copies for the others.
+    if (!partition_.whole() && partition_.layout().owner(x) != parallel::rank()) continue;
     // Its mass and inertia as given (made from its density by the caller).
-    const std::size_t i = particles_.add(more.radius[k], 1.0, more.position[k], more.velocity[k],
-                                         more.omega[k], more.user_id[k], more.material[k]);
+    const std::size_t i = particles_.add(more.radius[k], 1.0, x, more.velocity[k], more.omega[k],
+                                         more.user_id[k], more.material[k]);
     particles_.mass[i] = more.mass[k];
     particles_.inertia[i] = more.inertia[k];
-    particles_.tag[i] = static_cast<std::uint32_t>(images_.size());
-    images_.push_back({0, 0});
-    domain_.wrap(particles_.position[i]);
+    particles_.tag[i] = tag;
+    if (!partition_.whole()) partition_.owned_mutable().push_back(1);
   }
   rebuild_neighbors(time_, nullptr, false);
   evaluate_again();
+}
+
+std::vector<Simulation::Sphere> Simulation::spheres_near(const Vec3& centre,
+                                                         const Vec3& half) const {
+  std::vector<std::pair<std::uint32_t, Sphere>> mine;
+  for (std::size_t k = 0; k < particles_.size(); ++k) {
+    if (!partition_.owns(k)) continue;
+    const Vec3 d = domain_.minimum_image(particles_.position[k] - centre);
+    if (std::abs(d.x) <= half.x && std::abs(d.y) <= half.y && std::abs(d.z) <= half.z)
+      mine.push_back({particles_.tag[k], {particles_.position[k], particles_.radius[k]}});
+  }
+  if (!partition_.whole()) {
+    std::vector<std::byte> bytes;
+    parallel::ByteWriter w(bytes);
+    for (const auto& m : mine) w.put(m);
+    mine.clear();
+    for (const std::vector<std::byte>& from : parallel::gather_to_root(std::move(bytes))) {
+      parallel::ByteReader r(from);
+      while (!r.done()) mine.push_back(r.get<std::pair<std::uint32_t, Sphere>>());
+    }
+  }
+  std::sort(mine.begin(), mine.end(),
+            [](const auto& a, const auto& b) { return a.first < b.first; });
+  std::vector<Sphere> out;
+  out.reserve(mine.size());
+  for (const auto& m : mine) out.push_back(m.second);
+  return out;
 }
 
 void Simulation::move(const std::vector<std::uint32_t>& slots, const std::vector<Vec3>& to) {
@@ -554,7 +600,8 @@ const Simulation* Simulation::whole(std::optional<Simulation>& gathered) const {
                          max_radius_,
                          dt(),
                          {},
-                         drives()},
+                         drives(),
+                         next_tag_},
                    domain_, field_.settings(), neighbor_);
   gathered->stats_ = stats_;
   return &*gathered;

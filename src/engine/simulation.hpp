@@ -67,8 +67,10 @@ class Simulation {
  public:
   // From a whole run's particles, the same on every process, cut as
   // `layout` (default: one process holds the whole run).
+  // `max_radius` (m) raises the run's largest radius above the particles'
+  // (spheres to be added later: a pour).
   Simulation(Particles particles, Domain domain, ForceSettings forces, NeighborSettings neighbor,
-             parallel::Layout layout = {});
+             parallel::Layout layout = {}, double max_radius = 0.0);
 
   // Continues a saved run: the state as it was after `steps` steps, forces
   // and neighbour list included (no rebuild, no force evaluation); a whole
@@ -85,7 +87,8 @@ class Simulation {
     double dt = 0.0;                  // s, the run's time step (0: the case's)
     // Per tag, the periodic crossings along x and y (empty: none counted).
     std::vector<std::array<std::int32_t, 2>> images;
-    std::vector<Drive> drives;  // per wall after the floor (empty: none driven)
+    std::vector<Drive> drives;   // per wall after the floor (empty: none driven)
+    std::uint32_t next_tag = 0;  // the next added sphere's (0: after the particles' and images')
   };
   Simulation(Saved saved, Domain domain, ForceSettings forces, NeighborSettings neighbor,
              parallel::Layout layout = {});
@@ -102,10 +105,11 @@ class Simulation {
     double dt;
     const std::vector<std::array<std::int32_t, 2>>& images;
     std::vector<Drive> drives;
+    std::uint32_t next_tag;
   };
   [[nodiscard]] SavedView saved_view() const {
     return {particles_,    list_.view(), steps_, history_lost_, servo_states(), outflow_count_,
-            outflow_mass_, max_radius_,  dt(),   images_,       drives()};
+            outflow_mass_, max_radius_,  dt(),   images_,       drives(),       next_tag_};
   }
   // Per wall after the floor, where its servo is (a wall without one: zeros).
   [[nodiscard]] std::vector<ServoState> servo_states() const;
@@ -211,7 +215,26 @@ class Simulation {
   // into the box; their crossing counts kept); `resize` gives them new
   // radii, masses and moments of inertia from their densities as they were.
   void remove(const std::vector<std::uint8_t>& gone);
-  void add(const Particles& more);
+  void add(const Particles& more) {
+    whole_only("adding spheres");
+    insert(more);
+  }
+  // add() for a share too (collective): every process is given the same
+  // spheres and keeps those in its column. The pour's way in.
+  void insert(const Particles& more);
+  // The tag the next added sphere takes: one past every tag the run has had.
+  [[nodiscard]] std::uint32_t next_tag() const { return next_tag_; }
+  // The run's largest radius (m), which sets its neighbour grid: no sphere
+  // added may exceed it.
+  [[nodiscard]] double max_radius() const { return max_radius_; }
+  // The centres and radii of the run's spheres within `half` (m, along
+  // each axis) of `centre`, across the periodic sides, on the root in the
+  // order of their tags (empty elsewhere). Collective for a share.
+  struct Sphere {
+    Vec3 position;
+    double radius;
+  };
+  [[nodiscard]] std::vector<Sphere> spheres_near(const Vec3& centre, const Vec3& half) const;
   void move(const std::vector<std::uint32_t>& slots, const std::vector<Vec3>& to);
   void resize(const std::vector<std::uint32_t>& slots, const std::vector<double>& radii);
 
@@ -276,6 +299,7 @@ class Simulation {
   // runs; image_counts()), of every tag the run has had: its size is the
   // next added sphere's tag.
   std::vector<std::array<std::int32_t, 2>> images_;
+  std::uint32_t next_tag_ = 0;  // the next added sphere's tag, on every process
 };
 
 }  // namespace finepack

@@ -17,23 +17,6 @@ namespace fs = std::filesystem;
 
 namespace {
 
-// The region of output.region_box or output.region_cylinder, if any.
-std::optional<Region> region_of(const OutputConfig& o) {
-  Region g;
-  if (o.region_box.size() == 6) {
-    g.lo = {o.region_box[0], o.region_box[1], o.region_box[2]};
-    g.hi = {o.region_box[3], o.region_box[4], o.region_box[5]};
-    return g;
-  }
-  if (o.region_cylinder.size() == 5) {
-    g.kind = Region::Kind::kCylinder;
-    g.cx = o.region_cylinder[0], g.cy = o.region_cylinder[1], g.radius = o.region_cylinder[2];
-    g.lo.z = o.region_cylinder[3], g.hi.z = o.region_cylinder[4];
-    return g;
-  }
-  return std::nullopt;
-}
-
 // A case of several materials, per material: its spheres, their mass, the
 // share of the bulk slab and of the box they fill (solid fractions: the
 // materials' add up to 1 - porosity), their coordination and its split by
@@ -104,7 +87,8 @@ nlohmann::json analyze_state(const Particles& p, const Domain& domain, const Pai
   s["bed_depth_small_diameters"] = por.depth;
 
   if (!config.materials.empty()) s["materials"] = by_material(p, domain, config, por);
-  if (const std::optional<Region> g = region_of(config.output)) {
+  if (const std::optional<Region> g =
+          region_from(config.output.region_box, config.output.region_cylinder)) {
     const RegionMeasures m = measure_region(p, domain, *g, z);
     const auto number = [](double v) {
       return std::isnan(v) ? nlohmann::json(nullptr) : nlohmann::json(v);

@@ -17,10 +17,11 @@ constexpr char kMagic[8] = {'F', 'P', 'C', 'K', 'P', 'T', '\r', '\n'};
 // 2: the list's skin; 3: no transposed index; 4: each sphere's material;
 // 5: the walls' servos and the outlet; 6: the time step, the events made
 // and the spheres' external loads and periodic crossings, the walls' drives,
-// the build that wrote it (versions 3 to 5
-// are still read: every sphere of the first material, no servo moved, no outlet, the case's time
-// step, no event).
-constexpr std::uint32_t kVersion = 6;
+// the build that wrote it; 7: the box's open sides, the next tag and the
+// pour's progress (versions 3 to 6 are
+// still read: every sphere of the first material, no servo moved, no
+// outlet, the case's time step, no event, periodic sides).
+constexpr std::uint32_t kVersion = 7;
 
 // FNV-1a, 64 bit: detects truncation and bit flips (not an adversary).
 constexpr std::uint64_t kChecksumStart = 1469598103934665603ull;
@@ -121,6 +122,8 @@ void encode(const CheckpointView& c, Writer& w) {
   w.pod(c.domain.ly);
   w.pod<std::uint8_t>(c.domain.floor);
   w.pod(c.domain.outlet_z);
+  w.pod<std::uint8_t>(c.domain.periodic_x);
+  w.pod<std::uint8_t>(c.domain.periodic_y);
   const Particles& p = c.state.particles;
   w.vec(p.tag);
   w.vec(p.user_id);
@@ -155,6 +158,8 @@ void encode(const CheckpointView& c, Writer& w) {
   w.vec(c.state.images);
   w.vec(c.state.drives);
   w.pod(c.run.events_made);
+  w.pod(c.state.next_tag);
+  w.pod(c.run.pour);
   w.pod(c.run.pe_initial);
   w.pod(c.run.rest_hits);
   w.pod(c.run.wall_time);
@@ -172,6 +177,10 @@ Checkpoint decode(std::string_view payload, std::uint32_t version) {
   c.domain.ly = r.pod<double>();
   c.domain.floor = r.pod<std::uint8_t>() != 0;
   if (version >= 5) c.domain.outlet_z = r.pod<double>();
+  if (version >= 7) {
+    c.domain.periodic_x = r.pod<std::uint8_t>() != 0;
+    c.domain.periodic_y = r.pod<std::uint8_t>() != 0;
+  }
   Particles& p = c.state.particles;
   p.tag = r.vec<std::uint32_t>();
   p.user_id = r.vec<std::int64_t>();
@@ -215,6 +224,10 @@ Checkpoint decode(std::string_view payload, std::uint32_t version) {
     c.state.images = r.vec<std::array<std::int32_t, 2>>();
     c.state.drives = r.vec<Drive>();
     c.run.events_made = r.pod<std::uint64_t>();
+  }
+  if (version >= 7) {
+    c.state.next_tag = r.pod<std::uint32_t>();
+    c.run.pour = r.pod<PourState>();
   }
   c.run.pe_initial = r.pod<double>();
   c.run.rest_hits = r.pod<std::int32_t>();

@@ -13,6 +13,7 @@
 
 #include "boundary/domain.hpp"
 #include "engine/simulation.hpp"
+#include "insertion/pour.hpp"
 
 namespace finepack {
 
@@ -29,6 +30,7 @@ struct RunBookkeeping {
   std::vector<double> vtu_times;  // s, snapshots written so far
   std::vector<std::string> vtu_files;
   std::uint64_t events_made = 0;  // the case's [[events]] made so far
+  PourState pour;                 // the pour's batches made so far
 };
 
 struct Checkpoint {

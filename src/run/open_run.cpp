@@ -29,9 +29,9 @@ parallel::Layout layout_of(const PreparedCase& prep, const Particles& all, const
         "without mpirun");
   }
   try {
-    return parallel::choose_layout(
-        parallel::size(), domain,
-        Simulation::largest_range(all.max_radius(), prep.forces, prep.neighbor));
+    return parallel::choose_layout(parallel::size(), domain,
+                                   Simulation::largest_range(std::max(all.max_radius(), prep.r_max),
+                                                             prep.forces, prep.neighbor));
   } catch (const std::invalid_argument& e) {
     throw ConfigError(e.what());
   }
@@ -51,10 +51,12 @@ OpenRun open_case(const CaseConfig& config, int threads) {
     edited = edited_config(edited, event_overrides(e));
     forces = live_forces(edited, run.prep, forces);
   }
-  use_threads(run.config, threads, run.prep.particles.size());
+  use_threads(run.config, threads,
+              run.prep.particles.size() + (run.prep.pour ? run.prep.pour->radius.size() : 0));
   const parallel::Layout layout = layout_of(run.prep, run.prep.particles, run.prep.domain);
-  run.sim = std::make_unique<Simulation>(std::move(run.prep.particles), run.prep.domain,
-                                         run.prep.forces, run.prep.neighbor, layout);
+  run.sim =
+      std::make_unique<Simulation>(std::move(run.prep.particles), run.prep.domain, run.prep.forces,
+                                   run.prep.neighbor, layout, run.prep.r_max);
   return run;
 }
 

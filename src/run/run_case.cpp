@@ -128,7 +128,7 @@ nlohmann::json write_final_files(const CaseConfig& config, const PreparedCase& p
   s["box_lengths"] = {sim.domain().lx, sim.domain().ly};
   s.update(analyze_state(sim.particles(), sim.domain(), &pairs, config, dir));
   s.update(run_summary(config, prep, sim, e, loop.wall_time(), loop.settled(), resumed,
-                       memory_stepping, loop.snapshots()));
+                       memory_stepping, loop.snapshots(), loop.pour()));
   if (!processes.is_null()) s["processes"] = processes;
   write_file_atomically(dir / "summary.json", s.dump(2) + "\n");
   return s;

@@ -71,7 +71,8 @@ RunLoop::RunLoop(CaseConfig& config, const PreparedCase& prep, Simulation& sim, 
       health_{config.run.max_overlap_fraction, 10.0 * prep.time_step.impact_speed, sim.dt(),
               prep.time_step.safe_dt},
       wall_before_(resume ? resume->run.wall_time : 0.0),
-      events_made_(resume ? resume->run.events_made : 0) {
+      events_made_(resume ? resume->run.events_made : 0),
+      pour_(resume ? resume->run.pour : PourState{}) {
   const fs::path& dir = options_.dir;
   // A run over several processes: every process steps and gathers, the
   // root writes.
@@ -98,7 +99,7 @@ RunLoop::RunLoop(CaseConfig& config, const PreparedCase& prep, Simulation& sim, 
       }
     }
     if (every_.trace > 0) trace_.emplace(dir / "trace.csv", resume != nullptr);
-    if (sim.domain().has_outlet()) {
+    if (sim.domain().has_exits()) {
       if (resume) truncate_log(dir / "outflow.csv", sim.time(), 0);
       outflow_log_.emplace(dir / "outflow.csv", resume != nullptr);
     }
@@ -160,13 +161,14 @@ RunLoop::End RunLoop::step_until(std::uint64_t target, bool stop_at_rest, const 
                     static_cast<double>(target) * sim_.dt(), options_.progress_sink);
   Energy& e = energy_;  // the last computed; progress shows it between the checks
   make_due_events();
+  make_due_pours();
   while (sim_.steps() < target) {
     const std::uint64_t from = sim_.steps();
-    const std::uint64_t until =
-        events_made_ < config_.events.size() ? std::min(target, event_step(events_made_)) : target;
+    std::uint64_t until = std::min(target, pour_step());
+    if (events_made_ < config_.events.size()) until = std::min(until, event_step(events_made_));
     sim_.advance(every_.stretch_end(from, cap, until, hooks.every) - from,
                  config_.run.max_overlap_fraction);
-    if (sim_.domain().has_outlet()) {  // collective: the root writes
+    if (sim_.domain().has_exits()) {  // collective: the root writes
       const std::vector<Outflow> left = sim_.take_outflow();
       if (outflow_log_) outflow_log_->write(left);
     }
@@ -184,7 +186,8 @@ RunLoop::End RunLoop::step_until(std::uint64_t target, bool stop_at_rest, const 
     if (has_folder() && every_.vtu && s % every_.vtu == 0 && s < every_.total) snapshot();
     progress_->update(sim_.time(), s, e.kinetic(), sim_.last_stats().contacts);
     if (hooks.every && hooks.at_every && s % hooks.every == 0) hooks.at_every(s);
-    if (settle_due && rest_.check(sim_.time(), e) && stop_at_rest) {
+    // At rest counts once the pour has placed its last batch.
+    if (settle_due && rest_.check(sim_.time(), e) && stop_at_rest && pour_step() == UINT64_MAX) {
       end = End::kRest;
       settled_ = true;
       break;
@@ -206,6 +209,7 @@ RunLoop::End RunLoop::step_until(std::uint64_t target, bool stop_at_rest, const 
       break;
     }
     make_due_events();
+    make_due_pours();
   }
   wall_stepping_ = stepping_wall();
   progress_->finish();
@@ -223,6 +227,16 @@ void RunLoop::make_due_events() {
     const EventEntry event = config_.events[events_made_];
     edit(event_overrides(event), event.where);
   }
+}
+
+std::uint64_t RunLoop::pour_step() const {
+  if (!prep_.pour || !prep_.pour->has_batch(pour_.batches)) return UINT64_MAX;
+  return static_cast<std::uint64_t>(
+      std::ceil(prep_.pour->batch_time(pour_.batches) / sim_.dt() - 1e-9));
+}
+
+void RunLoop::make_due_pours() {
+  while (pour_step() <= sim_.steps()) (void)pour_batch(sim_, *prep_.pour, pour_);
 }
 
 void RunLoop::edit(const std::vector<Override>& set, const std::string& origin) {
@@ -281,7 +295,8 @@ void RunLoop::save(const fs::path& dir) const {
                            wall_time(),
                            vtu_ ? vtu_->times() : std::vector<double>{},
                            vtu_ ? vtu_->files() : std::vector<std::string>{},
-                           events_made_};
+                           events_made_,
+                           pour_};
   std::optional<Simulation> whole;
   if (const Simulation* w = sim_.whole(whole))
     write_checkpoint(dir, {config_json, w->domain(), w->saved_view(), run});

@@ -100,6 +100,8 @@ class RunLoop {
   void edit(const std::vector<Override>& set, const std::string& origin);
   // The [[events]] made so far.
   [[nodiscard]] std::size_t events_made() const { return events_made_; }
+  // Where the case's pour stands ([pour]; zeros without one).
+  [[nodiscard]] const PourState& pour() const { return pour_; }
 
   // Writes a checkpoint of the current state into `dir`.
   void save(const std::filesystem::path& dir) const;
@@ -115,6 +117,10 @@ class RunLoop {
   [[nodiscard]] std::uint64_t event_step(std::size_t e) const;
   // Makes the events whose step the run has reached.
   void make_due_events();
+  // The step of the pour's next batch (none: UINT64_MAX).
+  [[nodiscard]] std::uint64_t pour_step() const;
+  // Makes the pour's batches whose step the run has reached.
+  void make_due_pours();
   // walls.csv: the walls' loads now (a case with [[walls]]).
   void log_walls();
   // The health checks: of the overlaps, or with `e` of the energy.
@@ -143,6 +149,7 @@ class RunLoop {
   bool settled_ = false;
   std::size_t snapshots_taken_ = 0;  // on every process (the root's vtu_ lists them)
   std::size_t events_made_ = 0;
+  PourState pour_;
 };
 
 }  // namespace finepack

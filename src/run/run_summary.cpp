@@ -15,7 +15,8 @@ namespace finepack {
 
 nlohmann::json run_summary(const CaseConfig& config, const PreparedCase& prep,
                            const Simulation& sim, const Energy& e, double wall, bool settled,
-                           bool resumed, std::size_t memory_stepping, std::size_t snapshots) {
+                           bool resumed, std::size_t memory_stepping, std::size_t snapshots,
+                           const PourState& pour) {
   nlohmann::json s;
   const BuildInfo& build = build_info();
   s["build"] = {{"version", build.version}, {"commit", build.commit}, {"type", build.build_type}};
@@ -41,8 +42,14 @@ nlohmann::json run_summary(const CaseConfig& config, const PreparedCase& prep,
   s["threads"] = omp_get_max_threads();
   s["peak_memory_stepping_bytes"] = memory_stepping;
   s["vtu_snapshots"] = snapshots;
-  if (sim.domain().has_outlet()) {
+  if (sim.domain().has_exits()) {
     s["outflow"] = {{"count", sim.outflow_count()}, {"mass_kg", sim.outflow_mass()}};
+  }
+  if (prep.pour) {
+    s["pour"] = {{"placed", pour.next},
+                 {"planned", prep.pour->radius.size()},
+                 {"mass_kg", pour.mass_in},
+                 {"batches", pour.batches}};
   }
   s["config"] = config_to_json(config);
   s["units"] = {

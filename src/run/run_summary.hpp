@@ -14,10 +14,11 @@ namespace finepack {
 
 // Steps, times, the last step's statistics, the resolved config and the
 // units of the summary's keys. memory_stepping: the peak resident memory at
-// the end of the stepping (B).
+// the end of the stepping (B); `pour`, where a [pour] stands.
 nlohmann::json run_summary(const CaseConfig& config, const PreparedCase& prep,
                            const Simulation& sim, const Energy& e, double wall, bool settled,
-                           bool resumed, std::size_t memory_stepping, std::size_t snapshots);
+                           bool resumed, std::size_t memory_stepping, std::size_t snapshots,
+                           const PourState& pour = {});
 
 // What each process of a run over several cost (on the root; null
 // elsewhere): its particles, its copies of its neighbours', the wall time

@@ -93,6 +93,7 @@ nlohmann::json case_info(const CaseConfig& c) {
   info["size_distribution"] = prep.size_description;
   info["box_m"] = {prep.domain.lx, prep.domain.ly};
   info["floor"] = prep.domain.floor;
+  info["sides"] = {c.domain.x, c.domain.y};  // x and y: "periodic" or "open"
   // The walls, each in one line: its shape, size and motion.
   info["walls"] = nlohmann::json::array();
   for (std::size_t w = 0; w < c.walls.size(); ++w) {

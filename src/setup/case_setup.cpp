@@ -5,12 +5,15 @@
 #include <algorithm>
 #include <cmath>
 #include <filesystem>
+#include <limits>
 #include <numbers>
 #include <stdexcept>
 
 #include "config/config_error.hpp"
+#include "core/random.hpp"
 #include "insertion/lattice.hpp"
 #include "insertion/particle_csv.hpp"
+#include "insertion/random_streams.hpp"
 #include "laws/hamaker.hpp"
 #include "model/parts.hpp"
 
@@ -114,6 +117,106 @@ LatticeSpheres lattice_spheres(const CaseConfig& c, std::size_t sites, std::uint
   }
   out.description = fmt::format("{}", fmt::join(parts, "; "));
   return out;
+}
+
+// The pour's plan ([pour]): its region, checked inside the box and roomy
+// enough for a batch, and its pool of spheres drawn as a lattice's (each
+// material its share, the sizes its distribution's), shuffled.
+PourPlan pour_plan(const CaseConfig& c, const Domain& domain, const Particles& initial) {
+  const PourConfig& in = c.pour;
+  const std::string key = in.region_box.empty() ? "pour.region_cylinder" : "pour.region_box";
+  PourPlan plan;
+  plan.region = *region_from(in.region_box, in.region_cylinder);
+  const auto [lo, hi] = plan.region.bounds();
+  if (lo.x < 0.0 || lo.y < 0.0 || hi.x > domain.lx || hi.y > domain.ly ||
+      (domain.floor && lo.z < 0.0) || lo.z < domain.outlet_z) {
+    throw ConfigError(fmt::format(
+        "{}: '{}' reaches outside the box (x in [{:g}, {:g}], y in [{:g}, {:g}] m, the box {:g} x "
+        "{:g} m{})",
+        c.source, key, lo.x, hi.x, lo.y, hi.y, domain.lx, domain.ly,
+        domain.floor ? ", above the floor at z = 0" : ""));
+  }
+  plan.start = in.start;
+  plan.stop = in.stop ? *in.stop : c.run.end_time;
+  plan.interval = in.interval;
+  plan.rate = in.rate;
+  plan.mass_rate = in.mass_rate;
+  plan.velocity = {in.velocity[0], in.velocity[1], in.velocity[2]};
+  // The pool's own key: a pour with the insertion's seed draws other sizes
+  // than its lattice.
+  plan.seed =
+      static_cast<std::uint64_t>(in.seed < 0 ? c.insertion.seed : in.seed) ^ 0x5851F42D4C957F2Dull;
+  plan.floor = domain.floor;
+  for (const std::int64_t id : initial.user_id) plan.first_id = std::max(plan.first_id, id + 1);
+
+  const double duration = plan.stop - plan.start;
+  const auto pool_of = [&](std::size_t n) {
+    // A bimodal distribution splits its count exactly: the next count that
+    // splits (at most n1 + n2 further).
+    for (std::size_t tries = 0;; ++tries, ++n) {
+      try {
+        return lattice_spheres(c, n, plan.seed);
+      } catch (const std::invalid_argument&) {
+        if (tries > 10000) throw;
+      }
+    }
+  };
+  const auto mean_mass = [](const LatticeSpheres& s) {
+    double m = 0.0;
+    for (std::size_t i = 0; i < s.diameters.size(); ++i)
+      m += std::numbers::pi / 6.0 * std::pow(s.diameters[i], 3) * s.densities[s.materials[i]];
+    return m / static_cast<double>(s.diameters.size());
+  };
+  std::size_t n = 0;
+  if (plan.rate > 0.0) {
+    n = static_cast<std::size_t>(std::ceil(plan.rate * duration));
+  } else {  // by mass: a pool a tenth larger than the mean mass makes due
+    n = static_cast<std::size_t>(
+        std::ceil(1.1 * plan.mass_rate * duration / mean_mass(pool_of(4096))) + 16);
+  }
+  if (n == 0 || n > 100'000'000) {
+    throw ConfigError(
+        fmt::format("{}: the pour places {} spheres from {:g} to {:g} s; a pour "
+                    "places between 1 and 10^8",
+                    c.source, n, plan.start, plan.stop));
+  }
+  const LatticeSpheres pool = pool_of(n);
+  n = pool.diameters.size();
+  std::vector<std::size_t> order(n);
+  for (std::size_t i = 0; i < n; ++i) order[i] = i;
+  for (std::size_t i = n; i-- > 1;) {  // Fisher-Yates
+    const auto j = static_cast<std::size_t>(uniform01(plan.seed, random_stream::kPourOrder, i) *
+                                            static_cast<double>(i + 1));
+    std::swap(order[i], order[std::min(j, i)]);
+  }
+  for (const std::size_t i : order) {
+    plan.radius.push_back(0.5 * pool.diameters[i]);
+    plan.material.push_back(pool.materials[i]);
+    plan.density.push_back(pool.densities[pool.materials[i]]);
+  }
+  const double d_max = 2.0 * *std::max_element(plan.radius.begin(), plan.radius.end());
+  if (hi.z - lo.z <= d_max ||
+      (plan.region.kind == Region::Kind::kCylinder ? 2.0 * plan.region.radius <= d_max
+                                                   : std::min(hi.x - lo.x, hi.y - lo.y) <= d_max)) {
+    throw ConfigError(
+        fmt::format("{}: '{}' is too small to hold a sphere of {:.4g} m", c.source, key, d_max));
+  }
+  // Random sequential addition jams near a solid fraction of 0.38: a batch
+  // must leave the region room.
+  constexpr double kMostFilled = 0.3;
+  double volume = 0.0;
+  for (std::size_t i = 0; i < n; ++i)
+    volume += 4.0 / 3.0 * std::numbers::pi * std::pow(plan.radius[i], 3);
+  const double batch = std::min(1.0, plan.interval / duration) * volume;
+  if (batch > kMostFilled * plan.region.volume()) {
+    throw ConfigError(fmt::format(
+        "{}: a batch of the pour ({:.3g} m^3 of spheres every {:g} s) would fill {:.0f} % of "
+        "'{}' ({:.3g} m^3); random placing jams near 38 %: a larger region, a shorter "
+        "pour.interval or a lower rate",
+        c.source, batch, plan.interval, 100.0 * batch / plan.region.volume(), key,
+        plan.region.volume()));
+  }
+  return plan;
 }
 
 // The lattice's spheres wholly inside the vertical cylinder of
@@ -362,8 +465,12 @@ PreparedCase prepare_case(const CaseConfig& c) {
       out.domain.lx = c.domain.box[0];
       out.domain.ly = c.domain.box[1];
       out.domain.floor = c.domain.floor;
-      out.particles = read_list(c, out.domain);
-      out.size_description = "explicit particle list";
+      if (c.insertion.method == "list") {
+        out.particles = read_list(c, out.domain);
+        out.size_description = "explicit particle list";
+      } else {  // "none": the pour brings them
+        out.size_description = "poured: " + describe(size_distribution(c));
+      }
     }
   } catch (const ParticleCsvError& e) {
     throw ConfigError(e.what());
@@ -371,25 +478,33 @@ PreparedCase prepare_case(const CaseConfig& c) {
     throw ConfigError(fmt::format("{}: {}", c.source, e.what()));
   }
   out.domain.floor = c.domain.floor;
-  if (out.particles.size() == 0)
+  if (out.particles.size() == 0 && !c.pour.on())
     throw ConfigError(fmt::format("{}: the case has no particles", c.source));
-  if (c.domain.outlet_z) {
-    out.domain.outlet_z = *c.domain.outlet_z;
-    for (std::size_t i = 0; i < out.particles.size(); ++i) {
-      if (out.domain.leaves(out.particles.position[i]))
-        throw ConfigError(fmt::format(
-            "{}: particle {} starts below domain.outlet_z = {:g} m (its centre at z = {:g} m)",
-            c.source, out.particles.user_id[i], *c.domain.outlet_z, out.particles.position[i].z));
-    }
+  if (c.domain.outlet_z) out.domain.outlet_z = *c.domain.outlet_z;
+  out.domain.periodic_x = c.domain.x == "periodic";
+  out.domain.periodic_y = c.domain.y == "periodic";
+  for (std::size_t i = 0; i < out.particles.size(); ++i) {
+    const Vec3& x = out.particles.position[i];
+    if (!out.domain.leaves(x)) continue;
+    throw ConfigError(
+        x.z < out.domain.outlet_z
+            ? fmt::format("{}: particle {} starts below domain.outlet_z = {:g} m (its centre at z "
+                          "= {:g} m)",
+                          c.source, out.particles.user_id[i], out.domain.outlet_z, x.z)
+            : fmt::format("{}: particle {} starts outside the box's open sides (its centre at "
+                          "({:g}, {:g}) m, the box {:g} x {:g} m)",
+                          c.source, out.particles.user_id[i], x.x, x.y, out.domain.lx,
+                          out.domain.ly));
   }
 
-  const auto [rmin, rmax] =
-      std::minmax_element(out.particles.radius.begin(), out.particles.radius.end());
-  out.r_min = *rmin;
-  out.r_max = *rmax;
+  out.r_min = std::numeric_limits<double>::infinity();
+  for (const double r : out.particles.radius) {
+    out.r_min = std::min(out.r_min, r);
+    out.r_max = std::max(out.r_max, r);
+  }
   // The neighbour grid has one layer of cells per two diameters of height:
   // a bed millions of diameters tall is a unit mistake, not a packing.
-  double z_lo = out.particles.position[0].z, z_hi = z_lo;
+  double z_lo = out.particles.size() > 0 ? out.particles.position[0].z : 0.0, z_hi = z_lo;
   for (const Vec3& x : out.particles.position) {
     z_lo = std::min(z_lo, x.z);
     z_hi = std::max(z_hi, x.z);
@@ -401,10 +516,19 @@ PreparedCase prepare_case(const CaseConfig& c) {
                     "positions are in metres",
                     c.source, z_hi - z_lo, kMaxHeightInDiameters));
   }
+  if (c.pour.on()) {
+    out.pour = pour_plan(c, out.domain, out.particles);
+    const auto [rmin_pour, rmax_pour] =
+        std::minmax_element(out.pour->radius.begin(), out.pour->radius.end());
+    out.r_min = std::min(out.r_min, *rmin_pour);
+    out.r_max = std::max(out.r_max, *rmax_pour);
+  }
   out.monosized = out.r_max - out.r_min <= 1e-12 * out.r_max;
 
   std::vector<std::uint8_t> used(materials.size(), 0);
   for (const std::uint16_t m : out.particles.material) used[m] = 1;
+  if (out.pour)
+    for (const std::uint16_t m : out.pour->material) used[m] = 1;
   std::vector<std::uint16_t> sphere_materials;
   for (std::size_t m = 0; m < used.size(); ++m)
     if (used[m]) sphere_materials.push_back(static_cast<std::uint16_t>(m));
@@ -420,6 +544,11 @@ PreparedCase prepare_case(const CaseConfig& c) {
   for (std::size_t i = 0; i < out.particles.size(); ++i) {
     z_top = std::max(z_top, out.particles.position[i].z);
     v_max = std::max(v_max, norm(out.particles.velocity[i]));
+  }
+  if (out.pour) {  // a poured sphere's fall from the region's top
+    const Vec3 v = out.pour->velocity;
+    z_top = std::max(z_top, out.pour->region.hi.z);
+    v_max = std::max(v_max, norm(v));
   }
   out.fall_speed = v_max + std::sqrt(2.0 * g * z_top);
   TimeStepInputs ts{out.r_min, out.r_max, out.fall_speed, c.domain.floor,

@@ -2,6 +2,7 @@
 // settings of a run: sizes, insertion, cut-off, time step.
 #pragma once
 
+#include <optional>
 #include <string>
 
 #include "boundary/domain.hpp"
@@ -9,6 +10,7 @@
 #include "engine/force_field.hpp"
 #include "engine/simulation.hpp"
 #include "insertion/particle_csv.hpp"
+#include "insertion/pour.hpp"
 #include "insertion/size_distribution.hpp"
 #include "setup/time_step.hpp"
 #include "state/particles.hpp"
@@ -27,6 +29,7 @@ struct PreparedCase {
   // speeds and a fall from the top (the safe time step's input).
   double fall_speed = 0.0;
   bool monosized = true;
+  std::optional<PourPlan> pour;  // [pour]: spheres placed over time
 };
 
 // The size distribution the config describes (throws ConfigError), and
