@@ -5,26 +5,39 @@ A cylinder of radius 0.4 mm from z = 0.746 mm up to 1.9 mm on a cone that
 narrows from 0.4 mm to an orifice of 0.2 mm radius at z = 0.4 mm (walls
 30 degrees off the vertical), both about the axis x = y = 0.44 mm, cut
 into `SEGMENTS` facets around and one band per section. Lengths in m.
+--radius, --top and --axis make other hoppers of the same cone
+(bench/hopper/ makes a larger one).
 
 Usage: examples/meshes/make_hopper.py [SEGMENTS] [ORIFICE_RADIUS_M] [OUT]
-  (default 64, 0.2e-3, hopper.stl beside this script)
+         [--radius M] [--top M] [--axis M]
+  (default 64, 0.2e-3, hopper.stl beside this script, 0.4e-3, 1.9e-3, 0.44e-3)
 """
+import argparse
 import math
 import pathlib
-import sys
 
-AXIS = (0.44e-3, 0.44e-3)
+ORIFICE_Z = 0.4e-3  # m
 
 
-def rings(orifice: float) -> list[tuple[float, float]]:
+def rings(orifice: float, radius: float = 0.4e-3,
+          top: float = 1.9e-3) -> list[tuple[float, float]]:
     """(radius, height) of the orifice, the cone's top and the cylinder's top."""
-    return [(orifice, 0.4e-3), (0.4e-3, 0.4e-3 + (0.4e-3 - orifice) / math.tan(math.radians(30))),
-            (0.4e-3, 1.9e-3)]
+    return [(orifice, ORIFICE_Z),
+            (radius, ORIFICE_Z + (radius - orifice) / math.tan(math.radians(30))), (radius, top)]
 
 
 def main() -> None:
-    segments = int(sys.argv[1]) if len(sys.argv) > 1 else 64
-    RINGS = rings(float(sys.argv[2]) if len(sys.argv) > 2 else 0.2e-3)
+    ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
+    ap.add_argument("segments", nargs="?", type=int, default=64)
+    ap.add_argument("orifice", nargs="?", type=float, default=0.2e-3)
+    ap.add_argument("out", nargs="?", default=None)
+    ap.add_argument("--radius", type=float, default=0.4e-3)
+    ap.add_argument("--top", type=float, default=1.9e-3)
+    ap.add_argument("--axis", type=float, default=0.44e-3)
+    args = ap.parse_args()
+    segments = args.segments
+    RINGS = rings(args.orifice, args.radius, args.top)
+    AXIS = (args.axis, args.axis)
     out = ["solid hopper"]
 
     def point(ring: int, k: int) -> tuple[float, float, float]:
@@ -45,7 +58,7 @@ def main() -> None:
             facet(a, b, c)
             facet(a, c, d)
     out.append("endsolid hopper")
-    path = pathlib.Path(sys.argv[3]) if len(sys.argv) > 3 else pathlib.Path(__file__).with_name("hopper.stl")
+    path = pathlib.Path(args.out) if args.out else pathlib.Path(__file__).with_name("hopper.stl")
     path.write_text("\n".join(out) + "\n")
     print(f"{path}: {2 * segments * (len(RINGS) - 1)} triangles")
 

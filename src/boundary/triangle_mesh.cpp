@@ -116,9 +116,11 @@ TriangleMesh::TriangleMesh(const std::vector<Triangle>& triangles) {
 }
 
 void TriangleMesh::bin(double within) {
-  // A cell of half the query's reach, but not smaller than a triangle: a
-  // query then reads a few cells near the centre, each with a few
-  // triangles.
+  // A cell of the query's reach, but not smaller than a triangle: a
+  // query then reads a few cells near the centre. A cell lists only the
+  // triangles whose plane crosses it, so a slanted triangle (a hopper's
+  // cone) is in the cells along it, not in every cell of its bounding box
+  // (the hopper's inside).
   double area = 0.0;
   for (const Tri& t : tri_) {
     const Vec3& a = vertex_[t.v[0]];
@@ -140,11 +142,22 @@ void TriangleMesh::bin(double within) {
     return static_cast<std::size_t>((k * n_[1] + j) * n_[0] + i);
   };
   cell_start_.assign(static_cast<std::size_t>(n_[0]) * n_[1] * n_[2] + 1, 0);
+  // The cells of a triangle's box that its plane crosses: those whose
+  // centre lies within the box's half extent along the normal (widened by
+  // a part in 10^6 against rounding: a cell too many costs a test, one too
+  // few a contact). Its every point lies in such a cell.
+  const double half = 0.5 * h_;
   const auto each_cell = [&](const Tri& t, auto&& f) {
     const std::array<int, 3> a = cell_of(t.lo), b = cell_of(t.hi);
+    const Vec3& v0 = vertex_[t.v[0]];
+    const double extent =
+        half * (std::abs(t.n.x) + std::abs(t.n.y) + std::abs(t.n.z)) * (1.0 + 1e-6);
     for (int k = a[2]; k <= b[2]; ++k)
       for (int j = a[1]; j <= b[1]; ++j)
-        for (int i = a[0]; i <= b[0]; ++i) f(flat(i, j, k));
+        for (int i = a[0]; i <= b[0]; ++i) {
+          const Vec3 centre = lo_ + Vec3{(i + 0.5) * h_, (j + 0.5) * h_, (k + 0.5) * h_};
+          if (std::abs(dot(centre - v0, t.n)) <= extent) f(flat(i, j, k));
+        }
   };
   for (const Tri& t : tri_) each_cell(t, [&](std::size_t c) { ++cell_start_[c + 1]; });
   for (std::size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
@@ -152,8 +165,60 @@ void TriangleMesh::bin(double within) {
   std::vector<std::uint32_t> fill(cell_start_.begin(), cell_start_.end() - 1);
   for (std::uint32_t t = 0; t < tri_.size(); ++t) {
     each_cell(tri_[t], [&](std::size_t c) { cell_tri_[fill[c]++] = t; });
-    tri_[t].c0 = cell_of(tri_[t].lo);
-    tri_[t].c1 = cell_of(tri_[t].hi);
+  }
+  mark_clear(within);
+}
+
+void TriangleMesh::mark_clear(double within) {
+  // Fine cells of the reach over the mesh's box widened by it (a centre
+  // beyond that meets nothing, contacts() says so first). A cell is clear
+  // when no triangle comes within the reach plus its half diagonal of its
+  // centre: then none comes within the reach of any point in it.
+  clear_within_ = -1.0;
+  clear_.clear();
+  if (!(within > 0.0)) return;  // binned for reading, not for queries
+  clear_within_ = within;
+  g_ = within;
+  const Vec3 lo = lo_ - Vec3{within, within, within},
+             span = hi_ - lo_ + 2.0 * Vec3{within, within, within};
+  const auto count = [&](double g) {
+    return (std::floor(span.x / g) + 1) * (std::floor(span.y / g) + 1) *
+           (std::floor(span.z / g) + 1);
+  };
+  while (count(g_) > kMaxCells) g_ *= 2.0;
+  glo_ = lo;
+  gn_ = {static_cast<int>(span.x / g_) + 1, static_cast<int>(span.y / g_) + 1,
+         static_cast<int>(span.z / g_) + 1};
+  clear_.assign(static_cast<std::size_t>(gn_[0]) * gn_[1] * gn_[2], 0);
+  // A part in 10^6 wider against rounding: a cell marked near costs a
+  // search, one marked clear wrongly a contact.
+  const double rho = (within + 0.5 * std::sqrt(3.0) * g_) * (1.0 + 1e-6);
+  const double rho2 = rho * rho;
+  for (int k = 0; k < gn_[2]; ++k) {
+    for (int j = 0; j < gn_[1]; ++j) {
+      for (int i = 0; i < gn_[0]; ++i) {
+        const Vec3 c = glo_ + Vec3{(i + 0.5) * g_, (j + 0.5) * g_, (k + 0.5) * g_};
+        const std::array<int, 3> q0 = cell_of(c - Vec3{rho, rho, rho}),
+                                 q1 = cell_of(c + Vec3{rho, rho, rho});
+        bool near = false;
+        for (int kk = q0[2]; kk <= q1[2] && !near; ++kk) {
+          for (int jj = q0[1]; jj <= q1[1] && !near; ++jj) {
+            for (int ii = q0[0]; ii <= q1[0] && !near; ++ii) {
+              const auto cell = static_cast<std::size_t>((kk * n_[1] + jj) * n_[0] + ii);
+              for (std::uint32_t s = cell_start_[cell]; s < cell_start_[cell + 1] && !near; ++s) {
+                const Tri& tri = tri_[cell_tri_[s]];
+                const Vec3 box{std::clamp(c.x, tri.lo.x, tri.hi.x),
+                               std::clamp(c.y, tri.lo.y, tri.hi.y),
+                               std::clamp(c.z, tri.lo.z, tri.hi.z)};
+                if (norm2(c - box) >= rho2) continue;
+                near = nearest_on(cell_tri_[s], c).c.distance < rho;
+              }
+            }
+          }
+        }
+        clear_[static_cast<std::size_t>((k * gn_[1] + j) * gn_[0] + i)] = near ? 0 : 1;
+      }
+    }
   }
 }
 
@@ -229,6 +294,14 @@ std::size_t TriangleMesh::contacts(const Vec3& x, double within, MeshContact* ou
   if (x.x < lo_.x - within || x.y < lo_.y - within || x.z < lo_.z - within ||
       x.x > hi_.x + within || x.y > hi_.y + within || x.z > hi_.z + within)
     return 0;
+  if (within <= clear_within_) {  // most centres lie where no triangle comes near
+    const Vec3 u = (x - glo_) * (1.0 / g_);
+    const int i = static_cast<int>(std::floor(u.x)), j = static_cast<int>(std::floor(u.y)),
+              k = static_cast<int>(std::floor(u.z));
+    if (i >= 0 && j >= 0 && k >= 0 && i < gn_[0] && j < gn_[1] && k < gn_[2] &&
+        clear_[static_cast<std::size_t>((k * gn_[1] + j) * gn_[0] + i)])
+      return 0;
+  }
   const Vec3 reach{within, within, within};
   const std::array<int, 3> q0 = cell_of(x - reach), q1 = cell_of(x + reach);
   // The candidates, kept few: the nearest kMeshContacts + a few spares
@@ -236,6 +309,10 @@ std::size_t TriangleMesh::contacts(const Vec3& x, double within, MeshContact* ou
   constexpr std::size_t kKept = 4 * kMeshContacts;
   Candidate kept[kKept];
   std::size_t count = 0;
+  // The triangles tested so far (a query meets a few near it).
+  constexpr std::size_t kSeen = 64;
+  std::uint32_t seen[kSeen];
+  std::size_t seen_count = 0;
   const double within2 = within * within;
   // The squared distance from x to the part of cell c's slab along one
   // axis that the mesh's box holds.
@@ -264,14 +341,14 @@ std::size_t TriangleMesh::contacts(const Vec3& x, double within, MeshContact* ou
           // Its plane no nearer either.
           const double off = dot(x - vertex_[tri.v[0]], tri.n);
           if (off * off >= within2) continue;
-          // A triangle in several cells: read in the one that holds that
-          // point (within reach, never passed over).
-          const auto own = [&](int a, double p, double lo, int at) {
-            return tri.c0[a] == tri.c1[a] || axis_cell(p, lo, n_[a]) == at;
-          };
-          if (!own(0, box.x, lo_.x, i) || !own(1, box.y, lo_.y, j) || !own(2, box.z, lo_.z, k))
-            continue;
+          // A triangle in several of the cells read: once.
+          if (std::find(seen, seen + seen_count, t) != seen + seen_count) continue;
+          if (seen_count < kSeen) seen[seen_count++] = t;
           const Candidate cand = nearest_on(t, x);
+          // Past kSeen a triangle may come again: not into `kept` twice.
+          if (seen_count == kSeen &&
+              std::any_of(kept, kept + count, [&](const Candidate& k) { return k.tri == t; }))
+            continue;
           if (!(cand.c.distance < within) || !local_minimum(cand, x)) continue;
           // Nearest first; among equal distances, the lower triangle (the
           // order the cells are read in does not matter).

@@ -67,7 +67,6 @@ class TriangleMesh {
     std::array<std::uint32_t, 3> e;  // edge k from corner k to corner k + 1
     Vec3 n;                          // unit normal (right-handed about v)
     Vec3 lo, hi;                     // its bounding box
-    std::array<int, 3> c0, c1;       // the cells it spans, per axis
   };
   enum class Feature : std::uint8_t { kFace, kEdge, kCorner };
   struct Candidate {
@@ -80,6 +79,8 @@ class TriangleMesh {
   [[nodiscard]] Candidate nearest_on(std::uint32_t t, const Vec3& x) const;
   [[nodiscard]] bool local_minimum(const Candidate& k, const Vec3& x) const;
   [[nodiscard]] std::array<int, 3> cell_of(const Vec3& p) const;
+  // The clear cells of a query within `within` (bin's last step).
+  void mark_clear(double within);
   [[nodiscard]] int axis_cell(double x, double lo, int n) const;
 
   std::vector<Vec3> vertex_;
@@ -97,6 +98,13 @@ class TriangleMesh {
   std::array<int, 3> n_{1, 1, 1};
   double h_ = 0, inv_h_ = 0;
   std::vector<std::uint32_t> cell_start_, cell_tri_;
+  // Finer cells of edge g_ from glo_, gn_ per axis: 1 where no triangle
+  // comes within clear_within_ of any point of the cell (a query there
+  // meets nothing).
+  double clear_within_ = -1, g_ = 1;
+  Vec3 glo_;
+  std::array<int, 3> gn_{0, 0, 0};
+  std::vector<std::uint8_t> clear_;
 };
 
 }  // namespace finepack
