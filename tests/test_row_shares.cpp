@@ -63,6 +63,25 @@ TEST(RowShares, EndsMoveToEqualTimes) {
   }
 }
 
+TEST(RowShares, ARowCountThatChangesEveryFewStepsStillBalances) {
+  // A hopper's discharge: a sphere or two leave at every rebuild, and the
+  // dear rows (those by the walls) stay the first thousand or so.
+  std::size_t rows = 4500;
+  RowShares s;
+  for (int step = 0; step < 200; ++step) {
+    if (step % 2 == 0) rows -= 2;
+    s.prepare(rows, 2);
+    const std::vector<std::size_t> e = ends(s, 2);
+    ASSERT_EQ(e.back(), rows);
+    for (int t = 0; t < 2; ++t) s.record(t, cost(e[t], e[t + 1], 1000));
+  }
+  rows -= 2;  // judged at a step whose count just changed
+  s.prepare(rows, 2);
+  const std::vector<std::size_t> e = ends(s, 2);
+  const double fair = cost(0, rows, 1000) / 2;
+  EXPECT_NEAR(cost(e[0], e[1], 1000), fair, 3.0 * RowShares::kGrain);
+}
+
 TEST(RowShares, AnotherThreadCountThanPlannedGetsAnEvenSplit) {
   RowShares s;
   s.prepare(1000, 2);

@@ -31,12 +31,23 @@ class RowShares {
   // time using the cost per row each thread measured (smoothed over steps).
   void prepare(std::size_t rows, int threads) {
     const auto t_count = static_cast<std::size_t>(threads < 1 ? 1 : threads);
-    if (rows != rows_ || end_.size() != t_count + 1) {
+    if (end_.size() != t_count + 1 || rows_ == 0) {
       rows_ = rows;
       cost_per_row_.assign(t_count, 0.0);
       end_.assign(t_count + 1, 0);
       for (std::size_t t = 0; t <= t_count; ++t) end_[t] = even_end(t, t_count);
       return;
+    }
+    if (rows != rows_) {
+      // Spheres came or went (an outlet, a pour): the runs scaled to the
+      // new count, their costs kept, so that a discharge that changes the
+      // count at every rebuild still balances by the timings.
+      const double scale = static_cast<double>(rows) / static_cast<double>(rows_);
+      rows_ = rows;
+      for (std::size_t t = 1; t < t_count; ++t)
+        end_[t] =
+            std::clamp(round_to_grain(static_cast<double>(end_[t]) * scale), end_[t - 1], rows_);
+      end_[t_count] = rows_;
     }
     for (std::size_t t = 0; t < t_count; ++t) {
       if (cost_per_row_[t] <= 0.0) return;  // a thread has no timing yet (or had no rows)
