@@ -22,7 +22,7 @@ Writes OUT/compare.json and prints a table. Run with nothing else busy.
 
 Usage: bench/hopper/compare.py [--finepack BIN] [--out DIR] [--seeds N]
        [--liggghts-seeds N] [--end S] [--from S] [--threads T] [--ranks R]
-       [--spheres N]
+       [--spheres N] [--reuse]
 """
 import argparse
 import json
@@ -143,7 +143,8 @@ def fit_rate(times: list[float], t0: float, t1: float) -> float:
 def run_finepack(args, run: pathlib.Path, end: float) -> dict:
     cmd = [args.finepack, "run", str(run / "hopper.toml"), "--quiet", "--overwrite",
            "--threads", str(args.threads), "--out", str(run / "fp"), "--set", f"run.end_time={end}"]
-    subprocess.run(cmd, check=True)
+    if not (args.reuse and (run / "fp" / "summary.json").exists()):
+        subprocess.run(cmd, check=True)
     s = json.loads((run / "fp" / "summary.json").read_text())
     lines = (run / "fp" / "outflow.csv").read_text().splitlines()[1:]
     times = [float(line.split(",")[0]) for line in lines]
@@ -167,7 +168,9 @@ def run_liggghts(args, run: pathlib.Path, end: float) -> dict:
     if args.ranks > 1:
         cmd = ["mpirun", "--allow-run-as-root", "--oversubscribe", "-np", str(args.ranks)] + cmd
     env = dict(os.environ, OMP_NUM_THREADS="1", OMPI_MCA_btl_vader_single_copy_mechanism="none")
-    subprocess.run(cmd, check=True, env=env, cwd=run, stdout=subprocess.DEVNULL)
+    done = (run / "liggghts.log").exists() and "Loop time" in (run / "liggghts.log").read_text()
+    if not (args.reuse and done):
+        subprocess.run(cmd, check=True, env=env, cwd=run, stdout=subprocess.DEVNULL)
     log = (run / "liggghts.log").read_text()
     rows = re.findall(r"^\s*(\d+)\s+(\d+)\s+\S+\s+\S+\s*$", log, re.M)
     counts = [(int(s), int(n)) for s, n in rows]
@@ -194,6 +197,8 @@ def main() -> None:
     ap.add_argument("--from", dest="t0", type=float, default=0.008)
     ap.add_argument("--threads", type=int, default=2)
     ap.add_argument("--ranks", type=int, default=2)
+    ap.add_argument("--reuse", action="store_true",
+                    help="read the runs already in OUT instead of running them again")
     args = ap.parse_args()
     out = pathlib.Path(args.out)
     out.mkdir(parents=True, exist_ok=True)
