@@ -23,6 +23,13 @@ int command_info(const InfoArgs& args) {
              info["box_m"][1].get<double>(),
              x == y ? fmt::format("{} in x and y", x) : fmt::format("{} in x, {} in y", x, y),
              info["floor"].get<bool>() ? "at z = 0" : "off");
+  if (info.contains("pour")) {
+    const nlohmann::json& p = info["pour"];
+    fmt::print("pour: {} spheres from {:g} to {:g} s, a batch every {:g} s, into {:.4g} m^3\n",
+               p["spheres"].get<std::size_t>(), p["start_s"].get<double>(),
+               p["stop_s"].get<double>(), p["interval_s"].get<double>(),
+               p["region_m3"].get<double>());
+  }
   for (const nlohmann::json& w : info["walls"]) {
     fmt::print(
         "wall '{}': {}{}{}{}\n", w["name"].get<std::string>(), w["shape"].get<std::string>(),

@@ -94,6 +94,13 @@ nlohmann::json case_info(const CaseConfig& c) {
   info["box_m"] = {prep.domain.lx, prep.domain.ly};
   info["floor"] = prep.domain.floor;
   info["sides"] = {c.domain.x, c.domain.y};  // x and y: "periodic" or "open"
+  if (prep.pour) {
+    info["pour"] = {{"spheres", prep.pour->radius.size()},
+                    {"start_s", prep.pour->start},
+                    {"stop_s", prep.pour->stop},
+                    {"interval_s", prep.pour->interval},
+                    {"region_m3", prep.pour->region.volume()}};
+  }
   // The walls, each in one line: its shape, size and motion.
   info["walls"] = nlohmann::json::array();
   for (std::size_t w = 0; w < c.walls.size(); ++w) {
