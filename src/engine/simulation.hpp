@@ -48,8 +48,8 @@ struct WallLoad {
   double stiffness = 0.0;
 };
 
-// A sphere that left the run below the domain's outlet (Domain::outlet_z),
-// at the neighbour rebuild that found it there.
+// A sphere that left the run below the domain's outlet (Domain::outlet_z) or
+// through an open side, at the neighbour rebuild that found it there.
 struct Outflow {
   double time = 0.0;  // s, of the rebuild
   std::uint32_t tag = 0;
@@ -81,7 +81,7 @@ class Simulation {
     std::uint64_t steps = 0;
     std::size_t history_lost = 0;
     std::vector<ServoState> servos;   // per wall after the floor (empty: none moved yet)
-    std::uint64_t outflow_count = 0;  // spheres that left by the outlet
+    std::uint64_t outflow_count = 0;  // spheres that left (outlet, open sides)
     double outflow_mass = 0.0;        // kg, their mass
     double max_radius = 0.0;          // m, of the run, left ones included (0: the particles')
     double dt = 0.0;                  // s, the run's time step (0: the case's)
@@ -241,11 +241,11 @@ class Simulation {
   // Forces a neighbour rebuild now (tests use it to check history survival).
   void rebuild_neighbors() { rebuild_neighbors(time_); }
 
-  // The spheres that left by the outlet since the last call, on the root
+  // The spheres that left (outlet, open sides) since the last call, on the root
   // (empty elsewhere), in the order of their times and tags; collective
   // for a share. The counts below include them.
   [[nodiscard]] std::vector<Outflow> take_outflow();
-  // The spheres that have left by the outlet since the start, and their
+  // The spheres that have left since the start, and their
   // mass (kg), as of the last take_outflow().
   [[nodiscard]] std::uint64_t outflow_count() const { return outflow_count_; }
   [[nodiscard]] double outflow_mass() const { return outflow_mass_; }

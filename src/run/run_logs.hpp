@@ -38,7 +38,7 @@ class WallLog {
   std::vector<std::string> names_;  // per wall; empty: not written (no floor)
 };
 
-// outflow.csv: each sphere that left by the outlet, in the order of times
+// outflow.csv: each sphere that left (outlet, open sides), in the order of times
 // and tags (Simulation::take_outflow).
 class OutflowLog {
  public:
